@@ -1,0 +1,6 @@
+include(GoogleTest)
+foreach(stage dem shallow)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
+    add_subdirectory(${stage})
+  endif()
+endforeach()
