@@ -1,0 +1,93 @@
+// The HDF5 module: round trips, provenance, and atomic writes (nothing under the final name until commit).
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "src/base/error.hpp"
+#include "src/base/hdf5_file.hpp"
+#include "src/base/provenance.hpp"
+
+namespace wallforce {
+namespace {
+
+std::filesystem::path temp_file(const std::string& name) {
+  const auto p = std::filesystem::temp_directory_path() / ("wallforce_test_" + name + ".h5");
+  std::filesystem::remove(p);
+  return p;
+}
+
+TEST(Hdf5File, RoundTripOfDatasetsAttributesAndStrings) {
+  const auto path = temp_file("roundtrip");
+  {
+    Hdf5Writer w(path);
+    const std::vector<double> x = {1.0, 2.5, -3.0};
+    w.write_dataset("/group/sub/x", x, "m", "positions");
+    w.write_matrix("/m", 2, 3, std::vector<double>{1, 2, 3, 4, 5, 6}, "1");
+    w.write_strings("/names", {"alpha", "", "gamma"});
+    w.set_attribute("/group", "count", 3LL);
+    w.set_attribute("/", "theta_deg", 20.5);
+    w.set_attribute("/group/sub", "note", "hello");
+    w.commit();
+  }
+  const Hdf5Reader r(path);
+  EXPECT_EQ(r.read_dataset("/group/sub/x"), (std::vector<double>{1.0, 2.5, -3.0}));
+  EXPECT_EQ(r.dataset_shape("/m"), (std::vector<std::size_t>{2, 3}));
+  EXPECT_EQ(r.read_dataset("/m")[5], 6.0);
+  EXPECT_EQ(r.read_strings("/names"), (std::vector<std::string>{"alpha", "", "gamma"}));
+  EXPECT_EQ(*r.read_string_attribute("/group/sub/x", "unit"), "m");
+  EXPECT_EQ(*r.read_double_attribute("/group", "count"), 3.0);
+  EXPECT_EQ(*r.read_double_attribute("/", "theta_deg"), 20.5);
+  EXPECT_EQ(*r.read_string_attribute("/group/sub", "note"), "hello");
+  EXPECT_FALSE(r.read_double_attribute("/group", "absent").has_value());
+  EXPECT_FALSE(r.exists("/group/nothing/here"));
+  EXPECT_THROW(r.read_dataset("/missing"), InputError);
+}
+
+TEST(Hdf5File, NothingUnderTheFinalNameUntilCommit) {
+  const auto path = temp_file("atomic");
+  {
+    Hdf5Writer w(path);
+    w.write_dataset("/x", std::vector<double>{1.0}, "1");
+    EXPECT_FALSE(std::filesystem::exists(path));
+    // Destroyed without commit, as when a run is interrupted by an exception.
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
+  for (const auto& entry : std::filesystem::directory_iterator(path.parent_path()))
+    EXPECT_EQ(entry.path().string().find(path.string() + ".tmp."), std::string::npos) << entry.path();
+  {
+    Hdf5Writer w(path);
+    w.write_dataset("/x", std::vector<double>{2.0}, "1");
+    w.commit();
+  }
+  EXPECT_EQ(Hdf5Reader(path).read_dataset("/x")[0], 2.0);
+}
+
+TEST(Hdf5File, ProvenanceAttributesOnTheRoot) {
+  const auto path = temp_file("provenance");
+  {
+    Hdf5Writer w(path);
+    write_provenance(w, make_provenance("wallforce sweep x.toml", "[slope]\ntheta_deg = 20.0\n"));
+    w.commit();
+  }
+  const Hdf5Reader r(path);
+  EXPECT_EQ(*r.read_string_attribute("/", "tool_version"), build_version());
+  EXPECT_EQ(*r.read_string_attribute("/", "git_commit"), build_git_commit());
+  EXPECT_EQ(*r.read_string_attribute("/", "command_line"), "wallforce sweep x.toml");
+  EXPECT_EQ(*r.read_string_attribute("/", "scene_toml"), "[slope]\ntheta_deg = 20.0\n");
+  EXPECT_EQ(r.read_string_attribute("/", "created_utc")->size(), 20u);  // 2026-12-15T01:02:03Z
+}
+
+TEST(Hdf5File, ReaderRejectsMissingAndNonHdf5Files) {
+  EXPECT_THROW(Hdf5Reader(temp_file("absent")), InputError);
+  const auto text = std::filesystem::temp_directory_path() / "wallforce_test_not_hdf5.h5";
+  std::ofstream(text) << "plain text";
+  try {
+    Hdf5Reader r(text);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is not an HDF5 file"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace wallforce
