@@ -1,2 +1,4 @@
-add_library(wallforce_calib INTERFACE)
-target_include_directories(wallforce_calib INTERFACE ${PROJECT_SOURCE_DIR})
+# calib: rheology laws (Eqs. 1-3, 6, h_stop), the rheology a continuum model consumes, and its file.
+add_library(wallforce_calib rheology.cpp rheology_file.cpp)
+target_include_directories(wallforce_calib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(wallforce_calib PUBLIC wallforce_base fmt::fmt)

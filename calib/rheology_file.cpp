@@ -1,0 +1,88 @@
+#include "calib/rheology_file.hpp"
+
+#include <cmath>
+
+#include "src/base/error.hpp"
+#include "src/base/hdf5_file.hpp"
+
+namespace wallforce::calib {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+double required_attribute(const Hdf5Reader& file, const std::string& name, double lo, double hi) {
+  const std::optional<double> v = file.read_double_attribute("/law", name);
+  if (!v) throw InputError("rheology file '" + file.path().string() + "': attribute /law/" + name + " is missing");
+  if (!std::isfinite(*v) || *v < lo || *v > hi)
+    throw InputError("rheology file '" + file.path().string() + "': /law/" + name + " = " + std::to_string(*v) +
+                     " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return *v;
+}
+
+}  // namespace
+
+Rheology read_rheology_file(const std::filesystem::path& path) {
+  const Hdf5Reader file(path);
+  const auto schema = file.read_string_attribute("/", "schema");
+  if (!schema || *schema != "wallforce.rheology")
+    throw InputError("file '" + path.string() + "' is not a wallforce rheology file (root attribute schema = '" +
+                     schema.value_or("") + "', expected 'wallforce.rheology')");
+  const auto version = file.read_double_attribute("/", "schema_version");
+  if (!version || *version != 1.0)
+    throw InputError("rheology file '" + path.string() + "': schema_version " +
+                     (version ? std::to_string(*version) : std::string("missing")) + ", this build reads 1");
+  RheologyLaw law;
+  law.theta_min = required_attribute(file, "theta_min_deg", 0.0, 89.0) * kDeg;
+  law.theta_max = required_attribute(file, "theta_max_deg", 0.0, 89.0) * kDeg;
+  if (!(law.theta_max > law.theta_min))
+    throw InputError("rheology file '" + path.string() + "': /law/theta_max_deg must exceed theta_min_deg");
+  law.b = required_attribute(file, "b", 0.0, 100.0);
+  law.I0 = required_attribute(file, "I0", 1e-9, 100.0);
+  law.phi_max = required_attribute(file, "phi_max", 0.0, 1.0);
+  law.phi_min = required_attribute(file, "phi_min", 0.0, 1.0);
+  law.B = required_attribute(file, "B", 0.0, 1e6);
+  const auto friction = file.read_string_attribute("/law", "friction_law");
+  if (!friction || (*friction != "eq2" && *friction != "eq3"))
+    throw InputError("rheology file '" + path.string() + "': /law/friction_law must be 'eq2' or 'eq3'");
+  law.friction = *friction == "eq2" ? FrictionLaw::linear_eq2 : FrictionLaw::saturating_eq3;
+  if (!file.exists("/table")) return Rheology::from_law(law);
+
+  std::vector<double> I = file.read_dataset("/table/I");
+  std::vector<double> mu = file.read_dataset("/table/mu");
+  std::vector<double> phi = file.read_dataset("/table/phi");
+  if (I.size() != mu.size() || I.size() != phi.size())
+    throw InputError("rheology file '" + path.string() + "': /table/I, /table/mu and /table/phi differ in length");
+  for (std::size_t i = 0; i < I.size(); ++i)
+    if (!std::isfinite(I[i]) || !std::isfinite(mu[i]) || !std::isfinite(phi[i]))
+      throw InputError("rheology file '" + path.string() + "': /table holds a non-finite value at row " +
+                       std::to_string(i));
+  try {
+    return Rheology::from_table(law, std::move(I), std::move(mu), std::move(phi));
+  } catch (const InputError& e) {
+    throw InputError("rheology file '" + path.string() + "': " + e.what());
+  }
+}
+
+void write_rheology_file(const std::filesystem::path& path, const Rheology& rheology, const Provenance& provenance) {
+  Hdf5Writer file(path);
+  write_provenance(file, provenance);
+  file.set_attribute("/", "schema", "wallforce.rheology");
+  file.set_attribute("/", "schema_version", 1.0);
+  const RheologyLaw& law = rheology.law();
+  file.set_attribute("/law", "theta_min_deg", law.theta_min / kDeg);
+  file.set_attribute("/law", "theta_max_deg", law.theta_max / kDeg);
+  file.set_attribute("/law", "b", law.b);
+  file.set_attribute("/law", "I0", law.I0);
+  file.set_attribute("/law", "phi_max", law.phi_max);
+  file.set_attribute("/law", "phi_min", law.phi_min);
+  file.set_attribute("/law", "B", law.B);
+  file.set_attribute("/law", "friction_law", law.friction == FrictionLaw::linear_eq2 ? "eq2" : "eq3");
+  if (const Interpolation1D* mu = rheology.mu_table()) {
+    file.write_dataset("/table/I", mu->x(), "1", "inertial number (Eq. 1)");
+    file.write_dataset("/table/mu", mu->y(), "1", "effective friction mu*");
+    file.write_dataset("/table/phi", rheology.phi_table()->y(), "1", "volume fraction, 3D-equivalent");
+  }
+  file.commit();
+}
+
+}  // namespace wallforce::calib

@@ -1,0 +1,16 @@
+#pragma once
+// The rheology file (HDF5, schema "wallforce.rheology" version 1, docs/hdf5_schema.md): the fitted
+// law's parameters as attributes of /law and, optionally, a dense monotone table /table/{I, mu, phi}
+// for the continuum models. The reader checks the schema and every value and names what is wrong.
+#include <filesystem>
+
+#include "calib/rheology.hpp"
+#include "src/base/provenance.hpp"
+
+namespace wallforce::calib {
+
+Rheology read_rheology_file(const std::filesystem::path& path);
+
+void write_rheology_file(const std::filesystem::path& path, const Rheology& rheology, const Provenance& provenance);
+
+}  // namespace wallforce::calib
