@@ -1,0 +1,59 @@
+#pragma once
+// Closures of the control-volume model (Faug et al. 2009, Sec. III B-D and IV A): the angles of the
+// free surface (alpha_sl), of the dead zone (alpha_zm) and of the outgoing flow (alpha), the velocity
+// and depth ratios delta_u, delta_h and the influence length L.
+//   Eqs. (17)-(18): alpha_sl piecewise linear in theta through (theta_min, 0), (theta_max, alpha_sl_c)
+//                   and (theta_c, pi/2); Eqs. (23)-(24) are alpha_sl_c = theta_min, theta_c = pi/2.
+//   Eq. (19): alpha = (alpha_sl + alpha_zm) / 2
+//   Eq. (21): delta_u = 1 - kappa alpha;  Eq. (22): delta_h = 1 / delta_u;  kappa_e = (1 - e) / (pi/2)
+//   final closure (Sec. IV A): alpha_zm = theta - theta_min, L = H / tan(theta - theta_min)
+//   implicit closure (Sec. III B): alpha_zm solves Eq. (20) and L follows Eq. (11), both generalised
+//   to H != h1 (docs/control_volume_model.md).
+#include <cmath>
+
+namespace wallforce {
+
+enum class ClosureKind { final_sec4, implicit_sec3 };
+
+/// Eq. (20) as it follows from the geometry of Eqs. (10)-(11) (denominator 1 + (h1/H)(delta_h/cos(alpha) - 1)),
+/// or as printed in the paper (+ 1 in place of - 1; see docs/control_volume_model.md).
+enum class Eq20Form { geometric, as_printed };
+
+struct ClosureParameters {
+  ClosureKind kind = ClosureKind::final_sec4;
+  double theta_min = 14.0 * M_PI / 180.0;   // rad
+  double theta_max = 24.0 * M_PI / 180.0;   // rad
+  double alpha_sl_c = 14.0 * M_PI / 180.0;  // rad, alpha_sl at theta_max; Eq. (23): theta_min
+  double theta_c = M_PI / 2.0;              // rad, slope where alpha_sl reaches pi/2; Eq. (24): pi/2
+  double beta = 1.25;                       // momentum-flux profile factor (Bagnold: 5/4)
+  double k = 1.0;                           // earth-pressure coefficient sigma_xx / sigma_yy
+  double kappa = (1.0 - 0.5) / (M_PI / 2.0);  // Eq. (21); kappa_e with e = 0.5
+  double mu_zm = 0.24932800284318071;       // basal friction in the dead zone; tan(theta_min)
+  Eq20Form eq20_form = Eq20Form::geometric;
+  double root_tolerance = 1e-12;            // rad, on alpha_zm (implicit closure)
+};
+
+struct ClosureState {
+  double alpha_sl = 0;  // rad
+  double alpha_zm = 0;  // rad
+  double alpha = 0;     // rad
+  double delta_u = 0;   // u2 / u1
+  double delta_h = 0;   // h2 / h1
+  double L = 0;         // m, influence length
+  double eq20_residual = 0;  // tan(alpha_zm) minus the right side of Eq. (20) (implicit closure)
+  int iterations = 0;        // root-finder iterations (implicit closure)
+};
+
+/// Restitution-based kappa_e = (1 - e) / (pi/2) (Sec. IV A).
+inline double kappa_from_restitution(double e) { return (1.0 - e) / (M_PI / 2.0); }
+
+/// Eqs. (17)-(18); throws ModelDomainError outside theta_min < theta < theta_c.
+double free_surface_angle(double theta, const ClosureParameters& p);
+
+/// Right-hand side of Eq. (20) for a trial alpha_zm.
+double eq20_tan_alpha_zm(double alpha_zm, double alpha_sl, double h1, double H, const ClosureParameters& p);
+
+/// Both closures; throws ModelDomainError where they have no answer (delta_u <= 0, no bracket, L <= 0).
+ClosureState solve_closure(double theta, double h1, double H, const ClosureParameters& p);
+
+}  // namespace wallforce

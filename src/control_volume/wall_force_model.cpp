@@ -1,0 +1,65 @@
+#include "src/control_volume/wall_force_model.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "src/base/error.hpp"
+#include "src/control_volume/control_volume_geometry.hpp"
+
+namespace wallforce {
+namespace {
+
+void check_inputs(const IncomingFlow& f) {
+  const double theta_deg = f.theta * 180.0 / M_PI;
+  if (!(f.theta > 0.0 && f.theta < M_PI / 2.0))
+    throw InputError(fmt::format("slope theta = {:.6g} deg: allowed (0, 90) deg", theta_deg));
+  if (!(f.h1 > 0.0 && std::isfinite(f.h1)))
+    throw InputError(fmt::format("incoming depth h1 = {:.6g} m: allowed h1 > 0 m", f.h1));
+  if (!(f.wall_height > 0.0 && std::isfinite(f.wall_height)))
+    throw InputError(fmt::format("wall height H = {:.6g} m: allowed H > 0 m", f.wall_height));
+  if (!(f.u1 > 0.0 && std::isfinite(f.u1)))
+    throw InputError(fmt::format(
+        "incoming velocity u1 = {:.6g} m/s: allowed u1 > 0 m/s (down-slope; a steady overflow needs a "
+        "flowing supply)", f.u1));
+  if (!(f.rho1 > 0.0 && std::isfinite(f.rho1)))
+    throw InputError(fmt::format("incoming density rho1 = {:.6g} kg/m^3: allowed rho1 > 0", f.rho1));
+  if (!(f.d > 0.0 && f.g > 0.0)) throw InputError("grain diameter d and gravity g must be > 0");
+}
+
+void check_finite(const WallForcePrediction& p) {
+  const double values[] = {p.V0, p.F_dyn, p.F_pressure, p.F_weight_friction, p.Fn, p.Ft, p.R_y,
+                           p.F0_hydro, p.F0_dyn, p.I, p.Fr, p.closure.L, p.closure.alpha,
+                           p.closure.delta_u, p.closure.delta_h};
+  for (double v : values)
+    if (!std::isfinite(v))
+      throw ModelDomainError("the control-volume model produced a non-finite value for this input");
+}
+
+}  // namespace
+
+WallForcePrediction predict_wall_force(const IncomingFlow& f, const ClosureParameters& closure) {
+  check_inputs(f);
+  WallForcePrediction p;
+  p.closure = solve_closure(f.theta, f.h1, f.wall_height, closure);
+  const ClosureState& c = p.closure;
+  const double h2 = c.delta_h * f.h1;
+  const double cos_theta = std::cos(f.theta);
+  const double momentum = closure.beta * f.rho1 * f.u1 * f.u1 * f.h1;  // beta Q_m u1
+
+  p.V0 = control_volume_area(c.L, f.h1, f.wall_height, h2, c.alpha);
+  p.F_dyn = momentum * (1.0 - c.delta_u * std::cos(c.alpha));
+  p.F_pressure = 0.5 * closure.k * f.rho1 * f.g * f.h1 * f.h1 * cos_theta;
+  p.F_weight_friction = f.rho1 * f.g * p.V0 * (std::sin(f.theta) - closure.mu_zm * cos_theta);
+  p.Fn = p.F_dyn + p.F_pressure + p.F_weight_friction;
+  p.Ft = 0.0;
+  p.R_y = p.Ft + momentum * c.delta_u * std::sin(c.alpha) + f.rho1 * f.g * p.V0 * cos_theta;
+  p.F0_hydro = 0.5 * f.rho1 * f.g * f.h1 * f.h1 * cos_theta;
+  p.F0_dyn = 0.5 * f.rho1 * f.u1 * f.u1 * f.h1;
+  p.I = calib::inertial_number(f.u1, f.h1, f.d, f.g * cos_theta, f.inertial_number);
+  p.Fr = f.u1 / std::sqrt(f.g * f.h1 * cos_theta);
+  check_finite(p);
+  return p;
+}
+
+}  // namespace wallforce

@@ -1,0 +1,49 @@
+#pragma once
+// Mean steady force per unit width of a dense granular flow on a wall it overflows: momentum balance
+// on the control volume V0 between the undisturbed section S1 and the outgoing section S2 at the wall
+// top (Faug et al. 2009, Sec. III A, Eqs. 9-16):
+//   Fn = F_dyn + F_pressure + F_weight-friction                                         (12)
+//   F_dyn             = beta rho1 u1^2 h1 (1 - delta_u cos(alpha))                       (14)
+//   F_pressure        = k rho1 g h1^2 cos(theta) / 2                                     (15)
+//   F_weight-friction = rho1 g V0 (sin(theta) - mu_zm cos(theta))                        (16)
+//   Ft = -beta rho1 u1^2 h1 delta_u sin(alpha) - rho1 g V0 cos(theta) + R_y              (13)
+// The model does not determine Ft and R_y separately; the paper closes Eq. (13) with its DEM finding
+// Ft ~ 0, so R_y = beta rho1 u1^2 h1 delta_u sin(alpha) + rho1 g V0 cos(theta) is reported.
+// The reference forces are F0_hydro = rho1 g h1^2 cos(theta) / 2 and F0_dyn = rho1 u1^2 h1 / 2.
+#include "calib/inertial_number.hpp"
+#include "src/control_volume/wall_force_closure.hpp"
+
+namespace wallforce {
+
+/// The undisturbed incoming flow at S1 and the wall.
+struct IncomingFlow {
+  double theta = 0;        // rad, bed slope
+  double h1 = 0;           // m, flow depth normal to the bed
+  double u1 = 0;           // m/s, depth-averaged velocity
+  double rho1 = 0;         // kg/m^3, bulk density phi rho_p
+  double wall_height = 0;  // m, H, normal to the bed
+  double d = 1e-3;         // m, grain diameter (for I only)
+  double g = 9.81;         // m/s^2
+  calib::InertialNumberDefinition inertial_number;  // which definition of I is reported
+};
+
+struct WallForcePrediction {
+  ClosureState closure;
+  double V0 = 0;                 // m^2 (per unit width)
+  double F_dyn = 0;              // N/m
+  double F_pressure = 0;         // N/m
+  double F_weight_friction = 0;  // N/m
+  double Fn = 0;                 // N/m
+  double Ft = 0;                 // N/m (closure assumption Ft = 0, see header)
+  double R_y = 0;                // N/m
+  double F0_hydro = 0;           // N/m
+  double F0_dyn = 0;             // N/m
+  double I = 0;                  // inertial number of the incoming flow
+  double Fr = 0;                 // u1 / sqrt(g h1 cos(theta))
+};
+
+/// Throws InputError for impossible inputs (h1 <= 0, H <= 0, u1 <= 0, theta >= 90 deg, rho1 <= 0) and
+/// ModelDomainError outside the model's domain; every returned field is finite.
+WallForcePrediction predict_wall_force(const IncomingFlow& flow, const ClosureParameters& closure);
+
+}  // namespace wallforce

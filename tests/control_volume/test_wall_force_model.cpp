@@ -1,0 +1,125 @@
+// Eqs. (12)-(16) assembled, the paper's dense-regime finding, and the model's validity checks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "calib/rheology_law.hpp"
+#include "src/base/error.hpp"
+#include "src/control_volume/wall_force_model.hpp"
+
+namespace wallforce {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+IncomingFlow flow_at(double theta_deg, double h1 = 0.02, double u1 = 0.3) {
+  IncomingFlow f;
+  f.theta = theta_deg * kDeg;
+  f.h1 = h1;
+  f.u1 = u1;
+  f.rho1 = 0.55 * 2450.0;
+  f.wall_height = h1;
+  return f;
+}
+
+TEST(WallForceModel, ContributionsFollowEquations12To16) {
+  const ClosureParameters p;
+  const IncomingFlow f = flow_at(20.0);
+  const WallForcePrediction r = predict_wall_force(f, p);
+  const ClosureState& c = r.closure;
+  const double rho = f.rho1, g = f.g, h = f.h1, u = f.u1;
+  const double V0 = 0.5 * h * ((2 + c.delta_h / std::cos(c.alpha)) * c.L - h * c.delta_h * c.delta_h * std::tan(c.alpha));
+  EXPECT_NEAR(r.V0, V0, 1e-15);
+  EXPECT_NEAR(r.F_dyn, p.beta * rho * u * u * h * (1 - c.delta_u * std::cos(c.alpha)), 1e-12);
+  EXPECT_NEAR(r.F_pressure, 0.5 * p.k * rho * g * h * h * std::cos(f.theta), 1e-12);
+  EXPECT_NEAR(r.F_weight_friction, rho * g * V0 * (std::sin(f.theta) - p.mu_zm * std::cos(f.theta)), 1e-12);
+  EXPECT_DOUBLE_EQ(r.Fn, r.F_dyn + r.F_pressure + r.F_weight_friction);
+  // Eq. (13) with the paper's Ft = 0.
+  EXPECT_NEAR(r.Ft, -p.beta * rho * u * u * h * c.delta_u * std::sin(c.alpha) - rho * g * V0 * std::cos(f.theta) + r.R_y,
+              1e-12);
+  EXPECT_NEAR(r.F0_hydro, 0.5 * rho * g * h * h * std::cos(f.theta), 1e-12);
+  EXPECT_NEAR(r.F0_dyn, 0.5 * rho * u * u * h, 1e-12);
+  EXPECT_NEAR(r.I, 5 * u * 1e-3 / (std::pow(h, 1.5) * std::sqrt(2 * g * std::cos(f.theta))), 1e-15);  // Eq. 1
+  EXPECT_NEAR(r.Fr, u / std::sqrt(g * h * std::cos(f.theta)), 1e-15);
+}
+
+TEST(WallForceModel, DenseRegimeForceIsAboutFourTimesHydrostatic) {
+  // Faug et al. (2009), Sec. IV B and Fig. 8(b): for 0 < I < 0.3-0.4 the force "scales like the
+  // hydrostatic force F0_hydro but it is four times greater". Incoming flows are the steady uniform
+  // flows of Eq. (2) (b = 0.5) at h1 = H = 20 d, the paper's H/h1 = 1, over the lower bound of that
+  // range, I < 0.3 (theta <= 21 deg). The tolerance, +-0.75 (19 %), is the resolution of a round
+  // statement read off a log-scale figure.
+  calib::RheologyLaw law;
+  law.friction = calib::FrictionLaw::linear_eq2;
+  for (double theta_deg = 16.0; theta_deg <= 21.0; theta_deg += 0.5) {
+    const double theta = theta_deg * kDeg;
+    const double I = *calib::uniform_flow_inertial_number(theta, law);
+    ASSERT_LT(I, 0.3);
+    const double h = 0.02;
+    const double u = I * std::pow(h, 1.5) * std::sqrt(2 * 9.81 * std::cos(theta)) / (5 * 1e-3);
+    const WallForcePrediction r = predict_wall_force(flow_at(theta_deg, h, u), ClosureParameters{});
+    EXPECT_NEAR(r.Fn / r.F0_hydro, 4.0, 0.75) << "theta = " << theta_deg;
+  }
+}
+
+TEST(WallForceModel, ImplicitClosureGivesTheSameOrderOfForce) {
+  ClosureParameters p;
+  p.kind = ClosureKind::implicit_sec3;
+  const WallForcePrediction r = predict_wall_force(flow_at(22.0), p);
+  EXPECT_GT(r.Fn, r.F0_hydro);
+  EXPECT_LT(r.Fn, 20 * r.F0_hydro);
+}
+
+std::string input_error(const IncomingFlow& f) {
+  try {
+    predict_wall_force(f, ClosureParameters{});
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(WallForceModel, InvalidInputsGiveTheirDocumentedMessages) {
+  IncomingFlow f = flow_at(20.0);
+  f.theta = 90 * kDeg;
+  EXPECT_NE(input_error(f).find("allowed (0, 90) deg"), std::string::npos) << input_error(f);
+  f = flow_at(20.0);
+  f.wall_height = 0.0;
+  EXPECT_NE(input_error(f).find("allowed H > 0 m"), std::string::npos);
+  f = flow_at(20.0);
+  f.h1 = -0.01;
+  EXPECT_NE(input_error(f).find("allowed h1 > 0 m"), std::string::npos);
+  f = flow_at(20.0);
+  f.u1 = -0.1;
+  EXPECT_NE(input_error(f).find("allowed u1 > 0 m/s"), std::string::npos);
+  f = flow_at(20.0);
+  f.theta = 14 * kDeg;
+  EXPECT_THROW(predict_wall_force(f, ClosureParameters{}), ModelDomainError);
+}
+
+TEST(WallForceModel, NeverReturnsNonFiniteValues) {
+  // Random inputs across and beyond the domain: each call either throws or returns finite fields.
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> theta(0.5, 89.9), depth(1e-4, 1.0), speed(1e-6, 50.0), ratio(0.05, 5.0);
+  int answered = 0;
+  for (int i = 0; i < 20000; ++i) {
+    IncomingFlow f = flow_at(theta(rng), depth(rng), speed(rng));
+    f.wall_height = ratio(rng) * f.h1;
+    for (ClosureKind kind : {ClosureKind::final_sec4, ClosureKind::implicit_sec3}) {
+      ClosureParameters p;
+      p.kind = kind;
+      try {
+        const WallForcePrediction r = predict_wall_force(f, p);
+        ++answered;
+        for (double v : {r.Fn, r.R_y, r.V0, r.closure.L, r.F0_dyn, r.I, r.Fn / r.F0_hydro, r.Fn / r.F0_dyn})
+          ASSERT_TRUE(std::isfinite(v));
+      } catch (const ModelDomainError&) {
+      }
+    }
+  }
+  EXPECT_GT(answered, 10000);
+}
+
+}  // namespace
+}  // namespace wallforce
