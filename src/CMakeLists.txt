@@ -1,1 +1,28 @@
-# placeholder until the foundation lands
+# src: the foundation shared by every stage (base), the control-volume model, scenes, reports and the
+# wallforce command.
+
+# base: no physics. The single HDF5 module, GSL root finding and interpolation, the scene-key schema
+# (toml11), atomic files and provenance.
+set(BUILD_INFO_CPP ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
+add_custom_target(wallforce_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${BUILD_INFO_CPP}
+          -DWALLFORCE_VERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/base/build_info.cmake
+  BYPRODUCTS ${BUILD_INFO_CPP}
+  COMMENT "Recording the git commit for provenance")
+add_library(wallforce_base
+  base/atomic_file.cpp base/hdf5_file.cpp base/interpolation_1d.cpp base/provenance.cpp
+  base/root_bracketed.cpp base/scene_schema.cpp ${BUILD_INFO_CPP})
+add_dependencies(wallforce_base wallforce_build_info)
+target_include_directories(wallforce_base PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(wallforce_base SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(wallforce_base PUBLIC fmt::fmt PRIVATE toml11::toml11 GSL::gsl ${HDF5_C_LIBRARIES})
+
+# The src stage: control-volume model, scenes, sweeps and reports.
+add_library(wallforce_src
+  control_volume/wall_force_closure.cpp control_volume/wall_force_model.cpp
+  scene/wall_scene.cpp sweep/slope_sweep.cpp
+  report/prediction_fields.cpp report/prediction_report.cpp report/gnuplot_figure.cpp report/sweep_output.cpp)
+target_link_libraries(wallforce_src PUBLIC wallforce_base wallforce_calib PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(wallforce cli/main.cpp cli/predict_command.cpp cli/sweep_command.cpp cli/keys_command.cpp)
+target_link_libraries(wallforce PRIVATE wallforce_src CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,4 +1,27 @@
+# The cross-validation suite. Labels: unit (fast, also run under ASan/UBSan), cli (the built tool,
+# example scenes and their expected figures), long (validation runs, not in the default suite).
 include(GoogleTest)
+
+function(wallforce_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE wallforce_src GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endfunction()
+
+wallforce_unit_test(test_base base/test_scene_schema.cpp base/test_hdf5_file.cpp base/test_numerics.cpp)
+wallforce_unit_test(test_calib calib/test_rheology.cpp)
+wallforce_unit_test(test_control_volume control_volume/test_geometry.cpp control_volume/test_closure.cpp
+                    control_volume/test_wall_force_model.cpp)
+wallforce_unit_test(test_scene scene/test_wall_scene.cpp)
+
+add_executable(test_cli cli/test_cli.cpp cli/test_examples.cpp)
+target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_cli PRIVATE wallforce_src toml11::toml11 nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_cli PRIVATE WALLFORCE_EXE="$<TARGET_FILE:wallforce>"
+                           WALLFORCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli wallforce)
+gtest_discover_tests(test_cli PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+
 foreach(stage dem shallow)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})

@@ -1,0 +1,21 @@
+#pragma once
+// The subcommands of the `wallforce` tool; each returns the process exit status.
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wallforce::cli {
+
+/// A scene file (or none: defaults and flags only) and the overrides to apply, in order.
+struct SceneInput {
+  std::optional<std::string> file;
+  std::vector<std::string> overrides;  // "table.key=value"
+  std::string command_line;
+};
+
+int run_predict(const SceneInput& input, bool json);
+int run_sweep(const SceneInput& input, const std::string& theta_range, const std::optional<std::string>& out_dir,
+              bool json);
+int run_keys();
+
+}  // namespace wallforce::cli

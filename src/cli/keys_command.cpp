@@ -1,0 +1,15 @@
+#include <iostream>
+
+#include "src/cli/commands.hpp"
+#include "src/scene/wall_scene.hpp"
+
+namespace wallforce::cli {
+
+int run_keys() {
+  std::cout << "# Scene keys\n\nEvery key a wallforce scene file may hold (`wallforce keys`). Units are SI, angles in "
+               "degrees; \"optional\" keys have no default and are needed only where their meaning says.\n\n"
+            << wall_scene_schema().reference_markdown();
+  return 0;
+}
+
+}  // namespace wallforce::cli

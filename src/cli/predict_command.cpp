@@ -1,0 +1,24 @@
+#include <chrono>
+#include <iostream>
+
+#include "src/cli/commands.hpp"
+#include "src/report/prediction_report.hpp"
+#include "src/scene/wall_scene.hpp"
+
+namespace wallforce::cli {
+
+int run_predict(const SceneInput& input, bool json) {
+  const Scene scene = Scene::load(wall_scene_schema(), input.file, input.overrides);
+  const WallScene wall = build_wall_scene(scene);
+  const auto start = std::chrono::steady_clock::now();
+  const IncomingFlow flow = incoming_flow_at(wall, wall.theta);
+  const WallForcePrediction prediction = predict_wall_force(flow, wall.closure);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (json)
+    std::cout << prediction_json(flow, prediction, wall.closure, seconds) << "\n";
+  else
+    std::cout << prediction_table(flow, prediction, wall.closure);
+  return 0;
+}
+
+}  // namespace wallforce::cli

@@ -1,0 +1,30 @@
+#pragma once
+// PNG figures drawn by gnuplot (Debian package gnuplot-nox, pngcairo terminal): the tool writes each
+// figure's data inline into one gnuplot script and runs gnuplot once for all figures.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace wallforce {
+
+struct FigureSeries {
+  std::string label;
+  std::vector<double> x, y;
+  std::string style = "linespoints";  // gnuplot "with" clause
+};
+
+struct Figure {
+  std::filesystem::path png;
+  std::string title, x_label, y_label;
+  bool log_x = false, log_y = false;
+  std::vector<double> vertical_lines;  // x positions of dashed reference lines
+  std::vector<FigureSeries> series;
+};
+
+/// The gnuplot script drawing all figures.
+std::string gnuplot_script(const std::vector<Figure>& figures);
+
+/// Draws the figures; returns false (and draws nothing) when gnuplot is not installed or fails.
+bool render_figures(const std::vector<Figure>& figures, std::string& error);
+
+}  // namespace wallforce

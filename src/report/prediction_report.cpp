@@ -1,0 +1,47 @@
+#include "src/report/prediction_report.hpp"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include "src/report/prediction_fields.hpp"
+
+namespace wallforce {
+namespace {
+const char* closure_name(const ClosureParameters& c) {
+  return c.kind == ClosureKind::final_sec4 ? "final (Sec. IV)" : "implicit (Sec. III, Eq. 20)";
+}
+}  // namespace
+
+std::string prediction_json(const IncomingFlow& flow, const WallForcePrediction& p, const ClosureParameters& c,
+                            double wall_seconds) {
+  nlohmann::ordered_json j;
+  j["model"] = "control_volume";
+  j["closure"] = c.kind == ClosureKind::final_sec4 ? "final" : "implicit";
+  nlohmann::ordered_json units;
+  for (const PredictionField& field : prediction_fields()) {
+    j[field.name] = field.value(flow, p);
+    units[field.name] = field.unit;
+  }
+  j["beta"] = c.beta;
+  j["k"] = c.k;
+  j["kappa"] = c.kappa;
+  j["mu_zm"] = c.mu_zm;
+  if (c.kind == ClosureKind::implicit_sec3) {
+    j["eq20_residual"] = p.closure.eq20_residual;
+    j["eq20_iterations"] = p.closure.iterations;
+  }
+  j["wall_seconds"] = wall_seconds;
+  j["units"] = units;
+  return j.dump(2);
+}
+
+std::string prediction_table(const IncomingFlow& flow, const WallForcePrediction& p, const ClosureParameters& c) {
+  std::string out = fmt::format("control-volume model, closure {}  (beta = {:g}, k = {:g}, kappa = {:.4g}, mu_zm = {:.4g})\n",
+                                closure_name(c), c.beta, c.k, c.kappa, c.mu_zm);
+  for (const PredictionField& field : prediction_fields())
+    out += fmt::format("  {:<18} {:>14.6g} {:<7} {}\n", field.name, field.value(flow, p), field.unit, field.doc);
+  return out;
+}
+
+}  // namespace wallforce

@@ -1,0 +1,66 @@
+#pragma once
+// The wall scene: one case stated completely (material, slope, incoming flow, wall, rheology, closure,
+// output), built once from a scene file against its declared keys (wall_scene_schema()).
+// Units are SI; angles are degrees in files and radians here.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "calib/rheology.hpp"
+#include "src/base/scene_schema.hpp"
+#include "src/control_volume/wall_force_model.hpp"
+
+namespace wallforce {
+
+/// How the incoming flow at S1 is determined (for one slope, or along a slope sweep).
+enum class InflowRule {
+  velocity,           // h1 and u1 given
+  mass_flux,          // h1 and the mass flux q = rho1 u1 h1 given
+  inertial_number,    // h1 and I given; u1 from the chosen definition of I
+  uniform_flow,       // h1 given; I of steady uniform flow, mu*(I) = tan(theta)
+  uniform_mass_flux,  // q given; h1 and I of steady uniform flow carrying q
+  table,              // h1(theta), u1(theta) interpolated in a given table
+};
+
+struct DemMaterial {  // contact parameters for the DEM stages (Sec. II A 2)
+  double kn = 1e4;           // N/m
+  double kt_over_kn = 0.5;   // 1
+  double restitution = 0.5;  // 1
+  double friction = 0.5;     // 1
+  double polydispersity = 0.1;  // 1, half-width of the uniform size distribution relative to d
+};
+
+struct WallScene {
+  std::string name;
+  std::filesystem::path output_dir;
+  double d = 1e-3;         // m
+  double rho_p = 2450.0;   // kg/m^3
+  double g = 9.81;         // m/s^2
+  DemMaterial dem;
+  double theta = 0.0;      // rad
+  InflowRule inflow_rule = InflowRule::velocity;
+  double h1 = 0.0;                 // m (all rules but uniform_mass_flux, table)
+  double u1 = 0.0;                 // m/s (velocity)
+  double mass_flux = 0.0;          // kg/(m s) (mass_flux, uniform_mass_flux)
+  double inertial_number = 0.0;    // (inertial_number)
+  double phi = 0.55;               // 3D-equivalent volume fraction of the incoming flow
+  bool phi_from_rheology = false;  // phi = phi(I) of the rheology instead
+  std::vector<double> table_theta, table_h1, table_u1;  // rad, m, m/s (table)
+  bool wall_height_given = false;
+  double wall_height = 0.0;        // m; when not given, H = h1 (the paper's H/h1 = 1)
+  calib::Rheology rheology = calib::Rheology::from_law({});
+  std::filesystem::path rheology_file;  // empty: law parameters from the scene
+  calib::InertialNumberDefinition inertial_definition;
+  ClosureParameters closure;
+};
+
+/// Every key of a wall scene, with unit, default, range and meaning.
+const SceneSchema& wall_scene_schema();
+
+/// Builds the typed scene; InputError names the key at fault.
+WallScene build_wall_scene(const Scene& scene);
+
+/// The incoming flow and wall at slope theta (rad) under the scene's inflow rule.
+IncomingFlow incoming_flow_at(const WallScene& scene, double theta);
+
+}  // namespace wallforce

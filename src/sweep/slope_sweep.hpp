@@ -1,0 +1,31 @@
+#pragma once
+// A slope sweep of the control-volume model: the scene's inflow rule gives the incoming flow at each
+// slope; slopes outside the model's domain are kept with the reason instead of a value.
+#include <string>
+#include <vector>
+
+#include "src/scene/wall_scene.hpp"
+
+namespace wallforce {
+
+struct SweepPoint {
+  IncomingFlow flow;
+  WallForcePrediction prediction;
+};
+
+struct SkippedSlope {
+  double theta;  // rad
+  std::string reason;
+};
+
+struct SlopeSweep {
+  std::vector<SweepPoint> points;
+  std::vector<SkippedSlope> skipped;
+};
+
+/// "start:stop:step" in degrees, stop included (to round-off); InputError names the flag and range.
+std::vector<double> parse_slope_range(const std::string& spec);
+
+SlopeSweep run_slope_sweep(const WallScene& scene, const std::vector<double>& thetas);
+
+}  // namespace wallforce

@@ -1,0 +1,116 @@
+// The wallforce command as a user meets it: output formats, files, exit codes and messages.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "src/base/hdf5_file.hpp"
+#include "tests/cli/run_tool.hpp"
+
+namespace wallforce {
+namespace {
+
+using test::run_tool;
+
+TEST(Cli, PredictFlagsOnlyPrintsOneJsonObjectWithEveryKey) {
+  const auto run = run_tool("predict --theta 20 --h1 0.02 --u1 0.3 --wall-height 0.02 --phi 0.55 --rho-p 2450 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);  // exactly one object: parse fails on trailing text
+  ASSERT_TRUE(j.is_object());
+  EXPECT_EQ(j["model"], "control_volume");
+  for (const char* key : {"Fn", "Ft", "F_dyn", "F_pressure", "F_weight_friction", "R_y", "V0", "L", "alpha_sl_deg",
+                          "alpha_zm_deg", "alpha_deg", "delta_u", "delta_h", "F0_hydro", "F0_dyn", "Fn_over_F0hydro",
+                          "Fn_over_F0dyn", "I", "Fr"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    ASSERT_TRUE(j[key].is_number()) << key;
+    EXPECT_TRUE(std::isfinite(j[key].get<double>())) << key;
+  }
+  EXPECT_NEAR(j["alpha_zm_deg"].get<double>(), 6.0, 1e-12);
+  EXPECT_NEAR(j["Fn"].get<double>(), j["F_dyn"].get<double>() + j["F_pressure"].get<double>() +
+                                         j["F_weight_friction"].get<double>(), 1e-12);
+  EXPECT_EQ(j["units"]["Fn"], "N/m");
+}
+
+TEST(Cli, PredictWithoutJsonPrintsATable) {
+  const auto run = run_tool("predict --theta 22 --h1 0.02 --u1 0.4");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("Fn_over_F0hydro"), std::string::npos);
+  EXPECT_NE(run.out.find("N/m"), std::string::npos);
+}
+
+TEST(Cli, PredictSceneFileWithOverride) {
+  const auto a = run_tool("predict examples/paper_default.toml --json");
+  const auto b = run_tool("predict examples/paper_default.toml --set slope.theta_deg=26 --json");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(nlohmann::json::parse(a.out)["theta_deg"], 20.0);
+  EXPECT_EQ(nlohmann::json::parse(b.out)["theta_deg"], 26.0);
+}
+
+struct BadCase {
+  const char* arguments;
+  int exit_code;
+  const char* message;
+};
+
+TEST(Cli, InvalidInputsExitNonZeroWithTheirMessages) {
+  const BadCase cases[] = {
+      {"predict --theta 14 --h1 0.02 --u1 0.3", 3, "at or below theta_min = 14 deg: no steady flow"},
+      {"predict --theta 10 --h1 0.02 --u1 0.3", 3, "dead zone grows without bound"},
+      {"predict --theta 90 --h1 0.02 --u1 0.3", 2, "key 'slope.theta_deg' = 90.0 is outside the allowed range (0.0, 90.0) deg"},
+      {"predict --theta 20 --h1 0 --u1 0.3", 2, "key 'inflow.h1_m' = 0.0 is outside the allowed range > 0.0 m"},
+      {"predict --theta 20 --h1 0.02 --u1 -0.3", 2, "key 'inflow.u1_m_s' = -0.3 is outside the allowed range > 0.0 m/s"},
+      {"predict --theta 20 --h1 0.02 --u1 0.3 --wall-height 0", 2, "key 'wall.height_m' = 0.0 is outside the allowed range"},
+      {"predict --theta 80 --h1 0.02 --u1 0.3 --set closure.kappa=0.99", 3, "delta_u = 1 - kappa alpha"},
+      {"predict --theta 20 --h1 0.02", 2, "key 'inflow.u1_m_s': inflow.rule = 'velocity' needs this key"},
+      {"predict --theta 20 --h1 0.02 --u1 0.3 --set wall.hieght_m=1", 2, "unknown key 'wall.hieght_m'"},
+      {"predict examples/does_not_exist.toml", 2, "does not exist"},
+      {"sweep examples/paper_default.toml --theta 30:20:1 --out /tmp/wallforce_bad", 2, "--theta '30:20:1'"},
+      {"sweep examples/paper_default.toml --theta 5:12:1 --out /tmp/wallforce_bad", 3, "no slope of 5:12:1"},
+  };
+  for (const BadCase& c : cases) {
+    const auto run = run_tool(c.arguments);
+    EXPECT_EQ(run.exit_code, c.exit_code) << c.arguments << "\n" << run.err;
+    EXPECT_NE(run.err.find(c.message), std::string::npos) << c.arguments << "\nstderr: " << run.err;
+    EXPECT_EQ(run.out.find("nan"), std::string::npos);
+  }
+}
+
+TEST(Cli, SweepWritesTablesPlotsAndProvenance) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "wallforce_test_sweep";
+  std::filesystem::remove_all(out);
+  const auto run = run_tool("sweep examples/paper_default.toml --theta 16:32:0.5 --out '" + out.string() + "' --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["slopes"], 33);
+  EXPECT_EQ(j["skipped"], 0);
+  const Hdf5Reader h5(out / "sweep.h5");
+  EXPECT_EQ(h5.read_dataset("/sweep/Fn").size(), 33u);
+  EXPECT_EQ(h5.read_dataset("/sweep/theta_deg").back(), 32.0);
+  EXPECT_NE(h5.read_string_attribute("/", "scene_toml")->find("theta_deg = 20.0"), std::string::npos);
+  EXPECT_FALSE(h5.read_string_attribute("/", "git_commit")->empty());
+  std::ifstream csv(out / "sweep.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("theta_deg,h1,u1,", 0), 0u) << header;
+  for (const char* png : {"fn_vs_theta.png", "fn_over_f0_vs_I.png", "ry_vs_I.png"}) {
+    std::ifstream f(out / png, std::ios::binary);
+    ASSERT_TRUE(f) << png;
+    char signature[8] = {};
+    f.read(signature, 8);
+    EXPECT_EQ(std::string(signature + 1, 3), "PNG") << png;
+    EXPECT_GT(std::filesystem::file_size(out / png), 10000u) << png;
+  }
+  for (const auto& entry : std::filesystem::directory_iterator(out))
+    EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << "left behind: " << entry.path();
+}
+
+TEST(Cli, KeysDocumentsEveryScene) {
+  const auto run = run_tool("keys");
+  ASSERT_EQ(run.exit_code, 0);
+  for (const char* key : {"`slope.theta_deg`", "`inflow.rule`", "`closure.kappa`", "`rheology.file`", "`wall.height_m`"})
+    EXPECT_NE(run.out.find(key), std::string::npos) << key;
+}
+
+}  // namespace
+}  // namespace wallforce
