@@ -29,7 +29,7 @@ void check_inputs(const IncomingFlow& f) {
 
 void check_finite(const WallForcePrediction& p) {
   const double values[] = {p.V0, p.F_dyn, p.F_pressure, p.F_weight_friction, p.Fn, p.Ft, p.R_y,
-                           p.F0_hydro, p.F0_dyn, p.I, p.Fr, p.closure.L, p.closure.alpha,
+                           p.P_y, p.momentum_y, p.F0_hydro, p.F0_dyn, p.I, p.Fr, p.closure.L, p.closure.alpha,
                            p.closure.delta_u, p.closure.delta_h};
   for (double v : values)
     if (!std::isfinite(v))
@@ -53,7 +53,9 @@ WallForcePrediction predict_wall_force(const IncomingFlow& f, const ClosureParam
   p.F_weight_friction = f.rho1 * f.g * p.V0 * (std::sin(f.theta) - closure.mu_zm * cos_theta);
   p.Fn = p.F_dyn + p.F_pressure + p.F_weight_friction;
   p.Ft = 0.0;
-  p.R_y = p.Ft + momentum * c.delta_u * std::sin(c.alpha) + f.rho1 * f.g * p.V0 * cos_theta;
+  p.P_y = -f.rho1 * f.g * p.V0 * cos_theta;
+  p.momentum_y = -momentum * c.delta_u * std::sin(c.alpha);
+  p.R_y = p.Ft - p.momentum_y - p.P_y;
   p.F0_hydro = 0.5 * f.rho1 * f.g * f.h1 * f.h1 * cos_theta;
   p.F0_dyn = 0.5 * f.rho1 * f.u1 * f.u1 * f.h1;
   p.I = calib::inertial_number(f.u1, f.h1, f.d, f.g * cos_theta, f.inertial_number);

@@ -36,6 +36,8 @@ struct WallForcePrediction {
   double Fn = 0;                 // N/m
   double Ft = 0;                 // N/m (closure assumption Ft = 0, see header)
   double R_y = 0;                // N/m
+  double P_y = 0;                // N/m, weight of V0 normal to the bed, -rho1 g V0 cos(theta) (Fig. 8c)
+  double momentum_y = 0;         // N/m, -beta rho1 u1^2 h1 delta_u sin(alpha) (Fig. 8c)
   double F0_hydro = 0;           // N/m
   double F0_dyn = 0;             // N/m
   double I = 0;                  // inertial number of the incoming flow

@@ -39,8 +39,11 @@ std::vector<Figure> sweep_figures(const SlopeSweep& sweep, const WallScene& scen
   b.series = {{"F_n / F_0^{hydro}", I, column(sweep, "Fn_over_F0hydro"), "linespoints pt 7 ps 0.8"},
               {"F_n / F_0^{dyn}", I, column(sweep, "Fn_over_F0dyn"), "linespoints pt 5 ps 0.8"}};
   Figure c{folder / "ry_vs_I.png", "Bed reaction (cf. Fig. 8c) - " + who, "inertial number I",
-           "R_y (N/m)", true, false, {}, {}};
-  c.series = {{"R_y (Eq. 13, F_t = 0)", I, column(sweep, "R_y"), "linespoints pt 7 ps 0.8"}};
+           "force per unit width (N/m)", true, false, {}, {}};
+  c.series = {{"R_y (Eq. 13, F_t = 0)", I, column(sweep, "R_y"), "linespoints pt 7 ps 0.8"},
+              {"P_y", I, column(sweep, "P_y"), "lines dashtype 2"},
+              {"-{/Symbol b}{/Symbol r}_1u_1^2h_1{/Symbol d}_u sin{/Symbol a}", I, column(sweep, "momentum_y"),
+               "lines dashtype 3"}};
   return {a, b, c};
 }
 

@@ -38,6 +38,8 @@ TEST(WallForceModel, ContributionsFollowEquations12To16) {
   // Eq. (13) with the paper's Ft = 0.
   EXPECT_NEAR(r.Ft, -p.beta * rho * u * u * h * c.delta_u * std::sin(c.alpha) - rho * g * V0 * std::cos(f.theta) + r.R_y,
               1e-12);
+  EXPECT_NEAR(r.P_y, -rho * g * V0 * std::cos(f.theta), 1e-12);
+  EXPECT_NEAR(r.momentum_y, -p.beta * rho * u * u * h * c.delta_u * std::sin(c.alpha), 1e-12);
   EXPECT_NEAR(r.F0_hydro, 0.5 * rho * g * h * h * std::cos(f.theta), 1e-12);
   EXPECT_NEAR(r.F0_dyn, 0.5 * rho * u * u * h, 1e-12);
   EXPECT_NEAR(r.I, 5 * u * 1e-3 / (std::pow(h, 1.5) * std::sqrt(2 * g * std::cos(f.theta))), 1e-15);  // Eq. 1
