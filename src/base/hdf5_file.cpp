@@ -227,12 +227,17 @@ std::vector<std::string> Hdf5Reader::read_strings(const std::string& path) const
   return values;
 }
 
+long long Hdf5Reader::open_attribute(const std::string& object_path, const std::string& name) const {
+  if (!exists(object_path)) return -1;
+  Handle object{open_object(file_, object_path), H5Oclose};
+  if (H5Aexists(object.id, name.c_str()) <= 0) return -1;
+  return H5Aopen(object.id, name.c_str(), H5P_DEFAULT);
+}
+
 std::optional<double> Hdf5Reader::read_double_attribute(const std::string& object_path,
                                                         const std::string& name) const {
-  if (!exists(object_path)) return std::nullopt;
-  Handle object{open_object(file_, object_path), H5Oclose};
-  if (H5Aexists(object.id, name.c_str()) <= 0) return std::nullopt;
-  Handle attribute{H5Aopen(object.id, name.c_str(), H5P_DEFAULT), H5Aclose};
+  Handle attribute{open_attribute(object_path, name), H5Aclose};
+  if (attribute.id < 0) return std::nullopt;
   Handle type{H5Aget_type(attribute.id), H5Tclose};
   if (H5Tget_class(type.id) != H5T_FLOAT && H5Tget_class(type.id) != H5T_INTEGER) return std::nullopt;
   double value = 0.0;
@@ -242,10 +247,8 @@ std::optional<double> Hdf5Reader::read_double_attribute(const std::string& objec
 
 std::optional<std::string> Hdf5Reader::read_string_attribute(const std::string& object_path,
                                                              const std::string& name) const {
-  if (!exists(object_path)) return std::nullopt;
-  Handle object{open_object(file_, object_path), H5Oclose};
-  if (H5Aexists(object.id, name.c_str()) <= 0) return std::nullopt;
-  Handle attribute{H5Aopen(object.id, name.c_str(), H5P_DEFAULT), H5Aclose};
+  Handle attribute{open_attribute(object_path, name), H5Aclose};
+  if (attribute.id < 0) return std::nullopt;
   Handle file_type{H5Aget_type(attribute.id), H5Tclose};
   if (H5Tget_class(file_type.id) != H5T_STRING) return std::nullopt;
   if (H5Tis_variable_str(file_type.id) > 0) {

@@ -66,6 +66,7 @@ class Hdf5Reader {
   const std::filesystem::path& path() const { return path_; }
 
  private:
+  long long open_attribute(const std::string& object_path, const std::string& name) const;  // -1 if absent
   std::filesystem::path path_;
   long long file_ = -1;
 };
