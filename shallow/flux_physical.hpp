@@ -1,0 +1,43 @@
+#pragma once
+// Physical flux and characteristic speeds of the depth-averaged system with profile factor beta and
+// earth-pressure coefficient k:
+//   F(U) = (q, beta q^2/h + 1/2 k g' h^2),  g' = g cos(theta).
+// Jacobian eigenvalues: lambda_+- = beta u +- sqrt(beta (beta - 1) u^2 + k g' h); beta = 1 recovers
+// u +- sqrt(g' h). The flow is critical where beta u^2 = k g' h, the same condition at which the steady
+// profile (Eq. 4 of Faug et al. 2009) is singular.
+#include <algorithm>
+#include <cmath>
+
+#include "shallow/model_params.hpp"
+#include "shallow/state.hpp"
+
+namespace wallforce::shallow {
+
+/// Numerical flux at one interface and the wave-speed bounds it used (for the CFL condition).
+struct FluxResult {
+  double mass = 0.0;      // m^2/s
+  double momentum = 0.0;  // m^3/s^2
+  double s_left = 0.0;    // m/s, slowest signal
+  double s_right = 0.0;   // m/s, fastest signal
+};
+
+/// Velocity with dry cells desingularised: zero below h_dry.
+inline double velocity(const PointState& U, const FluxParams& p) {
+  return U.h > p.h_dry ? U.q / U.h : 0.0;
+}
+
+inline FluxResult flux_physical(const PointState& U, const FluxParams& p) {
+  const double u = velocity(U, p);
+  FluxResult f;
+  f.mass = U.h > p.h_dry ? U.q : 0.0;
+  f.momentum = p.beta * f.mass * u + 0.5 * p.k * p.g_cos * U.h * U.h;
+  const double a = std::sqrt(p.beta * (p.beta - 1.0) * u * u + p.k * p.g_cos * U.h);
+  f.s_left = p.beta * u - a;
+  f.s_right = p.beta * u + a;
+  return f;
+}
+
+/// Pressure celerity sqrt(k g' h) (m/s).
+inline double celerity(double h, const FluxParams& p) { return std::sqrt(p.k * p.g_cos * std::max(h, 0.0)); }
+
+}  // namespace wallforce::shallow

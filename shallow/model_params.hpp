@@ -1,0 +1,32 @@
+#pragma once
+// Scene-level physical parameters of the depth-averaged (Savage-Hutter type) model
+//   d_t h + d_x(hu) = 0
+//   d_t(hu) + d_x(beta h u^2 + 1/2 k g cos(theta) h^2) = g h (sin(theta) - mu cos(theta) u/|u|) - k g cos(theta) h d_x b
+// in slope-aligned coordinates (x down-slope, h normal to the bed). The steady form is Eq. (4) of
+// Faug, Beguin & Chanut, PRE 80, 021305 (2009). Fixed for a run.
+#include <cmath>
+
+namespace wallforce::shallow {
+
+struct ModelParams {
+  double g = 9.81;       // m s^-2, gravity magnitude
+  double theta = 0.0;    // rad, slope angle, (-pi/2, pi/2)
+  double beta = 1.25;    // momentum-flux profile factor (Bagnold profile: 5/4), >= 1
+  double k = 1.0;        // earth-pressure coefficient sigma_xx / sigma_yy, > 0
+  double h_dry = 1e-10;  // m, depth below which a cell is dry (velocity taken as zero), > 0
+
+  double g_cos() const { return g * std::cos(theta); }
+  double g_sin() const { return g * std::sin(theta); }
+};
+
+/// The subset the numerical fluxes need; built once from ModelParams.
+struct FluxParams {
+  double g_cos = 9.81;  // g cos(theta)
+  double beta = 1.0;
+  double k = 1.0;
+  double h_dry = 1e-10;
+};
+
+inline FluxParams flux_params(const ModelParams& m) { return {m.g_cos(), m.beta, m.k, m.h_dry}; }
+
+}  // namespace wallforce::shallow

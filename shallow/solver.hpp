@@ -1,0 +1,164 @@
+#pragma once
+// Finite-volume solver of the depth-averaged granular model (model_params.hpp):
+//   semi-discretisation  MUSCL (h, u, eta = h + b) -> hydrostatic reconstruction -> numerical flux
+//                        (HLL / HLLC / Rusanov) + centred bed term + g h sin(theta)
+//   time                 SSP-RK2/3 on the hyperbolic part, friction as a split step
+//                        (Strang: F(dt/2) H(dt) F(dt/2), or Lie: H(dt) F(dt)), dt from a CFL number
+//   Coulomb threshold    a cell at rest at the start of a step stays at rest if the driving force
+//                        over the step, |q_H - q_n| / dt, does not exceed mu_s g' h (mu_s = mu(0));
+//                        an interface between two cells at rest whose free-surface difference static
+//                        friction can hold, |tan(theta) dx - k (eta_R - eta_L)| <= mu_s dx, carries no
+//                        mass flux in that step (otherwise numerical diffusion would make piles creep).
+//   invariants           h >= 0, finite fields and the mass balance (cells + boundary fluxes) are
+//                        checked after every step; a violation throws InvariantViolation with the
+//                        offending cell and state.
+// No I/O: progress goes through a callback, results come back as plain structs.
+#include <cstddef>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "shallow/boundary.hpp"
+#include "shallow/friction_law.hpp"
+#include "shallow/grid.hpp"
+#include "shallow/model_params.hpp"
+#include "shallow/reconstruction_muscl.hpp"
+#include "shallow/source_friction.hpp"
+#include "shallow/state.hpp"
+#include "shallow/time_integrator_ssp.hpp"
+
+namespace wallforce::shallow {
+
+enum class FluxKind { hll, hll_einfeldt, hllc, rusanov };
+enum class Splitting { lie, strang };
+
+struct NumericsConfig {
+  FluxKind flux = FluxKind::hll;                          // interface flux
+  Limiter limiter = Limiter::minmod;                      // MUSCL limiter (first_order = Godunov)
+  TimeIntegrator integrator = TimeIntegrator::ssp_rk2;    // hyperbolic integrator
+  Splitting splitting = Splitting::strang;                // friction splitting
+  double cfl = 0.4;                                       // target Courant number, (0, 0.5]
+  double cfl_limit = 0.5;                                 // a stage above this is redone, [cfl, 1]
+  bool rest_threshold = true;                             // Coulomb threshold at rest (see header)
+};
+
+/// Everything fixed for a run.
+struct SolverConfig {
+  ModelParams model{};
+  Grid grid{};
+  NumericsConfig numerics{};
+  FrictionModel friction{};
+  BoundarySpec left{};
+  BoundarySpec right{};
+  std::vector<double> bed;  // m, effective bed per interior cell (cell averages); empty = flat
+};
+
+struct InvariantViolation : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Result of one time step.
+struct StepInfo {
+  double dt = 0.0;
+  double cfl = 0.0;            // largest Courant number met in the step's stages
+  double mass_flux_left = 0.0;   // m^2/s, RK-weighted mass flux through the left boundary (+ = in)
+  double mass_flux_right = 0.0;  // m^2/s, RK-weighted mass flux through the right boundary (+ = out)
+  double momentum_flux_left = 0.0;   // m^3/s^2, RK-weighted momentum flux there (force / rho)
+  double momentum_flux_right = 0.0;  // m^3/s^2; at a wall: the pressure force on it / rho
+  int retries = 0;             // stages redone with a smaller dt
+};
+
+/// progress(fraction_done in [0, 1], cell-stage updates per second so far)
+using ProgressCallback = std::function<void(double, double)>;
+
+struct RunOptions {
+  double t_end = 1.0;             // s
+  double output_interval = 0.0;   // s between field snapshots; <= 0: final state only
+  double dt_max = 1e30;           // s
+  std::size_t max_steps = 100000000;
+  ProgressCallback progress{};    // may be empty
+  double progress_interval = 0.01;  // fraction of t_end between callbacks
+};
+
+struct Snapshot {
+  double t = 0.0;
+  std::vector<double> h;  // interior cells
+  std::vector<double> q;
+};
+
+struct RunResult {
+  std::vector<Snapshot> snapshots;          // at output times and t_end
+  std::vector<double> wall_time;            // s, every step's end time
+  std::vector<double> wall_force_right;     // m^3/s^2, momentum flux at the right boundary (per rho)
+  std::vector<double> wall_force_left;      // m^3/s^2, momentum flux at the left boundary (per rho)
+  std::size_t steps = 0;
+  double max_cfl = 0.0;
+  double mass_initial = 0.0;                // m^2
+  double mass_final = 0.0;
+  double mass_inflow = 0.0;                 // m^2, net boundary inflow over the run
+  double mass_error_max = 0.0;              // largest relative per-step mass-balance defect
+  double cpu_seconds = 0.0;
+  double cell_stage_updates_per_second = 0.0;
+};
+
+class Solver {
+ public:
+  Solver(SolverConfig config, const std::vector<double>& h0, const std::vector<double>& q0);
+
+  StepInfo step(double dt_max = 1e30);
+  RunResult run(const RunOptions& options);
+
+  double time() const { return t_; }
+  const SolverConfig& config() const { return cfg_; }
+  std::vector<double> depth() const;
+  std::vector<double> discharge() const;
+  std::vector<double> bed() const;
+  double mass() const;  // m^2, sum of h dx over interior cells
+  double mass_error_max() const { return mass_error_max_; }
+  std::size_t cell_stage_updates() const { return cell_stage_updates_; }
+
+  /// Semi-discrete right-hand side L(U) of the hyperbolic part on the interior (tests, IMEX adapter).
+  void hyperbolic_rhs(const std::vector<double>& h, const std::vector<double>& q, std::vector<double>& dh,
+                      std::vector<double>& dq);
+
+ private:
+  struct Rhs {
+    double max_speed = 0.0;
+    double mass_flux_left = 0.0, mass_flux_right = 0.0;
+    double momentum_flux_left = 0.0, momentum_flux_right = 0.0;
+  };
+  using RhsKernel = Rhs (*)(Solver&, const double* h, const double* q, double* dh, double* dq);
+  template <FluxKind F, Limiter L>
+  static Rhs rhs_kernel(Solver& s, const double* h, const double* q, double* dh, double* dq);
+  template <FluxKind F>
+  static RhsKernel pick_limiter(Limiter lim);
+
+  Rhs evaluate(double* h, double* q, double* dh, double* dq);
+  void mark_rest_interfaces();
+  void check_state(const char* where);
+  void friction(double dt);
+
+  SolverConfig cfg_;
+  FluxParams fp_;
+  FrictionStepParams frp_;
+  double mu_static_ = 0.0;
+  RhsKernel kernel_ = nullptr;
+  std::size_t N_ = 0;  // storage size with ghosts
+  double t_ = 0.0;
+  double dt_next_ = 0.0;
+  double mass_error_max_ = 0.0;
+  std::size_t cell_stage_updates_ = 0;
+
+  std::vector<double> b_;        // bed with ghosts (fixed)
+  State U_, U0_, Us_, dU_;       // current, step start, stage, rhs
+  std::vector<double> q_rest_;   // q after the friction half-step, before the hyperbolic step
+  std::vector<unsigned char> rest_face_;  // interface j+1/2 (storage j) carries no mass flux
+  std::vector<unsigned char> was_rest_;   // cell at rest at step start
+  // reconstruction scratch: values at the left (m) and right (p) faces of each storage cell
+  std::vector<double> uc_, hm_, hp_, um_, up_, em_, ep_, fmass_, fmom_m_, fmom_p_;
+  std::vector<unsigned char> hold_rest_;  // cell kept at rest by the threshold this step
+  double h_ref_ = 0.0;                    // m, depth scale of the round-off clip
+};
+
+}  // namespace wallforce::shallow

@@ -1,0 +1,8 @@
+# Default tests (short) and long tests (LABELS long) of the shallow stage.
+add_executable(shallow_tests
+  test_flux.cpp
+  test_well_balanced.cpp
+  test_dam_break.cpp
+)
+target_link_libraries(shallow_tests PRIVATE wallforce_shallow GTest::gtest_main)
+gtest_discover_tests(shallow_tests TEST_FILTER "-*Long*" PROPERTIES LABELS shallow)
