@@ -13,7 +13,9 @@ struct ModelParams {
   double theta = 0.0;    // rad, slope angle, (-pi/2, pi/2)
   double beta = 1.25;    // momentum-flux profile factor (Bagnold profile: 5/4), >= 1
   double k = 1.0;        // earth-pressure coefficient sigma_xx / sigma_yy, > 0
-  double h_dry = 1e-10;  // m, depth below which a cell is dry (velocity taken as zero), > 0
+  // m, depth below which a cell is dry (velocity zero, no momentum), > 0. Thinner films only produce
+  // ill-defined velocities q/h at fronts that throttle the CFL step; 1e-6 m is 1e-3 grain diameters.
+  double h_dry = 1e-6;
 
   double g_cos() const { return g * std::cos(theta); }
   double g_sin() const { return g * std::sin(theta); }

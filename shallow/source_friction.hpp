@@ -52,10 +52,12 @@ inline double source_friction_speed(double speed, double h, double dt, const Fri
       const double f = v - speed + half * (mu_star + friction_mu_of<K>(I, m));
       if (f < 0.0) lo = v; else hi = v;
       const double df = 1.0 + half * friction_mu_derivative_of<K>(I, m) * to_I;
-      double next = v - f / df;
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      if (std::abs(next - v) <= 1e-15 * speed || hi - lo <= 1e-15 * speed) { v = next; break; }
-      v = next;
+      const double next = v - f / df;
+      // quadratic convergence: after an update below 1e-8 |u*| the remaining error is at round-off
+      if (std::abs(next - v) <= 1e-8 * speed) { v = std::clamp(next, lo, hi); break; }
+      // Newton left the bracket: bisect instead (f is monotone, the root stays bracketed)
+      v = (next > lo && next < hi) ? next : 0.5 * (lo + hi);
+      if (hi - lo <= 4e-16 * speed) break;
     }
     return v;
   }

@@ -3,6 +3,8 @@ add_executable(shallow_tests
   test_flux.cpp
   test_well_balanced.cpp
   test_dam_break.cpp
+  test_friction.cpp
+  test_convergence.cpp
 )
 target_link_libraries(shallow_tests PRIVATE wallforce_shallow GTest::gtest_main)
 gtest_discover_tests(shallow_tests TEST_FILTER "-*Long*" PROPERTIES LABELS shallow)

@@ -1,0 +1,116 @@
+// Measured convergence orders on smooth problems and mass conservation to round-off.
+//  - frictionless periodic smooth wave (before shock formation): self-convergence order about 2;
+//  - perturbed steady-uniform mu*(I) flow on a periodic incline (gravity, Eq. 3 friction, beta = 5/4,
+//    Strang splitting): order about 2, which checks that the split step does not degrade the scheme;
+//  - inflow/outflow mass ledger closes to round-off.
+// Self-convergence: e(n) = || U_n - <U_2n> ||_1 with <.> the average onto the coarse grid; the
+// observed order is log2(e(n) / e(2n)) (Roache 1998, Sec. 5.4).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "shallow/solver.hpp"
+
+using namespace wallforce::shallow;
+
+namespace {
+constexpr double deg = M_PI / 180.0;
+
+struct SmoothCase {
+  double theta = 0.0;
+  FrictionKind friction = FrictionKind::none;
+  double h_mean = 1.0, amplitude = 0.05, u0 = 0.5, t_end = 0.1, length = 1.0;
+  Splitting splitting = Splitting::strang;
+  TimeIntegrator integrator = TimeIntegrator::ssp_rk2;
+  Limiter limiter = Limiter::van_leer;
+  FluxKind flux = FluxKind::hll;
+};
+
+std::vector<double> run_smooth(const SmoothCase& cs, std::size_t n) {
+  SolverConfig c;
+  c.model.theta = cs.theta;
+  c.grid = {0.0, cs.length, n};
+  c.friction.kind = cs.friction;
+  c.numerics.splitting = cs.splitting;
+  c.numerics.integrator = cs.integrator;
+  c.numerics.limiter = cs.limiter;
+  c.numerics.flux = cs.flux;
+  c.left.kind = c.right.kind = BoundaryKind::periodic;
+  std::vector<double> h(n), q(n);
+  const double w = 2 * M_PI / cs.length;
+  for (std::size_t i = 0; i < n; ++i) {
+    // exact cell averages of h = h_mean (1 + a sin(w x)); q = h_mean u0 uniform
+    const double xl = c.grid.x_face(i), xr = xl + c.grid.dx();
+    h[i] = cs.h_mean * (1.0 + cs.amplitude * (std::cos(w * xl) - std::cos(w * xr)) / (w * c.grid.dx()));
+    q[i] = cs.h_mean * cs.u0;
+  }
+  Solver s(c, h, q);
+  RunOptions o;
+  o.t_end = cs.t_end;
+  const RunResult r = s.run(o);
+  EXPECT_LT(std::abs(r.mass_final - r.mass_initial) / r.mass_initial, 1e-13);
+  return s.depth();
+}
+
+double self_error(const SmoothCase& cs, std::size_t n) {
+  const auto coarse = run_smooth(cs, n), fine = run_smooth(cs, 2 * n);
+  double e = 0;
+  for (std::size_t i = 0; i < n; ++i) e += std::abs(coarse[i] - 0.5 * (fine[2 * i] + fine[2 * i + 1]));
+  return e / static_cast<double>(n);
+}
+
+double order(const SmoothCase& cs, std::size_t n) { return std::log2(self_error(cs, n) / self_error(cs, 2 * n)); }
+
+SmoothCase granular_case() {
+  SmoothCase cs;
+  cs.theta = 20 * deg;
+  cs.friction = FrictionKind::mu_i_law;  // paper Eq. (3), d = 1 mm
+  cs.h_mean = 0.02;
+  cs.u0 = 1.03;  // close to the uniform-flow speed at h = 20 d
+  cs.t_end = 0.3;
+  return cs;
+}
+}  // namespace
+
+TEST(Convergence, SmoothFrictionlessWaveIsSecondOrder) {
+  for (Limiter l : {Limiter::van_leer, Limiter::mc}) {
+    SmoothCase cs;
+    cs.limiter = l;
+    const double p = order(cs, 100);
+    EXPECT_GT(p, 1.8) << int(l);
+    EXPECT_LT(p, 2.4) << int(l);
+  }
+}
+
+TEST(Convergence, FirstOrderSchemeIsFirstOrder) {
+  // The measurement distinguishes orders: Godunov (no reconstruction) gives about 1.
+  SmoothCase cs;
+  cs.limiter = Limiter::first_order;
+  const double p = order(cs, 100);
+  EXPECT_GT(p, 0.8);
+  EXPECT_LT(p, 1.2);
+}
+
+TEST(Convergence, MuIFrictionWithStrangSplittingIsSecondOrder) {
+  SmoothCase cs = granular_case();
+  const double p = order(cs, 100);
+  EXPECT_GT(p, 1.8);
+  EXPECT_LT(p, 2.4);
+}
+
+TEST(MassConservation, InflowOutflowLedgerClosesToRoundOff) {
+  SolverConfig c;
+  c.model.theta = 20 * deg;
+  c.grid = {0.0, 1.0, 200};
+  c.left = {BoundaryKind::inflow, 0.03, 0.03 * 1.2};
+  c.right.kind = BoundaryKind::transmissive;
+  std::vector<double> h(200, 0.0), q(200, 0.0);
+  for (std::size_t i = 0; i < 200; ++i) h[i] = c.grid.x_center(i) < 0.5 ? 0.02 : 0.0;
+  Solver s(c, h, q);
+  RunOptions o;
+  o.t_end = 1.5;  // front leaves through the outflow
+  const RunResult r = s.run(o);
+  EXPECT_GT(r.mass_inflow, 0.01);
+  EXPECT_LT(std::abs(r.mass_final - r.mass_initial - r.mass_inflow) / r.mass_final, 1e-13);
+  EXPECT_LT(r.mass_error_max, 1e-13);
+}
