@@ -103,7 +103,6 @@ Solver::Rhs Solver::rhs_kernel(Solver& s, const double* h, const double* q, doub
   const double inv_dx = 1.0 / s.cfg_.grid.dx();
   const FluxParams& p = s.fp_;
   const double kg = p.k * p.g_cos;
-  const double g_sin = s.cfg_.model.g_sin();
   const double* b = s.b_.data();
   double* u = s.uc_.data();
   double *hm = s.hm_.data(), *hp = s.hp_.data(), *um = s.um_.data(), *up = s.up_.data();
@@ -146,7 +145,7 @@ Solver::Rhs Solver::rhs_kernel(Solver& s, const double* h, const double* q, doub
   for (std::size_t j = G; j < G + n; ++j) {
     const double bm = em[j] - hm[j], bp = ep[j] - hp[j];
     dh[j] = -(fmass[j] - fmass[j - 1]) * inv_dx;
-    dq[j] = -(fmm[j] - fmp[j - 1]) * inv_dx - kg * 0.5 * (hm[j] + hp[j]) * (bp - bm) * inv_dx + g_sin * h[j];
+    dq[j] = -(fmm[j] - fmp[j - 1]) * inv_dx - kg * 0.5 * (hm[j] + hp[j]) * (bp - bm) * inv_dx;
   }
   Rhs r;
   r.max_speed = max_speed;
@@ -268,9 +267,12 @@ StepInfo Solver::step(double dt_max) {
       ++info.retries;
       continue;
     }
-    // Coulomb threshold: a cell at rest stays at rest if the step's driving force <= mu_s g' h.
+    // Coulomb threshold: a cell at rest stays at rest if the step's driving force (pressure and bed
+    // from the hyperbolic step, gravity along the slope) does not exceed mu_s g' h.
+    const double g_sin = cfg_.model.g_sin();
     for (std::size_t j = G; j < G + n; ++j)
-      hold_rest_[j] = was_rest_[j] && std::abs(Us_.q[j] - q_rest_[j]) <= dt * mu_static_ * fp_.g_cos * Us_.h[j];
+      hold_rest_[j] = was_rest_[j] && std::abs(Us_.q[j] - q_rest_[j] + dt * g_sin * Us_.h[j]) <=
+                                          dt * mu_static_ * fp_.g_cos * Us_.h[j];
     U_ = Us_;
     friction(nm.splitting == Splitting::strang ? 0.5 * dt : dt);
     for (std::size_t j = G; j < G + n; ++j)

@@ -1,9 +1,10 @@
 #pragma once
 // Finite-volume solver of the depth-averaged granular model (model_params.hpp):
 //   semi-discretisation  MUSCL (h, u, eta = h + b) -> hydrostatic reconstruction -> numerical flux
-//                        (HLL / HLLC / Rusanov) + centred bed term + g h sin(theta)
-//   time                 SSP-RK2/3 on the hyperbolic part, friction as a split step
-//                        (Strang: F(dt/2) H(dt) F(dt/2), or Lie: H(dt) F(dt)), dt from a CFL number
+//                        (HLL / HLLC / Rusanov) + centred bed term
+//   time                 SSP-RK2/3 on the hyperbolic part; gravity along the slope and friction as
+//                        one split source step (source_friction.hpp; Strang: S(dt/2) H(dt) S(dt/2),
+//                        or Lie: H(dt) S(dt)); dt from a CFL number
 //   Coulomb threshold    a cell at rest at the start of a step stays at rest if the driving force
 //                        over the step, |q_H - q_n| / dt, does not exceed mu_s g' h (mu_s = mu(0));
 //                        an interface between two cells at rest whose free-surface difference static

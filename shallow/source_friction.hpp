@@ -1,12 +1,16 @@
 #pragma once
-// Friction split step: with h frozen, solve over dt
-//   d_t u = -g' mu(I(|u|, h)) sign(u),   g' = g cos(theta),
-// which can stop the flow but never reverse it. Trapezoidal (Crank-Nicolson) in u:
-//   v = |u*| - dt g' (mu(I(|u*|)) + mu(I(v))) / 2,   v >= 0,
-// f(v) = v - |u*| + dt g' (mu* + mu(I(v)))/2 is increasing when mu'(I) >= 0, so: if f(0) >= 0 the
-// cell stops (v = 0), else the unique root in (0, |u*|) is found by safeguarded Newton. For Coulomb
-// (mu constant) this is the exact solution v = max(|u*| - dt g' mu, 0). Second order in dt, so Strang
-// splitting keeps the scheme second order. Cells with h <= h_dry are set to rest.
+// Source split step: gravity along the slope and basal friction, with h frozen, over dt:
+//   d_t u = g' (tan(theta) - mu(I(|u|, h)) sign(u)),   g' = g cos(theta),
+// with the Coulomb set-valued sign at u = 0 (material at rest stays while |tan(theta)| <= mu(0)).
+// Trapezoidal (Crank-Nicolson) in u:
+//   v = w - dt g' mu(I(|v|)) sign(v) / 2,   w = u + dt g' (tan(theta) - mu(I(|u|)) sign(u) / 2).
+// If |w| <= dt g' mu(0) / 2 the cell stops (v = 0); otherwise v has the sign of w and |v| is the unique
+// root of |v| + dt g' mu(I(|v|)) / 2 = |w| (monotone when mu'(I) >= 0), found by safeguarded Newton.
+// Friction therefore stops a flow but never reverses it. For Coulomb friction (mu constant) this is
+// the exact solution, including the stopping time, except in a step where gravity reverses a flow
+// moving up-slope. The trapezoidal rule is second order, so Strang splitting keeps the scheme second
+// order, and a steady uniform flow (tan(theta) = mu*(I)) is a fixed point to round-off.
+// Cells with h <= h_dry are set to rest.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -16,63 +20,79 @@
 
 namespace wallforce::shallow {
 
-/// Fixed-for-run constants of the friction step.
+/// Fixed-for-run constants of the source step.
 struct FrictionStepParams {
   double g_cos = 9.81;
-  double h_dry = 1e-10;
+  double tan_theta = 0.0;
+  double h_dry = 1e-6;
   double inertial_factor = 0.0;  // c d / sqrt(g'): I = inertial_factor * |u| / h^{3/2}
 };
 
 inline FrictionStepParams friction_step_params(const ModelParams& mp, const FrictionModel& fm) {
   FrictionStepParams p;
   p.g_cos = mp.g_cos();
+  p.tan_theta = std::tan(mp.theta);
   p.h_dry = mp.h_dry;
   p.inertial_factor = calib::inertial_number_factor(fm.inertial) * fm.grain_diameter / std::sqrt(p.g_cos);
   return p;
 }
 
-/// New speed |u| after friction over dt for one cell (h > 0, speed = |u*| >= 0).
+/// Speed s = |v| solving s + half mu(I(s)) = w_abs (w_abs > half mu(0)).
 template <FrictionKind K>
-inline double source_friction_speed(double speed, double h, double dt, const FrictionModel& m,
-                                    const FrictionStepParams& p) {
-  if constexpr (K == FrictionKind::none) {
-    return speed;
-  } else if constexpr (K == FrictionKind::coulomb) {
-    return std::max(speed - dt * p.g_cos * m.mu_coulomb, 0.0);
+inline double source_friction_solve(double w_abs, double half, double to_I, const FrictionModel& m) {
+  if constexpr (K == FrictionKind::coulomb) {
+    return w_abs - half * m.mu_coulomb;
   } else {
-    const double to_I = p.inertial_factor / (h * std::sqrt(h));
-    const double half = 0.5 * dt * p.g_cos;
-    const double mu_star = friction_mu_of<K>(to_I * speed, m);
-    const double f0 = -speed + half * (mu_star + friction_mu_of<K>(0.0, m));
-    if (f0 >= 0.0) return 0.0;
-    double lo = 0.0, hi = speed;  // f(lo) < 0 < f(hi)
-    double v = std::max(speed - 2.0 * half * mu_star, 0.0);
-    for (int it = 0; it < 50; ++it) {
+    double lo = 0.0, hi = w_abs;  // f(lo) < 0 < f(hi)
+    double v = std::max(w_abs - half * friction_mu_of<K>(to_I * w_abs, m), 0.0);
+    for (int it = 0; it < 60; ++it) {
       const double I = to_I * v;
-      const double f = v - speed + half * (mu_star + friction_mu_of<K>(I, m));
+      const double f = v + half * friction_mu_of<K>(I, m) - w_abs;
       if (f < 0.0) lo = v; else hi = v;
       const double df = 1.0 + half * friction_mu_derivative_of<K>(I, m) * to_I;
       const double next = v - f / df;
-      // quadratic convergence: after an update below 1e-8 |u*| the remaining error is at round-off
-      if (std::abs(next - v) <= 1e-8 * speed) { v = std::clamp(next, lo, hi); break; }
+      // quadratic convergence: after an update below 1e-8 |w| the remaining error is at round-off
+      if (std::abs(next - v) <= 1e-8 * w_abs) return std::clamp(next, lo, hi);
       // Newton left the bracket: bisect instead (f is monotone, the root stays bracketed)
       v = (next > lo && next < hi) ? next : 0.5 * (lo + hi);
-      if (hi - lo <= 4e-16 * speed) break;
+      if (hi - lo <= 4e-16 * w_abs) break;
     }
     return v;
   }
 }
 
-/// Apply the friction step to n contiguous cells.
+/// New velocity after the source step over dt for one wet cell.
+template <FrictionKind K>
+inline double source_friction_velocity(double u, double h, double dt, const FrictionModel& m,
+                                       const FrictionStepParams& p) {
+  const double half = 0.5 * dt * p.g_cos;
+  if constexpr (K == FrictionKind::none) {
+    return u + 2.0 * half * p.tan_theta;
+  } else {
+    const double to_I = p.inertial_factor / (h * std::sqrt(h));
+    const double mu0 = friction_mu_of<K>(0.0, m);
+    double w;
+    if (u == 0.0) {
+      // At rest the friction is set-valued: it holds while |tan(theta)| <= mu(0); otherwise it acts
+      // against the gravity that starts the motion (which makes the Coulomb start exact).
+      if (std::abs(p.tan_theta) <= mu0) return 0.0;
+      w = 2.0 * half * p.tan_theta - half * std::copysign(mu0, p.tan_theta);
+    } else {
+      const double mu_u = friction_mu_of<K>(to_I * std::abs(u), m);
+      w = u + 2.0 * half * p.tan_theta - half * std::copysign(mu_u, u);
+    }
+    if (std::abs(w) <= half * mu0) return 0.0;
+    return std::copysign(source_friction_solve<K>(std::abs(w), half, to_I, m), w);
+  }
+}
+
+/// Apply the source step to n contiguous cells.
 template <FrictionKind K>
 inline void source_friction(double* h, double* q, std::size_t n, double dt, const FrictionModel& m,
                             const FrictionStepParams& p) {
   for (std::size_t i = 0; i < n; ++i) {
     if (!(h[i] > p.h_dry)) { q[i] = 0.0; continue; }
-    if constexpr (K == FrictionKind::none) continue;
-    const double u = q[i] / h[i];
-    const double v = source_friction_speed<K>(std::abs(u), h[i], dt, m, p);
-    q[i] = std::copysign(v, u) * h[i];
+    q[i] = source_friction_velocity<K>(q[i] / h[i], h[i], dt, m, p) * h[i];
   }
 }
 

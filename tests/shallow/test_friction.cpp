@@ -23,7 +23,7 @@ TEST(SourceFriction, CoulombStepIsExactAndNeverReverses) {
   m.kind = FrictionKind::coulomb;
   m.mu_coulomb = 0.5;
   ModelParams mp;
-  mp.theta = 0.2;
+  mp.theta = 0.0;  // friction alone
   const FrictionStepParams p = friction_step_params(mp, m);
   std::vector<double> h{0.1, 0.1, 0.1, 0.0}, q{0.2, -0.2, 0.001, 0.5};
   source_friction(h.data(), q.data(), 4, 0.01, m, p);
@@ -34,24 +34,55 @@ TEST(SourceFriction, CoulombStepIsExactAndNeverReverses) {
   EXPECT_EQ(q[3], 0.0);  // dry cell carries no momentum
 }
 
-TEST(SourceFriction, MuILawSolvesTrapezoidalEquationAndStops) {
+TEST(SourceFriction, CoulombWithGravityIsExactIncludingStopAndStart) {
+  FrictionModel m;
+  m.kind = FrictionKind::coulomb;
+  m.mu_coulomb = std::tan(0.5);
+  ModelParams mp;
+  mp.theta = 0.3;  // below the friction angle: decelerates and stops
+  FrictionStepParams p = friction_step_params(mp, m);
+  const double a = mp.g_cos() * (std::tan(0.3) - m.mu_coulomb);  // < 0
+  EXPECT_NEAR(source_friction_velocity<FrictionKind::coulomb>(1.0, 0.1, 0.05, m, p), 1.0 + 0.05 * a, 1e-14);
+  EXPECT_EQ(source_friction_velocity<FrictionKind::coulomb>(0.01, 0.1, 0.05, m, p), 0.0);
+  EXPECT_EQ(source_friction_velocity<FrictionKind::coulomb>(0.0, 0.1, 0.05, m, p), 0.0);  // held at rest
+  mp.theta = 0.6;  // above: starts from rest with the exact acceleration
+  p = friction_step_params(mp, m);
+  const double a2 = mp.g_cos() * (std::tan(0.6) - m.mu_coulomb);
+  EXPECT_NEAR(source_friction_velocity<FrictionKind::coulomb>(0.0, 0.1, 0.05, m, p), 0.05 * a2, 1e-14);
+}
+
+TEST(SourceFriction, SteadyUniformMuIFlowIsAFixedPoint) {
   FrictionModel m;  // paper defaults: Eq. (3), theta_min = 14, theta_max = 24 deg, I0 = 0.3
-  m.grain_diameter = 1e-3;
   ModelParams mp;
   mp.theta = 20 * deg;
   const FrictionStepParams p = friction_step_params(mp, m);
+  const double h = 0.02;
+  const double I = *wallforce::calib::uniform_flow_inertial_number(mp.theta, m.law);
+  const double u = wallforce::calib::velocity_from_inertial_number(I, h, m.grain_diameter, mp.g_cos(), m.inertial);
+  EXPECT_NEAR(source_friction_velocity<FrictionKind::mu_i_law>(u, h, 0.01, m, p), u, 1e-14 * u);
+  // and a faster flow is braked towards it, a slower one accelerated
+  EXPECT_LT(source_friction_velocity<FrictionKind::mu_i_law>(1.2 * u, h, 0.01, m, p), 1.2 * u);
+  EXPECT_GT(source_friction_velocity<FrictionKind::mu_i_law>(0.8 * u, h, 0.01, m, p), 0.8 * u);
+}
+
+TEST(SourceFriction, MuILawSolvesTrapezoidalEquationAndStops) {
+  FrictionModel m;  // paper defaults
+  ModelParams mp;
+  mp.theta = 0.0;
+  const FrictionStepParams p = friction_step_params(mp, m);
   const double h = 0.02, u0 = 1.5, dt = 0.01;
-  const double v = source_friction_speed<FrictionKind::mu_i_law>(u0, h, dt, m, p);
+  const double v = source_friction_velocity<FrictionKind::mu_i_law>(u0, h, dt, m, p);
   const auto I = [&](double u) { return p.inertial_factor * u / (h * std::sqrt(h)); };
   const double mu0 = wallforce::calib::friction_mu(I(u0), m.law), mu1 = wallforce::calib::friction_mu(I(v), m.law);
   EXPECT_NEAR(v, u0 - 0.5 * dt * mp.g_cos() * (mu0 + mu1), 1e-13);
   EXPECT_LT(v, u0);
   EXPECT_GT(v, 0.0);
   // a slow cell is stopped exactly and never reversed
-  EXPECT_EQ(source_friction_speed<FrictionKind::mu_i_law>(1e-3, h, dt, m, p), 0.0);
+  EXPECT_EQ(source_friction_velocity<FrictionKind::mu_i_law>(1e-3, h, dt, m, p), 0.0);
+  EXPECT_EQ(source_friction_velocity<FrictionKind::mu_i_law>(-1e-3, h, dt, m, p), 0.0);
   // the table path agrees with the law to interpolation accuracy
   m.table = FrictionTable::from_law(m.law, 2.0, 4097);
-  const double vt = source_friction_speed<FrictionKind::mu_i_table>(u0, h, dt, m, p);
+  const double vt = source_friction_velocity<FrictionKind::mu_i_table>(u0, h, dt, m, p);
   EXPECT_NEAR(vt, v, 1e-7);
 }
 
