@@ -1,5 +1,9 @@
 add_library(wallforce_shallow
   solver.cpp
+  steady_profile_cvode.cpp
 )
 target_include_directories(wallforce_shallow PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wallforce_shallow PUBLIC wallforce_calib)
+target_link_libraries(wallforce_shallow
+  PUBLIC wallforce_calib
+  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+          SUNDIALS::sunlinsoldense_shared)

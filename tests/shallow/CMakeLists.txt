@@ -5,6 +5,8 @@ add_executable(shallow_tests
   test_dam_break.cpp
   test_friction.cpp
   test_convergence.cpp
+  test_similarity.cpp
+  test_uniform_flow.cpp
 )
 target_link_libraries(shallow_tests PRIVATE wallforce_shallow GTest::gtest_main)
 gtest_discover_tests(shallow_tests TEST_FILTER "-*Long*" PROPERTIES LABELS shallow)

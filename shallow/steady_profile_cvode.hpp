@@ -1,0 +1,53 @@
+#pragma once
+// Steady-profile path: for a steady flow of constant discharge q = h u, the depth-averaged momentum
+// balance (Faug et al. 2009, Eq. 4, with the effective bed b(x) of the dead-zone closure) reduces to
+//   dh/dx = (tan(theta) - mu*(I(q/h, h)) - k db/dx) / (k - beta q^2 / (g' h^3)),   g' = g cos(theta),
+// a backwater equation integrated in x with SUNDIALS CVODE (BDF, dense 1x1 Newton). The denominator
+// vanishes at the critical point beta u^2 = k g' h (where the FV system has a zero eigenvalue);
+// CVODE's root finding locates it and the integration stops there with status `critical_point`, since
+// beyond it the steady solution needs a hydraulic jump or a control section (the FV solver resolves
+// those). Integrate in the direction of the characteristics: downstream for supercritical
+// (beta Fr^2 > k) flow, upstream (x_end < x_start) for subcritical flow.
+// The bed is piecewise linear between knots; CVODE is restarted at every knot (slope jumps).
+// This file and its .cpp are the only ones in shallow/ that see SUNDIALS.
+#include <cstddef>
+#include <vector>
+
+#include "shallow/friction_law.hpp"
+#include "shallow/model_params.hpp"
+
+namespace wallforce::shallow {
+
+struct SteadyProfileConfig {
+  ModelParams model{};
+  FrictionModel friction{};
+  double q = 0.0;          // m^2/s, discharge, > 0
+  double h_start = 0.0;    // m, depth at x_start, > 0
+  double x_start = 0.0;    // m
+  double x_end = 1.0;      // m (may be < x_start: upstream integration)
+  std::vector<double> bed_x;  // m, increasing knots of the piecewise-linear bed; empty = flat
+  std::vector<double> bed_b;  // m, bed at the knots
+  std::vector<double> x_out;  // m, where to report h; empty = 101 uniform points
+  double rtol = 1e-10;
+  double atol = 1e-14;        // m
+};
+
+enum class SteadyProfileStatus { complete, critical_point, dry, failed };
+
+struct SteadyProfile {
+  SteadyProfileStatus status = SteadyProfileStatus::failed;
+  std::vector<double> x;  // m, output points reached
+  std::vector<double> h;  // m
+  std::vector<double> u;  // m/s
+  double x_stop = 0.0;    // m, where the integration ended (x_end, or the critical point)
+  double h_stop = 0.0;    // m
+  long rhs_evaluations = 0;
+};
+
+SteadyProfile steady_profile_cvode(const SteadyProfileConfig& config);
+
+/// Slope dh/dx of the backwater equation (for tests and for the critical-point diagnosis).
+double steady_profile_slope(double h, double q, double bed_slope, const ModelParams& model,
+                            const FrictionModel& friction);
+
+}  // namespace wallforce::shallow
