@@ -1,6 +1,7 @@
 add_library(wallforce_shallow
   solver.cpp
   steady_profile_cvode.cpp
+  wall_force.cpp
 )
 target_include_directories(wallforce_shallow PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wallforce_shallow

@@ -1,10 +1,11 @@
 #pragma once
 // Physical flux and characteristic speeds of the depth-averaged system with profile factor beta and
 // earth-pressure coefficient k:
-//   F(U) = (q, beta q^2/h + 1/2 k g' h^2),  g' = g cos(theta).
-// Jacobian eigenvalues: lambda_+- = beta u +- sqrt(beta (beta - 1) u^2 + k g' h); beta = 1 recovers
-// u +- sqrt(g' h). The flow is critical where beta u^2 = k g' h, the same condition at which the steady
-// profile (Eq. 4 of Faug et al. 2009) is singular.
+//   F(U) = (q, b q^2/h + 1/2 k g' h^2),  g' = g cos(theta),  b = beta_eff(h) (model_params.hpp)
+// Jacobian eigenvalues: lambda_+- = b u +- sqrt(b (b - 1) u^2 + h b'(h) u^2 + k g' h); constant
+// b = beta gives beta u +- sqrt(beta (beta - 1) u^2 + k g' h), and beta = 1 gives u +- sqrt(k g' h).
+// The flow is critical where (b - h b') u^2 = k g' h, the same condition at which the steady profile
+// (Eq. 4 of Faug et al. 2009) is singular.
 #include <algorithm>
 #include <cmath>
 
@@ -30,10 +31,11 @@ inline FluxResult flux_physical(const PointState& U, const FluxParams& p) {
   const double u = velocity(U, p);
   FluxResult f;
   f.mass = U.h > p.h_dry ? U.q : 0.0;
-  f.momentum = p.beta * f.mass * u + 0.5 * p.k * p.g_cos * U.h * U.h;
-  const double a = std::sqrt(p.beta * (p.beta - 1.0) * u * u + p.k * p.g_cos * U.h);
-  f.s_left = p.beta * u - a;
-  f.s_right = p.beta * u + a;
+  const BetaEffective b = beta_effective(U.h, p.beta, p.h_beta);
+  f.momentum = b.value * f.mass * u + 0.5 * p.k * p.g_cos * U.h * U.h;
+  const double a = std::sqrt((b.value * (b.value - 1.0) + b.h_derivative) * u * u + p.k * p.g_cos * U.h);
+  f.s_left = b.value * u - a;
+  f.s_right = b.value * u + a;
   return f;
 }
 

@@ -25,6 +25,7 @@ struct FrictionStepParams {
   double g_cos = 9.81;
   double tan_theta = 0.0;
   double h_dry = 1e-6;
+  double h_thin = 0.0;
   double inertial_factor = 0.0;  // c d / sqrt(g'): I = inertial_factor * |u| / h^{3/2}
 };
 
@@ -33,6 +34,7 @@ inline FrictionStepParams friction_step_params(const ModelParams& mp, const Fric
   p.g_cos = mp.g_cos();
   p.tan_theta = std::tan(mp.theta);
   p.h_dry = mp.h_dry;
+  p.h_thin = mp.h_thin;
   p.inertial_factor = calib::inertial_number_factor(fm.inertial) * fm.grain_diameter / std::sqrt(p.g_cos);
   return p;
 }
@@ -92,7 +94,13 @@ inline void source_friction(double* h, double* q, std::size_t n, double dt, cons
                             const FrictionStepParams& p) {
   for (std::size_t i = 0; i < n; ++i) {
     if (!(h[i] > p.h_dry)) { q[i] = 0.0; continue; }
-    q[i] = source_friction_velocity<K>(q[i] / h[i], h[i], dt, m, p) * h[i];
+    double u = q[i] / h[i];
+    if (h[i] < p.h_thin) {
+      // Desingularised film velocity (Kurganov & Petrova 2007): u 2h^2/(h^2 + h_thin^2) <= u
+      const double r = h[i] / p.h_thin;
+      u *= 2.0 * r * r / (r * r + 1.0);
+    }
+    q[i] = source_friction_velocity<K>(u, h[i], dt, m, p) * h[i];
   }
 }
 

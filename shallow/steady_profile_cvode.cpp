@@ -43,7 +43,8 @@ int roots(sunrealtype, N_Vector y, sunrealtype* g, void* data) {
   const ModelParams& m = r->cfg->model;
   const double h = NV_Ith_S(y, 0);
   const double u = r->cfg->q / h;
-  g[0] = m.k - m.beta * u * u / (m.g_cos() * h);
+  const BetaEffective b = beta_effective(h, m.beta, m.h_beta);
+  g[0] = m.k - (b.value - b.h_derivative) * u * u / (m.g_cos() * h);
   g[1] = h - m.h_dry;
   return 0;
 }
@@ -74,7 +75,8 @@ double steady_profile_slope(double h, double q, double bed_slope, const ModelPar
   const double u = q / h;
   const double I = calib::inertial_number(std::abs(u), h, f.grain_diameter, gc, f.inertial);
   const double mu = friction_mu(I, f) * (u > 0.0 ? 1.0 : (u < 0.0 ? -1.0 : 0.0));
-  return (std::tan(m.theta) - mu - m.k * bed_slope) / (m.k - m.beta * u * u / (gc * h));
+  const BetaEffective b = beta_effective(h, m.beta, m.h_beta);
+  return (std::tan(m.theta) - mu - m.k * bed_slope) / (m.k - (b.value - b.h_derivative) * u * u / (gc * h));
 }
 
 SteadyProfile steady_profile_cvode(const SteadyProfileConfig& c) {

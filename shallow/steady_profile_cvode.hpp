@@ -1,9 +1,10 @@
 #pragma once
 // Steady-profile path: for a steady flow of constant discharge q = h u, the depth-averaged momentum
 // balance (Faug et al. 2009, Eq. 4, with the effective bed b(x) of the dead-zone closure) reduces to
-//   dh/dx = (tan(theta) - mu*(I(q/h, h)) - k db/dx) / (k - beta q^2 / (g' h^3)),   g' = g cos(theta),
+//   dh/dx = (tan(theta) - mu*(I(q/h, h)) - k db/dx) / (k - (b - h b') q^2 / (g' h^3)),   g' = g cos(theta),
+// with b = beta_eff(h) (= beta for the paper's constant profile factor, model_params.hpp),
 // a backwater equation integrated in x with SUNDIALS CVODE (BDF, dense 1x1 Newton). The denominator
-// vanishes at the critical point beta u^2 = k g' h (where the FV system has a zero eigenvalue);
+// vanishes at the critical point (b - h b') u^2 = k g' h (where the FV system has a zero eigenvalue);
 // CVODE's root finding locates it and the integration stops there with status `critical_point`, since
 // beyond it the steady solution needs a hydraulic jump or a control section (the FV solver resolves
 // those). Integrate in the direction of the characteristics: downstream for supercritical

@@ -7,6 +7,7 @@ add_executable(shallow_tests
   test_convergence.cpp
   test_similarity.cpp
   test_uniform_flow.cpp
+  test_obstacle.cpp
 )
 target_link_libraries(shallow_tests PRIVATE wallforce_shallow GTest::gtest_main)
 gtest_discover_tests(shallow_tests TEST_FILTER "-*Long*" PROPERTIES LABELS shallow)

@@ -42,6 +42,22 @@ TEST(FluxConsistency, PhysicalFluxFormula) {
   EXPECT_NEAR(f.s_left, 0.5 * (tr - std::sqrt(tr * tr - 4 * det)), 1e-12);
 }
 
+TEST(FluxConsistency, WaveSpeedsAreJacobianEigenvaluesWithDepthDependentBeta) {
+  FluxParams p = params(1.25);
+  p.h_beta = 0.01;
+  const PointState U{0.012, 0.03};
+  const double e = 1e-7;
+  // finite-difference Jacobian of the physical flux
+  const double dF2dh = (flux_physical({U.h + e, U.q}, p).momentum - flux_physical({U.h - e, U.q}, p).momentum) / (2 * e);
+  const double dF2dq = (flux_physical({U.h, U.q + e}, p).momentum - flux_physical({U.h, U.q - e}, p).momentum) / (2 * e);
+  const double disc = std::sqrt(dF2dq * dF2dq + 4 * dF2dh);
+  const FluxResult f = flux_physical(U, p);
+  EXPECT_NEAR(f.s_left, 0.5 * (dF2dq - disc), 1e-6);
+  EXPECT_NEAR(f.s_right, 0.5 * (dF2dq + disc), 1e-6);
+  EXPECT_NEAR(beta_effective(1e3, 1.25, 0.01).value, 1.25, 1e-9);
+  EXPECT_NEAR(beta_effective(1e-6, 1.25, 0.01).value, 1.0, 1e-8);
+}
+
 TEST(FluxConsistency, DryNeighbourGivesDryFrontSpeedAndNoFluxBetweenDryCells) {
   const FluxParams p = params(1.0);
   const PointState wet{0.5, 0.0}, dry{0.0, 0.0};

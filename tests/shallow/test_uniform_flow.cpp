@@ -122,6 +122,7 @@ TEST(SteadyProfileCvode, UniformDepthIsAFixedPointAndPerturbationsDecayDownstrea
   m.theta = uf.theta;
   const double h = 1.3 * uf.h, u = uf.q / h;
   const double I = calib::inertial_number(u, h, f.grain_diameter, m.g_cos(), f.inertial);
+  m.h_beta = 0.0;  // the paper's constant beta
   const double expected = (std::tan(m.theta) - calib::friction_mu(I, f.law)) / (1.0 - 1.25 * u * u / (m.g_cos() * h));
   EXPECT_NEAR(steady_profile_slope(h, uf.q, 0.0, m, f), expected, 1e-14);
 }
@@ -143,5 +144,6 @@ TEST(SteadyProfileCvode, StopsAtTheCriticalPointOverARisingBed) {
   EXPECT_GT(p.x_stop, 0.5);
   EXPECT_LT(p.x_stop, 2.0);
   const double u = uf.q / p.h_stop;
-  EXPECT_NEAR(1.25 * u * u / (pc.model.g_cos() * p.h_stop), 1.0, 1e-6);
+  const BetaEffective b = beta_effective(p.h_stop, pc.model.beta, pc.model.h_beta);
+  EXPECT_NEAR((b.value - b.h_derivative) * u * u / (pc.model.g_cos() * p.h_stop), 1.0, 1e-6);
 }
