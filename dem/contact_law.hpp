@@ -1,0 +1,61 @@
+#pragma once
+// The one contact law of the engine: grain-grain, grain-base-grain and grain-wall (Faug et al., PRE 80,
+// 021305 (2009), Sec. II A 1).
+//
+//   N   = max(0, kn delta + Cn delta'),      Cn = 2 zeta sqrt(kn m_eff)
+//         i.e. the viscous part is limited to -kn delta: the force never pulls; the contact then separates
+//         with zero force, which is what sets the no-tension restitution (contact_parameters.hpp).
+//   N_e = kn delta                            (elastic part, the only one entering Coulomb, as in the paper)
+//   u  += v_t dt                              (accumulated tangential spring; a scalar along the current
+//                                              tangent t, so it turns with the contact line while it rolls)
+//   T   = -kt u                  if kt |u| <= mu N_e
+//   T   = -mu N_e sign(u)        otherwise (sliding), and u is set back to mu N_e sign(u) / kt.
+// While a contact slides, u has grown along v_t, so sign(u) = sign(v_t): the sliding force opposes the
+// tangential relative velocity. Using sign(u) rather than sign(v_t) keeps the force continuous when the
+// cap shrinks with N_e while v_t has reversed.
+//
+// Sign convention: the pair is (a, b), n points from a to b, t = (-n_z, n_x); v_t is the tangential velocity of
+// b's contact point relative to a's. N and T are the components of the force on b; a receives the opposite.
+#include <algorithm>
+#include <cmath>
+
+#include "dem/contact_parameters.hpp"
+
+namespace wallforce::dem {
+
+struct ContactKinematics {
+  double overlap = 0.0;              // delta [m], > 0 in contact
+  double overlap_rate = 0.0;         // d delta / dt [m/s], > 0 while approaching
+  double tangential_velocity = 0.0;  // v_t [m/s]
+  double effective_mass = 0.0;       // m_eff [kg]; m of the mobile grain against a fixed grain or a wall
+};
+
+struct ContactForce {
+  double normal = 0.0;          // N on b along n [N], >= 0
+  double normal_elastic = 0.0;  // N_e [N]
+  double tangential = 0.0;      // T on b along t [N]
+  double spring = 0.0;          // updated u [m]
+  bool sliding = false;
+};
+
+inline ContactForce contact_force(const ContactKinematics& k, double spring, const ContactLaw& law,
+                                  double dt) {
+  ContactForce f;
+  f.normal_elastic = law.kn * k.overlap;
+  const double damping = 2.0 * law.zeta * std::sqrt(law.kn * k.effective_mass);
+  f.normal = std::max(0.0, f.normal_elastic + damping * k.overlap_rate);
+  f.spring = spring + k.tangential_velocity * dt;
+  const double cap = law.mu * f.normal_elastic;
+  const double trial = law.kt * f.spring;
+  if (std::abs(trial) <= cap) {
+    f.tangential = -trial;
+  } else {
+    const double s = f.spring >= 0.0 ? 1.0 : -1.0;
+    f.tangential = -s * cap;
+    f.spring = law.kt > 0.0 ? s * cap / law.kt : 0.0;
+    f.sliding = true;
+  }
+  return f;
+}
+
+}  // namespace wallforce::dem

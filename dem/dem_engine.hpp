@@ -1,0 +1,91 @@
+#pragma once
+// The time stepper: forces from the one contact law, integrated by velocity Verlet.
+//
+// Scheme (velocity Verlet, kick-drift-kick, for translation and rotation alike):
+//   v += (dt/2) F/m,  omega += (dt/2) tau/I,  x += dt v,   F, tau <- forces(x, v),   v += (dt/2) F/m, ...
+// It is symplectic and second order for conservative forces; the dissipative forces (dashpot, Coulomb) and the
+// tangential spring increment u += v_t dt see the mid-step velocity v(t + dt/2), as LAMMPS fix nve/sphere does.
+// At coarse resolution this lag lowers the effective restitution (docs/dem.md, work-precision).
+//
+// Parallelism without races and with reproducible sums: each pair's force is computed independently into
+// per-pair arrays (OpenMP over pairs); each grain then gathers its pairs in the fixed order of the neighbour
+// list (OpenMP over grains). Results are bitwise identical for any thread count.
+//
+// In-run invariant: any overlap above max_overlap_ratio (r_a + r_b) stops the run with the offending pair,
+// overlap and step (std::runtime_error), since it means dt or kn no longer resolve the contacts.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "dem/contact_parameters.hpp"
+#include "dem/grain_shape.hpp"
+#include "dem/grains.hpp"
+#include "dem/neighbor_list.hpp"
+#include "dem/plane_wall.hpp"
+
+namespace wallforce::dem {
+
+/// What is fixed for a run.
+struct DemSetup {
+  ContactLaw law;
+  double time_step = 4e-6;                               // s
+  Eigen::Vector2d gravity = Eigen::Vector2d(0.0, -9.81);  // m/s^2 in the (x, z) frame
+  double length_x = 0.0;                                  // m, periodic length along x
+  double skin = 0.0;                                      // m, Verlet skin
+  double max_overlap_ratio = 0.1;                         // delta / (r_a + r_b) that aborts the run
+  GrainShape shape = GrainShape::sphere;
+  int threads = 1;                                        // OpenMP threads; results are identical for any count
+};
+
+/// What changes each step: everything a bitwise restart needs.
+struct DemState {
+  Grains grains;
+  NeighborList neighbors;
+  std::vector<PlaneWall> walls;
+  std::uint64_t step = 0;
+  bool forces_current = false;  // grains.fx/fz/torque hold the forces of the current positions
+
+  double time(double dt) const { return static_cast<double>(step) * dt; }
+  bool operator==(const DemState&) const = default;
+};
+
+/// Per-pair results of the last force evaluation (scratch, recomputed every step).
+struct PairForces {
+  std::vector<double> fx, fz;           // force on the pair's second grain, N
+  std::vector<double> branch_x, branch_z;  // centre of second minus centre of first (minimum image), m
+  std::vector<std::uint8_t> touching;
+};
+
+class DemEngine {
+ public:
+  /// Validates dt against the stability limit and evaluates the initial forces if needed.
+  DemEngine(DemSetup setup, DemState state);
+
+  void advance(std::uint64_t steps);
+
+  const DemSetup& setup() const { return setup_; }
+  const DemState& state() const { return state_; }
+  const PairForces& pair_forces() const { return pairs_; }
+  double time() const { return state_.time(setup_.time_step); }
+
+ private:
+  void compute_forces(double spring_dt);
+  void compute_pair_forces(double spring_dt);
+  void gather_forces();
+  void compute_wall_forces(double spring_dt);
+
+  DemSetup setup_;
+  DemState state_;
+  PairForces pairs_;
+  std::vector<double> pair_torque_first_, pair_torque_second_;
+};
+
+/// Translational plus rotational kinetic energy of the mobile grains, J.
+double kinetic_energy(const Grains& grains);
+/// Elastic energy stored in normal and tangential springs (pairs and walls), J.
+double elastic_energy(const DemEngine& engine);
+/// Number of touching pairs plus wall contacts of the last force evaluation.
+std::size_t contact_count(const DemEngine& engine);
+
+}  // namespace wallforce::dem

@@ -1,0 +1,10 @@
+# Default-suite DEM tests are short (seconds); long validations carry the ctest label "long".
+function(wallforce_dem_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE wallforce_dem GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+wallforce_dem_test(test_dem_contact_parameters)
+wallforce_dem_test(test_dem_contact_law)
+wallforce_dem_test(test_dem_binary_collision)

@@ -1,0 +1,124 @@
+// The contact-law kernel alone: no tension, Coulomb cap on the elastic part, sliding direction and
+// spring set-back, history carried while the contact rolls.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "dem/contact_law.hpp"
+#include "dem/dem_engine.hpp"
+
+using namespace wallforce::dem;
+
+namespace {
+ContactLaw paper_law() { return make_contact_law(ContactTargets{}); }
+}  // namespace
+
+TEST(ContactLaw, NormalForceNeverTensileViscousPartLimited) {
+  const ContactLaw law = paper_law();
+  ContactKinematics k{1e-6, -10.0, 0.0, 6e-7};  // separating fast: kn delta + Cn delta' < 0
+  const ContactForce f = contact_force(k, 0.0, law, 1e-6);
+  EXPECT_EQ(f.normal, 0.0);
+  EXPECT_DOUBLE_EQ(f.normal_elastic, law.kn * 1e-6);
+  k.overlap_rate = 0.01;
+  const double cn = 2.0 * law.zeta * std::sqrt(law.kn * 6e-7);
+  EXPECT_DOUBLE_EQ(contact_force(k, 0.0, law, 1e-6).normal, law.kn * 1e-6 + cn * 0.01);
+}
+
+TEST(ContactLaw, CoulombCapUsesElasticPartOnly) {
+  const ContactLaw law = paper_law();
+  // Strongly approaching: N > N_e; the cap must still be mu N_e.
+  const ContactKinematics k{1e-6, 0.5, 1.0, 6e-7};
+  const ContactForce f = contact_force(k, 0.0, law, 1e-5);
+  ASSERT_TRUE(f.sliding);
+  EXPECT_GT(f.normal, f.normal_elastic);
+  EXPECT_DOUBLE_EQ(f.tangential, -law.mu * f.normal_elastic);  // opposes v_t > 0
+  EXPECT_DOUBLE_EQ(f.spring, law.mu * f.normal_elastic / law.kt);
+}
+
+TEST(ContactLaw, StickingSpringAccumulates) {
+  const ContactLaw law = paper_law();
+  const ContactKinematics k{1e-5, 0.0, -1e-3, 6e-7};
+  const ContactForce f = contact_force(k, 2e-7, law, 1e-6);
+  EXPECT_FALSE(f.sliding);
+  EXPECT_DOUBLE_EQ(f.spring, 2e-7 - 1e-9);
+  EXPECT_DOUBLE_EQ(f.tangential, -law.kt * (2e-7 - 1e-9));
+}
+
+TEST(ContactLaw, SlidingForceKeepsSpringDirectionWhenCapShrinks) {
+  const ContactLaw law = paper_law();
+  // Spring loaded positively, cap reduced below it, v_t slightly negative: the force stays -mu N_e.
+  const double cap_spring = law.mu * law.kn * 1e-6 / law.kt;
+  const ContactKinematics k{1e-6, 0.0, -1e-6, 6e-7};
+  const ContactForce f = contact_force(k, 3.0 * cap_spring, law, 1e-6);
+  ASSERT_TRUE(f.sliding);
+  EXPECT_DOUBLE_EQ(f.tangential, -law.mu * law.kn * 1e-6);
+  EXPECT_DOUBLE_EQ(f.spring, cap_spring);
+}
+
+TEST(ContactHistory, SpringCarriedAcrossRebuildsAndTurnsWithContactLine) {
+  // A grain touching a fixed grain carries a loaded spring; the grain is then set at successive positions
+  // around its partner (the contact line turns), the list is rebuilt each time with new pairs appearing
+  // nearby: the spring survives every rebuild and the tangential force stays along the current tangent.
+  DemSetup setup;
+  setup.law = paper_law();
+  setup.law.mu = 10.0;
+  setup.gravity.setZero();
+  setup.length_x = 0.02;
+  setup.skin = 1e-4;
+  setup.time_step = 1e-7;
+  const double r = 5e-4, m = 1.28e-6, inertia = 0.4 * m * r * r, overlap = 1e-6;
+  const double cx = 0.01, cz = 0.002, u0 = 4e-7;
+  DemState s;
+  s.grains.add(cx, cz, r, m, inertia, true);
+  s.grains.add(cx + 2.0 * r - overlap, cz, r, m, inertia, false);
+  s.grains.add(cx - 4.0 * r, cz, r, m, inertia, false);  // a bystander that enters and leaves the list
+  neighbor_list_build(s.neighbors, s.grains, setup.length_x, setup.skin);
+  ASSERT_EQ(s.neighbors.pair_count(), 1u);
+  s.neighbors.spring[0] = u0;
+  for (double angle : {0.3, 1.2, 2.0, 2.9}) {
+    s.grains.x[1] = cx + (2.0 * r - overlap) * std::cos(angle);
+    s.grains.z[1] = cz + (2.0 * r - overlap) * std::sin(angle);
+    s.grains.x[2] = s.grains.x[1] + std::cos(angle + 0.5 * M_PI) * (2.0 * r + 0.5 * setup.skin);
+    s.grains.z[2] = s.grains.z[1] + std::sin(angle + 0.5 * M_PI) * (2.0 * r + 0.5 * setup.skin);
+    neighbor_list_build(s.neighbors, s.grains, setup.length_x, setup.skin);
+    s.forces_current = false;
+    const DemEngine engine(setup, s);  // evaluates forces without advancing the spring
+    const NeighborList& nl = engine.state().neighbors;
+    std::size_t p = nl.pair_count();
+    for (std::size_t k = 0; k < nl.pair_count(); ++k)
+      if (nl.first[k] == 0 && nl.second[k] == 1) p = k;
+    ASSERT_LT(p, nl.pair_count());
+    EXPECT_EQ(nl.spring[p], u0) << angle;
+    const double tx = -std::sin(angle), tz = std::cos(angle);
+    const PairForces& pf = engine.pair_forces();
+    EXPECT_NEAR(pf.fx[p] * tx + pf.fz[p] * tz, -setup.law.kt * u0, 1e-9 * setup.law.kt * u0) << angle;
+    EXPECT_NEAR(pf.fx[p] * tz - pf.fz[p] * tx, setup.law.kn * overlap, 1e-6 * setup.law.kn * overlap) << angle;
+    s = engine.state();
+  }
+}
+
+TEST(ContactHistory, GrainRollsWithoutSlipOnWall) {
+  // omega = -v / R is rolling without slip to the right on a floor (counter-clockwise positive): the contact
+  // point is at rest, the spring stays unloaded and nothing is dissipated. A sign error in the rotation
+  // kinematics would show a slip speed 2 v and friction would brake the grain.
+  DemSetup setup;
+  setup.law = paper_law();
+  setup.gravity = Eigen::Vector2d(0.0, -9.81);
+  setup.length_x = 0.05;
+  setup.skin = 1e-4;
+  setup.time_step = 1e-6;
+  const double r = 5e-4, m = 1.28e-6, inertia = 0.4 * m * r * r;
+  DemState s;
+  s.grains.add(0.01, r - m * 9.81 / setup.law.kn, r, m, inertia, false);
+  s.grains.vx[0] = 0.2;
+  s.grains.omega[0] = -0.2 / r;
+  s.walls.push_back(PlaneWall{});
+  DemEngine engine(setup, s);
+  const double e0 = kinetic_energy(engine.state().grains);
+  engine.advance(20000);
+  const Grains& g = engine.state().grains;
+  EXPECT_NEAR(g.vx[0], 0.2, 1e-6);
+  EXPECT_NEAR(g.omega[0] * r, -0.2, 1e-6);
+  EXPECT_NEAR(kinetic_energy(g), e0, 1e-6 * e0);
+  EXPECT_NEAR(g.x[0], std::fmod(0.01 + 0.2 * 20000 * setup.time_step, setup.length_x), 1e-9);
+}
