@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "dem/contact_law.hpp"
+#include "dem/parallel_loop.hpp"
 
 namespace wallforce::dem {
 
@@ -50,22 +51,20 @@ void DemEngine::advance(std::uint64_t steps) {
   const double h = 0.5 * dt;
   const std::size_t n = g.size();
   for (std::uint64_t s = 0; s < steps; ++s) {
-#pragma omp parallel for schedule(static) num_threads(setup_.threads) if (setup_.threads > 1)
-    for (std::size_t i = 0; i < n; ++i) {
+    for_each_index(n, setup_.threads, [&](std::size_t i) {
       g.vx[i] += h * g.fx[i] * g.inv_mass[i];
       g.vz[i] += h * g.fz[i] * g.inv_mass[i];
       g.omega[i] += h * g.torque[i] * g.inv_inertia[i];
       g.x[i] = wrap_periodic(g.x[i] + dt * g.vx[i], setup_.length_x);
       g.z[i] += dt * g.vz[i];
-    }
+    });
     for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
     compute_forces(dt);
-#pragma omp parallel for schedule(static) num_threads(setup_.threads) if (setup_.threads > 1)
-    for (std::size_t i = 0; i < n; ++i) {
+    for_each_index(n, setup_.threads, [&](std::size_t i) {
       g.vx[i] += h * g.fx[i] * g.inv_mass[i];
       g.vz[i] += h * g.fz[i] * g.inv_mass[i];
       g.omega[i] += h * g.torque[i] * g.inv_inertia[i];
-    }
+    });
     for (PlaneWall& w : state_.walls) w.impulse += dt * w.force;
     ++state_.step;
   }
@@ -92,9 +91,7 @@ void DemEngine::compute_pair_forces(double spring_dt) {
   pair_torque_second_.resize(np);
   const ContactLaw law = setup_.law;
   const double length_x = setup_.length_x;
-  double worst = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : worst) num_threads(setup_.threads) if (setup_.threads > 1)
-  for (std::size_t p = 0; p < np; ++p) {
+  const double worst = max_over_indices(np, setup_.threads, [&](std::size_t p) -> double {
     const std::uint32_t a = nl.first[p], b = nl.second[p];
     const double dx = periodic_difference(g.x[b] - g.x[a], length_x);
     const double dz = g.z[b] - g.z[a];
@@ -107,7 +104,7 @@ void DemEngine::compute_pair_forces(double spring_dt) {
       pairs_.fx[p] = pairs_.fz[p] = 0.0;
       pair_torque_first_[p] = pair_torque_second_[p] = 0.0;
       pairs_.touching[p] = 0;
-      continue;
+      return 0.0;
     }
     const double r = std::sqrt(r2);
     const double nx = dx / r, nz = dz / r;
@@ -127,8 +124,8 @@ void DemEngine::compute_pair_forces(double spring_dt) {
     pair_torque_first_[p] = -g.radius[a] * f.tangential;
     pair_torque_second_[p] = -g.radius[b] * f.tangential;
     pairs_.touching[p] = 1;
-    worst = std::max(worst, k.overlap / r_sum);
-  }
+    return k.overlap / r_sum;
+  });
   if (worst > setup_.max_overlap_ratio) {
     std::size_t bad = 0;
     double bad_ratio = 0.0;
@@ -151,8 +148,7 @@ void DemEngine::gather_forces() {
   const NeighborList& nl = state_.neighbors;
   const std::size_t n = g.size();
   const double gx = setup_.gravity.x(), gz = setup_.gravity.y();
-#pragma omp parallel for schedule(static) num_threads(setup_.threads) if (setup_.threads > 1)
-  for (std::size_t i = 0; i < n; ++i) {
+  for_each_index(n, setup_.threads, [&](std::size_t i) {
     const double m = g.fixed[i] ? 0.0 : g.mass[i];
     double fx = m * gx, fz = m * gz, tq = 0.0;
     for (std::uint32_t p = nl.row_start[i]; p < nl.row_start[i + 1]; ++p) {
@@ -169,7 +165,7 @@ void DemEngine::gather_forces() {
     g.fx[i] = fx;
     g.fz[i] = fz;
     g.torque[i] = tq;
-  }
+  });
 }
 
 void DemEngine::compute_wall_forces(double spring_dt) {
