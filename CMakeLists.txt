@@ -38,11 +38,8 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(calib)
-foreach(stage dem shallow)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
-    add_subdirectory(${stage})
-  endif()
-endforeach()
+add_subdirectory(dem)
+add_subdirectory(shallow)
 
 enable_testing()
 add_subdirectory(tests)

@@ -34,7 +34,7 @@ WallForce wall_force_balance(const SolverConfig& c, const std::vector<double>& h
   F.I1 = F.h1 > m.h_dry ? calib::inertial_number(std::abs(F.u1), F.h1, c.friction.grain_diameter, gc,
                                                  c.friction.inertial)
                         : 0.0;
-  F.rho1 = calib::volume_fraction_phi(F.I1, c.friction.law) * p.rho_p;
+  F.rho1 = p.rho1 > 0.0 ? p.rho1 : calib::volume_fraction_phi(F.I1, c.friction.law) * p.rho_p;
 
   // S2: the last cell at the wall top (a, c) or on the crest of the step (b)
   std::size_t i2 = g.n - 1;

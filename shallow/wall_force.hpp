@@ -24,6 +24,8 @@ struct WallForceParams {
   double rho_p = 2450.0;                      // kg/m^3, particle density (glass beads in the paper)
   double mu_zm = 0.24932800284318068;         // tan(14 deg), basal friction of the dead zone (Sec. IV A)
   double x_section1 = 0.0;                    // m, position of S1 (upstream end of the control volume)
+  double rho1 = 0.0;                          // kg/m^3; > 0: the incoming density given by the scene,
+                                              // else phi(I1) rho_p from Eq. (6)
 };
 
 struct WallForce {

@@ -22,8 +22,5 @@ target_compile_definitions(test_cli PRIVATE WALLFORCE_EXE="$<TARGET_FILE:wallfor
 add_dependencies(test_cli wallforce)
 gtest_discover_tests(test_cli PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 
-foreach(stage dem shallow)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
-    add_subdirectory(${stage})
-  endif()
-endforeach()
+add_subdirectory(dem)
+add_subdirectory(shallow)

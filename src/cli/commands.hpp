@@ -16,6 +16,7 @@ struct SceneInput {
 int run_predict(const SceneInput& input, bool json);
 int run_sweep(const SceneInput& input, const std::string& theta_range, const std::optional<std::string>& out_dir,
               bool json);
+int run_shallow(const SceneInput& input, const std::optional<std::string>& out_dir, bool json);
 int run_keys();
 
 }  // namespace wallforce::cli

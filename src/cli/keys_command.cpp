@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "src/cli/commands.hpp"
+#include "src/scene/scene_keys.hpp"
 #include "src/scene/wall_scene.hpp"
 
 namespace wallforce::cli {
@@ -8,7 +9,7 @@ namespace wallforce::cli {
 int run_keys() {
   std::cout << "# Scene keys\n\nEvery key a wallforce scene file may hold (`wallforce keys`). Units are SI, angles in "
                "degrees; \"optional\" keys have no default and are needed only where their meaning says.\n\n"
-            << wall_scene_schema().reference_markdown();
+            << scene_keys().reference_markdown();
   return 0;
 }
 

@@ -59,6 +59,14 @@ int main(int argc, char** argv) {
   sweep->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
   sweep->add_flag("--json", json, "print a JSON summary");
 
+  // shallow
+  CLI::App* shallow = app.add_subcommand("shallow", "finite-volume shallow-flow solver on the scene, wall force by the control-volume balance");
+  std::string shallow_file;
+  shallow->add_option("scene", shallow_file, "scene file (TOML)")->required();
+  shallow->add_option("--out", out_dir, "output folder (default: scene.output_dir)");
+  shallow->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
+  shallow->add_flag("--json", json, "print one JSON object");
+
   CLI::App* keys = app.add_subcommand("keys", "print every scene key with unit, default, range and meaning");
 
   try {
@@ -92,6 +100,11 @@ int main(int argc, char** argv) {
       input.file = sweep_file;
       input.overrides = set_overrides;
       return cli::run_sweep(input, theta_range, out_dir, json);
+    }
+    if (shallow->parsed()) {
+      input.file = shallow_file;
+      input.overrides = set_overrides;
+      return cli::run_shallow(input, out_dir, json);
     }
     if (keys->parsed()) return cli::run_keys();
   } catch (const InputError& e) {

@@ -3,12 +3,13 @@
 
 #include "src/cli/commands.hpp"
 #include "src/report/prediction_report.hpp"
+#include "src/scene/scene_keys.hpp"
 #include "src/scene/wall_scene.hpp"
 
 namespace wallforce::cli {
 
 int run_predict(const SceneInput& input, bool json) {
-  const Scene scene = Scene::load(wall_scene_schema(), input.file, input.overrides);
+  const Scene scene = Scene::load(scene_keys(), input.file, input.overrides);
   const WallScene wall = build_wall_scene(scene);
   const auto start = std::chrono::steady_clock::now();
   const IncomingFlow flow = incoming_flow_at(wall, wall.theta);

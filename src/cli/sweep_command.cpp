@@ -7,6 +7,7 @@
 #include "src/base/error.hpp"
 #include "src/cli/commands.hpp"
 #include "src/report/sweep_output.hpp"
+#include "src/scene/scene_keys.hpp"
 #include "src/scene/wall_scene.hpp"
 
 namespace wallforce::cli {
@@ -14,7 +15,7 @@ namespace wallforce::cli {
 int run_sweep(const SceneInput& input, const std::string& theta_range, const std::optional<std::string>& out_dir,
               bool json) {
   const auto start = std::chrono::steady_clock::now();
-  const Scene scene = Scene::load(wall_scene_schema(), input.file, input.overrides);
+  const Scene scene = Scene::load(scene_keys(), input.file, input.overrides);
   const WallScene wall = build_wall_scene(scene);
   const std::vector<double> thetas = parse_slope_range(theta_range);
   const SlopeSweep sweep = run_slope_sweep(wall, thetas);

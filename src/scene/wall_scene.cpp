@@ -13,8 +13,9 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-SceneSchema make_schema() {
-  SceneSchema s;
+}  // namespace
+
+void declare_wall_scene_keys(SceneSchema& s) {
   s.optional_text("scene.name", "case name; default: the scene file's name without .toml")
       .optional_text("scene.output_dir", "folder for outputs, relative to the working folder; default out/<name>");
   s.real("material.d_m", "m", 1e-3, Range::left_open(0.0, 1.0), "mean grain diameter d")
@@ -71,8 +72,9 @@ SceneSchema make_schema() {
             "slope where the free-surface angle reaches 90 deg (Eq. 18); Eq. 24: 90")
       .text("closure.eq20_form", "geometric", {"geometric", "as_printed"},
             "implicit closure: Eq. 20 as implied by Eqs. 10-11, or with the sign printed in the paper");
-  return s;
 }
+
+namespace {
 
 InflowRule parse_rule(const std::string& r) {
   if (r == "mass_flux") return InflowRule::mass_flux;
@@ -94,11 +96,6 @@ std::vector<double> to_radians(std::vector<double> deg) {
 }
 
 }  // namespace
-
-const SceneSchema& wall_scene_schema() {
-  static const SceneSchema schema = make_schema();
-  return schema;
-}
 
 WallScene build_wall_scene(const Scene& scene) {
   WallScene w;

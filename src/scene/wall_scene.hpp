@@ -1,6 +1,6 @@
 #pragma once
 // The wall scene: one case stated completely (material, slope, incoming flow, wall, rheology, closure,
-// output), built once from a scene file against its declared keys (wall_scene_schema()).
+// output), built once from a scene file against its declared keys (scene_keys.hpp).
 // Units are SI; angles are degrees in files and radians here.
 #include <filesystem>
 #include <string>
@@ -54,8 +54,8 @@ struct WallScene {
   ClosureParameters closure;
 };
 
-/// Every key of a wall scene, with unit, default, range and meaning.
-const SceneSchema& wall_scene_schema();
+/// Declares the keys of the scene, material, slope, inflow, wall, rheology and closure tables.
+void declare_wall_scene_keys(SceneSchema& schema);
 
 /// Builds the typed scene; InputError names the key at fault.
 WallScene build_wall_scene(const Scene& scene);

@@ -105,10 +105,35 @@ TEST(Cli, SweepWritesTablesPlotsAndProvenance) {
     EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << "left behind: " << entry.path();
 }
 
+TEST(Cli, ShallowRunsTheWallSceneAndWritesFieldsAndForces) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "wallforce_test_shallow";
+  std::filesystem::remove_all(out);
+  const auto run = run_tool("shallow examples/paper_default.toml --set shallow.cells=120 --set shallow.flow_throughs=4 "
+                            "--out '" + out.string() + "' --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["model"], "shallow");
+  EXPECT_LT(j["mass_error"].get<double>(), 1e-12);  // mass conserved to round-off, checked every step
+  EXPECT_GT(j["Fn"].get<double>(), 0.0);
+  EXPECT_NEAR(j["Fn"].get<double>(),
+              j["F_dyn"].get<double>() + j["F_pressure"].get<double>() + j["F_weight_friction"].get<double>(), 1e-9);
+  EXPECT_LT(j["Fn_relative_spread"].get<double>(), 0.01);  // steady over the averaging window
+  EXPECT_NEAR(j["rho1"].get<double>(), 0.55 * 2450.0, 1e-9);       // the scene's incoming density, as predict uses
+  const Hdf5Reader h5(out / "shallow.h5");
+  EXPECT_EQ(h5.dataset_shape("/fields/h")[1], 120u);
+  EXPECT_EQ(h5.dataset_shape("/fields/h")[0], h5.read_dataset("/fields/t").size());
+  EXPECT_EQ(*h5.read_double_attribute("/mean", "Fn"), j["Fn"].get<double>());
+  EXPECT_TRUE(std::filesystem::exists(out / "shallow.xdmf"));
+  const auto bad = run_tool("shallow examples/paper_default.toml --set slope.theta_deg=13 --out '" + out.string() + "'");
+  EXPECT_EQ(bad.exit_code, 3);
+  EXPECT_NE(bad.err.find("outside the model's domain: no steady uniform flow at theta = 13 deg"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, KeysDocumentsEveryScene) {
   const auto run = run_tool("keys");
   ASSERT_EQ(run.exit_code, 0);
-  for (const char* key : {"`slope.theta_deg`", "`inflow.rule`", "`closure.kappa`", "`rheology.file`", "`wall.height_m`"})
+  for (const char* key : {"`slope.theta_deg`", "`inflow.rule`", "`closure.kappa`", "`rheology.file`", "`wall.height_m`",
+                          "`shallow.cells`", "`shallow.obstacle`"})
     EXPECT_NE(run.out.find(key), std::string::npos) << key;
 }
 

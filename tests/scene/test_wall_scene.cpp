@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "src/base/error.hpp"
+#include "src/scene/scene_keys.hpp"
 #include "src/scene/wall_scene.hpp"
 
 namespace wallforce {
@@ -14,7 +15,7 @@ constexpr double kDeg = M_PI / 180.0;
 WallScene scene_with(const std::vector<std::string>& overrides) {
   std::vector<std::string> all = {"slope.theta_deg=20"};
   all.insert(all.end(), overrides.begin(), overrides.end());
-  return build_wall_scene(Scene::load(wall_scene_schema(), std::nullopt, all));
+  return build_wall_scene(Scene::load(scene_keys(), std::nullopt, all));
 }
 
 std::string error_of(const std::vector<std::string>& overrides) {

@@ -1,0 +1,18 @@
+#include "src/scene/scene_keys.hpp"
+
+#include "src/scene/shallow_scene.hpp"
+#include "src/scene/wall_scene.hpp"
+
+namespace wallforce {
+
+const SceneSchema& scene_keys() {
+  static const SceneSchema schema = [] {
+    SceneSchema s;
+    declare_wall_scene_keys(s);
+    declare_shallow_scene_keys(s);
+    return s;
+  }();
+  return schema;
+}
+
+}  // namespace wallforce

@@ -1,0 +1,136 @@
+#include "src/scene/shallow_scene.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "shallow/bed_dead_zone.hpp"
+#include "src/base/error.hpp"
+
+namespace wallforce {
+namespace {
+
+template <typename Enum>
+Enum choose(const std::string& value, std::initializer_list<std::pair<const char*, Enum>> table) {
+  for (const auto& [name, e] : table)
+    if (value == name) return e;
+  return table.begin()->second;  // the schema has already refused anything else
+}
+
+}  // namespace
+
+void declare_shallow_scene_keys(SceneSchema& s) {
+  s.text("shallow.obstacle", "dead_zone_closure", {"dead_zone_closure", "overflowable_step", "reflective_wall"},
+         "the wall in the depth-averaged model: the paper's dead-zone closure in the effective bed, an "
+         "overflowable step with no imposed dead zone, or a reflective wall taller than the flow")
+      .integer("shallow.cells", 400, Range::closed(8, 1e7), "finite-volume cells along the channel")
+      .optional_real("shallow.domain_length_m", "m", Range::positive(),
+                     "channel length from the inflow to the wall; default upstream_length_over_L times L")
+      .real("shallow.upstream_length_over_L", "1", 3.0, Range::closed(1.05, 1000.0),
+            "channel length in dead-zone lengths L = H/tan(theta - theta_min) (when domain_length_m is not given)")
+      .optional_real("shallow.step_width_m", "m", Range::positive(), "crest length of the overflowable step; default H")
+      .text("shallow.flux", "hll", {"hll", "hll_einfeldt", "hllc", "rusanov"}, "numerical flux")
+      .text("shallow.limiter", "minmod", {"first_order", "minmod", "van_leer", "mc"}, "MUSCL slope limiter")
+      .text("shallow.integrator", "ssp_rk2", {"ssp_rk2", "ssp_rk3"}, "time integrator of the hyperbolic part")
+      .text("shallow.splitting", "strang", {"strang", "lie"}, "splitting of the gravity-friction source step")
+      .real("shallow.cfl", "1", 0.4, Range::left_open(0.0, 0.5), "target Courant number")
+      .optional_real("shallow.t_end_s", "s", Range::positive(), "simulated time; default flow_throughs channel transits")
+      .real("shallow.flow_throughs", "1", 8.0, Range::positive(),
+            "default run length in transit times of the channel at u1 (when t_end_s is not given)")
+      .integer("shallow.snapshots", 200, Range::closed(2, 1e6), "field snapshots over the run (HDF5 output)")
+      .real("shallow.averaging_fraction", "1", 0.25, Range::left_open(0.0, 1.0),
+            "last fraction of the snapshots averaged for the mean wall force")
+      .real("shallow.inertial_number_cap", "1", 10.0, Range::positive(),
+            "cap on I at thin fronts (h -> 0 gives I -> infinity)");
+}
+
+ShallowCase build_shallow_case(const Scene& scene) {
+  ShallowCase c;
+  c.wall = build_wall_scene(scene);
+  const WallScene& w = c.wall;
+  c.inflow = incoming_flow_at(w, w.theta);
+  const double H = c.inflow.wall_height;
+  const double theta_min = w.rheology.law().theta_min;
+  const std::optional<double> L = shallow::dead_zone_length(H, w.theta, theta_min);
+  if (!L)
+    throw ModelDomainError(fmt::format(
+        "slope theta = {:.4g} deg is at or below theta_min = {:.4g} deg: no steady flow exists and the dead zone "
+        "grows without bound (Sec. IV A)", w.theta * 180 / M_PI, theta_min * 180 / M_PI));
+  c.influence_length = *L;
+
+  shallow::SolverConfig& sc = c.solver;
+  sc.model.g = w.g;
+  sc.model.theta = w.theta;
+  sc.model.beta = w.closure.beta;
+  sc.model.k = w.closure.k;
+  sc.model.h_beta = w.d;
+  const double length = scene.has("shallow.domain_length_m") ? scene.real("shallow.domain_length_m")
+                                                              : scene.real("shallow.upstream_length_over_L") * *L;
+  sc.grid = {0.0, length, static_cast<std::size_t>(scene.integer("shallow.cells"))};
+  sc.numerics.flux = choose<shallow::FluxKind>(scene.text("shallow.flux"),
+                                               {{"hll", shallow::FluxKind::hll},
+                                                {"hll_einfeldt", shallow::FluxKind::hll_einfeldt},
+                                                {"hllc", shallow::FluxKind::hllc},
+                                                {"rusanov", shallow::FluxKind::rusanov}});
+  sc.numerics.limiter = choose<shallow::Limiter>(scene.text("shallow.limiter"),
+                                                 {{"minmod", shallow::Limiter::minmod},
+                                                  {"first_order", shallow::Limiter::first_order},
+                                                  {"van_leer", shallow::Limiter::van_leer},
+                                                  {"mc", shallow::Limiter::mc}});
+  sc.numerics.integrator = choose<shallow::TimeIntegrator>(
+      scene.text("shallow.integrator"),
+      {{"ssp_rk2", shallow::TimeIntegrator::ssp_rk2}, {"ssp_rk3", shallow::TimeIntegrator::ssp_rk3}});
+  sc.numerics.splitting = choose<shallow::Splitting>(
+      scene.text("shallow.splitting"), {{"strang", shallow::Splitting::strang}, {"lie", shallow::Splitting::lie}});
+  sc.numerics.cfl = scene.real("shallow.cfl");
+
+  shallow::FrictionModel& f = sc.friction;
+  f.inertial = c.inflow.inertial_number;
+  f.grain_diameter = w.d;
+  f.I_cap = scene.real("shallow.inertial_number_cap");
+  f.law = w.rheology.law();
+  if (const Interpolation1D* table = w.rheology.mu_table()) {
+    f.kind = shallow::FrictionKind::mu_i_table;
+    f.table = shallow::FrictionTable::from_points(table->x(), table->y());
+  } else {
+    f.kind = shallow::FrictionKind::mu_i_law;
+  }
+
+  // Both characteristics enter where the incoming flow is supercritical (beta Fr^2 > k); otherwise
+  // only the discharge is imposed and the depth comes from the interior.
+  const double q1 = c.inflow.h1 * c.inflow.u1;
+  const bool supercritical = sc.model.beta * c.inflow.u1 * c.inflow.u1 > sc.model.k * sc.model.g_cos() * c.inflow.h1;
+  sc.left = {supercritical ? shallow::BoundaryKind::inflow : shallow::BoundaryKind::inflow_discharge, c.inflow.h1, q1};
+
+  shallow::ObstacleConfig& o = c.obstacle;
+  o.kind = choose<shallow::ObstacleKind>(scene.text("shallow.obstacle"),
+                                         {{"dead_zone_closure", shallow::ObstacleKind::dead_zone_closure},
+                                          {"overflowable_step", shallow::ObstacleKind::overflowable_step},
+                                          {"reflective_wall", shallow::ObstacleKind::reflective_wall}});
+  o.height = H;
+  o.theta_min = theta_min;
+  o.step_width = scene.has("shallow.step_width_m") ? scene.real("shallow.step_width_m") : H;
+  // The step needs room downstream of it; the other two obstacles end the grid.
+  o.x_wall = o.kind == shallow::ObstacleKind::overflowable_step ? length - 2.0 * o.step_width : length;
+  if (o.kind == shallow::ObstacleKind::overflowable_step && !(o.x_wall > *L))
+    scene.fail("shallow.step_width_m", "the step and the room behind it do not fit the channel");
+  try {
+    shallow::obstacle_apply(o, sc);
+  } catch (const std::invalid_argument& e) {
+    scene.fail("shallow.obstacle", e.what());
+  }
+  c.force.rho_p = w.rho_p;
+  c.force.mu_zm = w.closure.mu_zm;
+  c.force.x_section1 = o.x_wall - *L;
+  c.force.rho1 = c.inflow.rho1;  // the same incoming density as the control-volume model
+
+  c.h0.assign(sc.grid.n, c.inflow.h1);
+  c.q0.assign(sc.grid.n, q1);
+  c.t_end = scene.has("shallow.t_end_s") ? scene.real("shallow.t_end_s")
+                                         : scene.real("shallow.flow_throughs") * length / c.inflow.u1;
+  c.snapshots = static_cast<std::size_t>(scene.integer("shallow.snapshots"));
+  c.averaging_fraction = scene.real("shallow.averaging_fraction");
+  return c;
+}
+
+}  // namespace wallforce
