@@ -17,6 +17,8 @@ int run_predict(const SceneInput& input, bool json);
 int run_sweep(const SceneInput& input, const std::string& theta_range, const std::optional<std::string>& out_dir,
               bool json);
 int run_shallow(const SceneInput& input, const std::optional<std::string>& out_dir, bool json);
+int run_compare(const SceneInput& input, const std::string& models, const std::optional<std::string>& reference,
+                bool json);
 int run_keys();
 
 }  // namespace wallforce::cli

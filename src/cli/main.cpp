@@ -67,6 +67,16 @@ int main(int argc, char** argv) {
   shallow->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
   shallow->add_flag("--json", json, "print one JSON object");
 
+  // compare
+  CLI::App* compare = app.add_subcommand("compare", "the scene through several models, side by side");
+  std::string compare_file, models = "analytic,shallow";
+  std::optional<std::string> reference;
+  compare->add_option("scene", compare_file, "scene file (TOML)")->required();
+  compare->add_option("--models", models, "comma-separated: analytic, shallow")->capture_default_str();
+  compare->add_option("--reference", reference, "model whose Fn the others are compared with");
+  compare->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
+  compare->add_flag("--json", json, "print one JSON object");
+
   CLI::App* keys = app.add_subcommand("keys", "print every scene key with unit, default, range and meaning");
 
   try {
@@ -105,6 +115,11 @@ int main(int argc, char** argv) {
       input.file = shallow_file;
       input.overrides = set_overrides;
       return cli::run_shallow(input, out_dir, json);
+    }
+    if (compare->parsed()) {
+      input.file = compare_file;
+      input.overrides = set_overrides;
+      return cli::run_compare(input, models, reference, json);
     }
     if (keys->parsed()) return cli::run_keys();
   } catch (const InputError& e) {

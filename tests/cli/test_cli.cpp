@@ -129,6 +129,28 @@ TEST(Cli, ShallowRunsTheWallSceneAndWritesFieldsAndForces) {
   EXPECT_NE(bad.err.find("outside the model's domain: no steady uniform flow at theta = 13 deg"), std::string::npos) << bad.err;
 }
 
+TEST(Cli, CompareMatchesEachModelsOwnOutputExactly) {
+  const std::string scene = "examples/paper_default.toml --set shallow.cells=120 --set shallow.flow_throughs=4";
+  const auto compare = run_tool("compare " + scene + " --reference analytic --json");
+  const auto predict = run_tool("predict " + scene + " --json");
+  const auto shallow = run_tool("shallow " + scene + " --out /tmp/wallforce_test_compare --json");
+  ASSERT_EQ(compare.exit_code, 0) << compare.err;
+  const nlohmann::json c = nlohmann::json::parse(compare.out);
+  const nlohmann::json p = nlohmann::json::parse(predict.out);
+  const nlohmann::json s = nlohmann::json::parse(shallow.out);
+  ASSERT_EQ(c["models"].size(), 2u);
+  for (const char* key : {"Fn", "F_dyn", "F_pressure", "F_weight_friction", "L", "Fn_over_F0hydro"}) {
+    EXPECT_EQ(c["models"][0][key].get<double>(), p[key].get<double>()) << key;  // bitwise: no re-computation drift
+    EXPECT_EQ(c["models"][1][key].get<double>(), s[key].get<double>()) << key;
+  }
+  EXPECT_EQ(c["models"][0]["relative_difference"].get<double>(), 0.0);
+  EXPECT_NEAR(c["models"][1]["relative_difference"].get<double>(), s["Fn"].get<double>() / p["Fn"].get<double>() - 1, 1e-15);
+  EXPECT_TRUE(c["models"][1]["Ft"].is_null());  // the shallow model does not give Ft
+  const auto bad = run_tool("compare examples/paper_default.toml --models analytic,lammps");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("unknown model 'lammps'; known: analytic, shallow"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, KeysDocumentsEveryScene) {
   const auto run = run_tool("keys");
   ASSERT_EQ(run.exit_code, 0);
