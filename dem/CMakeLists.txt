@@ -3,9 +3,16 @@ add_library(wallforce_dem
   neighbor_list.cpp
   dem_engine.cpp
   binary_collision.cpp
+  rough_base.cpp
+  depth_profiles.cpp
+  chute_scene.cpp
+  lammps_deck.cpp
 )
 target_include_directories(wallforce_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wallforce_dem PUBLIC Eigen3::Eigen wallforce_calib PRIVATE fmt::fmt)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(wallforce_dem PUBLIC OpenMP::OpenMP_CXX)
 endif()
+
+add_executable(dem_benchmark bench/dem_benchmark.cpp)
+target_link_libraries(dem_benchmark PRIVATE wallforce_dem CLI11::CLI11 fmt::fmt)

@@ -9,7 +9,8 @@
 //   u  += v_t dt                              (accumulated tangential spring; a scalar along the current
 //                                              tangent t, so it turns with the contact line while it rolls)
 //   T   = -kt u                  if kt |u| <= mu N_e
-//   T   = -mu N_e sign(u)        otherwise (sliding), and u is set back to mu N_e sign(u) / kt.
+//   T   = -mu N_e sign(u)        otherwise (sliding), and u is set back to mu N_e sign(u) / kt
+//                                 (sign(u) = copysign(1, u)).
 // While a contact slides, u has grown along v_t, so sign(u) = sign(v_t): the sliding force opposes the
 // tangential relative velocity. Using sign(u) rather than sign(v_t) keeps the force continuous when the
 // cap shrinks with N_e while v_t has reversed.
@@ -42,19 +43,16 @@ inline ContactForce contact_force(const ContactKinematics& k, double spring, con
                                   double dt) {
   ContactForce f;
   f.normal_elastic = law.kn * k.overlap;
-  const double damping = 2.0 * law.zeta * std::sqrt(law.kn * k.effective_mass);
+  const double damping = 2.0 * law.zeta * std::sqrt(law.kn) * std::sqrt(k.effective_mass);
   f.normal = std::max(0.0, f.normal_elastic + damping * k.overlap_rate);
-  f.spring = spring + k.tangential_velocity * dt;
+  const double u = spring + k.tangential_velocity * dt;
   const double cap = law.mu * f.normal_elastic;
-  const double trial = law.kt * f.spring;
-  if (std::abs(trial) <= cap) {
-    f.tangential = -trial;
-  } else {
-    const double s = f.spring >= 0.0 ? 1.0 : -1.0;
-    f.tangential = -s * cap;
-    f.spring = law.kt > 0.0 ? s * cap / law.kt : 0.0;
-    f.sliding = true;
-  }
+  const double trial = law.kt * u;
+  // Written as selects rather than a branch: whether a contact slides is unpredictable in a dense flow.
+  f.sliding = std::abs(trial) > cap;
+  const double capped_spring = law.kt > 0.0 ? std::copysign(cap, u) / law.kt : 0.0;
+  f.tangential = f.sliding ? -std::copysign(cap, u) : -trial;
+  f.spring = f.sliding ? capped_spring : u;
   return f;
 }
 

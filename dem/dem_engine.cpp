@@ -14,9 +14,46 @@ namespace wallforce::dem {
 namespace {
 
 double wrap_periodic(double x, double length_x) {
-  if (x >= length_x) return x - length_x;
-  if (x < 0.0) return x + length_x;
-  return x;
+  return x >= length_x ? x - length_x : (x < 0.0 ? x + length_x : x);
+}
+
+// One grain's kinematics as the pair kernel reads it.
+struct GrainView {
+  double x, z, vx, vz, omega, radius, inv_mass;
+};
+
+struct PairResult {
+  double fx, fz, torque_a, torque_b, overlap_ratio;
+  bool touching;
+};
+
+// Geometry and contact law of one listed pair; `spring` is updated in place.
+inline PairResult pair_interaction(const GrainView& a, const GrainView& b, double& spring, const ContactLaw& law,
+                                   double length_x, double spring_dt, double& dx, double& dz) {
+  dx = periodic_difference(b.x - a.x, length_x);
+  dz = b.z - a.z;
+  const double r_sum = a.radius + b.radius;
+  const double r2 = dx * dx + dz * dz;
+  if (r2 >= r_sum * r_sum) {
+    spring = 0.0;
+    return {0.0, 0.0, 0.0, 0.0, 0.0, false};
+  }
+  const double r = std::sqrt(r2);
+  const double inv_r = 1.0 / r;
+  const double nx = dx * inv_r, nz = dz * inv_r;
+  const double tx = -nz, tz = nx;
+  const double spin = a.omega * a.radius + b.omega * b.radius;
+  const double vrx = b.vx - a.vx - spin * tx;
+  const double vrz = b.vz - a.vz - spin * tz;
+  ContactKinematics k;
+  k.overlap = r_sum - r;
+  k.overlap_rate = -(vrx * nx + vrz * nz);
+  k.tangential_velocity = vrx * tx + vrz * tz;
+  k.effective_mass = 1.0 / (a.inv_mass + b.inv_mass);
+  const ContactForce f = contact_force(k, spring, law, spring_dt);
+  spring = f.spring;
+  return {f.normal * nx + f.tangential * tx, f.normal * nz + f.tangential * tz, -a.radius * f.tangential,
+          -b.radius * f.tangential, k.overlap / r_sum, true};
 }
 
 }  // namespace
@@ -39,9 +76,15 @@ DemEngine::DemEngine(DemSetup setup, DemState state) : setup_(std::move(setup)),
           2.0 * (2.0 * r_max + setup_.skin)));
   }
   for (PlaneWall& w : state_.walls) w.spring.resize(g.size(), 0.0);
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (g.fixed[i]) fixed_grains_.push_back(static_cast<std::uint32_t>(i));
   if (!state_.forces_current) {
-    compute_forces(0.0);
+    compute_forces(0.0, neighbor_list_stale(state_.neighbors, g, setup_.length_x), true);
     state_.forces_current = true;
+  } else {
+    if (state_.neighbors.x_at_build.size() != g.size())
+      throw std::invalid_argument("DemState: forces_current is set but the neighbour list does not match the grains");
+    record_pair_forces();
   }
 }
 
@@ -50,97 +93,222 @@ void DemEngine::advance(std::uint64_t steps) {
   const double dt = setup_.time_step;
   const double h = 0.5 * dt;
   const std::size_t n = g.size();
+  const double length_x = setup_.length_x;
+  double* __restrict x = g.x.data();
+  double* __restrict z = g.z.data();
+  double* __restrict vx = g.vx.data();
+  double* __restrict vz = g.vz.data();
+  double* __restrict omega = g.omega.data();
+  const double* __restrict fx = g.fx.data();
+  const double* __restrict fz = g.fz.data();
+  const double* __restrict torque = g.torque.data();
+  const double* __restrict inv_mass = g.inv_mass.data();
+  const double* __restrict inv_inertia = g.inv_inertia.data();
   for (std::uint64_t s = 0; s < steps; ++s) {
-    for_each_index(n, setup_.threads, [&](std::size_t i) {
-      g.vx[i] += h * g.fx[i] * g.inv_mass[i];
-      g.vz[i] += h * g.fz[i] * g.inv_mass[i];
-      g.omega[i] += h * g.torque[i] * g.inv_inertia[i];
-      g.x[i] = wrap_periodic(g.x[i] + dt * g.vx[i], setup_.length_x);
-      g.z[i] += dt * g.vz[i];
-    });
+    const NeighborList& nl = state_.neighbors;
+    const double* __restrict x0 = nl.x_at_build.data();
+    const double* __restrict z0 = nl.z_at_build.data();
+    // Kick, drift, and whether some grain moved more than skin/2 since the last list build (fused in).
+    const double limit2 = 0.25 * nl.skin * nl.skin;
+    auto kick_drift = [&](std::size_t i) -> bool {
+      vx[i] += h * fx[i] * inv_mass[i];
+      vz[i] += h * fz[i] * inv_mass[i];
+      omega[i] += h * torque[i] * inv_inertia[i];
+      x[i] = wrap_periodic(x[i] + dt * vx[i], length_x);
+      z[i] += dt * vz[i];
+      const double ddx = periodic_difference(x[i] - x0[i], length_x);
+      const double ddz = z[i] - z0[i];
+      return ddx * ddx + ddz * ddz > limit2;
+    };
+    bool stale = false;
+    if (setup_.threads > 1) {
+      stale = max_over_indices(n, setup_.threads, [&](std::size_t i) { return kick_drift(i) ? 1.0 : 0.0; }) > 0.0;
+    } else {
+      for (std::size_t i = 0; i < n; ++i) stale |= kick_drift(i);
+    }
     for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
-    compute_forces(dt);
+    // Impulses by the trapezoid rule, the same quadrature the two half kicks apply to the grains, so that
+    // momentum balances close to round-off.
+    const Eigen::Vector2d fixed_before = fixed_force();
+    for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
+    compute_forces(dt, stale, s + 1 == steps);
+    state_.fixed_impulse += h * (fixed_before + fixed_force());
+    for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
     for_each_index(n, setup_.threads, [&](std::size_t i) {
-      g.vx[i] += h * g.fx[i] * g.inv_mass[i];
-      g.vz[i] += h * g.fz[i] * g.inv_mass[i];
-      g.omega[i] += h * g.torque[i] * g.inv_inertia[i];
+      vx[i] += h * fx[i] * inv_mass[i];
+      vz[i] += h * fz[i] * inv_mass[i];
+      omega[i] += h * torque[i] * inv_inertia[i];
     });
-    for (PlaneWall& w : state_.walls) w.impulse += dt * w.force;
     ++state_.step;
   }
 }
 
-void DemEngine::compute_forces(double spring_dt) {
-  if (neighbor_list_stale(state_.neighbors, state_.grains, setup_.length_x))
-    neighbor_list_build(state_.neighbors, state_.grains, setup_.length_x, setup_.skin);
-  compute_pair_forces(spring_dt);
-  gather_forces();
+namespace {
+template <class T>
+std::size_t bytes_of(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+}  // namespace
+
+std::size_t DemEngine::memory_bytes() const {
+  const Grains& g = state_.grains;
+  const NeighborList& nl = state_.neighbors;
+  std::size_t b = 0;
+  for (const std::vector<double>* v : {&g.x, &g.z, &g.vx, &g.vz, &g.omega, &g.fx, &g.fz, &g.torque, &g.radius, &g.mass,
+                                       &g.inv_mass, &g.inv_inertia, &nl.spring, &nl.x_at_build, &nl.z_at_build,
+                                       &pairs_.fx, &pairs_.fz, &pairs_.branch_x, &pairs_.branch_z,
+                                       &pair_torque_first_, &pair_torque_second_})
+    b += bytes_of(*v);
+  for (const std::vector<std::uint32_t>* v : {&nl.row_start, &nl.first, &nl.second, &nl.column_start, &nl.column_pair})
+    b += bytes_of(*v);
+  b += bytes_of(g.fixed) + bytes_of(pairs_.touching) + bytes_of(fixed_grains_);
+  for (const PlaneWall& w : state_.walls) b += bytes_of(w.spring) + bytes_of(w.contacts);
+  return b;
+}
+
+Eigen::Vector2d DemEngine::fixed_force() const {
+  const Grains& g = state_.grains;
+  double fx = 0.0, fz = 0.0;
+  for (std::uint32_t i : fixed_grains_) {
+    fx += g.fx[i];
+    fz += g.fz[i];
+  }
+  return Eigen::Vector2d(fx, fz);
+}
+
+void DemEngine::compute_forces(double spring_dt, bool rebuild, bool record) {
+  if (rebuild) neighbor_list_build(state_.neighbors, state_.grains, setup_.length_x, setup_.skin);
+  double worst = 0.0;
+  if (setup_.threads > 1) {
+    worst = pair_loop<false, true>(spring_dt);
+    gather_forces();
+  } else if (record) {
+    worst = pair_loop<true, true>(spring_dt);
+  } else {
+    worst = pair_loop<true, false>(spring_dt);
+  }
+  if (worst > setup_.max_overlap_ratio) report_overlap();
   compute_wall_forces(spring_dt);
 }
 
-void DemEngine::compute_pair_forces(double spring_dt) {
-  const Grains& g = state_.grains;
+void DemEngine::record_pair_forces() {
+  // Re-evaluates the pair forces of the current state without touching springs or grain forces: used when
+  // an engine is made from a checkpoint (the recorded per-pair forces are scratch, not state).
+  const std::vector<double> springs = state_.neighbors.spring;
+  pair_loop<false, true>(0.0);
+  state_.neighbors.spring = springs;
+}
+
+template <bool Scatter, bool Record>
+double DemEngine::pair_loop(double spring_dt) {
+  Grains& g = state_.grains;
   NeighborList& nl = state_.neighbors;
-  const std::size_t np = nl.pair_count();
-  pairs_.fx.resize(np);
-  pairs_.fz.resize(np);
-  pairs_.branch_x.resize(np);
-  pairs_.branch_z.resize(np);
-  pairs_.touching.resize(np);
-  pair_torque_first_.resize(np);
-  pair_torque_second_.resize(np);
+  const std::size_t np = nl.pair_count(), n = g.size();
+  constexpr bool store = !Scatter || Record;
+  if (store) {
+    pairs_.fx.resize(np);
+    pairs_.fz.resize(np);
+    pairs_.touching.resize(np);
+    pair_torque_first_.resize(np);
+    pair_torque_second_.resize(np);
+  }
+  if (Record) {
+    pairs_.branch_x.resize(np);
+    pairs_.branch_z.resize(np);
+  }
   const ContactLaw law = setup_.law;
   const double length_x = setup_.length_x;
-  const double worst = max_over_indices(np, setup_.threads, [&](std::size_t p) -> double {
-    const std::uint32_t a = nl.first[p], b = nl.second[p];
-    const double dx = periodic_difference(g.x[b] - g.x[a], length_x);
-    const double dz = g.z[b] - g.z[a];
-    pairs_.branch_x[p] = dx;
-    pairs_.branch_z[p] = dz;
-    const double r_sum = g.radius[a] + g.radius[b];
-    const double r2 = dx * dx + dz * dz;
-    if (r2 >= r_sum * r_sum) {
-      nl.spring[p] = 0.0;
-      pairs_.fx[p] = pairs_.fz[p] = 0.0;
-      pair_torque_first_[p] = pair_torque_second_[p] = 0.0;
-      pairs_.touching[p] = 0;
-      return 0.0;
+  const double* __restrict x = g.x.data();
+  const double* __restrict z = g.z.data();
+  const double* __restrict vx = g.vx.data();
+  const double* __restrict vz = g.vz.data();
+  const double* __restrict omega = g.omega.data();
+  const double* __restrict radius = g.radius.data();
+  const double* __restrict inv_mass = g.inv_mass.data();
+  const std::uint32_t* __restrict second = nl.second.data();
+  double* __restrict spring = nl.spring.data();
+  auto view = [&](std::uint32_t i) { return GrainView{x[i], z[i], vx[i], vz[i], omega[i], radius[i], inv_mass[i]}; };
+  auto store_pair = [&](std::size_t p, const PairResult& r, double dx, double dz) {
+    if (store) {
+      pairs_.fx[p] = r.fx;
+      pairs_.fz[p] = r.fz;
+      pair_torque_first_[p] = r.torque_a;
+      pair_torque_second_[p] = r.torque_b;
+      pairs_.touching[p] = r.touching ? 1 : 0;
     }
-    const double r = std::sqrt(r2);
-    const double nx = dx / r, nz = dz / r;
-    const double tx = -nz, tz = nx;
-    const double spin = g.omega[a] * g.radius[a] + g.omega[b] * g.radius[b];
-    const double vrx = g.vx[b] - g.vx[a] - spin * tx;
-    const double vrz = g.vz[b] - g.vz[a] - spin * tz;
-    ContactKinematics k;
-    k.overlap = r_sum - r;
-    k.overlap_rate = -(vrx * nx + vrz * nz);
-    k.tangential_velocity = vrx * tx + vrz * tz;
-    k.effective_mass = 1.0 / (g.inv_mass[a] + g.inv_mass[b]);
-    const ContactForce f = contact_force(k, nl.spring[p], law, spring_dt);
-    nl.spring[p] = f.spring;
-    pairs_.fx[p] = f.normal * nx + f.tangential * tx;
-    pairs_.fz[p] = f.normal * nz + f.tangential * tz;
-    pair_torque_first_[p] = -g.radius[a] * f.tangential;
-    pair_torque_second_[p] = -g.radius[b] * f.tangential;
-    pairs_.touching[p] = 1;
-    return k.overlap / r_sum;
-  });
-  if (worst > setup_.max_overlap_ratio) {
-    std::size_t bad = 0;
-    double bad_ratio = 0.0;
-    for (std::size_t p = 0; p < np; ++p) {
-      const double r_sum = g.radius[nl.first[p]] + g.radius[nl.second[p]];
-      const double ratio = (r_sum - std::hypot(pairs_.branch_x[p], pairs_.branch_z[p])) / r_sum;
-      if (ratio > bad_ratio) bad_ratio = ratio, bad = p;
+    if (Record) {
+      pairs_.branch_x[p] = dx;
+      pairs_.branch_z[p] = dz;
     }
-    throw std::runtime_error(fmt::format(
-        "overlap exploded at step {}: grains {} and {} overlap by {:.3g} of r_a + r_b, above "
-        "max_overlap_ratio = {} (allowed range (0, 1)); reduce time_step (now {:.4g} s) or raise "
-        "normal_stiffness (now {:.4g} N/m)",
-        state_.step, nl.first[bad], nl.second[bad], bad_ratio, setup_.max_overlap_ratio, setup_.time_step,
-        setup_.law.kn));
+  };
+
+  if (!Scatter) {
+    const std::uint32_t* first = nl.first.data();
+    return max_over_indices(np, setup_.threads, [&](std::size_t p) -> double {
+      double dx, dz;
+      const PairResult r = pair_interaction(view(first[p]), view(second[p]), spring[p], law, length_x, spring_dt, dx, dz);
+      store_pair(p, r, dx, dz);
+      return r.overlap_ratio;
+    });
   }
+
+  // Serial scatter. Rows run in increasing a, so each grain receives first its pairs as b (increasing a),
+  // then its own row (increasing b): the order gather_forces() uses, hence identical sums on any thread count.
+  double* __restrict fx = g.fx.data();
+  double* __restrict fz = g.fz.data();
+  double* __restrict torque = g.torque.data();
+  const double gx = setup_.gravity.x(), gz = setup_.gravity.y();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = g.fixed[i] ? 0.0 : g.mass[i];
+    fx[i] = m * gx;
+    fz[i] = m * gz;
+    torque[i] = 0.0;
+  }
+  double worst = 0.0;
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::uint32_t p0 = nl.row_start[a], p1 = nl.row_start[a + 1];
+    if (p0 == p1) continue;
+    const GrainView va = view(static_cast<std::uint32_t>(a));
+    double fax = fx[a], faz = fz[a], ta = torque[a];
+    for (std::uint32_t p = p0; p < p1; ++p) {
+      const std::uint32_t b = second[p];
+      double dx, dz;
+      const PairResult r = pair_interaction(va, view(b), spring[p], law, length_x, spring_dt, dx, dz);
+      store_pair(p, r, dx, dz);
+      if (!r.touching) continue;
+      fx[b] += r.fx;
+      fz[b] += r.fz;
+      torque[b] += r.torque_b;
+      fax -= r.fx;
+      faz -= r.fz;
+      ta += r.torque_a;
+      worst = std::max(worst, r.overlap_ratio);
+    }
+    fx[a] = fax;
+    fz[a] = faz;
+    torque[a] = ta;
+  }
+  return worst;
+}
+
+void DemEngine::report_overlap() const {
+  const Grains& g = state_.grains;
+  const NeighborList& nl = state_.neighbors;
+  std::size_t bad = 0;
+  double bad_ratio = 0.0;
+  for (std::size_t p = 0; p < nl.pair_count(); ++p) {
+    const std::uint32_t a = nl.first[p], b = nl.second[p];
+    const double r_sum = g.radius[a] + g.radius[b];
+    const double dx = periodic_difference(g.x[b] - g.x[a], setup_.length_x), dz = g.z[b] - g.z[a];
+    const double ratio = (r_sum - std::hypot(dx, dz)) / r_sum;
+    if (ratio > bad_ratio) bad_ratio = ratio, bad = p;
+  }
+  throw std::runtime_error(fmt::format(
+      "overlap exploded at step {}: grains {} and {} overlap by {:.3g} of r_a + r_b, above "
+      "max_overlap_ratio = {} (allowed range (0, 1)); reduce time_step (now {:.4g} s) or raise "
+      "normal_stiffness (now {:.4g} N/m)",
+      state_.step, nl.first[bad], nl.second[bad], bad_ratio, setup_.max_overlap_ratio, setup_.time_step,
+      setup_.law.kn));
 }
 
 void DemEngine::gather_forces() {
@@ -151,16 +319,16 @@ void DemEngine::gather_forces() {
   for_each_index(n, setup_.threads, [&](std::size_t i) {
     const double m = g.fixed[i] ? 0.0 : g.mass[i];
     double fx = m * gx, fz = m * gz, tq = 0.0;
-    for (std::uint32_t p = nl.row_start[i]; p < nl.row_start[i + 1]; ++p) {
-      fx -= pairs_.fx[p];
-      fz -= pairs_.fz[p];
-      tq += pair_torque_first_[p];
-    }
     for (std::uint32_t k = nl.column_start[i]; k < nl.column_start[i + 1]; ++k) {
       const std::uint32_t p = nl.column_pair[k];
       fx += pairs_.fx[p];
       fz += pairs_.fz[p];
       tq += pair_torque_second_[p];
+    }
+    for (std::uint32_t p = nl.row_start[i]; p < nl.row_start[i + 1]; ++p) {
+      fx -= pairs_.fx[p];
+      fz -= pairs_.fz[p];
+      tq += pair_torque_first_[p];
     }
     g.fx[i] = fx;
     g.fz[i] = fz;

@@ -45,12 +45,14 @@ struct DemState {
   std::vector<PlaneWall> walls;
   std::uint64_t step = 0;
   bool forces_current = false;  // grains.fx/fz/torque hold the forces of the current positions
+  Eigen::Vector2d fixed_impulse = Eigen::Vector2d::Zero();  // N s, time integral of the force on fixed grains
 
   double time(double dt) const { return static_cast<double>(step) * dt; }
   bool operator==(const DemState&) const = default;
 };
 
-/// Per-pair results of the last force evaluation (scratch, recomputed every step).
+/// Per-pair results of a force evaluation (scratch). On one thread they are recorded only on the last step of
+/// each advance() call (and at construction); on several threads every step.
 struct PairForces {
   std::vector<double> fx, fz;           // force on the pair's second grain, N
   std::vector<double> branch_x, branch_z;  // centre of second minus centre of first (minimum image), m
@@ -62,23 +64,32 @@ class DemEngine {
   /// Validates dt against the stability limit and evaluates the initial forces if needed.
   DemEngine(DemSetup setup, DemState state);
 
+  /// Takes `steps` velocity-Verlet steps; pair_forces() then holds the forces of the last one.
   void advance(std::uint64_t steps);
 
   const DemSetup& setup() const { return setup_; }
   const DemState& state() const { return state_; }
   const PairForces& pair_forces() const { return pairs_; }
   double time() const { return state_.time(setup_.time_step); }
+  /// Heap bytes held by the state and the per-pair scratch (capacities).
+  std::size_t memory_bytes() const;
+  /// Total force on the fixed grains at the last evaluation, N.
+  Eigen::Vector2d fixed_force() const;
 
  private:
-  void compute_forces(double spring_dt);
-  void compute_pair_forces(double spring_dt);
+  void compute_forces(double spring_dt, bool rebuild, bool record);
+  template <bool Scatter, bool Record>
+  double pair_loop(double spring_dt);
   void gather_forces();
+  void record_pair_forces();
+  [[noreturn]] void report_overlap() const;
   void compute_wall_forces(double spring_dt);
 
   DemSetup setup_;
   DemState state_;
   PairForces pairs_;
   std::vector<double> pair_torque_first_, pair_torque_second_;
+  std::vector<std::uint32_t> fixed_grains_;
 };
 
 /// Translational plus rotational kinetic energy of the mobile grains, J.

@@ -34,9 +34,7 @@ struct NeighborList {
 
 /// Periodic minimum-image difference along x.
 inline double periodic_difference(double dx, double length_x) {
-  if (dx > 0.5 * length_x) return dx - length_x;
-  if (dx < -0.5 * length_x) return dx + length_x;
-  return dx;
+  return dx > 0.5 * length_x ? dx - length_x : (dx < -0.5 * length_x ? dx + length_x : dx);
 }
 
 /// Rebuilds the list for the current positions, carrying the springs of pairs that persist.

@@ -27,7 +27,7 @@ struct PlaneWall {
   std::vector<double> spring;                          // per grain, m
   std::vector<WallContactRecord> contacts;             // contacts of the last force evaluation
   Eigen::Vector2d force = Eigen::Vector2d::Zero();     // N, total force on the wall, last evaluation
-  Eigen::Vector2d impulse = Eigen::Vector2d::Zero();   // N s, sum of force dt since construction
+  Eigen::Vector2d impulse = Eigen::Vector2d::Zero();   // N s, time integral of the force (trapezoid rule)
 
   bool operator==(const PlaneWall& o) const {
     return point == o.point && normal == o.normal && velocity == o.velocity && spring == o.spring &&

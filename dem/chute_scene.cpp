@@ -1,0 +1,294 @@
+#include "dem/chute_scene.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "calib/inertial_number.hpp"
+
+namespace wallforce::dem {
+
+namespace {
+
+void require(bool ok, const char* key, double value, const char* range) {
+  if (!ok) throw std::invalid_argument(fmt::format("chute: {} = {} must be in {}", key, value, range));
+}
+
+double slope_rad(const ChuteConfig& c) { return c.slope_deg * M_PI / 180.0; }
+
+double z_base(const ChuteConfig& c) { return 0.5 * c.material.diameter; }
+
+// Block means of several series over [first, end), then f(block means) per block, then mean and SE.
+template <class F>
+MeanWithError block_function(const std::vector<const std::vector<double>*>& series, std::size_t first,
+                             std::size_t blocks, F&& f) {
+  const std::size_t n = series.front()->size() - first;
+  const std::size_t per = n / blocks;
+  std::vector<double> values;
+  if (per == 0) return {};
+  for (std::size_t b = 0; b < blocks; ++b) {
+    std::vector<double> means;
+    for (const std::vector<double>* s : series) {
+      double sum = 0.0;
+      for (std::size_t k = 0; k < per; ++k) sum += (*s)[first + b * per + k];
+      means.push_back(sum / static_cast<double>(per));
+    }
+    values.push_back(f(means));
+  }
+  return block_average(values, blocks);
+}
+
+}  // namespace
+
+void chute_validate(const ChuteConfig& c) {
+  const GrainMaterial& m = c.material;
+  require(m.diameter > 0.0 && std::isfinite(m.diameter), "material.diameter [m]", m.diameter, "(0, inf)");
+  require(m.polydispersity >= 0.0 && m.polydispersity < 0.5, "material.polydispersity", m.polydispersity, "[0, 0.5)");
+  require(m.density > 0.0 && std::isfinite(m.density), "material.density [kg/m^3]", m.density, "(0, inf)");
+  make_contact_law(c.contact);  // names its own keys
+  require(c.slope_deg > 0.0 && c.slope_deg < 90.0, "slope_deg", c.slope_deg, "(0, 90)");
+  require(c.gravity > 0.0, "gravity [m/s^2]", c.gravity, "(0, inf)");
+  require(c.length_over_d >= 10.0, "length_over_d", c.length_over_d, "[10, inf)");
+  require(c.grain_count > 0 || c.depth_over_d > 0.0, "depth_over_d", c.depth_over_d, "(0, inf) when grain_count = 0");
+  require(c.skin_over_d > 0.0, "skin_over_d", c.skin_over_d, "(0, inf)");
+  require(c.threads >= 1, "threads", c.threads, "[1, inf)");
+  require(c.time_step > 0.0, "time_step [s]", c.time_step, "(0, stability limit]");
+  require(c.sample_interval >= c.time_step, "sample_interval [s]", c.sample_interval, "[time_step, inf)");
+  require(c.steady_window >= c.sample_interval, "steady_window [s]", c.steady_window, "[sample_interval, inf)");
+  require(c.steady_tolerance > 0.0, "steady_tolerance", c.steady_tolerance, "(0, inf)");
+  require(c.max_transient >= 0.0, "max_transient [s]", c.max_transient, "[0, inf)");
+  require(c.averaging_time >= c.sample_interval, "averaging_time [s]", c.averaging_time, "[sample_interval, inf)");
+  require(c.blocks >= 2, "blocks", static_cast<double>(c.blocks), "[2, inf)");
+  require(c.bin_width_over_d > 0.0, "bin_width_over_d", c.bin_width_over_d, "(0, inf)");
+}
+
+DemSetup chute_setup(const ChuteConfig& c) {
+  DemSetup s;
+  s.law = make_contact_law(c.contact);
+  s.time_step = c.time_step;
+  const double th = slope_rad(c);
+  s.gravity = Eigen::Vector2d(c.gravity * std::sin(th), -c.gravity * std::cos(th));
+  s.length_x = c.length_over_d * c.material.diameter;
+  s.skin = c.skin_over_d * c.material.diameter;
+  s.max_overlap_ratio = c.max_overlap_ratio;
+  s.shape = c.material.shape;
+  s.threads = c.threads;
+  return s;
+}
+
+ChuteCheckpoint chute_build(const ChuteConfig& c) {
+  chute_validate(c);
+  const GrainMaterial& mat = c.material;
+  const double d = mat.diameter, length = c.length_over_d * d;
+  SplitMix64 rng{c.seed};
+  ChuteCheckpoint cp;
+  cp.config = c;
+  cp.base_grains = rough_base_build(cp.dem.grains, length, mat, rng);
+  const double p = mat.polydispersity;
+  cp.flowing_grains = c.grain_count > 0
+                          ? c.grain_count
+                          : static_cast<std::uint64_t>(std::llround(c.depth_over_d * c.length_over_d * 0.8 /
+                                                                    (0.25 * M_PI * (1.0 + p * p / 3.0))));
+  const double pitch = 1.05 * d * (1.0 + p);
+  const auto columns = static_cast<std::uint64_t>(length / pitch);
+  const double dx = length / static_cast<double>(columns);
+  const double kick = 0.1 * std::sqrt(c.gravity * d);
+  for (std::uint64_t k = 0; k < cp.flowing_grains; ++k) {
+    const double di = draw_diameter(rng, d, p);
+    const double m = grain_mass(di, mat.density, mat.shape);
+    const std::size_t i = cp.dem.grains.add((static_cast<double>(k % columns) + 0.5) * dx,
+                                            1.2 * d + static_cast<double>(k / columns) * pitch, 0.5 * di, m,
+                                            grain_inertia(m, di, mat.shape), false);
+    cp.dem.grains.vx[i] = kick * (2.0 * rng.uniform() - 1.0);
+    cp.dem.grains.vz[i] = kick * (2.0 * rng.uniform() - 1.0);
+  }
+  const double top = 1.2 * d + static_cast<double>(cp.flowing_grains / columns + 1) * pitch;
+  cp.grid.z_min = -d;
+  cp.grid.bin_width = c.bin_width_over_d * d;
+  cp.grid.bins = static_cast<std::size_t>(std::ceil((top + 5.0 * d - cp.grid.z_min) / cp.grid.bin_width));
+  cp.grid.length_x = length;
+  cp.grid.thickness = out_of_plane_thickness(d, mat.shape);
+  return cp;
+}
+
+ChuteRunner::ChuteRunner(ChuteCheckpoint cp)
+    : config_(cp.config),
+      engine_(chute_setup(cp.config), std::move(cp.dem)),
+      progress_(std::move(cp.progress)),
+      grid_(cp.grid),
+      flowing_(cp.flowing_grains),
+      base_(cp.base_grains) {
+  chute_validate(config_);
+  steps_per_sample_ = std::max<std::uint64_t>(1, std::llround(config_.sample_interval / config_.time_step));
+}
+
+void ChuteRunner::run(std::uint64_t max_steps, const ChuteProgressCallback& callback) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  std::uint64_t done = 0;
+  while (!finished() && (max_steps == 0 || done < max_steps)) {
+    // Samples fall on multiples of steps_per_sample_, wherever a previous call stopped.
+    const std::uint64_t to_sample = steps_per_sample_ - engine_.state().step % steps_per_sample_;
+    const std::uint64_t n = max_steps == 0 ? to_sample : std::min(to_sample, max_steps - done);
+    engine_.advance(n);
+    done += n;
+    if (engine_.state().step % steps_per_sample_ != 0) break;
+    sample();
+    const double seconds = std::chrono::duration<double>(clock::now() - t0).count();
+    speed_ = seconds > 0.0 ? static_cast<double>(done) * static_cast<double>(engine_.state().grains.size()) / seconds
+                           : 0.0;
+    if (callback) {
+      const double t = engine_.time();
+      const double fraction = progress_.phase == ChutePhase::transient
+                                  ? t / (config_.max_transient + config_.averaging_time)
+                              : progress_.phase == ChutePhase::averaging
+                                  ? t / (progress_.steady_time + config_.averaging_time)
+                                  : 1.0;
+      callback(std::min(1.0, fraction), speed_);
+    }
+  }
+}
+
+void ChuteRunner::sample() {
+  const Grains& g = engine_.state().grains;
+  const double t = engine_.time();
+  const double area_norm = grid_.length_x * grid_.thickness;
+  ChuteTimeSeries& s = progress_.series;
+  const double interval = s.time.empty() ? t : t - s.time.back();
+  const Eigen::Vector2d impulse = engine_.state().fixed_impulse - progress_.impulse_at_last_sample;
+  progress_.impulse_at_last_sample = engine_.state().fixed_impulse;
+
+  double mass = 0.0, momentum = 0.0;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    if (g.fixed[i]) continue;
+    mass += g.mass[i];
+    momentum += g.mass[i] * g.vx[i];
+  }
+  const std::vector<double> phi = phi_2d_instant(grid_, g);
+  const double h = flow_depth(phi, grid_, z_base(config_));
+  double phi_sum = 0.0;
+  int phi_bins = 0;
+  for (std::size_t b = 0; b < grid_.bins; ++b) {
+    const double zc = grid_.z_min + (b + 0.5) * grid_.bin_width - z_base(config_);
+    if (zc >= 0.25 * h && zc <= 0.75 * h) phi_sum += phi[b], ++phi_bins;
+  }
+  const double phi3 = config_.material.shape == GrainShape::sphere ? 2.0 / 3.0 : 1.0;
+  const double ke = kinetic_energy(g) / static_cast<double>(flowing_);
+  s.time.push_back(t);
+  s.kinetic_energy.push_back(ke);
+  s.mean_velocity.push_back(mass > 0.0 ? momentum / mass : 0.0);
+  s.flow_depth.push_back(h);
+  s.phi_3d_bulk.push_back(phi_bins > 0 ? phi3 * phi_sum / phi_bins : 0.0);
+  s.basal_shear.push_back(interval > 0.0 ? impulse.x() / interval / area_norm : 0.0);
+  s.basal_normal.push_back(interval > 0.0 ? -impulse.y() / interval / area_norm : 0.0);
+  s.contact_count.push_back(static_cast<double>(contact_count(engine_)));
+
+  if (progress_.phase == ChutePhase::transient) {
+    progress_.window_sum += ke;
+    ++progress_.window_samples;
+    const auto per_window = static_cast<std::uint64_t>(std::llround(config_.steady_window / config_.sample_interval));
+    if (progress_.window_samples >= per_window) {
+      progress_.window_means.push_back(progress_.window_sum / static_cast<double>(progress_.window_samples));
+      progress_.window_sum = 0.0;
+      progress_.window_samples = 0;
+      // Arrest: a per-grain kinetic energy below that of a speed 1e-3 sqrt(g d).
+      const double m_mean = grain_mass(config_.material.diameter, config_.material.density, config_.material.shape);
+      const double arrest = 0.5 * m_mean * 1e-6 * config_.gravity * config_.material.diameter;
+      const SteadyVerdict v = steady_verdict(progress_.window_means, config_.steady_tolerance, arrest);
+      const bool give_up = t >= config_.max_transient;
+      if (v != SteadyVerdict::not_yet || give_up) {
+        double h_sum = 0.0;
+        for (std::uint64_t k = s.flow_depth.size() - per_window; k < s.flow_depth.size(); ++k) h_sum += s.flow_depth[k];
+        progress_.bulk_band_depth = h_sum / static_cast<double>(per_window);
+        progress_.steady_reached = v != SteadyVerdict::not_yet;
+        progress_.arrested = v == SteadyVerdict::arrested;
+        progress_.steady_time = t;
+        progress_.phase = ChutePhase::averaging;
+        progress_.averaging_first_sample = s.time.size();
+      }
+    }
+    return;
+  }
+  if (progress_.phase == ChutePhase::averaging) {
+    profile_accumulate(progress_.profile_sums, grid_, g, engine_.state().neighbors, engine_.pair_forces());
+    ProfileSums one;
+    profile_accumulate(one, grid_, g, engine_.state().neighbors, engine_.pair_forces());
+    // Momentum flux across the bulk levels: contact part plus the full kinetic flux sum m v_x v_z (the mean
+    // v_z vanishes in steady uniform flow, so no mean needs subtracting sample by sample).
+    const double volume = grid_.length_x * grid_.bin_width * grid_.thickness;
+    double tau = 0.0, sigma = 0.0;
+    for (std::size_t b = 0; b < grid_.bins; ++b) {
+      const double zc = grid_.z_min + (b + 0.5) * grid_.bin_width - z_base(config_);
+      if (zc < 0.25 * progress_.bulk_band_depth || zc > 0.75 * progress_.bulk_band_depth) continue;
+      tau -= (one.fr_xz[b] + one.mvv_xz[b]) / volume;
+      sigma += (one.fr_zz[b] + one.mvv_zz[b]) / volume;
+    }
+    s.bulk_shear.push_back(tau);
+    s.bulk_normal.push_back(sigma);
+    if (t >= progress_.steady_time + config_.averaging_time - 0.5 * config_.time_step)
+      progress_.phase = ChutePhase::finished;
+  }
+}
+
+ChuteCheckpoint ChuteRunner::checkpoint() const {
+  ChuteCheckpoint cp;
+  cp.config = config_;
+  cp.dem = engine_.state();
+  cp.progress = progress_;
+  cp.grid = grid_;
+  cp.flowing_grains = flowing_;
+  cp.base_grains = base_;
+  return cp;
+}
+
+ChuteResult ChuteRunner::result() const {
+  ChuteResult r;
+  const ChuteConfig& c = config_;
+  r.finished = finished();
+  r.steady_reached = progress_.steady_reached;
+  r.arrested = progress_.arrested;
+  r.steady_time = progress_.steady_time;
+  r.flowing_grains = flowing_;
+  r.base_grains = base_;
+  const DemSetup& setup = engine_.setup();
+  const double d = c.material.diameter;
+  const double m = grain_mass(d, c.material.density, c.material.shape);
+  r.collision_time = collision_figures(setup.law, 0.5 * m).collision_time;
+  r.collision_time_over_dt = r.collision_time / c.time_step;
+  const Grains& g = engine_.state().grains;
+  r.time_step_limit = stable_time_step(setup.law, *std::min_element(g.mass.begin(), g.mass.end()),
+                                       *std::min_element(g.radius.begin(), g.radius.end()), c.material.shape);
+  r.series = progress_.series;
+  r.particle_steps_per_second = speed_;
+  if (progress_.phase == ChutePhase::transient) return r;
+
+  const ChuteTimeSeries& s = progress_.series;
+  const std::size_t first = progress_.averaging_first_sample;
+  if (s.time.size() > first) r.averaging_time = s.time.back() - progress_.steady_time;
+  const std::size_t blocks = c.blocks;
+  auto one = [&](const std::vector<double>& v) { return block_function({&v}, first, blocks, [](auto& b) { return b[0]; }); };
+  r.flow_depth = one(s.flow_depth);
+  r.mean_velocity = one(s.mean_velocity);
+  r.basal_shear = one(s.basal_shear);
+  r.basal_normal = one(s.basal_normal);
+  r.phi_3d_bulk = one(s.phi_3d_bulk);
+  r.kinetic_energy = one(s.kinetic_energy);
+  r.contact_count = one(s.contact_count);
+  r.basal_friction = block_function({&s.basal_shear, &s.basal_normal}, first, blocks,
+                                    [](auto& b) { return b[1] != 0.0 ? b[0] / b[1] : 0.0; });
+  const double g_cos = c.gravity * std::cos(slope_rad(c));
+  const calib::InertialNumberDefinition eq1{};
+  r.inertial_number = block_function({&s.mean_velocity, &s.flow_depth}, first, blocks, [&](auto& b) {
+    return b[1] > 0.0 ? calib::inertial_number(b[0], b[1], d, g_cos, eq1) : 0.0;
+  });
+
+  r.profiles = profile_finish(progress_.profile_sums, grid_, c.material.shape);
+  r.bulk_stress_ratio = block_function({&s.bulk_shear, &s.bulk_normal}, 0, blocks,
+                                       [](auto& b) { return b[1] != 0.0 ? b[0] / b[1] : 0.0; });
+  return r;
+}
+
+}  // namespace wallforce::dem

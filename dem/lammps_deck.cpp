@@ -1,0 +1,73 @@
+#include "dem/lammps_deck.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace wallforce::dem {
+
+LammpsDeck lammps_deck(const DemSetup& setup, const DemState& state, std::uint64_t steps, double mean_mass,
+                       const std::string& data_file_name) {
+  if (!state.walls.empty()) throw std::invalid_argument("lammps_deck: plane walls are not exported yet");
+  const Grains& g = state.grains;
+  const std::size_t n = g.size();
+  if (n == 0) throw std::invalid_argument("lammps_deck: no grains");
+  const double r_max = *std::max_element(g.radius.begin(), g.radius.end());
+  const double z_lo = *std::min_element(g.z.begin(), g.z.end()) - 2.0 * r_max;
+  const double z_hi = *std::max_element(g.z.begin(), g.z.end()) + 2.0 * r_max;
+  LammpsDeck deck;
+  std::string& d = deck.data;
+  d += "LAMMPS data file written by wallforce dem\n\n";
+  d += fmt::format("{} atoms\n2 atom types\n\n", n);
+  d += fmt::format("0 {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n{:.17g} {:.17g} zlo zhi\n\n", setup.length_x, z_lo,
+                   z_hi, -r_max, r_max);
+  d += "Atoms # sphere\n\n";
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = g.radius[i];
+    const double density = g.mass[i] / (4.0 / 3.0 * M_PI * r * r * r);
+    d += fmt::format("{} {} {:.17g} {:.17g} {:.17g} {:.17g} 0\n", i + 1, g.fixed[i] ? 2 : 1, 2.0 * r, density,
+                     g.x[i], g.z[i]);
+  }
+  d += "\nVelocities\n\n";
+  for (std::size_t i = 0; i < n; ++i)
+    d += fmt::format("{} {:.17g} {:.17g} 0 0 0 {:.17g}\n", i + 1, g.vx[i], g.vz[i], g.omega[i]);
+
+  const ContactLaw& law = setup.law;
+  const double gamma_n = 2.0 * law.zeta * std::sqrt(law.kn / (0.5 * mean_mass));
+  const double g_norm = setup.gravity.norm();
+  std::string& in = deck.input;
+  in += "# wallforce dem: periodic chute exported for LAMMPS (see dem/lammps_deck.hpp)\n";
+  in += "units si\ndimension 2\natom_style sphere\natom_modify map array\nboundary p fm p\n";
+  in += "comm_modify vel yes\n";
+  in += fmt::format("read_data {}\n", data_file_name);
+  in += "group mobile type 1\ngroup base type 2\n";
+  in += fmt::format("pair_style gran/hooke/history {:.17g} {:.17g} {:.17g} 0 {:.17g} 0 limit_damping\n", law.kn,
+                    law.kt, gamma_n, law.mu);
+  in += "pair_coeff * *\n";
+  in += fmt::format("neighbor {:.17g} bin\n", setup.skin);
+  in += "neigh_modify delay 0 every 1 check yes exclude type 2 2\n";
+  in += fmt::format("timestep {:.17g}\n", setup.time_step);
+  in += fmt::format("fix integrate mobile nve/sphere{}\n", setup.shape == GrainShape::disk ? " disc" : "");
+  in += "fix plane all enforce2d\n";
+  if (g_norm > 0.0)
+    in += fmt::format("fix weight mobile gravity {:.17g} vector {:.17g} {:.17g} 0\n", g_norm,
+                      setup.gravity.x() / g_norm, setup.gravity.y() / g_norm);
+  in += "thermo 1000\n";
+  in += fmt::format("run {}\n", steps);
+  return deck;
+}
+
+double lammps_loop_time(const std::string& log) {
+  const std::string key = "Loop time of ";
+  const std::size_t at = log.rfind(key);
+  if (at == std::string::npos) return -1.0;
+  try {
+    return std::stod(log.substr(at + key.size()));
+  } catch (const std::exception&) {
+    return -1.0;
+  }
+}
+
+}  // namespace wallforce::dem
