@@ -8,6 +8,7 @@ add_executable(shallow_tests
   test_similarity.cpp
   test_uniform_flow.cpp
   test_obstacle.cpp
+  test_hard_cases.cpp
 )
 target_link_libraries(shallow_tests PRIVATE wallforce_shallow GTest::gtest_main)
 gtest_discover_tests(shallow_tests TEST_FILTER "-*Long*" PROPERTIES LABELS shallow)
