@@ -2,9 +2,10 @@ add_library(wallforce_shallow
   solver.cpp
   steady_profile_cvode.cpp
   wall_force.cpp
+  imex_arkode.cpp
 )
 target_include_directories(wallforce_shallow PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wallforce_shallow
   PUBLIC wallforce_calib
-  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+  PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::sunlinsolspgmr_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared)

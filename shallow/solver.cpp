@@ -162,15 +162,16 @@ Solver::Rhs Solver::evaluate(double* h, double* q, double* dh, double* dq) {
   return kernel_(*this, h, q, dh, dq);
 }
 
-void Solver::hyperbolic_rhs(const std::vector<double>& h, const std::vector<double>& q, std::vector<double>& dh,
-                            std::vector<double>& dq) {
+double Solver::hyperbolic_rhs(const std::vector<double>& h, const std::vector<double>& q, std::vector<double>& dh,
+                              std::vector<double>& dq) {
   constexpr std::size_t G = Grid::ghost;
   const std::size_t n = cfg_.grid.n;
   std::copy(h.begin(), h.end(), Us_.h.begin() + G);
   std::copy(q.begin(), q.end(), Us_.q.begin() + G);
-  evaluate(Us_.h.data(), Us_.q.data(), dU_.h.data(), dU_.q.data());
+  const Rhs r = evaluate(Us_.h.data(), Us_.q.data(), dU_.h.data(), dU_.q.data());
   dh.assign(dU_.h.begin() + G, dU_.h.begin() + G + n);
   dq.assign(dU_.q.begin() + G, dU_.q.begin() + G + n);
+  return r.max_speed;
 }
 
 void Solver::mark_rest_interfaces() {

@@ -119,8 +119,9 @@ class Solver {
   double mass_error_max() const { return mass_error_max_; }
   std::size_t cell_stage_updates() const { return cell_stage_updates_; }
 
-  /// Semi-discrete right-hand side L(U) of the hyperbolic part on the interior (tests, IMEX adapter).
-  void hyperbolic_rhs(const std::vector<double>& h, const std::vector<double>& q, std::vector<double>& dh,
+  /// Semi-discrete right-hand side L(U) of the hyperbolic part on the interior (tests, IMEX adapter);
+  /// returns the largest signal speed met (m/s).
+  double hyperbolic_rhs(const std::vector<double>& h, const std::vector<double>& q, std::vector<double>& dh,
                       std::vector<double>& dq);
 
  private:

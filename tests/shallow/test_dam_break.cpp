@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "analytic_solutions.hpp"
+#include "shallow/reference_solutions.hpp"
 #include "shallow/solver.hpp"
 
 using namespace wallforce::shallow;

@@ -1,5 +1,5 @@
 #pragma once
-// Reference solutions used by the verification tests (formulas and sources cited per function).
+// Exact reference solutions for verification (tests, work-precision benchmark); sources per function.
 #include <algorithm>
 #include <cmath>
 
@@ -24,11 +24,11 @@ inline HU ritter(double x, double t, double x0, double h0, double kg) {
   return {(2.0 * c0 - xi) * (2.0 * c0 - xi) / (9.0 * kg), 2.0 * (xi + c0) / 3.0};
 }
 
-/// Mangeney, Heinrich & Roche, Pure Appl. Geophys. 157 (2000), Eqs. (16)-(17): dam break of an infinite
+/// Mangeney, Heinrich & Roche, Pure Appl. Geophys. 157, 1081 (2000): dam break of an infinite
 /// reservoir on a plane inclined at theta with Coulomb friction tan(delta) < tan(theta). In the frame
 /// moving with the constant acceleration m = g cos(theta) (tan(theta) - tan(delta)) the flow is
 /// Ritter's:  h = (2 c0 t - (x - x0) + m t^2 / 2)^2 / (9 g' t^2),
-///            u = 2/3 ((x - x0)/t + c0 - m t / 2) + m t ... written below through the moving frame.
+///            u = 2/3 ((x - x0 - m t^2/2)/t + c0) + m t   (Ritter velocity in the moving frame plus m t)
 inline HU mangeney(double x, double t, double x0, double h0, double kg, double m) {
   const double shift = 0.5 * m * t * t;
   HU r = ritter(x - shift, t, x0, h0, kg);
