@@ -9,3 +9,7 @@ target_link_libraries(wallforce_shallow
   PUBLIC wallforce_calib
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::sunlinsolspgmr_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared)
+
+# Throughput / work-precision figures (plain timers; prints markdown). Not a test.
+add_executable(shallow_benchmark bench/shallow_benchmark.cpp)
+target_link_libraries(shallow_benchmark PRIVATE wallforce_shallow)

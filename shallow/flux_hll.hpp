@@ -19,14 +19,14 @@ template <class WaveSpeedEstimate = wave_speeds_davis>
 inline FluxResult flux_hll(const PointState& left, const PointState& right, const FluxParams& p,
                            WaveSpeedEstimate estimate = {}) {
   const PointState L = desingularise(left, p), R = desingularise(right, p);
-  const WaveSpeeds s = estimate(L, R, p);
+  const FluxResult fl = flux_physical(L, p), fr = flux_physical(R, p);
+  const WaveSpeeds s = estimate(L, R, fl, fr, p);
   FluxResult f;
   if (s.s_left >= 0.0) {
-    f = flux_physical(L, p);
+    f = fl;
   } else if (s.s_right <= 0.0) {
-    f = flux_physical(R, p);
+    f = fr;
   } else {
-    const FluxResult fl = flux_physical(L, p), fr = flux_physical(R, p);
     const double inv = 1.0 / (s.s_right - s.s_left);
     f.mass = (s.s_right * fl.mass - s.s_left * fr.mass + s.s_left * s.s_right * (R.h - L.h)) * inv;
     f.momentum =

@@ -11,14 +11,15 @@ namespace wallforce::shallow {
 
 inline FluxResult flux_hllc(const PointState& left, const PointState& right, const FluxParams& p) {
   const PointState L = desingularise(left, p), R = desingularise(right, p);
-  const WaveSpeeds s = wave_speeds_davis{}(L, R, p);
+  const FluxResult fl = flux_physical(L, p), fr = flux_physical(R, p);
+  const WaveSpeeds s = wave_speeds_davis{}(L, R, fl, fr, p);
   FluxResult f;
   const double uL = velocity(L, p), uR = velocity(R, p);
   const double den = R.h * (uR - s.s_right) - L.h * (uL - s.s_left);
   if (s.s_left >= 0.0) {
-    f = flux_physical(L, p);
+    f = fl;
   } else if (s.s_right <= 0.0) {
-    f = flux_physical(R, p);
+    f = fr;
   } else if (den == 0.0) {
     // both sides dry: nothing to transport
     f = {};
@@ -28,7 +29,7 @@ inline FluxResult flux_hllc(const PointState& left, const PointState& right, con
     const PointState& K = use_left ? L : R;
     const double sK = use_left ? s.s_left : s.s_right;
     const double uK = use_left ? uL : uR;
-    const FluxResult fK = flux_physical(K, p);
+    const FluxResult& fK = use_left ? fl : fr;
     const double h_star = K.h * (sK - uK) / (sK - s_star);
     f.mass = fK.mass + sK * (h_star - K.h);
     f.momentum = fK.momentum + sK * (h_star * s_star - K.q);

@@ -27,7 +27,8 @@ inline double velocity(const PointState& U, const FluxParams& p) {
   return U.h > p.h_dry ? U.q / U.h : 0.0;
 }
 
-inline FluxResult flux_physical(const PointState& U, const FluxParams& p) {
+// always_inline: called several times per interface in the hot loop; an out-of-line call cost 25 %.
+[[gnu::always_inline]] inline FluxResult flux_physical(const PointState& U, const FluxParams& p) {
   const double u = velocity(U, p);
   FluxResult f;
   f.mass = U.h > p.h_dry ? U.q : 0.0;

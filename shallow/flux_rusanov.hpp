@@ -11,9 +11,9 @@ namespace wallforce::shallow {
 
 inline FluxResult flux_rusanov(const PointState& left, const PointState& right, const FluxParams& p) {
   const PointState L = desingularise(left, p), R = desingularise(right, p);
-  const WaveSpeeds s = wave_speeds_davis{}(L, R, p);
-  const double a = std::max(std::abs(s.s_left), std::abs(s.s_right));
   const FluxResult fl = flux_physical(L, p), fr = flux_physical(R, p);
+  const WaveSpeeds s = wave_speeds_davis{}(L, R, fl, fr, p);
+  const double a = std::max(std::abs(s.s_left), std::abs(s.s_right));
   FluxResult f;
   f.mass = 0.5 * (fl.mass + fr.mass) - 0.5 * a * (R.h - L.h);
   f.momentum = 0.5 * (fl.momentum + fr.momentum) - 0.5 * a * (R.q - L.q);

@@ -25,6 +25,7 @@ enum class FrictionKind { none, coulomb, mu_i_law, mu_i_table };
 /// mu(I) on a uniform grid I_k = k dI, k = 0..n-1; held constant beyond the last point.
 struct FrictionTable {
   double dI = 0.0;
+  double inv_dI = 0.0;  // 1 / dI
   std::vector<double> mu;
 
   /// Resample a calibrated curve given at increasing points (I_data, mu_data) onto n uniform points
@@ -37,6 +38,7 @@ struct FrictionTable {
       if (!(I_data[i] > I_data[i - 1])) throw std::invalid_argument("FrictionTable: I must increase");
     FrictionTable t;
     t.dI = I_data.back() / static_cast<double>(n - 1);
+    t.inv_dI = 1.0 / t.dI;
     t.mu.resize(n);
     std::size_t seg = 0;
     for (std::size_t k = 0; k < n; ++k) {
@@ -52,7 +54,9 @@ struct FrictionTable {
   /// Tabulate a law on [0, I_max].
   static FrictionTable from_law(const calib::RheologyLaw& law, double I_max, std::size_t n = 1025) {
     FrictionTable t;
+    if (!(I_max > 0.0) || n < 2) throw std::invalid_argument("FrictionTable: need I_max > 0 and n >= 2");
     t.dI = I_max / static_cast<double>(n - 1);
+    t.inv_dI = 1.0 / t.dI;
     t.mu.resize(n);
     for (std::size_t k = 0; k < n; ++k) t.mu[k] = calib::friction_mu(static_cast<double>(k) * t.dI, law);
     return t;
@@ -61,17 +65,17 @@ struct FrictionTable {
   double I_max() const { return dI * static_cast<double>(mu.size() - 1); }
 
   double value(double I) const {
-    const double s = I / dI;
+    const double s = I * inv_dI;
     if (!(s < static_cast<double>(mu.size() - 1))) return mu.back();
     const auto k = static_cast<std::size_t>(s);
     const double w = s - static_cast<double>(k);
     return mu[k] + w * (mu[k + 1] - mu[k]);
   }
   double derivative(double I) const {
-    const double s = I / dI;
+    const double s = I * inv_dI;
     if (!(s < static_cast<double>(mu.size() - 1))) return 0.0;
     const auto k = static_cast<std::size_t>(s);
-    return (mu[k + 1] - mu[k]) / dI;
+    return (mu[k + 1] - mu[k]) * inv_dI;
   }
 };
 

@@ -27,6 +27,7 @@ struct FrictionStepParams {
   double h_dry = 1e-6;
   double h_thin = 0.0;
   double inertial_factor = 0.0;  // c d / sqrt(g'): I = inertial_factor * |u| / h^{3/2}
+  double mu_static = 0.0;        // mu(I = 0)
 };
 
 inline FrictionStepParams friction_step_params(const ModelParams& mp, const FrictionModel& fm) {
@@ -36,17 +37,39 @@ inline FrictionStepParams friction_step_params(const ModelParams& mp, const Fric
   p.h_dry = mp.h_dry;
   p.h_thin = mp.h_thin;
   p.inertial_factor = calib::inertial_number_factor(fm.inertial) * fm.grain_diameter / std::sqrt(p.g_cos);
+  p.mu_static = friction_mu_static(fm);
   return p;
 }
 
-/// Speed s = |v| solving s + half mu(I(s)) = w_abs (w_abs > half mu(0)).
+/// Speed s = |v| solving s + half mu(I(s)) = w_abs (w_abs > half mu(0)); mu_guess: mu near the root.
 template <FrictionKind K>
-inline double source_friction_solve(double w_abs, double half, double to_I, const FrictionModel& m) {
+inline double source_friction_solve(double w_abs, double half, double to_I, double mu_guess, const FrictionModel& m) {
   if constexpr (K == FrictionKind::coulomb) {
     return w_abs - half * m.mu_coulomb;
+  } else if constexpr (K == FrictionKind::mu_i_table) {
+    // mu is piecewise linear in I and I linear in v: solve exactly on the segment that holds the root,
+    // found by walking from the explicit guess (f is monotone, so the walk goes one way).
+    const FrictionTable& t = m.table;
+    const double I_end = std::min(m.I_cap, t.I_max());
+    const double mu_end = t.value(I_end);
+    const std::size_t last = static_cast<std::size_t>(I_end * t.inv_dI);  // segment holding I_end
+    const double v_sat = w_abs - half * mu_end;  // root if it lies where mu is held constant
+    if (to_I * v_sat >= I_end) return v_sat;
+    const double guess = to_I * std::max(w_abs - half * mu_guess, 0.0);
+    std::size_t k = std::min(static_cast<std::size_t>(guess * t.inv_dI), last);
+    for (std::size_t it = 0; it <= t.mu.size(); ++it) {
+      const double slope = (t.mu[k + 1] - t.mu[k]) * t.inv_dI;
+      const double I_k = static_cast<double>(k) * t.dI;
+      const double v = (w_abs - half * (t.mu[k] - I_k * slope)) / (1.0 + half * to_I * slope);
+      const double I = to_I * v;
+      if (I < I_k && k > 0) { --k; continue; }
+      if (I > I_k + t.dI && k < last) { ++k; continue; }
+      return std::clamp(v, 0.0, w_abs);
+    }
+    return std::max(v_sat, 0.0);  // not reached: the walk visits each segment at most once
   } else {
     double lo = 0.0, hi = w_abs;  // f(lo) < 0 < f(hi)
-    double v = std::max(w_abs - half * friction_mu_of<K>(to_I * w_abs, m), 0.0);
+    double v = std::max(w_abs - half * mu_guess, 0.0);
     for (int it = 0; it < 60; ++it) {
       const double I = to_I * v;
       const double f = v + half * friction_mu_of<K>(I, m) - w_abs;
@@ -72,19 +95,19 @@ inline double source_friction_velocity(double u, double h, double dt, const Fric
     return u + 2.0 * half * p.tan_theta;
   } else {
     const double to_I = p.inertial_factor / (h * std::sqrt(h));
-    const double mu0 = friction_mu_of<K>(0.0, m);
-    double w;
+    const double mu0 = p.mu_static;
+    double w, mu_u = mu0;
     if (u == 0.0) {
       // At rest the friction is set-valued: it holds while |tan(theta)| <= mu(0); otherwise it acts
       // against the gravity that starts the motion (which makes the Coulomb start exact).
       if (std::abs(p.tan_theta) <= mu0) return 0.0;
       w = 2.0 * half * p.tan_theta - half * std::copysign(mu0, p.tan_theta);
     } else {
-      const double mu_u = friction_mu_of<K>(to_I * std::abs(u), m);
+      mu_u = friction_mu_of<K>(to_I * std::abs(u), m);
       w = u + 2.0 * half * p.tan_theta - half * std::copysign(mu_u, u);
     }
     if (std::abs(w) <= half * mu0) return 0.0;
-    return std::copysign(source_friction_solve<K>(std::abs(w), half, to_I, m), w);
+    return std::copysign(source_friction_solve<K>(std::abs(w), half, to_I, mu_u, m), w);
   }
 }
 

@@ -22,41 +22,46 @@ struct WaveSpeeds {
 namespace detail {
 inline bool dry(const PointState& U, const FluxParams& p) { return !(U.h > p.h_dry); }
 
-/// Speeds when at least one side is dry; returns false if both sides are wet.
-inline bool dry_front_speeds(const PointState& L, const PointState& R, const FluxParams& p, WaveSpeeds& s) {
+/// Speeds when at least one side is dry; returns false if both sides are wet. fl, fr: physical fluxes
+/// (with their eigenvalues) of L and R.
+inline bool dry_front_speeds(const PointState& L, const PointState& R, const FluxResult& fl, const FluxResult& fr,
+                             const FluxParams& p, WaveSpeeds& s) {
   const bool dl = dry(L, p), dr = dry(R, p);
   if (!dl && !dr) return false;
-  if (dl && dr) {
-    s = {0.0, 0.0};
-  } else if (dr) {
-    const FluxResult fl = flux_physical(L, p);
-    s = {fl.s_left, fl.s_right + celerity(L.h, p)};
-  } else {
-    const FluxResult fr = flux_physical(R, p);
-    s = {fr.s_left - celerity(R.h, p), fr.s_right};
-  }
+  if (dl && dr) s = {0.0, 0.0};
+  else if (dr) s = {fl.s_left, fl.s_right + celerity(L.h, p)};
+  else s = {fr.s_left - celerity(R.h, p), fr.s_right};
   return true;
 }
 }  // namespace detail
 
+// Estimates take the physical fluxes of L and R (which carry their eigenvalues) so that a flux that
+// needs both does not evaluate them twice.
 struct wave_speeds_davis {
-  WaveSpeeds operator()(const PointState& L, const PointState& R, const FluxParams& p) const {
+  WaveSpeeds operator()(const PointState& L, const PointState& R, const FluxResult& fl, const FluxResult& fr,
+                        const FluxParams& p) const {
     WaveSpeeds s;
-    if (detail::dry_front_speeds(L, R, p, s)) return s;
-    const FluxResult fl = flux_physical(L, p), fr = flux_physical(R, p);
+    if (detail::dry_front_speeds(L, R, fl, fr, p, s)) return s;
     return {std::min(fl.s_left, fr.s_left), std::max(fl.s_right, fr.s_right)};
+  }
+  WaveSpeeds operator()(const PointState& L, const PointState& R, const FluxParams& p) const {
+    return (*this)(L, R, flux_physical(L, p), flux_physical(R, p), p);
   }
 };
 
 struct wave_speeds_einfeldt {
-  WaveSpeeds operator()(const PointState& L, const PointState& R, const FluxParams& p) const {
+  WaveSpeeds operator()(const PointState& L, const PointState& R, const FluxResult& fl, const FluxResult& fr,
+                        const FluxParams& p) const {
     WaveSpeeds s;
-    if (detail::dry_front_speeds(L, R, p, s)) return s;
+    if (detail::dry_front_speeds(L, R, fl, fr, p, s)) return s;
     const double sl = std::sqrt(L.h), sr = std::sqrt(R.h);
     const double u_avg = (sl * velocity(L, p) + sr * velocity(R, p)) / (sl + sr);
     const PointState avg{0.5 * (L.h + R.h), 0.5 * (L.h + R.h) * u_avg};
-    const FluxResult fl = flux_physical(L, p), fr = flux_physical(R, p), fa = flux_physical(avg, p);
+    const FluxResult fa = flux_physical(avg, p);
     return {std::min(fl.s_left, fa.s_left), std::max(fr.s_right, fa.s_right)};
+  }
+  WaveSpeeds operator()(const PointState& L, const PointState& R, const FluxParams& p) const {
+    return (*this)(L, R, flux_physical(L, p), flux_physical(R, p), p);
   }
 };
 

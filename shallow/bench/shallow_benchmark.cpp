@@ -1,0 +1,287 @@
+// Throughput and work-precision figures of the shallow solver; prints markdown tables (docs/shallow.md).
+//   shallow_benchmark [--quick]
+// Throughput: cell-stage updates per second on one core (periodic granular flow, 20000 cells).
+// Work-precision: L1 depth error against CPU time over a refinement ladder, per scheme variant, on
+//   A  the Mangeney et al. (2000) inclined Coulomb dam break (exact solution; kinks and a dry front),
+//   B  a smooth perturbed steady-uniform mu*(I) flow on a periodic incline (self-reference: the finest
+//      grid of the most accurate variant, averaged onto each grid).
+// Steady path: CVODE backwater profile against the FV run to steady state over the dead zone.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <ctime>
+#include <string>
+#include <vector>
+
+#include "calib/rheology_law.hpp"
+#include "shallow/imex_arkode.hpp"
+#include "shallow/reference_solutions.hpp"
+#include "shallow/solver.hpp"
+#include "shallow/steady_profile_cvode.hpp"
+#include "shallow/wall_force.hpp"
+
+using namespace wallforce::shallow;
+namespace calib = wallforce::calib;
+
+namespace {
+constexpr double deg = M_PI / 180.0;
+
+const char* name(FluxKind f) {
+  switch (f) {
+    case FluxKind::hll: return "HLL";
+    case FluxKind::hll_einfeldt: return "HLL-Einfeldt";
+    case FluxKind::hllc: return "HLLC";
+    case FluxKind::rusanov: return "Rusanov";
+  }
+  return "?";
+}
+const char* name(Limiter l) {
+  switch (l) {
+    case Limiter::first_order: return "first-order";
+    case Limiter::minmod: return "minmod";
+    case Limiter::van_leer: return "van Leer";
+    case Limiter::mc: return "MC";
+  }
+  return "?";
+}
+
+struct Variant {
+  FluxKind flux = FluxKind::hll;
+  Limiter limiter = Limiter::minmod;
+  TimeIntegrator integrator = TimeIntegrator::ssp_rk2;
+  Splitting splitting = Splitting::strang;
+  bool imex = false;
+  std::string label() const {
+    if (imex) return std::string(name(flux)) + " / " + name(limiter) + " / IMEX ARK3(2)4L[2]SA (ARKODE)";
+    return std::string(name(flux)) + " / " + name(limiter) + " / " +
+           (integrator == TimeIntegrator::ssp_rk2 ? "SSP-RK2" : "SSP-RK3") + " / " +
+           (splitting == Splitting::strang ? "Strang" : "Lie");
+  }
+};
+
+void apply(const Variant& v, SolverConfig& c) {
+  c.numerics.flux = v.flux;
+  c.numerics.limiter = v.limiter;
+  c.numerics.integrator = v.integrator;
+  c.numerics.splitting = v.splitting;
+}
+
+// ---- throughput -------------------------------------------------------------------------------------
+void throughput(bool quick) {
+  std::printf("\n## Throughput (one core, periodic granular flow, 20000 cells, %d steps, best of 3)\n\n", quick ? 50 : 300);
+  std::printf("| variant | friction | cell-stage updates/s |\n|---|---|---|\n");
+  struct Row {
+    Variant v;
+    FrictionKind f;
+  };
+  const std::vector<Row> rows = {{{}, FrictionKind::mu_i_table},
+                                 {{}, FrictionKind::mu_i_law},
+                                 {{}, FrictionKind::coulomb},
+                                 {{FluxKind::hllc}, FrictionKind::mu_i_table},
+                                 {{FluxKind::rusanov}, FrictionKind::mu_i_table},
+                                 {{FluxKind::hll, Limiter::minmod, TimeIntegrator::ssp_rk3}, FrictionKind::mu_i_table},
+                                 {{FluxKind::hll, Limiter::first_order}, FrictionKind::mu_i_table}};
+  for (const Row& r : rows) {
+    const std::size_t n = 20000;
+    SolverConfig c;
+    c.model.theta = 20 * deg;
+    c.grid = {0.0, 10.0, n};
+    apply(r.v, c);
+    c.friction.kind = r.f;
+    c.friction.mu_coulomb = std::tan(20.5 * deg);
+    c.friction.table = FrictionTable::from_law(c.friction.law, 10.0);
+    c.left.kind = c.right.kind = BoundaryKind::periodic;
+    std::vector<double> h(n), q(n, 0.02 * 1.03);
+    for (std::size_t i = 0; i < n; ++i) h[i] = 0.02 * (1 + 0.05 * std::sin(2 * M_PI * c.grid.x_center(i)));
+    // best of three runs: the machine is shared, the best run is the least disturbed one
+    double best = 0.0;
+    for (int rep = 0; rep < 3; ++rep) {
+      Solver s(c, h, q);
+      RunOptions o;
+      o.t_end = 1e9;
+      o.max_steps = quick ? 50 : 300;
+      best = std::max(best, s.run(o).cell_stage_updates_per_second);
+    }
+    const char* fr = r.f == FrictionKind::mu_i_table ? "mu(I) table" : r.f == FrictionKind::mu_i_law ? "mu(I) law (Eq. 3)" : "Coulomb";
+    std::printf("| %s | %s | %.3g |\n", r.v.label().c_str(), fr, best);
+  }
+}
+
+// ---- work-precision A: Mangeney dam break -----------------------------------------------------------
+struct Point {
+  std::size_t n;
+  double error, cpu;
+};
+
+Point mangeney(const Variant& v, std::size_t n) {
+  const double theta = 30 * deg, delta = 20 * deg, h0 = 1.0, t_end = 0.3, x_left = -1.5, length = 3.9;
+  SolverConfig c;
+  c.model.theta = theta;
+  c.model.beta = 1.0;
+  c.grid = {x_left, length, n};
+  apply(v, c);
+  c.friction.kind = FrictionKind::coulomb;
+  c.friction.mu_coulomb = std::tan(delta);
+  c.left.kind = c.right.kind = BoundaryKind::transmissive;
+  std::vector<double> h(n), q(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) h[i] = h0 * std::clamp(-c.grid.x_face(i) / c.grid.dx(), 0.0, 1.0);
+  std::vector<double> hn;
+  double cpu = 0;
+  if (v.imex) {
+    const ImexResult r = imex_arkode_run(c, h, q, t_end);
+    hn = r.h;
+    cpu = r.cpu_seconds;
+  } else {
+    Solver s(c, h, q);
+    RunOptions o;
+    o.t_end = t_end;
+    cpu = s.run(o).cpu_seconds;
+    hn = s.depth();
+  }
+  const double kg = c.model.g_cos(), m = c.model.g_cos() * (std::tan(theta) - std::tan(delta));
+  double e = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    e += std::abs(hn[i] - reference::mangeney(c.grid.x_center(i), t_end, 0.0, h0, kg, m).h) * c.grid.dx();
+  return {n, e / (h0 * length), cpu};
+}
+
+// ---- work-precision B: smooth granular periodic flow ------------------------------------------------
+std::vector<double> smooth(const Variant& v, std::size_t n, double* cpu) {
+  SolverConfig c;
+  c.model.theta = 20 * deg;
+  c.grid = {0.0, 1.0, n};
+  apply(v, c);
+  c.friction.kind = FrictionKind::mu_i_law;
+  c.left.kind = c.right.kind = BoundaryKind::periodic;
+  std::vector<double> h(n), q(n, 0.02 * 1.03);
+  const double w = 2 * M_PI;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double xl = c.grid.x_face(i), xr = xl + c.grid.dx();
+    h[i] = 0.02 * (1.0 + 0.05 * (std::cos(w * xl) - std::cos(w * xr)) / (w * c.grid.dx()));
+  }
+  const double t_end = 0.3;
+  if (v.imex) {
+    const ImexResult r = imex_arkode_run(c, h, q, t_end);
+    *cpu = r.cpu_seconds;
+    return r.h;
+  }
+  Solver s(c, h, q);
+  RunOptions o;
+  o.t_end = t_end;
+  *cpu = s.run(o).cpu_seconds;
+  return s.depth();
+}
+
+void table(const char* title, const std::vector<Variant>& variants, const std::vector<std::size_t>& ladder,
+           const std::function<Point(const Variant&, std::size_t)>& run) {
+  std::printf("\n### %s\n\n| variant | n | L1 error | CPU s | order |\n|---|---|---|---|---|\n", title);
+  for (const Variant& v : variants) {
+    double prev = 0;
+    for (std::size_t n : ladder) {
+      const Point p = run(v, n);
+      char order[32] = "";
+      if (prev > 0) std::snprintf(order, sizeof order, "%.2f", std::log2(prev / p.error));
+      std::printf("| %s | %zu | %.3e | %.4f | %s |\n", v.label().c_str(), n, p.error, p.cpu, order);
+      prev = p.error;
+    }
+  }
+}
+
+// ---- steady path -------------------------------------------------------------------------------------
+void steady_path() {
+  const FrictionModel f;
+  const double theta = 20 * deg, h_u = 0.02;
+  const double I = *calib::uniform_flow_inertial_number(theta, f.law);
+  const double u = calib::velocity_from_inertial_number(I, h_u, f.grain_diameter, 9.81 * std::cos(theta), f.inertial);
+  SolverConfig c;
+  c.model.theta = theta;
+  c.grid = {0.0, 0.6, 300};
+  c.left = {BoundaryKind::inflow, h_u, h_u * u};
+  ObstacleConfig o;
+  o.height = h_u;
+  o.x_wall = 0.6;
+  obstacle_apply(o, c);
+  const double L = *dead_zone_length(o.height, theta, o.theta_min);
+  const std::clock_t c0 = std::clock();
+  Solver s(c, std::vector<double>(300, h_u), std::vector<double>(300, h_u * u));
+  RunOptions ro;
+  ro.t_end = 2.0;
+  const RunResult r = s.run(ro);
+  const double cpu_fv = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  WallForceParams wp;
+  wp.x_section1 = 0.6 - L;
+  const WallForce F_fv = wall_force_balance(c, s.depth(), s.discharge(), o, wp);
+  SteadyProfileConfig pc;
+  pc.model = c.model;
+  pc.q = h_u * u;
+  pc.h_start = h_u;
+  pc.x_end = 0.6;
+  pc.bed_x = {0.0, 0.6 - L, 0.6};
+  pc.bed_b = {0.0, 0.0, o.height};
+  for (std::size_t i = 0; i < 300; ++i) pc.x_out.push_back(c.grid.x_center(i));
+  const int reps = 100;
+  const std::clock_t c1 = std::clock();
+  SteadyProfile p;
+  for (int k = 0; k < reps; ++k) p = steady_profile_cvode(pc);
+  const double cpu_ode = static_cast<double>(std::clock() - c1) / CLOCKS_PER_SEC / reps;
+  const WallForce F_ode = wall_force_balance(c, p.h, std::vector<double>(300, h_u * u), o, wp);
+  std::printf("\n## Steady path over the dead zone (theta = 20 deg, h1 = H = 2 cm, 300 cells)\n\n");
+  std::printf("| path | CPU s | F_n N/m | F_dyn | F_pressure | F_weight-friction |\n|---|---|---|---|---|---|\n");
+  std::printf("| FV to t = 2 s (%zu steps) | %.4f | %.3f | %.3f | %.3f | %.3f |\n", r.steps, cpu_fv, F_fv.total,
+              F_fv.dynamic, F_fv.pressure, F_fv.weight_friction);
+  std::printf("| CVODE profile (%ld RHS evaluations) | %.6f | %.3f | %.3f | %.3f | %.3f |\n", p.rhs_evaluations,
+              cpu_ode, F_ode.total, F_ode.dynamic, F_ode.pressure, F_ode.weight_friction);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  throughput(quick);
+  std::printf("\n## Work-precision\n");
+  const std::vector<std::size_t> ladder_a = quick ? std::vector<std::size_t>{100, 200, 400}
+                                                  : std::vector<std::size_t>{100, 200, 400, 800, 1600};
+  std::vector<Variant> va = {{FluxKind::hll, Limiter::minmod},
+                             {FluxKind::hll, Limiter::van_leer},
+                             {FluxKind::hll, Limiter::mc},
+                             {FluxKind::hll_einfeldt, Limiter::van_leer},
+                             {FluxKind::hllc, Limiter::van_leer},
+                             {FluxKind::rusanov, Limiter::van_leer},
+                             {FluxKind::hll, Limiter::first_order},
+                             {FluxKind::hll, Limiter::van_leer, TimeIntegrator::ssp_rk3}};
+  table("A: Mangeney et al. (2000) dam break, theta = 30 deg, delta = 20 deg, t = 0.3 s", va, ladder_a, mangeney);
+
+  const std::vector<std::size_t> ladder_b = quick ? std::vector<std::size_t>{50, 100, 200}
+                                                  : std::vector<std::size_t>{50, 100, 200, 400, 800};
+  const std::size_t n_ref = quick ? 800 : 3200;
+  double cpu_ref = 0;
+  const std::vector<double> ref = smooth({FluxKind::hll, Limiter::van_leer, TimeIntegrator::ssp_rk3}, n_ref, &cpu_ref);
+  auto smooth_point = [&](const Variant& v, std::size_t n) {
+    double cpu = 0;
+    const std::vector<double> h = smooth(v, n, &cpu);
+    const std::size_t r = n_ref / n;
+    double e = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      double avg = 0;
+      for (std::size_t k = 0; k < r; ++k) avg += ref[i * r + k] / static_cast<double>(r);
+      e += std::abs(h[i] - avg);
+    }
+    return Point{n, e / static_cast<double>(n) / 0.02, cpu};
+  };
+  std::vector<Variant> vb = {{FluxKind::hll, Limiter::minmod},
+                             {FluxKind::hll, Limiter::van_leer},
+                             {FluxKind::hll, Limiter::van_leer, TimeIntegrator::ssp_rk2, Splitting::lie},
+                             {FluxKind::hll, Limiter::van_leer, TimeIntegrator::ssp_rk3},
+                             {FluxKind::hllc, Limiter::van_leer},
+                             {FluxKind::rusanov, Limiter::van_leer},
+                             {FluxKind::hll, Limiter::van_leer, TimeIntegrator::ssp_rk2, Splitting::strang, true}};
+  char title[200];
+  std::snprintf(title, sizeof title,
+                "B: smooth mu*(I) flow, periodic 20 deg incline, t = 0.3 s (reference: n = %zu, HLL / van Leer / SSP-RK3)",
+                n_ref);
+  table(title, vb, ladder_b, smooth_point);
+  steady_path();
+  return 0;
+}
