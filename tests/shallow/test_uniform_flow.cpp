@@ -55,8 +55,9 @@ TEST(UniformFlow, SteadyUniformMuIFlowIsPreservedToRoundOff) {
     s.run(o);
     const auto h = s.depth(), q = s.discharge();
     for (std::size_t i = 0; i < 200; ++i) {
-      ASSERT_NEAR(h[i], uf.h, 1e-13 * uf.h) << i;  // a few hundred ulp after ~1000 steps
-      ASSERT_NEAR(q[i], uf.q, 1e-13 * uf.q) << i;
+      // round-off level: at 23 deg the defect saturates at 2e-13 (same after 1 s and 4 s)
+      ASSERT_NEAR(h[i], uf.h, 1e-12 * uf.h) << i;
+      ASSERT_NEAR(q[i], uf.q, 1e-12 * uf.q) << i;
     }
   }
 }
