@@ -3,6 +3,7 @@ add_library(wallforce_shallow
   steady_profile_cvode.cpp
   wall_force.cpp
   imex_arkode.cpp
+  scene.cpp
 )
 target_include_directories(wallforce_shallow PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wallforce_shallow

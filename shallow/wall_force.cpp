@@ -34,7 +34,12 @@ WallForce wall_force_balance(const SolverConfig& c, const std::vector<double>& h
   F.I1 = F.h1 > m.h_dry ? calib::inertial_number(std::abs(F.u1), F.h1, c.friction.grain_diameter, gc,
                                                  c.friction.inertial)
                         : 0.0;
-  F.rho1 = calib::volume_fraction_phi(F.I1, c.friction.law) * p.rho_p;
+  // Eq. (6) is linear in I and leaves [phi_min, phi_max] beyond I = 1 (thin or fast sections): hold it
+  // at the end of its range rather than letting the density go to zero or negative.
+  const auto& law = c.friction.law;
+  const double phi = std::clamp(calib::volume_fraction_phi(F.I1, law), std::min(law.phi_min, law.phi_max),
+                                std::max(law.phi_min, law.phi_max));
+  F.rho1 = phi * p.rho_p;
 
   // S2: the last cell at the wall top (a, c) or on the crest of the step (b)
   std::size_t i2 = g.n - 1;

@@ -7,7 +7,8 @@
 //   F_pressure        = 1/2 k rho1 g h1^2 cos(theta)               Eq. (15)
 //   F_weight-friction = rho1 g V0 (sin(theta) - mu_zm cos(theta))  Eq. (16), V0 = int_{x1}^{x_wall} (h + b) dx
 //   F_n               = F_dyn + F_pressure + F_weight-friction      Eq. (12)
-// rho1 = phi(I1) rho_p (Eq. 6) with I1 the inflow inertial number (Eq. 1 or its general form); alpha is
+// rho1 = phi(I1) rho_p (Eq. 6, held within [phi_min, phi_max]) with I1 the inflow inertial number (Eq. 1 or
+// its general form); alpha is
 // the angle of the outgoing flow to the bed: the dead-zone angle for closure (a), 0 for the step (b).
 // For the reflective wall (c) the pressure force on the wall face is also returned, rho1 times the
 // solver's boundary momentum flux there (RunResult::wall_force_right).

@@ -10,6 +10,7 @@ add_executable(shallow_tests
   test_obstacle.cpp
   test_hard_cases.cpp
   test_imex.cpp
+  test_scene.cpp
 )
 target_link_libraries(shallow_tests PRIVATE wallforce_shallow GTest::gtest_main)
 gtest_discover_tests(shallow_tests TEST_FILTER "-*Long*" PROPERTIES LABELS shallow)

@@ -1,0 +1,136 @@
+// Scene assembly and the mean wall force; see scene.hpp.
+#include "shallow/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace wallforce::shallow {
+
+SceneResult scene_run(const SceneConfig& sc, const ProgressCallback& progress) {
+  if (!(sc.t_end > 0.0) || !(sc.average_from >= 0.0 && sc.average_from < sc.t_end))
+    throw std::invalid_argument("scene: need t_end > 0 and 0 <= average_from < t_end");
+  SolverConfig c;
+  c.model = sc.model;
+  c.numerics = sc.numerics;
+  c.friction = sc.friction;
+  c.grid = sc.grid;
+  c.left = sc.upstream;
+  c.right = sc.downstream;
+  if (sc.obstacle) obstacle_apply(*sc.obstacle, c);
+  const std::size_t n = c.grid.n;
+  std::vector<double> h(n, 0.0), q(n, 0.0);
+  switch (sc.initial.kind) {
+    case InitialKind::inflow_state:
+      std::fill(h.begin(), h.end(), sc.upstream.h);
+      std::fill(q.begin(), q.end(), sc.upstream.q);
+      break;
+    case InitialKind::dry: break;
+    case InitialKind::block:
+      if (!(sc.initial.block_h > 0.0) || !(sc.initial.block_x_end > sc.initial.block_x_begin))
+        throw std::invalid_argument("scene: block needs block_h > 0 and block_x_end > block_x_begin");
+      for (std::size_t i = 0; i < n; ++i) {  // exact cell averages
+        const double xl = c.grid.x_face(i), xr = xl + c.grid.dx();
+        const double overlap = std::max(0.0, std::min(xr, sc.initial.block_x_end) - std::max(xl, sc.initial.block_x_begin));
+        h[i] = sc.initial.block_h * overlap / c.grid.dx();
+      }
+      break;
+  }
+  Solver solver(c, h, q);
+  RunOptions o;
+  o.t_end = sc.t_end;
+  o.output_interval = sc.output_interval;
+  o.progress = progress;
+  SceneResult res;
+  res.run = solver.run(o);
+  res.bed = solver.bed();
+  for (std::size_t i = 0; i < n; ++i) res.x.push_back(c.grid.x_center(i));
+
+  // time-averaged face force over the window (dt-weighted step values)
+  double span = 0.0, acc = 0.0, t_prev = 0.0;
+  for (std::size_t k = 0; k < res.run.wall_time.size(); ++k) {
+    const double t = res.run.wall_time[k], dt = t - t_prev;
+    if (t_prev >= sc.average_from) {
+      acc += dt * res.run.wall_force_right[k];
+      span += dt;
+    }
+    t_prev = t;
+  }
+  if (sc.obstacle) {
+    // mean fields over the snapshots in the window (the final state is always one of them)
+    std::vector<double> hm(n, 0.0), qm(n, 0.0);
+    int count = 0;
+    for (const Snapshot& s : res.run.snapshots)
+      if (s.t >= sc.average_from) {
+        for (std::size_t i = 0; i < n; ++i) { hm[i] += s.h[i]; qm[i] += s.q[i]; }
+        ++count;
+      }
+    for (std::size_t i = 0; i < n; ++i) { hm[i] /= count; qm[i] /= count; }
+    WallForceParams wp = sc.wall;
+    if (wp.x_section1 < 0.0) {
+      const auto L = dead_zone_length(sc.obstacle->height, c.model.theta, sc.obstacle->theta_min);
+      if (!L) throw std::invalid_argument("scene: no dead-zone length for theta <= theta_min; give x_section1");
+      wp.x_section1 = std::max(c.grid.x_left, sc.obstacle->x_wall - *L);
+    }
+    const double face = span > 0.0 ? acc / span : 0.0;
+    res.mean_wall_force = wall_force_balance(c, hm, qm, *sc.obstacle, wp, face);
+    if (sc.obstacle->kind == ObstacleKind::reflective_wall) res.mean_face_force = res.mean_wall_force->face;
+  }
+  return res;
+}
+
+std::vector<ParameterDoc> shallow_parameter_docs() {
+  return {
+      {"model.g", "m/s^2", "9.81", "> 0", "gravity"},
+      {"model.theta", "rad", "0", "(-pi/2, pi/2)", "slope angle"},
+      {"model.beta", "-", "1.25", ">= 1", "momentum-flux profile factor (Bagnold 5/4)"},
+      {"model.k", "-", "1", "> 0", "earth-pressure coefficient"},
+      {"model.h_dry", "m", "1e-6", "> 0", "dry threshold (no velocity below)"},
+      {"model.h_thin", "m", "1e-5", ">= 0", "film depth below which velocities are damped (0: off)"},
+      {"model.h_beta", "m", "1e-3", ">= 0", "depth below which beta relaxes to 1 (0: constant beta)"},
+      {"numerics.flux", "-", "hll", "hll | hll_einfeldt | hllc | rusanov", "interface flux"},
+      {"numerics.limiter", "-", "minmod", "first_order | minmod | van_leer | mc", "MUSCL limiter"},
+      {"numerics.integrator", "-", "ssp_rk2", "ssp_rk2 | ssp_rk3", "hyperbolic time integrator"},
+      {"numerics.splitting", "-", "strang", "strang | lie", "source-step splitting"},
+      {"numerics.cfl", "-", "0.4", "(0, 0.5]", "target Courant number"},
+      {"numerics.cfl_limit", "-", "0.5", "[cfl, 1]", "Courant number above which a stage is redone"},
+      {"numerics.rest_threshold", "-", "true", "bool", "Coulomb threshold at rest"},
+      {"friction.kind", "-", "mu_i_law", "none | coulomb | mu_i_law | mu_i_table", "basal friction law"},
+      {"friction.mu_coulomb", "-", "tan(30 deg)", ">= 0", "Coulomb coefficient (coulomb only)"},
+      {"friction.theta_min", "rad", "14 deg", "(0, theta_max)", "Eq. 2/3 mu_min = tan(theta_min)"},
+      {"friction.theta_max", "rad", "24 deg", "(theta_min, pi/2)", "Eq. 3 mu_max = tan(theta_max)"},
+      {"friction.I0", "-", "0.3", "> 0", "Eq. 3"},
+      {"friction.b", "-", "0.5", ">= 0", "Eq. 2 slope"},
+      {"friction.law", "-", "saturating_eq3", "linear_eq2 | saturating_eq3", "mu*(I) law"},
+      {"friction.phi_max", "-", "0.55", "(0, 1)", "Eq. 6 (density of the wall force)"},
+      {"friction.phi_min", "-", "0.40", "(0, phi_max]", "Eq. 6"},
+      {"friction.inertial_number", "-", "paper_eq1", "paper_eq1 | bagnold_phi", "I definition"},
+      {"friction.grain_diameter", "m", "1e-3", "> 0", "d in Eq. 1"},
+      {"friction.I_cap", "-", "10", "> 0", "inertial-number cap at thin fronts"},
+      {"friction.table", "(I, mu)", "none", "increasing I", "calibrated curve (mu_i_table)"},
+      {"grid.x_left", "m", "0", "any", "left edge"},
+      {"grid.length", "m", "1", "> 0", "channel length"},
+      {"grid.cells", "-", "100", ">= 4", "number of cells"},
+      {"upstream.kind", "-", "inflow", "transmissive | wall | periodic | inflow | inflow_discharge", "left boundary"},
+      {"upstream.h", "m", "0.02", ">= 0", "inflow depth (inflow)"},
+      {"upstream.q", "m^2/s", "0.02", "any", "inflow discharge (inflow, inflow_discharge)"},
+      {"downstream.kind", "-", "transmissive", "as upstream.kind", "right boundary without obstacle"},
+      {"obstacle.kind", "-", "none", "dead_zone_closure | overflowable_step | reflective_wall", "obstacle"},
+      {"obstacle.height", "m", "0.02", "> 0", "wall height H"},
+      {"obstacle.x_wall", "m", "1", "grid end for (a), (c)", "wall position"},
+      {"obstacle.step_width", "m", "0.02", "> 0", "crest length (overflowable_step)"},
+      {"obstacle.theta_min", "rad", "14 deg", "< theta", "dead-zone surface angle (closure)"},
+      {"initial.kind", "-", "inflow_state", "inflow_state | dry | block", "initial state"},
+      {"initial.block_h", "m", "0", "> 0", "avalanche depth (block)"},
+      {"initial.block_x_begin", "m", "0", "any", "avalanche start (block)"},
+      {"initial.block_x_end", "m", "0", "> block_x_begin", "avalanche end (block)"},
+      {"run.t_end", "s", "2", "> 0", "simulated time"},
+      {"run.output_interval", "s", "0.1", "any (<= 0: final only)", "snapshot interval"},
+      {"run.average_from", "s", "1", "[0, t_end)", "start of the mean-force window"},
+      {"wall.rho_p", "kg/m^3", "2450", "> 0", "particle density"},
+      {"wall.mu_zm", "-", "tan(14 deg)", ">= 0", "dead-zone basal friction (Eq. 16)"},
+      {"wall.x_section1", "m", "x_wall - L", "< x_wall", "upstream section S1 (< 0: closure's L)"},
+  };
+}
+
+}  // namespace wallforce::shallow

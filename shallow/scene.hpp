@@ -1,0 +1,67 @@
+#pragma once
+// One shallow-flow scene from plain structs: the entry point the CLI (`wallforce shallow`) wires to its
+// TOML reader and HDF5 writer, which live in src/ (this library does no I/O). A scene is a channel on a
+// slope with an upstream boundary, an optional obstacle at its downstream end, an initial state and a
+// run length; the result carries the fields over time, the invariant diagnostics and the wall force.
+// Every parameter with its unit, default, range and meaning: shallow_parameter_docs().
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "shallow/obstacle.hpp"
+#include "shallow/solver.hpp"
+#include "shallow/wall_force.hpp"
+
+namespace wallforce::shallow {
+
+enum class InitialKind {
+  inflow_state,  // every cell holds the upstream boundary state (h, q) (steady-inflow scenes)
+  dry,           // empty channel
+  block,         // a finite avalanche: depth block_h on [block_x_begin, block_x_end], at rest
+};
+
+struct InitialState {
+  InitialKind kind = InitialKind::inflow_state;
+  double block_h = 0.0;        // m, block only, > 0
+  double block_x_begin = 0.0;  // m
+  double block_x_end = 0.0;    // m, > block_x_begin
+};
+
+struct SceneConfig {
+  ModelParams model{};
+  NumericsConfig numerics{};
+  FrictionModel friction{};
+  Grid grid{};
+  BoundarySpec upstream{BoundaryKind::inflow, 0.02, 0.02};  // left boundary
+  BoundarySpec downstream{};                                // right boundary when there is no obstacle
+  std::optional<ObstacleConfig> obstacle{};                 // sets the bed and the right boundary
+  InitialState initial{};
+  double t_end = 2.0;               // s, > 0
+  double output_interval = 0.1;     // s, field snapshots; <= 0: final state only
+  double average_from = 1.0;        // s, start of the window of the mean wall force, in [0, t_end)
+  WallForceParams wall{2450.0, 0.24932800284318068, -1.0};  // x_section1 < 0: x_wall - L of the closure
+};
+
+struct SceneResult {
+  std::vector<double> x;    // m, cell centres
+  std::vector<double> bed;  // m, effective bed
+  RunResult run;            // snapshots (t, h, q), wall-force series, steps, max CFL, mass ledger
+  std::optional<WallForce> mean_wall_force;  // from fields averaged over [average_from, t_end]
+  double mean_face_force = 0.0;              // N/m, (c): time-averaged wall-face force over the window
+};
+
+/// Runs the scene; `progress(fraction_done, cell_stage_updates_per_second)` is called about every 1 %.
+SceneResult scene_run(const SceneConfig& scene, const ProgressCallback& progress = {});
+
+struct ParameterDoc {
+  std::string key;      // suggested scene key
+  std::string unit;
+  std::string default_value;
+  std::string range;
+  std::string meaning;
+};
+
+/// Every scene parameter of this stage, for the self-documenting scene format.
+std::vector<ParameterDoc> shallow_parameter_docs();
+
+}  // namespace wallforce::shallow

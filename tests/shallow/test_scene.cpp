@@ -1,0 +1,69 @@
+// The scene entry point the CLI wires: assembles the solver from plain structs, reports progress
+// through the callback, and returns the mean wall force of the control-volume balance.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "calib/rheology_law.hpp"
+#include "shallow/scene.hpp"
+
+using namespace wallforce::shallow;
+namespace calib = wallforce::calib;
+
+TEST(Scene, DeadZoneSceneReportsProgressAndMeanWallForce) {
+  SceneConfig sc;
+  sc.model.theta = 20 * M_PI / 180;
+  const double I = *calib::uniform_flow_inertial_number(sc.model.theta, sc.friction.law);
+  const double u = calib::velocity_from_inertial_number(I, 0.02, 1e-3, sc.model.g_cos(), sc.friction.inertial);
+  sc.upstream = {BoundaryKind::inflow, 0.02, 0.02 * u};
+  sc.grid = {0.0, 0.6, 300};
+  sc.obstacle = ObstacleConfig{};
+  sc.obstacle->x_wall = 0.6;
+  sc.t_end = 2.0;
+  sc.average_from = 1.5;
+  std::vector<double> fractions;
+  double rate = 0;
+  const SceneResult r = scene_run(sc, [&](double f, double cps) { fractions.push_back(f); rate = cps; });
+  ASSERT_GT(fractions.size(), 50u);
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
+  EXPECT_GT(rate, 1e5);
+  ASSERT_TRUE(r.mean_wall_force.has_value());
+  // the same steady state as DeadZoneClosure.SteadyFlowOverDeadZone... (15.29 N/m)
+  EXPECT_NEAR(r.mean_wall_force->total, 15.29, 0.05);
+  EXPECT_NEAR(r.bed.back(), 0.02, 1e-3);
+  EXPECT_EQ(r.run.snapshots.size(), 20u);  // every 0.1 s, the last at t_end
+  EXPECT_LT(r.run.mass_error_max, 1e-13);
+  EXPECT_LE(r.run.max_cfl, 0.5);
+}
+
+TEST(Scene, AvalancheBlockAgainstAWallGivesTheFaceForce) {
+  SceneConfig sc;
+  sc.model.theta = 30 * M_PI / 180;
+  sc.upstream.kind = BoundaryKind::wall;
+  sc.grid = {0.0, 1.0, 200};
+  sc.obstacle = ObstacleConfig{ObstacleKind::reflective_wall, 0.5, 1.0};
+  sc.initial = {InitialKind::block, 0.03, 0.1, 0.5};
+  sc.t_end = 2.5;
+  sc.average_from = 2.0;
+  sc.wall.x_section1 = 0.05;
+  const SceneResult r = scene_run(sc);
+  ASSERT_TRUE(r.mean_wall_force.has_value());
+  // 30 deg > theta_max: the deposit keeps pressing on the wall; face force > 0 and of hydrostatic size
+  const double h_wall = r.run.snapshots.back().h.back();
+  const double hydro = r.mean_wall_force->rho1 * 0.5 * sc.model.g_cos() * h_wall * h_wall;
+  EXPECT_GT(r.mean_face_force, 0.5 * hydro);
+  EXPECT_LT(r.mean_face_force, 2.0 * hydro);
+  EXPECT_NEAR(r.run.mass_final, r.run.mass_initial, 1e-13 * r.run.mass_initial);
+}
+
+TEST(Scene, ParameterDocsCoverEveryKeyOnce) {
+  const auto docs = shallow_parameter_docs();
+  EXPECT_GT(docs.size(), 40u);
+  for (std::size_t i = 0; i < docs.size(); ++i) {
+    EXPECT_FALSE(docs[i].unit.empty()) << docs[i].key;
+    EXPECT_FALSE(docs[i].meaning.empty()) << docs[i].key;
+    for (std::size_t j = i + 1; j < docs.size(); ++j) EXPECT_NE(docs[i].key, docs[j].key);
+  }
+}
