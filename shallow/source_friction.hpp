@@ -20,7 +20,7 @@
 
 namespace wallforce::shallow {
 
-/// Fixed-for-run constants of the source step.
+/// Fixed-for-run constants of the source step; build them from the FrictionModel they are used with.
 struct FrictionStepParams {
   double g_cos = 9.81;
   double tan_theta = 0.0;
@@ -28,6 +28,10 @@ struct FrictionStepParams {
   double h_thin = 0.0;
   double inertial_factor = 0.0;  // c d / sqrt(g'): I = inertial_factor * |u| / h^{3/2}
   double mu_static = 0.0;        // mu(I = 0)
+  // mu_i_table: where the table (or the cap) ends, mu held beyond, and the segment holding that end
+  double table_I_end = 0.0;
+  double table_mu_end = 0.0;
+  std::size_t table_last = 0;
 };
 
 inline FrictionStepParams friction_step_params(const ModelParams& mp, const FrictionModel& fm) {
@@ -38,22 +42,27 @@ inline FrictionStepParams friction_step_params(const ModelParams& mp, const Fric
   p.h_thin = mp.h_thin;
   p.inertial_factor = calib::inertial_number_factor(fm.inertial) * fm.grain_diameter / std::sqrt(p.g_cos);
   p.mu_static = friction_mu_static(fm);
+  if (fm.kind == FrictionKind::mu_i_table && fm.table.mu.size() >= 2) {
+    p.table_I_end = std::min(fm.I_cap, fm.table.I_max());
+    p.table_mu_end = fm.table.value(p.table_I_end);
+    p.table_last = std::min(static_cast<std::size_t>(p.table_I_end * fm.table.inv_dI), fm.table.mu.size() - 2);
+  }
   return p;
 }
 
 /// Speed s = |v| solving s + half mu(I(s)) = w_abs (w_abs > half mu(0)); mu_guess: mu near the root.
 template <FrictionKind K>
-inline double source_friction_solve(double w_abs, double half, double to_I, double mu_guess, const FrictionModel& m) {
+inline double source_friction_solve(double w_abs, double half, double to_I, double mu_guess, const FrictionModel& m,
+                                    const FrictionStepParams& p) {
   if constexpr (K == FrictionKind::coulomb) {
     return w_abs - half * m.mu_coulomb;
   } else if constexpr (K == FrictionKind::mu_i_table) {
     // mu is piecewise linear in I and I linear in v: solve exactly on the segment that holds the root,
     // found by walking from the explicit guess (f is monotone, so the walk goes one way).
     const FrictionTable& t = m.table;
-    const double I_end = std::min(m.I_cap, t.I_max());
-    const double mu_end = t.value(I_end);
-    const std::size_t last = static_cast<std::size_t>(I_end * t.inv_dI);  // segment holding I_end
-    const double v_sat = w_abs - half * mu_end;  // root if it lies where mu is held constant
+    const double I_end = p.table_I_end;
+    const std::size_t last = p.table_last;
+    const double v_sat = w_abs - half * p.table_mu_end;  // root if it lies where mu is held constant
     if (to_I * v_sat >= I_end) return v_sat;
     const double guess = to_I * std::max(w_abs - half * mu_guess, 0.0);
     std::size_t k = std::min(static_cast<std::size_t>(guess * t.inv_dI), last);
@@ -107,7 +116,7 @@ inline double source_friction_velocity(double u, double h, double dt, const Fric
       w = u + 2.0 * half * p.tan_theta - half * std::copysign(mu_u, u);
     }
     if (std::abs(w) <= half * mu0) return 0.0;
-    return std::copysign(source_friction_solve<K>(std::abs(w), half, to_I, mu_u, m), w);
+    return std::copysign(source_friction_solve<K>(std::abs(w), half, to_I, mu_u, m, p), w);
   }
 }
 

@@ -81,8 +81,10 @@ TEST(SourceFriction, MuILawSolvesTrapezoidalEquationAndStops) {
   EXPECT_EQ(source_friction_velocity<FrictionKind::mu_i_law>(1e-3, h, dt, m, p), 0.0);
   EXPECT_EQ(source_friction_velocity<FrictionKind::mu_i_law>(-1e-3, h, dt, m, p), 0.0);
   // the table path agrees with the law to interpolation accuracy
+  m.kind = FrictionKind::mu_i_table;
   m.table = FrictionTable::from_law(m.law, 2.0, 4097);
-  const double vt = source_friction_velocity<FrictionKind::mu_i_table>(u0, h, dt, m, p);
+  const FrictionStepParams pt = friction_step_params(mp, m);
+  const double vt = source_friction_velocity<FrictionKind::mu_i_table>(u0, h, dt, m, pt);
   EXPECT_NEAR(vt, v, 1e-7);
 }
 
