@@ -73,6 +73,9 @@ void check(int flag, const char* what) {
   if (flag < 0) throw std::runtime_error(std::string("imex_arkode: ") + what + " failed");
 }
 
+/// SUNDIALS reports through this instead of printing: the library does no I/O (failures still throw).
+void silent(int, const char*, const char*, char*, void*) {}
+
 struct Ark {
   SUNContext ctx = nullptr;
   N_Vector y = nullptr;
@@ -107,6 +110,7 @@ ImexResult imex_arkode_run(const SolverConfig& config, const std::vector<double>
   ark.mem = ARKStepCreate(f_explicit, f_implicit, 0.0, ark.y, ark.ctx);
   if (!ark.mem) throw std::runtime_error("imex_arkode: ARKStepCreate failed");
   check(ARKStepSetUserData(ark.mem, &p), "ARKStepSetUserData");
+  check(ARKStepSetErrHandlerFn(ark.mem, silent, nullptr), "ARKStepSetErrHandlerFn");
   check(ARKStepSStolerances(ark.mem, imex.rtol, imex.atol), "ARKStepSStolerances");
   check(ARKStepSetTableNum(ark.mem, ARKODE_ARK324L2SA_DIRK_4_2_3, ARKODE_ARK324L2SA_ERK_4_2_3), "SetTableNum");
   ark.LS = SUNLinSol_SPGMR(ark.y, SUN_PREC_NONE, 5, ark.ctx);

@@ -37,17 +37,25 @@ int rhs(sunrealtype, N_Vector y, N_Vector ydot, void* data) {
   return std::isfinite(NV_Ith_S(ydot, 0)) ? 0 : 1;
 }
 
-/// Roots: the critical point (k - beta Fr^2 = 0) and the flow thinning to h_dry.
+/// Relative distance to the critical point at which the integration stops: dh/dx grows like 1/D with
+/// D = k - (b - h b') Fr^2, so the remaining distance to the singular point is O(delta^2) there, while
+/// going on would only shrink CVODE's step towards zero.
+constexpr double critical_band = 1e-3;
+
+/// Roots: the approach to the critical point (|D| = critical_band k) and the flow thinning to h_dry.
 int roots(sunrealtype, N_Vector y, sunrealtype* g, void* data) {
   auto* r = static_cast<Rhs*>(data);
   const ModelParams& m = r->cfg->model;
   const double h = NV_Ith_S(y, 0);
   const double u = r->cfg->q / h;
   const BetaEffective b = beta_effective(h, m.beta, m.h_beta);
-  g[0] = m.k - (b.value - b.h_derivative) * u * u / (m.g_cos() * h);
+  g[0] = std::abs(m.k - (b.value - b.h_derivative) * u * u / (m.g_cos() * h)) - critical_band * m.k;
   g[1] = h - m.h_dry;
   return 0;
 }
+
+/// SUNDIALS reports through this instead of printing: the library does no I/O.
+void silent(int, const char*, const char*, char*, void*) {}
 
 struct Cvode {
   SUNContext ctx = nullptr;
@@ -115,6 +123,8 @@ SteadyProfile steady_profile_cvode(const SteadyProfileConfig& c) {
   check(CVodeSetLinearSolver(cv.mem, cv.LS, cv.A), "CVodeSetLinearSolver");
   check(CVodeRootInit(cv.mem, 2, roots), "CVodeRootInit");
   check(CVodeSetMaxNumSteps(cv.mem, 100000), "CVodeSetMaxNumSteps");
+  check(CVodeSetErrHandlerFn(cv.mem, silent, nullptr), "CVodeSetErrHandlerFn");
+  check(CVodeSetMaxHnilWarns(cv.mem, -1), "CVodeSetMaxHnilWarns");
 
   std::size_t next_out = 0;
   auto record = [&](double x, double h) {

@@ -5,7 +5,8 @@
 // with b = beta_eff(h) (= beta for the paper's constant profile factor, model_params.hpp),
 // a backwater equation integrated in x with SUNDIALS CVODE (BDF, dense 1x1 Newton). The denominator
 // vanishes at the critical point (b - h b') u^2 = k g' h (where the FV system has a zero eigenvalue);
-// CVODE's root finding locates it and the integration stops there with status `critical_point`, since
+// CVODE's root finding stops the integration where |k - (b - h b') Fr^2| = 1e-3 k, within O(1e-6) of
+// it, with status `critical_point` (the singularity itself cannot be stepped onto), since
 // beyond it the steady solution needs a hydraulic jump or a control section (the FV solver resolves
 // those). Integrate in the direction of the characteristics: downstream for supercritical
 // (beta Fr^2 > k) flow, upstream (x_end < x_start) for subcritical flow.

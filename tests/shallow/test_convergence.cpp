@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "shallow/solver.hpp"
 
@@ -77,6 +78,7 @@ TEST(Convergence, SmoothFrictionlessWaveIsSecondOrder) {
     SmoothCase cs;
     cs.limiter = l;
     const double p = order(cs, 100);
+    std::printf("smooth frictionless limiter %d: self-convergence order %.2f (n = 100/200/400)\n", int(l), p);
     EXPECT_GT(p, 1.8) << int(l);
     EXPECT_LT(p, 2.4) << int(l);
   }
@@ -87,6 +89,7 @@ TEST(Convergence, FirstOrderSchemeIsFirstOrder) {
   SmoothCase cs;
   cs.limiter = Limiter::first_order;
   const double p = order(cs, 100);
+  std::printf("smooth frictionless first order: self-convergence order %.2f\n", p);
   EXPECT_GT(p, 0.8);
   EXPECT_LT(p, 1.2);
 }
@@ -94,6 +97,7 @@ TEST(Convergence, FirstOrderSchemeIsFirstOrder) {
 TEST(Convergence, MuIFrictionWithStrangSplittingIsSecondOrder) {
   SmoothCase cs = granular_case();
   const double p = order(cs, 100);
+  std::printf("smooth mu(I) Strang: self-convergence order %.2f (n = 100/200/400)\n", p);
   EXPECT_GT(p, 1.8);
   EXPECT_LT(p, 2.4);
 }

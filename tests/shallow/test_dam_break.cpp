@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "shallow/reference_solutions.hpp"
 #include "shallow/solver.hpp"
@@ -93,6 +94,8 @@ TEST(DamBreakRitter, ConvergesToExactSolutionForEveryFlux) {
     const Outcome coarse = run_dam_break(ritter_case(), 200, f, Limiter::minmod);
     const Outcome fine = run_dam_break(ritter_case(), 400, f, Limiter::minmod);
     const double order = std::log2(coarse.l1_error / fine.l1_error);
+    std::printf("Ritter flux %d: L1 n=200 %.3e, n=400 %.3e, order %.2f, mass drift %.1e\n", int(f), coarse.l1_error,
+                fine.l1_error, order, fine.mass_drift);
     EXPECT_LT(fine.l1_error, 3e-3) << int(f);
     EXPECT_GT(order, 0.6) << int(f);
     EXPECT_GE(fine.h_min, 0.0);
@@ -107,6 +110,8 @@ TEST(DamBreakMangeney, InclinedCoulombDamBreakMatchesTranslatedRitterFan) {
     const Outcome coarse = run_dam_break(mangeney_case(), 200, FluxKind::hll, l);
     const Outcome fine = run_dam_break(mangeney_case(), 400, FluxKind::hll, l);
     const double order = std::log2(coarse.l1_error / fine.l1_error);
+    std::printf("Mangeney limiter %d: L1 n=200 %.3e, n=400 %.3e, order %.2f\n", int(l), coarse.l1_error,
+                fine.l1_error, order);
     EXPECT_LT(fine.l1_error, 3e-3) << int(l);
     EXPECT_GT(order, 0.6) << int(l);
     EXPECT_GE(fine.h_min, 0.0);

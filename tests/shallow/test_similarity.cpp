@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "shallow/solver.hpp"
 
@@ -85,6 +86,7 @@ TEST(SimilaritySavageHutter, ParabolicCapSlidesAndSpreadsAsPredicted) {
             2 * cap.k * 9.81 * std::cos(cap.theta) * cap.H0 / cap.L0);
   const double e1 = cap_error(cap, 250, Limiter::van_leer);
   const double e2 = cap_error(cap, 500, Limiter::van_leer);
+  std::printf("Savage-Hutter cap: L1 n=250 %.3e, n=500 %.3e, order %.2f\n", e1, e2, std::log2(e1 / e2));
   EXPECT_LT(e2, 5e-3);
   EXPECT_GT(std::log2(e1 / e2), 1.0);  // smooth inside, kinks at both edges
 }
