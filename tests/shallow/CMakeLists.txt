@@ -1,4 +1,4 @@
-# Default tests (short) and long tests (LABELS long) of the shallow stage.
+# Default tests of the shallow stage (about 4 s in Release). None is long yet; a long one would get LABELS long.
 add_executable(shallow_tests
   test_flux.cpp
   test_well_balanced.cpp
@@ -13,4 +13,4 @@ add_executable(shallow_tests
   test_scene.cpp
 )
 target_link_libraries(shallow_tests PRIVATE wallforce_shallow GTest::gtest_main)
-gtest_discover_tests(shallow_tests TEST_FILTER "-*Long*" PROPERTIES LABELS shallow)
+gtest_discover_tests(shallow_tests PROPERTIES LABELS shallow)
