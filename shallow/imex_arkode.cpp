@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <ctime>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -125,6 +126,10 @@ ImexResult imex_arkode_run(const SolverConfig& config, const std::vector<double>
     return m * dx;
   };
   res.mass_initial = mass();
+  auto no_through_flow = [](const BoundarySpec& b) {
+    return b.kind == BoundaryKind::wall || b.kind == BoundaryKind::periodic;
+  };
+  const bool closed = no_through_flow(config.left) && no_through_flow(config.right);
   double t = 0.0;
   while (t_end - t > 1e-12 * t_end) {
     // CFL step from the current state's signal speeds (the same rule as the split solver)
@@ -139,6 +144,23 @@ ImexResult imex_arkode_run(const SolverConfig& config, const std::vector<double>
     t = tr;
     ++res.steps;
     res.max_cfl = std::max(res.max_cfl, speed * dt / dx);
+    // the same in-run invariants as the split solver: h >= 0 (this method is not SSP, so it can fail
+    // here at fronts), finite fields, and the mass balance where no boundary lets mass through
+    for (std::size_t i = 0; i < n; ++i)
+      if (!(Y[i] >= -1e-13 * res.mass_initial / config.grid.length) || !std::isfinite(Y[n + i])) {
+        std::ostringstream os;
+        os.precision(17);
+        os << "imex_arkode invariant violated (h < 0 or non-finite) at t = " << t << " s, cell " << i
+           << " (x = " << config.grid.x_center(i) << " m): h = " << Y[i] << " m, q = " << Y[n + i] << " m^2/s";
+        throw InvariantViolation(os.str());
+      }
+    if (closed && std::abs(mass() - res.mass_initial) > 64.0 * 2.2e-16 * static_cast<double>(n) * res.mass_initial) {
+      std::ostringstream os;
+      os.precision(17);
+      os << "imex_arkode invariant violated (mass balance) at t = " << t << " s: mass " << mass() << " m^2, initial "
+         << res.mass_initial << " m^2";
+      throw InvariantViolation(os.str());
+    }
   }
   res.h.assign(Y, Y + n);
   res.q.assign(Y + n, Y + 2 * n);

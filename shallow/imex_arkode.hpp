@@ -8,7 +8,9 @@
 // implicit stages. The sign is regularised, sgn_eps(u) = u / sqrt(u^2 + eps^2), because Newton needs a
 // differentiable f_I; so this path cannot represent material at rest (no Coulomb threshold) and is not
 // positivity-preserving (ARK3(2)4L[2]SA is not SSP). It exists to measure, in the work-precision report,
-// what the split step gains or loses on flowing problems. Only this file and its .cpp see ARKODE.
+// what the split step gains or loses on flowing problems. After every step h >= 0, finite fields and
+// (for closed or periodic scenes) the mass are checked; a violation throws InvariantViolation.
+// Only this file and its .cpp see ARKODE.
 #include <cstddef>
 #include <vector>
 
