@@ -239,6 +239,45 @@ TEST(AvalancheImpact, FiniteAvalancheHittingAWallGivesATimeHistory) {
   EXPECT_GE(r.wall_force_right.back(), 0.5 * c.model.k * c.model.g_cos() * hn.back() * hn.back() * 0.9);
 }
 
+TEST(AvalancheImpact, WallForceHistoryIsTheMomentumTheFlowLoses) {
+  // A frictionless block sliding at 1 m/s on a horizontal bed between two walls: the only external
+  // forces are the wall pressures, so the momentum change of the whole flow must equal the impulse of
+  // the recorded wall forces, int (F_left - F_right) dt, step by step.
+  SolverConfig c;
+  c.model.theta = 0.0;
+  c.grid = {0.0, 1.0, 400};
+  c.friction.kind = FrictionKind::none;
+  c.left.kind = BoundaryKind::wall;
+  ObstacleConfig o;
+  o.kind = ObstacleKind::reflective_wall;
+  o.x_wall = 1.0;
+  obstacle_apply(o, c);
+  std::vector<double> h(400, 0.0), q(400, 0.0);
+  for (std::size_t i = 80; i < 200; ++i) { h[i] = 0.05; q[i] = 0.05; }
+  Solver s(c, h, q);
+  double P0 = 0;
+  for (double v : q) P0 += v * c.grid.dx();
+  RunOptions opt;
+  opt.t_end = 1.0;
+  const RunResult r = s.run(opt);
+  double impulse = 0, t_prev = 0, peak = 0;
+  for (std::size_t k = 0; k < r.wall_time.size(); ++k) {
+    impulse += (r.wall_time[k] - t_prev) * (r.wall_force_left[k] - r.wall_force_right[k]);
+    t_prev = r.wall_time[k];
+    peak = std::max(peak, r.wall_force_right[k]);
+  }
+  double P = 0;
+  for (double v : s.discharge()) P += v * c.grid.dx();
+  std::printf("impact: momentum change %.6e, wall impulse %.6e m^3/s (per rho); peak %.4e m^3/s^2\n", P - P0,
+              impulse, peak);
+  EXPECT_GT(peak, 0.0);
+  EXPECT_LT(P, 0.5 * P0);  // the wall has stopped / reflected most of it
+  // Not to round-off: the front regularisations (film damping below h_thin, q = 0 below h_dry) remove a
+  // little momentum at the fronts: measured 4.3e-4 P0 (7e-5 P0 with h_thin = 0). A wrong sign, factor or
+  // face would be off by O(P0).
+  EXPECT_NEAR(P - P0, impulse, 1e-3 * P0);
+}
+
 namespace {
 double front_speed_max(double h_beta) {
   SolverConfig c;
