@@ -1,4 +1,4 @@
-# Default tests (short) and long tests (LABELS long) of the shallow stage.
+# Default tests of the shallow stage (about 4 s in Release). None is long yet; a long one would get LABELS long.
 add_executable(shallow_tests
   test_flux.cpp
   test_well_balanced.cpp
@@ -8,6 +8,14 @@ add_executable(shallow_tests
   test_similarity.cpp
   test_uniform_flow.cpp
   test_obstacle.cpp
+  test_hard_cases.cpp
+  test_imex.cpp
+  test_scene.cpp
 )
 target_link_libraries(shallow_tests PRIVATE wallforce_shallow GTest::gtest_main)
-gtest_discover_tests(shallow_tests TEST_FILTER "-*Long*" PROPERTIES LABELS shallow)
+gtest_discover_tests(shallow_tests PROPERTIES LABELS shallow)
+
+# Long verification ladders: `ctest -L long` (excluded by `ctest -LE long`).
+add_executable(shallow_tests_long test_long_convergence.cpp)
+target_link_libraries(shallow_tests_long PRIVATE wallforce_shallow GTest::gtest_main)
+gtest_discover_tests(shallow_tests_long PROPERTIES LABELS long)
