@@ -19,6 +19,7 @@ int run_sweep(const SceneInput& input, const std::string& theta_range, const std
 int run_shallow(const SceneInput& input, const std::optional<std::string>& out_dir, bool json);
 int run_compare(const SceneInput& input, const std::string& models, const std::optional<std::string>& reference,
                 bool json);
+int run_dem_chute(const SceneInput& input, const std::optional<std::string>& out_dir, bool resume, bool json);
 int run_keys();
 
 }  // namespace wallforce::cli

@@ -77,6 +77,18 @@ int main(int argc, char** argv) {
   compare->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
   compare->add_flag("--json", json, "print one JSON object");
 
+  // dem
+  CLI::App* dem_app = app.add_subcommand("dem", "the 2D discrete-element engine");
+  dem_app->require_subcommand(1);
+  CLI::App* chute = dem_app->add_subcommand("chute", "periodic steady uniform chute flow: rheology point and profiles");
+  std::string chute_file;
+  bool resume = false;
+  chute->add_option("scene", chute_file, "scene file (TOML)")->required();
+  chute->add_option("--out", out_dir, "output folder (default: scene.output_dir or out/dem_chute)");
+  chute->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
+  chute->add_flag("--resume", resume, "continue from the folder's checkpoint when there is one");
+  chute->add_flag("--json", json, "print one JSON object");
+
   CLI::App* keys = app.add_subcommand("keys", "print every scene key with unit, default, range and meaning");
 
   try {
@@ -121,6 +133,11 @@ int main(int argc, char** argv) {
       input.overrides = set_overrides;
       return cli::run_compare(input, models, reference, json);
     }
+    if (chute->parsed()) {
+      input.file = chute_file;
+      input.overrides = set_overrides;
+      return cli::run_dem_chute(input, out_dir, resume, json);
+    }
     if (keys->parsed()) return cli::run_keys();
   } catch (const InputError& e) {
     std::cerr << "wallforce: error: " << e.what() << "\n";
@@ -128,6 +145,9 @@ int main(int argc, char** argv) {
   } catch (const ModelDomainError& e) {
     std::cerr << "wallforce: outside the model's domain: " << e.what() << "\n";
     return 3;
+  } catch (const RunFailure& e) {
+    std::cerr << "wallforce: run stopped: " << e.what() << "\n";
+    return 4;
   } catch (const std::exception& e) {
     std::cerr << "wallforce: internal error: " << e.what() << "\n";
     return 1;

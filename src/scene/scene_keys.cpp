@@ -1,5 +1,6 @@
 #include "src/scene/scene_keys.hpp"
 
+#include "src/scene/dem_scene.hpp"
 #include "src/scene/shallow_scene.hpp"
 #include "src/scene/wall_scene.hpp"
 
@@ -10,6 +11,7 @@ const SceneSchema& scene_keys() {
     SceneSchema s;
     declare_wall_scene_keys(s);
     declare_shallow_scene_keys(s);
+    declare_dem_scene_keys(s);
     return s;
   }();
   return schema;

@@ -151,6 +151,37 @@ TEST(Cli, CompareMatchesEachModelsOwnOutputExactly) {
   EXPECT_NE(bad.err.find("unknown model 'lammps'; known: analytic, shallow"), std::string::npos) << bad.err;
 }
 
+TEST(Cli, DemChuteRunsResumesAndRefusesAnUnstableTimeStep) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "wallforce_test_chute";
+  std::filesystem::remove_all(out);
+  const std::string scene = "examples/dem_chute_small.toml --set chute.max_transient_s=0.05 --set chute.averaging_time_s=0.05 "
+                            "--out '" + out.string() + "'";
+  const auto run = run_tool("dem chute " + scene + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  for (const char* key : {"theta_deg", "h_over_d", "u_mean", "I", "phi_2d", "phi_3d", "tau_over_sigma", "steps",
+                          "wall_seconds", "particle_steps_per_second", "collision_time_over_dt"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_GT(j["u_mean"].get<double>(), 0.0);
+  EXPECT_NEAR(j["phi_2d"].get<double>(), 1.5 * j["phi_3d"].get<double>(), 1e-12);
+  EXPECT_NE(run.err.find("t_c/dt ="), std::string::npos);  // every run states its time resolution
+  for (const char* file : {"chute.h5", "particles.h5", "particles.xdmf", "chute.checkpoint.h5"})
+    EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
+  EXPECT_EQ(Hdf5Reader(out / "chute.h5").read_dataset("/result/mean_velocity")[0], j["u_mean"].get<double>());
+
+  // Resuming a finished run reproduces its result; resuming with other physics is refused.
+  const auto again = run_tool("dem chute " + scene + " --resume --json");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(nlohmann::json::parse(again.out)["u_mean"], j["u_mean"]);
+  const auto other = run_tool("dem chute " + scene + " --resume --set slope.theta_deg=25");
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find("was made with another scene"), std::string::npos) << other.err;
+
+  const auto unstable = run_tool("dem chute " + scene + " --set dem.time_step_s=2e-5");
+  EXPECT_EQ(unstable.exit_code, 2);
+  EXPECT_NE(unstable.err.find("dem.time_step_s"), std::string::npos) << unstable.err;
+}
+
 TEST(Cli, KeysDocumentsEveryScene) {
   const auto run = run_tool("keys");
   ASSERT_EQ(run.exit_code, 0);

@@ -1,0 +1,73 @@
+#include "src/scene/dem_scene.hpp"
+
+#include "src/base/error.hpp"
+
+namespace wallforce {
+
+void declare_dem_scene_keys(SceneSchema& s) {
+  s.real("dem.time_step_s", "s", 4e-6, Range::positive(),
+         "DEM time step (paper: 4e-6 s); must resolve the binary collision time, the run states t_c/dt")
+      .text("dem.shape", "sphere", {"sphere", "disk"},
+            "grains are spheres moving in a plane (the paper) or disks per unit thickness")
+      .text("dem.damping", "exact_no_tension", {"exact_no_tension", "tensile_formula"},
+            "how the dashpot is set from e: exact for the no-tension law, or the classic tensile formula")
+      .integer("dem.threads", 1, Range::closed(1, 256), "OpenMP threads (results identical for any count)")
+      .integer("dem.seed", 1, Range::at_least(0), "random seed of grain sizes, positions and initial velocities")
+      .real("dem.skin_over_d", "1", 0.3, Range::positive(), "Verlet skin of the neighbour list, in d")
+      .real("dem.max_overlap_ratio", "1", 0.1, Range::open(0.0, 1.0),
+            "an overlap above this fraction of the radii sum stops the run (dt or kn do not resolve contacts)")
+      .real("dem.checkpoint_interval_s", "s", 60.0, Range::positive(), "wall-clock seconds between checkpoints");
+  s.real("chute.length_over_d", "1", 40.0, Range::at_least(10.0), "periodic length of the chute, in d")
+      .real("chute.depth_over_d", "1", 20.0, Range::positive(), "target flow depth h/d (when grain_count = 0)")
+      .integer("chute.grain_count", 0, Range::at_least(0), "flowing grains; 0: from depth_over_d")
+      .real("chute.sample_interval_s", "s", 0.01, Range::positive(), "time between samples of the flow")
+      .real("chute.steady_window_s", "s", 0.5, Range::positive(), "window of the steady-state test")
+      .real("chute.steady_tolerance", "1", 0.02, Range::positive(),
+            "relative drift of the kinetic energy allowed for a steady state")
+      .real("chute.max_transient_s", "s", 30.0, Range::at_least(0.0),
+            "give up waiting for a steady state after this simulated time")
+      .real("chute.averaging_time_s", "s", 5.0, Range::positive(), "simulated time averaged once steady")
+      .integer("chute.blocks", 10, Range::at_least(2), "blocks of the block-averaged standard errors")
+      .real("chute.bin_width_over_d", "1", 0.5, Range::positive(), "width of the depth-profile bins, in d");
+}
+
+dem::ChuteConfig build_chute_config(const Scene& scene) {
+  dem::ChuteConfig c;
+  c.material.diameter = scene.real("material.d_m");
+  c.material.polydispersity = scene.real("material.polydispersity");
+  c.material.density = scene.real("material.rho_p_kg_m3");
+  c.material.shape = scene.text("dem.shape") == "sphere" ? dem::GrainShape::sphere : dem::GrainShape::disk;
+  c.contact.normal_stiffness = scene.real("material.kn_N_m");
+  c.contact.tangential_ratio = scene.real("material.kt_over_kn");
+  c.contact.restitution = scene.real("material.restitution");
+  c.contact.friction = scene.real("material.friction_coefficient");
+  c.contact.damping = scene.text("dem.damping") == "exact_no_tension" ? dem::DampingCalibration::exact_no_tension
+                                                                     : dem::DampingCalibration::tensile_formula;
+  c.time_step = scene.real("dem.time_step_s");
+  c.slope_deg = scene.real("slope.theta_deg");
+  c.gravity = scene.real("slope.gravity_m_s2");
+  c.length_over_d = scene.real("chute.length_over_d");
+  c.depth_over_d = scene.real("chute.depth_over_d");
+  c.grain_count = static_cast<std::uint64_t>(scene.integer("chute.grain_count"));
+  c.seed = static_cast<std::uint64_t>(scene.integer("dem.seed"));
+  c.skin_over_d = scene.real("dem.skin_over_d");
+  c.max_overlap_ratio = scene.real("dem.max_overlap_ratio");
+  c.threads = static_cast<int>(scene.integer("dem.threads"));
+  c.sample_interval = scene.real("chute.sample_interval_s");
+  c.steady_window = scene.real("chute.steady_window_s");
+  c.steady_tolerance = scene.real("chute.steady_tolerance");
+  c.max_transient = scene.real("chute.max_transient_s");
+  c.averaging_time = scene.real("chute.averaging_time_s");
+  c.blocks = static_cast<std::uint64_t>(scene.integer("chute.blocks"));
+  c.bin_width_over_d = scene.real("chute.bin_width_over_d");
+  try {
+    dem::chute_validate(c);  // cross-key checks: the time-step stability limit, e with the damping law
+  } catch (const std::invalid_argument& e) {
+    throw InputError(scene.source() + ": DEM parameters (material, dem, chute tables): " + e.what());
+  }
+  return c;
+}
+
+double dem_checkpoint_interval(const Scene& scene) { return scene.real("dem.checkpoint_interval_s"); }
+
+}  // namespace wallforce

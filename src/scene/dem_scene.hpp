@@ -1,0 +1,18 @@
+#pragma once
+// The DEM cases of a scene: the [dem] table (time step, threads, seed, neighbour skin, checkpoints)
+// and the [chute] table (periodic steady uniform flow), with the grain material and slope shared by
+// every model ([material], [slope]).
+#include "dem/chute_scene.hpp"
+#include "src/base/scene_schema.hpp"
+
+namespace wallforce {
+
+void declare_dem_scene_keys(SceneSchema& schema);
+
+/// InputError names the key at fault.
+dem::ChuteConfig build_chute_config(const Scene& scene);
+
+/// Wall-clock seconds between checkpoints of a long DEM run (dem.checkpoint_interval_s).
+double dem_checkpoint_interval(const Scene& scene);
+
+}  // namespace wallforce

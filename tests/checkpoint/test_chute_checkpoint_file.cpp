@@ -1,0 +1,83 @@
+// A chute run checkpointed to an HDF5 file, read back and resumed ends bitwise where the
+// uninterrupted run ends (fixed thread count), and damaged or foreign files are refused.
+#include <gtest/gtest.h>
+
+#include "src/base/error.hpp"
+#include "src/base/hdf5_file.hpp"
+#include "src/checkpoint/chute_checkpoint_file.hpp"
+
+namespace wallforce {
+namespace {
+
+dem::ChuteConfig tiny_chute() {
+  dem::ChuteConfig c;
+  c.length_over_d = 12.0;
+  c.depth_over_d = 5.0;
+  c.slope_deg = 24.0;
+  c.sample_interval = 0.002;
+  c.steady_window = 0.01;
+  c.max_transient = 0.02;
+  c.averaging_time = 0.02;
+  return c;
+}
+
+std::filesystem::path temp_file(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("wallforce_test_" + name + ".h5");
+}
+
+TEST(ChuteCheckpointFile, ResumeFromFileIsBitwise) {
+  const dem::ChuteConfig c = tiny_chute();
+  dem::ChuteRunner straight(dem::chute_build(c));
+  straight.run();
+  ASSERT_TRUE(straight.finished());
+
+  for (std::uint64_t stop_after : {1000ULL, 7777ULL}) {  // in the transient and in the averaging phase
+    dem::ChuteRunner first_leg(dem::chute_build(c));
+    first_leg.run(stop_after);
+    ASSERT_FALSE(first_leg.finished());
+    const auto path = temp_file("chute_checkpoint");
+    write_chute_checkpoint(path, first_leg.checkpoint(), make_provenance("test", "[slope]\ntheta_deg = 24.0\n"));
+    std::string scene;
+    dem::ChuteCheckpoint read = read_chute_checkpoint(path, scene);
+    EXPECT_EQ(scene, "[slope]\ntheta_deg = 24.0\n");
+    read.config = c;
+    EXPECT_TRUE(read.dem == first_leg.checkpoint().dem);
+    EXPECT_TRUE(read.progress == first_leg.checkpoint().progress);
+    dem::ChuteRunner resumed(std::move(read));
+    resumed.run();
+    ASSERT_TRUE(resumed.finished());
+    EXPECT_TRUE(resumed.engine().state() == straight.engine().state()) << "stopped after " << stop_after;
+    const dem::ChuteResult a = straight.result(), b = resumed.result();
+    EXPECT_EQ(a.mean_velocity.mean, b.mean_velocity.mean);
+    EXPECT_EQ(a.phi_3d_bulk.mean, b.phi_3d_bulk.mean);
+    EXPECT_EQ(a.bulk_stress_ratio.mean, b.bulk_stress_ratio.mean);
+    EXPECT_TRUE(a.series == b.series);
+  }
+}
+
+TEST(ChuteCheckpointFile, ForeignAndIncompleteFilesAreRefused) {
+  const auto foreign = temp_file("not_checkpoint");
+  {
+    Hdf5Writer w(foreign);
+    w.set_attribute("/", "schema", "wallforce.sweep");
+    w.commit();
+  }
+  std::string scene;
+  EXPECT_THROW(read_chute_checkpoint(foreign, scene), InputError);
+  const auto partial = temp_file("partial_checkpoint");
+  {
+    Hdf5Writer w(partial);
+    w.set_attribute("/", "schema", "wallforce.dem_checkpoint");
+    w.write_dataset("/state/grains/x", std::vector<double>{0.0}, "m");
+    w.commit();
+  }
+  try {
+    read_chute_checkpoint(partial, scene);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("lacks '/state/grains/z'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace wallforce
