@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "src/base/atomic_file.hpp"
+#include "src/base/error.hpp"
 #include "src/base/hdf5_file.hpp"
 
 namespace wallforce {
@@ -83,7 +84,8 @@ std::string particles_xdmf(std::size_t n, double time, const std::string& h5) {
 }  // namespace
 
 ChuteFiles write_chute_outputs(const dem::ChuteConfig& config, const dem::ChuteResult& r, const dem::Grains& grains,
-                               double time, const std::filesystem::path& folder, const Provenance& provenance) {
+                               double time, double wall_seconds, const std::filesystem::path& folder,
+                               const Provenance& provenance) {
   ChuteFiles files{folder / "chute.h5", folder / "particles.h5", folder / "particles.xdmf"};
   {
     Hdf5Writer h5(files.results);
@@ -101,6 +103,7 @@ ChuteFiles write_chute_outputs(const dem::ChuteConfig& config, const dem::ChuteR
     h5.set_attribute("/result", "collision_time_s", r.collision_time);
     h5.set_attribute("/result", "collision_time_over_dt", r.collision_time_over_dt);
     h5.set_attribute("/result", "time_step_limit_s", r.time_step_limit);
+    h5.set_attribute("/result", "wall_seconds", wall_seconds);
     for (const ResultField& f : kResultFields) {
       const dem::MeanWithError& m = r.*f.member;
       h5.write_dataset(std::string("/result/") + f.name, std::vector<double>{m.mean, m.standard_error}, f.unit,
@@ -132,6 +135,35 @@ ChuteFiles write_chute_outputs(const dem::ChuteConfig& config, const dem::ChuteR
   }
   write_text_file_atomically(files.xdmf, particles_xdmf(grains.size(), time, files.particles.filename().string()));
   return files;
+}
+
+ChuteSummary read_chute_summary(const std::filesystem::path& path) {
+  const Hdf5Reader h5(path);
+  if (h5.read_string_attribute("/", "schema").value_or("") != "wallforce.dem_chute")
+    throw InputError("file '" + path.string() + "' is not a wallforce DEM chute result");
+  const auto attribute = [&](const char* name) {
+    const std::optional<double> v = h5.read_double_attribute("/result", name);
+    if (!v) throw InputError("chute result '" + path.string() + "' lacks /result attribute " + name);
+    return *v;
+  };
+  const auto mean_and_error = [&](const char* name, double& mean, double& se) {
+    const std::vector<double> v = h5.read_dataset(std::string("/result/") + name);
+    if (v.size() != 2) throw InputError("chute result '" + path.string() + "': /result/" + name + " is not [mean, se]");
+    mean = v[0];
+    se = v[1];
+  };
+  ChuteSummary s;
+  s.theta_deg = attribute("theta_deg");
+  s.steady_reached = attribute("steady_reached") != 0.0;
+  s.arrested = attribute("arrested") != 0.0;
+  s.wall_seconds = h5.read_double_attribute("/result", "wall_seconds").value_or(0.0);
+  mean_and_error("flow_depth", s.h, s.h_se);
+  mean_and_error("mean_velocity", s.u, s.u_se);
+  mean_and_error("inertial_number", s.I, s.I_se);
+  mean_and_error("phi_3d_bulk", s.phi, s.phi_se);
+  mean_and_error("basal_friction", s.basal_friction, s.basal_friction_se);
+  mean_and_error("bulk_stress_ratio", s.stress_ratio, s.stress_ratio_se);
+  return s;
 }
 
 std::string chute_summary_json(const dem::ChuteConfig& config, const dem::ChuteResult& r, std::uint64_t steps,
