@@ -63,9 +63,9 @@ Rheology read_rheology_file(const std::filesystem::path& path) {
   }
 }
 
-void write_rheology_file(const std::filesystem::path& path, const Rheology& rheology, const Provenance& provenance) {
-  Hdf5Writer file(path);
-  write_provenance(file, provenance);
+namespace {
+
+void write_law_and_table(Hdf5Writer& file, const Rheology& rheology) {
   file.set_attribute("/", "schema", "wallforce.rheology");
   file.set_attribute("/", "schema_version", 1.0);
   const RheologyLaw& law = rheology.law();
@@ -82,6 +82,64 @@ void write_rheology_file(const std::filesystem::path& path, const Rheology& rheo
     file.write_dataset("/table/mu", mu->y(), "1", "effective friction mu*");
     file.write_dataset("/table/phi", rheology.phi_table()->y(), "1", "volume fraction, 3D-equivalent");
   }
+}
+
+void write_fit(Hdf5Writer& file, const std::string& group, const FitResult& fit, const std::string& parameters) {
+  const std::size_t p = fit.parameters.size();
+  file.write_dataset(group + "/parameters", fit.parameters, "1", parameters);
+  file.write_matrix(group + "/covariance", p, p, fit.covariance, "1", "parameter covariance");
+  std::vector<double> se;
+  for (std::size_t k = 0; k < p; ++k) se.push_back(fit.standard_error(k));
+  file.write_dataset(group + "/standard_error", se, "1", "square roots of the covariance diagonal");
+  file.set_attribute(group, "chi2", fit.chi2);
+  file.set_attribute(group, "dof", static_cast<long long>(fit.dof));
+  file.set_attribute(group, "reduced_chi2", fit.chi2 / fit.dof);
+  file.set_attribute(group, "p_value", fit.p_value);
+  file.set_attribute(group, "errors_given", static_cast<long long>(fit.errors_given));
+}
+
+}  // namespace
+
+void write_rheology_file(const std::filesystem::path& path, const Rheology& rheology, const Provenance& provenance) {
+  Hdf5Writer file(path);
+  write_provenance(file, provenance);
+  write_law_and_table(file, rheology);
+  file.commit();
+}
+
+void write_calibrated_rheology_file(const std::filesystem::path& path, const RheologyCalibration& c,
+                                    const Provenance& provenance) {
+  Hdf5Writer file(path);
+  write_provenance(file, provenance);
+  write_law_and_table(file, rheology_from_calibration(c));
+  const RheologyPoints& p = c.points;
+  file.write_dataset("/points/theta_deg", c.theta_deg, "deg", "slope of each steady uniform flow");
+  file.write_dataset("/points/depth_over_d", c.depth_over_d, "1", "target depth of the run");
+  file.write_dataset("/points/I", p.I, "1", "inertial number (Eq. 1), block-averaged");
+  file.write_dataset("/points/I_se", p.I_se, "1", "standard error of I");
+  file.write_dataset("/points/mu", p.mu, "1", "mu* = tan(theta) (steady uniform flow)");
+  file.write_dataset("/points/basal_friction", c.basal_friction, "1", "measured tau_b / sigma_b (cross-check of mu*)");
+  file.write_dataset("/points/basal_friction_se", c.basal_friction_se, "1", "its standard error");
+  file.write_dataset("/points/phi", p.phi, "1", "bulk volume fraction, 3D-equivalent");
+  file.write_dataset("/points/phi_se", p.phi_se, "1", "standard error of phi");
+  std::vector<double> rejected_theta, rejected_depth;
+  std::vector<std::string> rejected_reason;
+  for (const RejectedRun& r : c.rejected) {
+    rejected_theta.push_back(r.theta_deg);
+    rejected_depth.push_back(r.depth_over_d);
+    rejected_reason.push_back(r.reason);
+  }
+  file.write_dataset("/rejected/theta_deg", rejected_theta, "deg", "runs not used");
+  file.write_dataset("/rejected/depth_over_d", rejected_depth, "1", "their target depths");
+  file.write_strings("/rejected/reason", rejected_reason);
+  write_fit(file, "/fits/eq2", c.eq2, "mu_min, b");
+  if (c.eq3_fitted) write_fit(file, "/fits/eq3", c.eq3, "mu_min, mu_max, I0");
+  write_fit(file, "/fits/eq6", c.eq6, "phi_max, phi_min");
+  file.set_attribute("/range", "I_min", c.I_min);
+  file.set_attribute("/range", "I_max", c.I_max);
+  file.set_attribute("/calibration", "best_friction_law", c.best_friction_law);
+  file.set_attribute("/calibration", "verdict", c.verdict);
+  file.set_attribute("/calibration", "total_run_wall_seconds", c.total_wall_seconds);
   file.commit();
 }
 

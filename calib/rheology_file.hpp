@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "calib/rheology.hpp"
+#include "calib/rheology_calibration.hpp"
 #include "src/base/provenance.hpp"
 
 namespace wallforce::calib {
@@ -12,5 +13,11 @@ namespace wallforce::calib {
 Rheology read_rheology_file(const std::filesystem::path& path);
 
 void write_rheology_file(const std::filesystem::path& path, const Rheology& rheology, const Provenance& provenance);
+
+/// The rheology of a calibration (law and dense table, rheology_from_calibration) with what it came
+/// from: /points (with errors), /rejected, /fits/{eq2,eq3,eq6} (parameters, covariance, chi2, dof,
+/// p-value), /range (calibrated I), /calibration attributes (best law, verdict, run time).
+void write_calibrated_rheology_file(const std::filesystem::path& path, const RheologyCalibration& calibration,
+                                    const Provenance& provenance);
 
 }  // namespace wallforce::calib

@@ -9,8 +9,9 @@ namespace wallforce {
 namespace {
 
 // HDF5 prints its own error stack by default; our errors carry the file and object names instead.
+// The thread-safe library (Debian's) keeps that setting per thread, hence once per thread.
 void silence_hdf5_errors() {
-  static const bool done = [] {
+  thread_local const bool done = [] {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     return true;
   }();

@@ -89,6 +89,16 @@ int main(int argc, char** argv) {
   chute->add_flag("--resume", resume, "continue from the folder's checkpoint when there is one");
   chute->add_flag("--json", json, "print one JSON object");
 
+  // calibrate
+  CLI::App* calibrate = app.add_subcommand("calibrate", "rheology mu*(I), phi(I) from a sweep of DEM chute flows, fitted");
+  std::string calibrate_file, rheology_out;
+  std::optional<std::string> runs_dir;
+  calibrate->add_option("scene", calibrate_file, "scene file (TOML) with a [calibrate] table")->required();
+  calibrate->add_option("--out", rheology_out, "rheology file to write (HDF5)")->required();
+  calibrate->add_option("--runs", runs_dir, "folder of the individual runs (default: <out>_runs beside the file)");
+  calibrate->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
+  calibrate->add_flag("--json", json, "print one JSON object");
+
   CLI::App* keys = app.add_subcommand("keys", "print every scene key with unit, default, range and meaning");
 
   try {
@@ -137,6 +147,11 @@ int main(int argc, char** argv) {
       input.file = chute_file;
       input.overrides = set_overrides;
       return cli::run_dem_chute(input, out_dir, resume, json);
+    }
+    if (calibrate->parsed()) {
+      input.file = calibrate_file;
+      input.overrides = set_overrides;
+      return cli::run_calibrate(input, rheology_out, runs_dir, json);
     }
     if (keys->parsed()) return cli::run_keys();
   } catch (const InputError& e) {

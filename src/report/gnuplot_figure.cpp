@@ -23,7 +23,12 @@ std::string gnuplot_script(const std::vector<Figure>& figures) {
     for (std::size_t k = 0; k < fig.series.size(); ++k) {
       s += fmt::format("$d{}_{} << EOD\n", f, k);
       const FigureSeries& series = fig.series[k];
-      for (std::size_t i = 0; i < series.x.size(); ++i) s += fmt::format("{:.10g} {:.10g}\n", series.x[i], series.y[i]);
+      for (std::size_t i = 0; i < series.x.size(); ++i) {
+        s += fmt::format("{:.10g} {:.10g}", series.x[i], series.y[i]);
+        if (!series.x_error.empty()) s += fmt::format(" {:.10g}", series.x_error[i]);
+        if (!series.y_error.empty()) s += fmt::format(" {:.10g}", series.y_error[i]);
+        s += "\n";
+      }
       s += "EOD\n";
     }
   }
@@ -42,8 +47,11 @@ std::string gnuplot_script(const std::vector<Figure>& figures) {
                        arrow++, x, x);
     s += "plot ";
     for (std::size_t k = 0; k < fig.series.size(); ++k)
-      s += fmt::format("{}$d{}_{} using 1:2 with {} title {}", k ? ", \\\n     " : "", f, k, fig.series[k].style,
-                       quoted(fig.series[k].label));
+      s += fmt::format("{}$d{}_{} using {} with {} title {}", k ? ", \\\n     " : "", f, k,
+                       fig.series[k].x_error.empty() == fig.series[k].y_error.empty()
+                           ? (fig.series[k].x_error.empty() ? "1:2" : "1:2:3:4")
+                           : "1:2:3",
+                       fig.series[k].style, quoted(fig.series[k].label));
     s += "\nunset output\n";
   }
   return s;

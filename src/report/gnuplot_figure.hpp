@@ -8,9 +8,12 @@
 namespace wallforce {
 
 struct FigureSeries {
+  FigureSeries(std::string label_, std::vector<double> x_, std::vector<double> y_, std::string style_ = "linespoints")
+      : label(std::move(label_)), x(std::move(x_)), y(std::move(y_)), style(std::move(style_)) {}
   std::string label;
   std::vector<double> x, y;
   std::string style = "linespoints";  // gnuplot "with" clause
+  std::vector<double> x_error, y_error;  // optional error bars (style xerrorbars, yerrorbars or xyerrorbars)
 };
 
 struct Figure {

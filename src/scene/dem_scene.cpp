@@ -29,6 +29,11 @@ void declare_dem_scene_keys(SceneSchema& s) {
       .real("chute.averaging_time_s", "s", 5.0, Range::positive(), "simulated time averaged once steady")
       .integer("chute.blocks", 10, Range::at_least(2), "blocks of the block-averaged standard errors")
       .real("chute.bin_width_over_d", "1", 0.5, Range::positive(), "width of the depth-profile bins, in d");
+  s.optional_real_list("calibrate.slopes_deg", "deg", Range::open(0.0, 90.0),
+                       "slopes of the calibration's chute flows (wallforce calibrate)")
+      .optional_real_list("calibrate.depths_over_d", "1", Range::positive(),
+                          "target depths h/d of the calibration's chute flows; default [chute.depth_over_d]")
+      .integer("calibrate.workers", 0, Range::closed(0, 256), "chute runs at once; 0: one per core");
 }
 
 dem::ChuteConfig build_chute_config(const Scene& scene) {

@@ -182,6 +182,36 @@ TEST(Cli, DemChuteRunsResumesAndRefusesAnUnstableTimeStep) {
   EXPECT_NE(unstable.err.find("dem.time_step_s"), std::string::npos) << unstable.err;
 }
 
+TEST(Cli, CalibrateRunsATinySweepEndToEndAndReusesFinishedRuns) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "wallforce_test_calibration";
+  std::filesystem::remove_all(out);
+  const std::string args = "calibrate examples/calibration_tiny.toml --out '" + (out / "rheology.h5").string() + "' --json";
+  const auto first = run_tool(args);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const nlohmann::json a = nlohmann::json::parse(first.out);
+  EXPECT_EQ(a["runs_ran"].get<int>() + a["rejected"].get<int>(), 4);
+  EXPECT_GE(a["points"].get<int>(), 3);
+  EXPECT_GT(a["eq2"]["b"].get<double>(), 0.0);  // friction rises with I
+  for (const char* file : {"rheology.h5", "mu_of_I.png", "phi_of_I.png"})
+    EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
+  // Interrupted or repeated: finished runs are read back, not recomputed, and give the same fit.
+  const auto second = run_tool(args);
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  const nlohmann::json b = nlohmann::json::parse(second.out);
+  EXPECT_EQ(b["runs_ran"], 0);
+  EXPECT_EQ(b["runs_reused"], 4);
+  EXPECT_EQ(b["eq2"]["b"], a["eq2"]["b"]);
+  // A scene can then point at the file (relative to the scene's folder).
+  std::ofstream(out / "scene.toml") << "[slope]\ntheta_deg = 22.0\n[inflow]\nrule = 'uniform_flow'\nh1_m = 0.02\n"
+                                       "[rheology]\nsource = 'file'\nfile = 'rheology.h5'\n";
+  const auto predict = run_tool("predict '" + (out / "scene.toml").string() + "' --json");
+  ASSERT_EQ(predict.exit_code, 0) << predict.err;
+  EXPECT_GT(nlohmann::json::parse(predict.out)["I"].get<double>(), 0.0);
+  const auto both = run_tool("predict '" + (out / "scene.toml").string() + "' --set rheology.b=0.4");
+  EXPECT_EQ(both.exit_code, 2);  // law keys and a file at once are refused
+  EXPECT_NE(both.err.find("the rheology comes from rheology.file"), std::string::npos) << both.err;
+}
+
 TEST(Cli, KeysDocumentsEveryScene) {
   const auto run = run_tool("keys");
   ASSERT_EQ(run.exit_code, 0);

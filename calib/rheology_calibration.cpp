@@ -1,0 +1,117 @@
+#include "calib/rheology_calibration.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "src/base/error.hpp"
+
+namespace wallforce::calib {
+
+RheologyCalibration calibrate_rheology(const std::vector<ChutePointInput>& runs) {
+  RheologyCalibration c;
+  for (const ChutePointInput& r : runs) {
+    c.total_wall_seconds += r.wall_seconds;
+    std::string reason;
+    if (r.arrested)
+      reason = "the flow stopped (below h_stop)";
+    else if (!r.steady_reached)
+      reason = "no steady state within chute.max_transient_s (accelerating or slow to settle)";
+    else if (!(std::isfinite(r.I) && r.I > 0.0 && std::isfinite(r.phi) && r.phi > 0.0))
+      reason = "no finite inertial number or volume fraction";
+    if (!reason.empty()) {
+      c.rejected.push_back({r.theta_deg, r.depth_over_d, reason});
+      continue;
+    }
+    c.points.I.push_back(r.I);
+    c.points.I_se.push_back(r.I_se);
+    c.points.mu.push_back(std::tan(r.theta_deg * M_PI / 180.0));
+    c.points.mu_se.push_back(0.0);
+    c.points.phi.push_back(r.phi);
+    c.points.phi_se.push_back(r.phi_se);
+    c.theta_deg.push_back(r.theta_deg);
+    c.depth_over_d.push_back(r.depth_over_d);
+    c.basal_friction.push_back(r.basal_friction);
+    c.basal_friction_se.push_back(r.basal_friction_se);
+  }
+  const std::size_t n = c.points.I.size();
+  if (n < 3)
+    throw InputError(fmt::format("calibration: {} steady points remain ({} runs rejected); Eqs. 2 and 6 need at least 3 - "
+                                 "add slopes between theta_min and theta_max or lengthen chute.max_transient_s",
+                                 n, c.rejected.size()));
+  c.I_min = *std::min_element(c.points.I.begin(), c.points.I.end());
+  c.I_max = *std::max_element(c.points.I.begin(), c.points.I.end());
+  // In steady uniform flow mu* = tan(theta) is exact (set by the slope, Sec. II B 1) and the measured
+  // scatter is in I. Each fit therefore uses the effective-variance method (Orear, Am. J. Phys. 50, 912
+  // (1982)): the error of I is carried to the fitted quantity through the law's slope, taken from a
+  // first fit, and the fit is repeated; phi adds its own error in quadrature.
+  const auto effective = [&](auto&& slope, const std::vector<double>& own) {
+    std::vector<double> sigma;
+    for (std::size_t i = 0; i < n; ++i) sigma.push_back(std::hypot(slope(c.points.I[i]) * c.points.I_se[i], own[i]));
+    return sigma;
+  };
+  const std::vector<double> none(n, 0.0);
+  RheologyPoints work = c.points;
+  c.eq2 = fit_friction_linear_eq2(work);
+  work.mu_se = effective([&](double) { return c.eq2.parameters[1]; }, none);
+  c.eq2 = fit_friction_linear_eq2(work);
+  c.eq6 = fit_volume_fraction_eq6(work);
+  work.phi_se = effective([&](double) { return c.eq6.parameters[1] - c.eq6.parameters[0]; }, c.points.phi_se);
+  c.eq6 = fit_volume_fraction_eq6(work);
+  if (n >= 4) {
+    try {
+      work.mu_se = none;
+      c.eq3 = fit_friction_saturating_eq3(work);
+      const auto slope3 = [&](double I) {
+        const std::vector<double>& p = c.eq3.parameters;
+        return (p[1] - p[0]) * p[2] / ((p[2] + I) * (p[2] + I));
+      };
+      work.mu_se = effective(slope3, none);
+      c.eq3 = fit_friction_saturating_eq3(work);
+      // Eq. 3 counts as determined only when the points pin down its saturation: I0 and the friction
+      // rise mu_max - mu_min each known better than their own size (else the data are in Eq. 2's range).
+      const std::vector<double>& q = c.eq3.parameters;
+      c.eq3_fitted = q[2] > 0.0 && q[1] > q[0] && c.eq3.standard_error(2) < q[2] &&
+                     c.eq3.standard_error(1) < q[1] - q[0];
+    } catch (const InputError&) {
+      c.eq3_fitted = false;
+    }
+  }
+  const double reduced2 = c.eq2.chi2 / c.eq2.dof;
+  const double reduced3 = c.eq3_fitted ? c.eq3.chi2 / c.eq3.dof : INFINITY;
+  c.best_friction_law = reduced3 < reduced2 ? "eq3" : "eq2";
+  c.verdict = fmt::format("over I in [{:.3g}, {:.3g}] ({} points): Eq. 2 reduced chi2 = {:.3g}{}; best: {}", c.I_min,
+                          c.I_max, n, reduced2,
+                          c.eq3_fitted ? fmt::format(", Eq. 3 reduced chi2 = {:.3g}", reduced3) : ", Eq. 3 not determined",
+                          c.best_friction_law == "eq3" ? "Eq. 3" : "Eq. 2");
+  return c;
+}
+
+Rheology rheology_from_calibration(const RheologyCalibration& c) {
+  RheologyLaw law;
+  law.b = c.eq2.parameters[1];
+  if (c.eq3_fitted) {
+    law.theta_min = std::atan(c.eq3.parameters[0]);
+    law.theta_max = std::atan(c.eq3.parameters[1]);
+    law.I0 = c.eq3.parameters[2];
+  } else {
+    law.theta_min = std::atan(c.eq2.parameters[0]);
+    law.theta_max = std::atan(c.eq2.parameters[0] + c.eq2.parameters[1] * c.I_max);
+  }
+  law.phi_max = c.eq6.parameters[0];
+  law.phi_min = c.eq6.parameters[1];
+  law.friction = c.best_friction_law == "eq3" ? FrictionLaw::saturating_eq3 : FrictionLaw::linear_eq2;
+  // Dense table of the best law from I = 0 (the static limit) to the largest calibrated I.
+  std::vector<double> I, mu, phi;
+  const int samples = 201;
+  for (int k = 0; k < samples; ++k) {
+    const double i = c.I_max * k / (samples - 1);
+    I.push_back(i);
+    mu.push_back(friction_mu(i, law));
+    phi.push_back(volume_fraction_phi(i, law));
+  }
+  return Rheology::from_table(law, I, mu, phi);
+}
+
+}  // namespace wallforce::calib

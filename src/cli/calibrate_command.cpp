@@ -1,0 +1,42 @@
+#include <fmt/format.h>
+
+#include <iostream>
+#include <mutex>
+
+#include "calib/rheology_file.hpp"
+#include "src/cli/commands.hpp"
+#include "src/report/calibration_output.hpp"
+#include "src/runners/calibration_sweep.hpp"
+#include "src/scene/scene_keys.hpp"
+
+namespace wallforce::cli {
+
+int run_calibrate(const SceneInput& input, const std::string& out_file, const std::optional<std::string>& runs_dir,
+                  bool json) {
+  const Scene scene = Scene::load(scene_keys(), input.file, input.overrides);
+  const std::filesystem::path out = out_file;
+  const std::filesystem::path runs =
+      runs_dir ? std::filesystem::path(*runs_dir) : out.parent_path() / (out.stem().string() + "_runs");
+  const CalibrationSweep sweep = run_calibration_sweep(scene, runs, input.command_line, [](const CalibrationSweepEvent& e) {
+    std::cerr << fmt::format("calibrate: run {}/{} (theta = {:g} deg, h/d = {:g}) {}{}\n", e.index + 1, e.total,
+                             e.theta_deg, e.depth_over_d, e.what,
+                             e.what == "finished" ? fmt::format(" in {:.1f} s", e.wall_seconds) : "");
+  });
+  calib::RheologyCalibration calibration = calib::calibrate_rheology(sweep.runs);
+  calibration.rejected.insert(calibration.rejected.end(), sweep.failures.begin(), sweep.failures.end());
+  calib::write_calibrated_rheology_file(out, calibration, make_provenance(input.command_line, scene.resolved_toml()));
+  std::string warning;
+  const auto pngs = write_calibration_plots(calibration, out.parent_path().empty() ? "." : out.parent_path(), warning);
+  if (!warning.empty()) std::cerr << "warning: " << warning << "\n";
+  for (const calib::RejectedRun& r : calibration.rejected)
+    std::cerr << fmt::format("calibrate: theta = {:g} deg, h/d = {:g} rejected: {}\n", r.theta_deg, r.depth_over_d, r.reason);
+  if (json) {
+    std::cout << calibration_summary_json(calibration, out, sweep.ran, sweep.reused) << "\n";
+  } else {
+    std::cout << calibration.verdict << "\n  " << out.string() << "\n";
+    for (const auto& p : pngs) std::cout << "  " << p.string() << "\n";
+  }
+  return 0;
+}
+
+}  // namespace wallforce::cli

@@ -1,0 +1,105 @@
+#include "src/runners/calibration_sweep.hpp"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <mutex>
+#include <thread>
+
+#include "src/base/error.hpp"
+#include "src/runners/chute_runner.hpp"
+#include "src/scene/dem_scene.hpp"
+
+namespace wallforce {
+namespace {
+
+struct PlannedRun {
+  double theta_deg, depth_over_d;
+  std::filesystem::path folder;
+};
+
+calib::ChutePointInput point_from(const ChuteSummary& s, double depth_over_d) {
+  calib::ChutePointInput p;
+  p.theta_deg = s.theta_deg;
+  p.depth_over_d = depth_over_d;
+  p.steady_reached = s.steady_reached;
+  p.arrested = s.arrested;
+  p.I = s.I;
+  p.I_se = s.I_se;
+  p.phi = s.phi;
+  p.phi_se = s.phi_se;
+  p.basal_friction = s.basal_friction;
+  p.basal_friction_se = s.basal_friction_se;
+  p.wall_seconds = s.wall_seconds;
+  return p;
+}
+
+}  // namespace
+
+CalibrationSweep run_calibration_sweep(const Scene& scene, const std::filesystem::path& runs_folder,
+                                       const std::string& command_line,
+                                       const std::function<void(const CalibrationSweepEvent&)>& on_event) {
+  if (!scene.has("calibrate.slopes_deg")) scene.fail("calibrate.slopes_deg", "wallforce calibrate needs the slopes to run");
+  const std::vector<double> depths = scene.has("calibrate.depths_over_d") ? scene.real_list("calibrate.depths_over_d")
+                                                                          : std::vector<double>{scene.real("chute.depth_over_d")};
+  std::vector<PlannedRun> plan;
+  for (double depth : depths)
+    for (double theta : scene.real_list("calibrate.slopes_deg"))
+      plan.push_back({theta, depth, runs_folder / fmt::format("theta_{:g}_h_{:g}", theta, depth)});
+  const dem::ChuteConfig base = build_chute_config(scene);  // checks every shared key once, up front
+
+  CalibrationSweep out;
+  std::vector<std::optional<calib::ChutePointInput>> results(plan.size());
+  std::mutex lock;
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t k = next++; k < plan.size(); k = next++) {
+      const PlannedRun& r = plan[k];
+      CalibrationSweepEvent event{k, plan.size(), r.theta_deg, r.depth_over_d, "", 0.0};
+      try {
+        const std::filesystem::path result_file = r.folder / "chute.h5";
+        if (std::filesystem::exists(result_file)) {
+          results[k] = point_from(read_chute_summary(result_file), r.depth_over_d);
+          event.what = "reused";
+          event.wall_seconds = results[k]->wall_seconds;
+        } else {
+          dem::ChuteConfig config = base;
+          config.slope_deg = r.theta_deg;
+          config.depth_over_d = r.depth_over_d;
+          config.grain_count = 0;
+          config.threads = 1;  // parallelism is across runs
+          ChuteRunOptions options;
+          options.folder = r.folder;
+          options.checkpoint_interval = dem_checkpoint_interval(scene);
+          options.resume = true;
+          options.provenance = make_provenance(
+              command_line, scene.resolved_toml() + fmt::format("\n# calibration run: theta_deg = {:g}, depth_over_d = {:g}\n",
+                                                                r.theta_deg, r.depth_over_d));
+          const ChuteRunOutcome run = run_chute_in_folder(config, options);
+          results[k] = point_from(read_chute_summary(run.files.results), r.depth_over_d);
+          event.what = "finished";
+          event.wall_seconds = run.wall_seconds;
+        }
+      } catch (const std::exception& e) {
+        event.what = std::string("failed: ") + e.what();
+        std::lock_guard<std::mutex> guard(lock);
+        out.failures.push_back({r.theta_deg, r.depth_over_d, e.what()});
+      }
+      std::lock_guard<std::mutex> guard(lock);
+      if (event.what == "reused") ++out.reused;
+      if (event.what == "finished") ++out.ran;
+      if (on_event) on_event(event);
+    }
+  };
+  const long long requested = scene.integer("calibrate.workers");
+  const std::size_t workers = std::min<std::size_t>(
+      plan.size(), requested > 0 ? static_cast<std::size_t>(requested) : std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (std::size_t w = 0; w < workers; ++w) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  for (const auto& r : results)
+    if (r) out.runs.push_back(*r);
+  return out;
+}
+
+}  // namespace wallforce

@@ -1,0 +1,34 @@
+#pragma once
+// The calibration sweep: independent periodic-chute runs, one per (slope, depth), each in its own
+// folder under `runs_folder` (theta_<deg>_h_<d>/), run by a pool of workers. A run whose chute.h5
+// exists is reused, one with a checkpoint is resumed, so a sweep interrupted or spread over sessions
+// picks up where it stopped; each finished run's small chute.h5 is what a sweep commits.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "calib/rheology_calibration.hpp"
+#include "src/base/scene_schema.hpp"
+
+namespace wallforce {
+
+struct CalibrationSweepEvent {
+  std::size_t index = 0, total = 0;
+  double theta_deg = 0.0, depth_over_d = 0.0;
+  std::string what;  // "reused", "finished", "failed: ..."
+  double wall_seconds = 0.0;
+};
+
+struct CalibrationSweep {
+  std::vector<calib::ChutePointInput> runs;   // every run that produced a result
+  std::vector<calib::RejectedRun> failures;   // runs that stopped with an error
+  std::size_t reused = 0, ran = 0;
+};
+
+/// `on_event` is called (from worker threads, serialised) as each run is reused, finishes or fails.
+CalibrationSweep run_calibration_sweep(const Scene& scene, const std::filesystem::path& runs_folder,
+                                       const std::string& command_line,
+                                       const std::function<void(const CalibrationSweepEvent&)>& on_event);
+
+}  // namespace wallforce

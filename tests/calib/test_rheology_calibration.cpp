@@ -1,0 +1,88 @@
+// From chute runs to a rheology file: runs that did not flow steadily are rejected with their reason,
+// the fits recover the law the points were drawn from, and the file reads back as a rheology.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "calib/rheology_calibration.hpp"
+#include "calib/rheology_file.hpp"
+#include "src/base/error.hpp"
+#include "src/base/hdf5_file.hpp"
+
+namespace wallforce::calib {
+namespace {
+
+std::vector<ChutePointInput> synthetic_runs(const RheologyLaw& law, double I_se) {
+  std::vector<ChutePointInput> runs;
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  for (double theta_deg = 15.0; theta_deg < 23.9; theta_deg += 0.75) {
+    ChutePointInput r;
+    r.theta_deg = theta_deg;
+    r.depth_over_d = 20.0;
+    r.steady_reached = true;
+    r.I = *uniform_flow_inertial_number(theta_deg * M_PI / 180.0, law) + I_se * noise(rng);
+    r.I_se = I_se;
+    r.phi = volume_fraction_phi(r.I, law);
+    r.phi_se = 0.002;
+    r.wall_seconds = 10.0;
+    runs.push_back(r);
+  }
+  ChutePointInput stopped;
+  stopped.theta_deg = 14.5;
+  stopped.arrested = true;
+  runs.push_back(stopped);
+  ChutePointInput accelerating;
+  accelerating.theta_deg = 30.0;
+  runs.push_back(accelerating);
+  return runs;
+}
+
+TEST(RheologyCalibration, RecoversTheLawAndRejectsUnsteadyRuns) {
+  const RheologyLaw law;  // the paper's Eq. 3: 14 / 24 deg, I0 = 0.3
+  const RheologyCalibration c = calibrate_rheology(synthetic_runs(law, 0.004));
+  ASSERT_EQ(c.rejected.size(), 2u);
+  EXPECT_NE(c.rejected[0].reason.find("stopped"), std::string::npos);
+  EXPECT_NE(c.rejected[1].reason.find("no steady state"), std::string::npos);
+  ASSERT_TRUE(c.eq3_fitted);
+  EXPECT_EQ(c.best_friction_law, "eq3");
+  // Within three reported standard errors (a 99.7 % statement for one parameter).
+  EXPECT_NEAR(c.eq3.parameters[0], std::tan(law.theta_min), 3 * c.eq3.standard_error(0));
+  EXPECT_NEAR(c.eq3.parameters[1], std::tan(law.theta_max), 3 * c.eq3.standard_error(1));
+  EXPECT_NEAR(c.eq3.parameters[2], law.I0, 3 * c.eq3.standard_error(2));
+  EXPECT_NEAR(c.eq6.parameters[0], law.phi_max, 3 * c.eq6.standard_error(0));
+  EXPECT_EQ(c.total_wall_seconds, 10.0 * c.points.I.size());
+  const Rheology r = rheology_from_calibration(c);
+  ASSERT_TRUE(r.is_table());
+  EXPECT_NEAR(r.law().theta_min, law.theta_min, 3 * c.eq3.standard_error(0));  // atan' <= 1
+  for (double I : {0.05, 0.2, 0.35}) EXPECT_NEAR(r.mu(I), friction_mu(I, law), 0.01);
+}
+
+TEST(RheologyCalibration, FileHoldsPointsFitsAndReadsBackAsARheology) {
+  const RheologyCalibration c = calibrate_rheology(synthetic_runs(RheologyLaw{}, 0.004));
+  const auto path = std::filesystem::temp_directory_path() / "wallforce_test_calibrated.h5";
+  write_calibrated_rheology_file(path, c, make_provenance("test", ""));
+  const Rheology r = read_rheology_file(path);
+  EXPECT_TRUE(r.is_table());
+  const Hdf5Reader h5(path);
+  EXPECT_EQ(h5.read_dataset("/points/I").size(), c.points.I.size());
+  EXPECT_EQ(h5.read_strings("/rejected/reason").size(), 2u);
+  EXPECT_EQ(h5.dataset_shape("/fits/eq3/covariance"), (std::vector<std::size_t>{3, 3}));
+  EXPECT_EQ(*h5.read_string_attribute("/calibration", "best_friction_law"), "eq3");
+  EXPECT_EQ(*h5.read_double_attribute("/range", "I_max"), c.I_max);
+}
+
+TEST(RheologyCalibration, TooFewSteadyPointsIsAClearError) {
+  std::vector<ChutePointInput> runs = synthetic_runs(RheologyLaw{}, 0.004);
+  runs.erase(runs.begin() + 2, runs.end() - 2);
+  try {
+    calibrate_rheology(runs);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("2 steady points remain"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace wallforce::calib
