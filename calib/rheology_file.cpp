@@ -1,5 +1,6 @@
 #include "calib/rheology_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "src/base/error.hpp"
@@ -91,6 +92,12 @@ void write_fit(Hdf5Writer& file, const std::string& group, const FitResult& fit,
   std::vector<double> se;
   for (std::size_t k = 0; k < p; ++k) se.push_back(fit.standard_error(k));
   file.write_dataset(group + "/standard_error", se, "1", "square roots of the covariance diagonal");
+  // Scatter beyond the statistical errors (reduced chi^2 > 1) is model error: the Birge ratio
+  // sqrt(chi^2/dof) scales the errors up to it (Birge, Phys. Rev. 40, 207 (1932)).
+  const double birge = std::sqrt(std::max(1.0, fit.chi2 / fit.dof));
+  for (double& e : se) e *= birge;
+  file.write_dataset(group + "/standard_error_scaled", se, "1", "standard_error times the Birge ratio (if > 1)");
+  file.set_attribute(group, "birge_ratio", birge);
   file.set_attribute(group, "chi2", fit.chi2);
   file.set_attribute(group, "dof", static_cast<long long>(fit.dof));
   file.set_attribute(group, "reduced_chi2", fit.chi2 / fit.dof);

@@ -1,5 +1,6 @@
 #include "src/report/calibration_output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -24,7 +25,7 @@ std::vector<std::filesystem::path> write_calibration_plots(const calib::Rheology
                                                            const std::filesystem::path& folder, std::string& warning) {
   const calib::RheologyPoints& p = c.points;
   Figure mu{folder / "mu_of_I.png", "Effective friction from steady uniform chute flows (cf. Fig. 2a)",
-            "inertial number I (Eq. 1)", "{/Symbol m}^* = tan {/Symbol q}", false, false, {}, {}};
+            "inertial number I (Eq. 1)", "{/Symbol m}^* = tan {/Symbol q}", false, false, {}, {}, "inside right bottom"};
   FigureSeries mu_points("DEM points", p.I, p.mu, "xerrorbars pt 7 ps 1");
   mu_points.x_error = p.I_se;
   mu.series.push_back(mu_points);
@@ -36,7 +37,7 @@ std::vector<std::filesystem::path> write_calibration_plots(const calib::Rheology
   mu.series.back().style = "lines dashtype 2";
 
   Figure phi{folder / "phi_of_I.png", "Volume fraction (cf. Fig. 2b)", "inertial number I (Eq. 1)",
-             "{/Symbol f}_{3D} = (2/3) {/Symbol f}_{2D}", false, false, {}, {}};
+             "{/Symbol f}_{3D} = (2/3) {/Symbol f}_{2D}", false, false, {}, {}, "inside left bottom"};
   FigureSeries phi_points("DEM points", p.I, p.phi, "xyerrorbars pt 7 ps 1");
   phi_points.x_error = p.I_se;
   phi_points.y_error = p.phi_se;
@@ -54,12 +55,17 @@ std::string calibration_summary_json(const calib::RheologyCalibration& c, const 
   const auto fit_json = [](const calib::FitResult& f, std::initializer_list<const char*> names) {
     nlohmann::ordered_json j;
     std::size_t k = 0;
+    // With reduced chi^2 > 1 the scatter exceeds the points' statistical errors (model error); the
+    // scaled errors multiply by the Birge ratio sqrt(chi^2/dof) (Birge, Phys. Rev. 40, 207 (1932)).
+    const double birge = std::sqrt(std::max(1.0, f.chi2 / f.dof));
     for (const char* name : names) {
       j[name] = f.parameters[k];
       j[std::string(name) + "_se"] = f.standard_error(k);
+      j[std::string(name) + "_se_scaled"] = birge * f.standard_error(k);
       ++k;
     }
     j["reduced_chi2"] = f.chi2 / f.dof;
+    j["birge_ratio"] = birge;
     j["p_value"] = f.p_value;
     return j;
   };

@@ -35,7 +35,7 @@ std::string gnuplot_script(const std::vector<Figure>& figures) {
   for (std::size_t f = 0; f < figures.size(); ++f) {
     const Figure& fig = figures[f];
     // Drawn under a temporary name; render_figures renames each PNG once gnuplot has finished.
-    s += "reset\nset grid\nset key outside right top\n";
+    s += "reset\nset grid\nset key " + fig.key + " box opaque\n";
     s += "set output " + quoted(temporary_path_for(fig.png).string()) + "\n";
     s += "set title " + quoted(fig.title) + "\nset xlabel " + quoted(fig.x_label) + "\nset ylabel " +
          quoted(fig.y_label) + "\n";

@@ -22,6 +22,7 @@ struct Figure {
   bool log_x = false, log_y = false;
   std::vector<double> vertical_lines;  // x positions of dashed reference lines
   std::vector<FigureSeries> series;
+  std::string key = "inside left top";  // gnuplot legend placement
 };
 
 /// The gnuplot script drawing all figures.

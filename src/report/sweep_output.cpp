@@ -29,17 +29,17 @@ std::vector<Figure> sweep_figures(const SlopeSweep& sweep, const WallScene& scen
   const std::string who = name + ": control-volume model, closure " +
                           (scene.closure.kind == ClosureKind::final_sec4 ? "final" : "implicit");
   Figure a{folder / "fn_vs_theta.png", "Normal force on the wall (cf. Fig. 8a) - " + who, "slope {/Symbol q} (deg)",
-           "force per unit width (N/m)", false, false, {theta_max_deg}, {}};
+           "force per unit width (N/m)", false, false, {theta_max_deg}, {}, "inside left top"};
   a.series = {{"F_n", theta, column(sweep, "Fn"), "linespoints pt 7 ps 0.8"},
               {"F_{weight-friction}", theta, column(sweep, "F_weight_friction"), "lines dashtype 2"},
               {"F_{pressure}", theta, column(sweep, "F_pressure"), "lines dashtype 3"},
               {"F_{dyn}", theta, column(sweep, "F_dyn"), "lines dashtype 4"}};
   Figure b{folder / "fn_over_f0_vs_I.png", "Rescaled force (cf. Fig. 8b) - " + who, "inertial number I",
-           "F_n / F_0", true, true, {}, {}};
+           "F_n / F_0", true, true, {}, {}, "inside right top"};
   b.series = {{"F_n / F_0^{hydro}", I, column(sweep, "Fn_over_F0hydro"), "linespoints pt 7 ps 0.8"},
               {"F_n / F_0^{dyn}", I, column(sweep, "Fn_over_F0dyn"), "linespoints pt 5 ps 0.8"}};
   Figure c{folder / "ry_vs_I.png", "Bed reaction (cf. Fig. 8c) - " + who, "inertial number I",
-           "force per unit width (N/m)", true, false, {}, {}};
+           "force per unit width (N/m)", true, false, {}, {}, "inside right top"};
   c.series = {{"R_y (Eq. 13, F_t = 0)", I, column(sweep, "R_y"), "linespoints pt 7 ps 0.8"},
               {"P_y", I, column(sweep, "P_y"), "lines dashtype 2"},
               {"-{/Symbol b}{/Symbol r}_1u_1^2h_1{/Symbol d}_u sin{/Symbol a}", I, column(sweep, "momentum_y"),
