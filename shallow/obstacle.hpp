@@ -2,7 +2,9 @@
 // The obstacle at the downstream end of the channel, three ways (a small closed set chosen at set-up):
 //   dead_zone_closure   (a) the paper's closure: a static triangular dead zone in the effective bed
 //                           (bed_dead_zone.hpp); the grid ends at the wall top, where the flow leaves
-//                           as a free jet (transmissive boundary; no pressure on section S2, Sec. III A)
+//                           as a free jet (free_overfall boundary: free supercritical outflow, no
+//                           pressure on section S2 as in Sec. III A; a subcritical approach is
+//                           controlled by critical flow at the brink)
 //   overflowable_step   (b) a bed step of height H and width `step_width` starting at x_wall, with no
 //                           imposed dead zone; whatever piles up in front of it is computed
 //   reflective_wall     (c) a wall taller than the flow: the grid ends at x_wall with a reflective
@@ -38,7 +40,7 @@ inline void obstacle_apply(const ObstacleConfig& o, SolverConfig& c) {
       if (o.x_wall - c.grid.x_left < *dead_zone_length(o.height, c.model.theta, o.theta_min))
         throw std::invalid_argument("obstacle: grid shorter than the dead zone");
       c.bed = bed_dead_zone(c.grid, o.x_wall, o.height, *a);
-      c.right.kind = BoundaryKind::transmissive;
+      c.right.kind = BoundaryKind::free_overfall;
       break;
     }
     case ObstacleKind::overflowable_step: {

@@ -111,7 +111,7 @@ std::vector<ParameterDoc> shallow_parameter_docs() {
       {"grid.x_left", "m", "0", "any", "left edge"},
       {"grid.length", "m", "1", "> 0", "channel length"},
       {"grid.cells", "-", "100", ">= 4", "number of cells"},
-      {"upstream.kind", "-", "inflow", "transmissive | wall | periodic | inflow | inflow_discharge", "left boundary"},
+      {"upstream.kind", "-", "inflow", "transmissive | wall | periodic | inflow | inflow_discharge | free_overfall", "left boundary"},
       {"upstream.h", "m", "0.02", ">= 0", "inflow depth (inflow)"},
       {"upstream.q", "m^2/s", "0.02", "any", "inflow discharge (inflow, inflow_discharge)"},
       {"downstream.kind", "-", "transmissive", "as upstream.kind", "right boundary without obstacle"},

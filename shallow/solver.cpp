@@ -157,7 +157,7 @@ Solver::Rhs Solver::rhs_kernel(Solver& s, const double* h, const double* q, doub
 }
 
 Solver::Rhs Solver::evaluate(double* h, double* q, double* dh, double* dq) {
-  boundary_fill_state(h, q, cfg_.grid.n, cfg_.left, cfg_.right);
+  boundary_fill_state(h, q, cfg_.grid.n, cfg_.left, cfg_.right, fp_);
   cell_stage_updates_ += cfg_.grid.n;
   return kernel_(*this, h, q, dh, dq);
 }
@@ -180,7 +180,7 @@ void Solver::mark_rest_interfaces() {
   std::fill(rest_face_.begin(), rest_face_.end(), 0);
   std::fill(was_rest_.begin(), was_rest_.end(), 0);
   if (!cfg_.numerics.rest_threshold || !(mu_static_ > 0.0)) return;
-  boundary_fill_state(U_.h.data(), U_.q.data(), n, cfg_.left, cfg_.right);
+  boundary_fill_state(U_.h.data(), U_.q.data(), n, cfg_.left, cfg_.right, fp_);
   const double dx = cfg_.grid.dx();
   const double tan_theta = std::tan(cfg_.model.theta);
   const double hd = cfg_.model.h_dry;

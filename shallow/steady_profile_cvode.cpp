@@ -87,6 +87,18 @@ double steady_profile_slope(double h, double q, double bed_slope, const ModelPar
   return (std::tan(m.theta) - mu - m.k * bed_slope) / (m.k - (b.value - b.h_derivative) * u * u / (gc * h));
 }
 
+double critical_depth(double q, const ModelParams& m) {
+  const double scale = q * q / (m.k * m.g_cos());
+  double h = std::cbrt(m.beta * scale);
+  for (int it = 0; it < 100; ++it) {
+    const BetaEffective b = beta_effective(h, m.beta, m.h_beta);
+    const double next = std::cbrt((b.value - b.h_derivative) * scale);
+    if (std::abs(next - h) <= 1e-15 * h) return next;
+    h = next;
+  }
+  return h;
+}
+
 SteadyProfile steady_profile_cvode(const SteadyProfileConfig& c) {
   if (!(c.q > 0.0) || !(c.h_start > 0.0) || c.x_end == c.x_start)
     throw std::invalid_argument("steady_profile_cvode: need q > 0, h_start > 0, x_end != x_start");

@@ -48,6 +48,11 @@ struct SteadyProfile {
 
 SteadyProfile steady_profile_cvode(const SteadyProfileConfig& config);
 
+/// Critical depth of discharge q: (b - h b') q^2 = k g' h^3 (b = beta_eff(h)), by fixed-point iteration
+/// from the constant-beta value (b varies slowly with h, so it contracts). A subcritical approach to a
+/// free overfall (the wall top) is controlled there: integrate upstream from just above it.
+double critical_depth(double q, const ModelParams& model);
+
 /// Slope dh/dx of the backwater equation (for tests and for the critical-point diagnosis).
 double steady_profile_slope(double h, double q, double bed_slope, const ModelParams& model,
                             const FrictionModel& friction);

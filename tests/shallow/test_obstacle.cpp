@@ -173,6 +173,72 @@ TEST(DeadZoneClosure, SteadyFlowOverDeadZoneMatchesCvodeAndGivesTheWallForce) {
   EXPECT_GT(F_fv.dynamic, 0.0);  // slowed by the dead zone (delta_u cos(alpha) < 1)
 }
 
+namespace {
+struct SubcriticalComparison {
+  double mean = 0, max = 0;
+  WallForce fv, ode;
+};
+
+/// theta = 15 deg: the uniform inflow is subcritical (beta Fr^2 = 0.04), so the dead zone (L = 1.15 m)
+/// backs the flow up to the inflow and the steady state is controlled by critical flow at the brink.
+/// FV (inflow_discharge upstream, free_overfall at the wall top) against the CVODE profile integrated
+/// upstream from just above the critical depth at the brink.
+SubcriticalComparison subcritical_dead_zone(std::size_t n) {
+  const FrictionModel f;
+  const double theta = 15 * deg, h_u = 0.02;
+  const double I = *calib::uniform_flow_inertial_number(theta, f.law);
+  const double u = calib::velocity_from_inertial_number(I, h_u, f.grain_diameter, 9.81 * std::cos(theta), f.inertial);
+  const double L = *dead_zone_length(h_u, theta, 14 * deg), x_wall = L + 0.5;
+  SolverConfig c;
+  c.model.theta = theta;
+  c.grid = {0.0, x_wall, n};
+  c.left = {BoundaryKind::inflow_discharge, h_u, h_u * u};
+  ObstacleConfig o;
+  o.height = h_u;
+  o.x_wall = x_wall;
+  obstacle_apply(o, c);
+  Solver s(c, std::vector<double>(n, h_u), std::vector<double>(n, h_u * u));
+  RunOptions ro;
+  ro.t_end = 60.0;  // several slow adjustment times (u ~ 8 cm/s)
+  s.run(ro);
+  const auto h = s.depth();
+  SteadyProfileConfig pc;
+  pc.model = c.model;
+  pc.q = h_u * u;
+  pc.h_start = critical_depth(pc.q, c.model) * (1.0 + 2e-3);
+  pc.x_start = x_wall;
+  pc.x_end = 0.0;
+  pc.bed_x = {0.0, x_wall - L, x_wall};
+  pc.bed_b = {0.0, 0.0, h_u};
+  for (std::size_t i = n; i-- > 0;) pc.x_out.push_back(c.grid.x_center(i));
+  const SteadyProfile p = steady_profile_cvode(pc);
+  EXPECT_EQ(p.status, SteadyProfileStatus::complete);
+  SubcriticalComparison r;
+  std::vector<double> h_ode(n);
+  for (std::size_t k = 0; k < n; ++k) h_ode[n - 1 - k] = p.h[k];
+  for (std::size_t i = 0; i + 3 < n; ++i) {  // the last cells hold the brink's steep drawdown
+    const double d = std::abs(h[i] - h_ode[i]) / h_u;
+    r.max = std::max(r.max, d);
+    r.mean += d / static_cast<double>(n - 3);
+  }
+  WallForceParams wp;
+  wp.x_section1 = x_wall - L;
+  r.fv = wall_force_balance(c, h, s.discharge(), o, wp);
+  r.ode = wall_force_balance(c, h_ode, std::vector<double>(n, pc.q), o, wp);
+  return r;
+}
+}  // namespace
+
+TEST(DeadZoneClosure, SubcriticalApproachIsControlledAtTheBrinkAndMatchesCvode) {
+  const SubcriticalComparison a = subcritical_dead_zone(150), b = subcritical_dead_zone(300);
+  std::printf("subcritical dead zone: FV vs CVODE mean %.2e / %.2e, max %.2e / %.2e (n = 150 / 300); "
+              "F_n %.3f (FV) vs %.3f N/m (CVODE)\n", a.mean, b.mean, a.max, b.max, b.fv.total, b.ode.total);
+  EXPECT_LT(b.max, 0.01);
+  EXPECT_LT(b.mean, 0.7 * a.mean);
+  EXPECT_NEAR(b.fv.total, b.ode.total, 0.01 * b.ode.total);
+  EXPECT_GT(b.fv.h1, 1.1 * 0.02);  // the backwater reaches S1: the flow there is thicker than uniform
+}
+
 TEST(OverflowableStep, InflowOverflowsTheStepStably) {
   const FrictionModel f;
   const double theta = 20 * deg, h_u = 0.02;
