@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "shallow/steady_profile_cvode.hpp"
+
 namespace wallforce::shallow {
 
 SceneResult scene_run(const SceneConfig& sc, const ProgressCallback& progress) {
@@ -77,6 +79,64 @@ SceneResult scene_run(const SceneConfig& sc, const ProgressCallback& progress) {
     if (sc.obstacle->kind == ObstacleKind::reflective_wall) res.mean_face_force = res.mean_wall_force->face;
   }
   return res;
+}
+
+SteadyPrediction scene_steady_profile(const SceneConfig& sc) {
+  if (!sc.obstacle || sc.obstacle->kind != ObstacleKind::dead_zone_closure)
+    throw std::invalid_argument("steady profile: needs the dead-zone closure");
+  if (sc.upstream.kind != BoundaryKind::inflow || !(sc.upstream.h > 0.0) || !(sc.upstream.q > 0.0))
+    throw std::invalid_argument("steady profile: needs an inflow with h > 0 and q > 0");
+  SolverConfig c;
+  c.model = sc.model;
+  c.friction = sc.friction;
+  c.grid = sc.grid;
+  obstacle_apply(*sc.obstacle, c);  // validates the geometry
+  const ObstacleConfig& o = *sc.obstacle;
+  const double L = *dead_zone_length(o.height, c.model.theta, o.theta_min);
+  const double x_toe = o.x_wall - L;
+  SteadyProfileConfig pc;
+  pc.model = c.model;
+  pc.friction = c.friction;
+  pc.q = sc.upstream.q;
+  if (x_toe > c.grid.x_left) {
+    pc.bed_x = {c.grid.x_left, x_toe, o.x_wall};
+    pc.bed_b = {0.0, 0.0, o.height};
+  } else {
+    pc.bed_x = {c.grid.x_left, o.x_wall};
+    pc.bed_b = {o.height - (o.x_wall - c.grid.x_left) * std::tan(c.model.theta - o.theta_min), o.height};
+  }
+  SteadyPrediction out;
+  out.q = pc.q;
+  for (std::size_t i = 0; i < c.grid.n; ++i) out.x.push_back(c.grid.x_center(i));
+  const double h_in = sc.upstream.h, u_in = pc.q / h_in;
+  const BetaEffective b = beta_effective(h_in, c.model.beta, c.model.h_beta);
+  out.supercritical_inflow = (b.value - b.h_derivative) * u_in * u_in > c.model.k * c.model.g_cos() * h_in;
+  SteadyProfile p;
+  if (out.supercritical_inflow) {
+    pc.h_start = h_in;
+    pc.x_start = c.grid.x_left;
+    pc.x_end = o.x_wall;
+    pc.x_out = out.x;
+    p = steady_profile_cvode(pc);
+    out.choked = p.status == SteadyProfileStatus::critical_point;
+    out.h = p.h;
+  }
+  if (!out.supercritical_inflow || out.choked) {
+    pc.h_start = critical_depth(pc.q, c.model) * (1.0 + 2e-3);
+    pc.x_start = o.x_wall;
+    pc.x_end = c.grid.x_left;
+    pc.x_out.assign(out.x.rbegin(), out.x.rend());
+    const SteadyProfile up = steady_profile_cvode(pc);
+    out.h.assign(up.h.rbegin(), up.h.rend());
+    p.rhs_evaluations += up.rhs_evaluations;
+    if (up.status != SteadyProfileStatus::complete) throw std::runtime_error("steady profile: upstream integration failed");
+  }
+  if (out.h.size() != out.x.size()) throw std::runtime_error("steady profile: integration stopped early");
+  out.rhs_evaluations = p.rhs_evaluations;
+  WallForceParams wp = sc.wall;
+  if (wp.x_section1 < 0.0) wp.x_section1 = std::max(c.grid.x_left, x_toe);
+  out.force = wall_force_balance(c, out.h, std::vector<double>(c.grid.n, pc.q), o, wp);
+  return out;
 }
 
 std::vector<ParameterDoc> shallow_parameter_docs() {

@@ -53,6 +53,24 @@ struct SceneResult {
 /// Runs the scene; `progress(fraction_done, cell_stage_updates_per_second)` is called about every 1 %.
 SceneResult scene_run(const SceneConfig& scene, const ProgressCallback& progress = {});
 
+/// Fastest prediction path: the steady profile of a steady inflow over the dead-zone closure (a),
+/// integrated with CVODE (steady_profile_cvode.hpp) in the direction of the characteristics —
+/// downstream from the inflow if it is supercritical, upstream from the critical depth at the brink if
+/// it is subcritical or if the supercritical profile chokes (a jump would form; the jump itself is not
+/// placed, so such a prediction is flagged) — and the wall force of the same control-volume balance.
+struct SteadyPrediction {
+  std::vector<double> x;  // m, cell centres of the scene's grid
+  std::vector<double> h;  // m, steady depth there
+  double q = 0.0;         // m^2/s
+  bool supercritical_inflow = false;
+  bool choked = false;    // supercritical inflow that reaches the critical point over the dead zone
+  WallForce force;
+  long rhs_evaluations = 0;
+};
+
+/// Needs an inflow upstream boundary and obstacle kind dead_zone_closure.
+SteadyPrediction scene_steady_profile(const SceneConfig& scene);
+
 struct ParameterDoc {
   std::string key;      // suggested scene key
   std::string unit;

@@ -88,9 +88,10 @@ TEST(HardCases, StrongImpactOnAWall) {
 }
 
 TEST(HardCases, TranscriticalFlowOverTheDeadZone) {
-  // Slow thick inflow (beta Fr^2 ~ 1.5) at 16 deg: the dead zone chokes it (CVODE meets the critical
-  // point), the FV solution forms a jump that travels upstream.
-  const double theta = 16 * deg, h = 0.04;
+  // Thick, barely supercritical inflow at 16 deg (h = 5 cm = 50 d: beta Fr^2 = 1.25): the dead zone
+  // chokes it (the CVODE profile from the inflow meets the critical point), the FV solution forms a
+  // jump that travels upstream.
+  const double theta = 16 * deg, h = 0.05;
   const FrictionModel f;
   const double u = uniform_speed(theta, h, f);
   const double H = 0.02;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "calib/rheology_law.hpp"
 #include "shallow/scene.hpp"
@@ -56,6 +57,47 @@ TEST(Scene, AvalancheBlockAgainstAWallGivesTheFaceForce) {
   EXPECT_GT(r.mean_face_force, 0.5 * hydro);
   EXPECT_LT(r.mean_face_force, 2.0 * hydro);
   EXPECT_NEAR(r.run.mass_final, r.run.mass_initial, 1e-13 * r.run.mass_initial);
+}
+
+TEST(Scene, SteadyPredictionPicksTheIntegrationDirectionAndMatchesTheFvForce) {
+  // Expected figures: the FV steady states of DeadZoneClosure.SteadyFlowOverDeadZone... (20 deg,
+  // supercritical inflow, 15.289 N/m at n = 300) and DeadZoneClosure.SubcriticalApproach... (15 deg,
+  // 13.808 N/m at n = 300); the CVODE path must agree within 1 %.
+  for (const auto& [theta_deg, length_extra, n, fv_force, supercritical] :
+       {std::tuple{20.0, 0.6 - 0.02 / std::tan(6 * M_PI / 180), 300u, 15.289, true},
+        std::tuple{15.0, 0.5, 300u, 13.808, false}}) {
+    SceneConfig sc;
+    sc.model.theta = theta_deg * M_PI / 180;
+    const double I = *calib::uniform_flow_inertial_number(sc.model.theta, sc.friction.law);
+    const double u = calib::velocity_from_inertial_number(I, 0.02, 1e-3, sc.model.g_cos(), sc.friction.inertial);
+    sc.upstream = {BoundaryKind::inflow, 0.02, 0.02 * u};
+    const double L = 0.02 / std::tan(sc.model.theta - 14 * M_PI / 180);
+    sc.grid = {0.0, L + length_extra, n};
+    sc.obstacle = ObstacleConfig{};
+    sc.obstacle->x_wall = L + length_extra;
+    const SteadyPrediction p = scene_steady_profile(sc);
+    EXPECT_EQ(p.supercritical_inflow, supercritical);
+    EXPECT_FALSE(p.choked);
+    EXPECT_NEAR(p.force.total, fv_force, 0.01 * fv_force) << theta_deg;
+    EXPECT_GT(p.rhs_evaluations, 10);
+  }
+}
+
+TEST(Scene, SteadyPredictionFlagsAChokedSupercriticalInflow) {
+  // HardCases.TranscriticalFlowOverTheDeadZone: 16 deg, h = 5 cm, supercritical but choked by the dead zone.
+  SceneConfig sc;
+  sc.model.theta = 16 * M_PI / 180;
+  const double I = *calib::uniform_flow_inertial_number(sc.model.theta, sc.friction.law);
+  const double u = calib::velocity_from_inertial_number(I, 0.05, 1e-3, sc.model.g_cos(), sc.friction.inertial);
+  sc.upstream = {BoundaryKind::inflow, 0.05, 0.05 * u};
+  sc.grid = {0.0, 1.0, 200};
+  sc.obstacle = ObstacleConfig{};
+  sc.obstacle->x_wall = 1.0;
+  const SteadyPrediction p = scene_steady_profile(sc);
+  EXPECT_TRUE(p.supercritical_inflow);
+  EXPECT_TRUE(p.choked);
+  EXPECT_TRUE(std::isfinite(p.force.total));
+  EXPECT_EQ(p.h.size(), 200u);
 }
 
 TEST(Scene, ParameterDocsCoverEveryKeyOnce) {
