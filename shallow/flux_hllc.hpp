@@ -3,8 +3,11 @@
 // flows", Sec. 10.4): the star region is split by a middle wave of speed
 //   S* = (S_L h_R (u_R - S_R) - S_R h_L (u_L - S_L)) / (h_R (u_R - S_R) - h_L (u_L - S_L)),
 // star states U*_K = h_K (S_K - u_K)/(S_K - S*) (1, S*), and F*_K = F_K + S_K (U*_K - U_K).
-// In 1D without passive scalars the mass flux equals HLL's; the momentum flux differs (S* is not in
-// general q_hll/h_hll), so it is a genuinely different scheme whose middle wave resolves better.
+// S* is the speed for which h*_L = h*_R (= h_hll), so the mass flux equals HLL's; the momentum flux
+// differs because S* is not q_hll/h_hll in general (the star momenta do not average to HLL's). In 1D
+// without passive scalars the middle wave is not a physical contact, so HLLC gains little over HLL
+// here; it is verified like the others (Ritter, bore reflection) and kept for the 2D/tracer future.
+// With supercritical interfaces (all waves one way) both reduce to upwinding.
 #include "shallow/flux_hll.hpp"
 
 namespace wallforce::shallow {

@@ -36,54 +36,57 @@ double reflected_bore_depth(double h0, double u0, double beta, double kg) {
 }  // namespace
 
 TEST(BoreReflection, ShockSpeedAndWallForceMatchJumpConditions) {
-  const double h0 = 0.05, u0 = 1.0, beta = 1.25, t_end = 0.6;
-  const std::size_t n = 400;
-  SolverConfig c;
-  c.model.theta = 0.0;
-  c.model.beta = beta;
-  c.model.h_beta = 0.0;  // constant beta: the jump conditions above
-  c.model.k = 1.0;
-  c.grid = {0.0, 2.0, n};
-  c.friction.kind = FrictionKind::none;
-  c.left = {BoundaryKind::inflow, h0, h0 * u0};
-  ObstacleConfig o;
-  o.kind = ObstacleKind::reflective_wall;
-  o.x_wall = 2.0;
-  o.height = 1.0;
-  obstacle_apply(o, c);
-  Solver s(c, std::vector<double>(n, h0), std::vector<double>(n, h0 * u0));
-  RunOptions opt;
-  opt.t_end = t_end;
-  const RunResult r = s.run(opt);
+  for (FluxKind flux : {FluxKind::hll, FluxKind::hllc, FluxKind::rusanov}) {
+    const double h0 = 0.05, u0 = 1.0, beta = 1.25, t_end = 0.6;
+    const std::size_t n = 400;
+    SolverConfig c;
+    c.model.theta = 0.0;
+    c.model.beta = beta;
+    c.model.h_beta = 0.0;  // constant beta: the jump conditions above
+    c.model.k = 1.0;
+    c.grid = {0.0, 2.0, n};
+    c.friction.kind = FrictionKind::none;
+    c.numerics.flux = flux;
+    c.left = {BoundaryKind::inflow, h0, h0 * u0};
+    ObstacleConfig o;
+    o.kind = ObstacleKind::reflective_wall;
+    o.x_wall = 2.0;
+    o.height = 1.0;
+    obstacle_apply(o, c);
+    Solver s(c, std::vector<double>(n, h0), std::vector<double>(n, h0 * u0));
+    RunOptions opt;
+    opt.t_end = t_end;
+    const RunResult r = s.run(opt);
 
-  const double kg = c.model.k * c.model.g_cos();
-  const double h1 = reflected_bore_depth(h0, u0, beta, kg);
-  const double speed = -h0 * u0 / (h1 - h0);
-  const auto h = s.depth();
-  std::size_t i = n - 1;
-  while (i > 0 && h[i] > 0.5 * (h0 + h1)) --i;
-  const double x_bore = c.grid.x_face(i + 1);
-  const double x_exact = o.x_wall + speed * t_end;
-  EXPECT_NEAR(x_bore, x_exact, 3 * c.grid.dx());
-  EXPECT_NEAR(h[n - 1], h1, 1e-3 * h1);
-  // a wrong beta would be visible: the bore of beta = 1 is at least 5 cells away
-  const double h1_beta1 = reflected_bore_depth(h0, u0, 1.0, kg);
-  EXPECT_GT(std::abs(o.x_wall - h0 * u0 / (h1_beta1 - h0) * t_end - x_exact), 5 * c.grid.dx());
+    const double kg = c.model.k * c.model.g_cos();
+    const double h1 = reflected_bore_depth(h0, u0, beta, kg);
+    const double speed = -h0 * u0 / (h1 - h0);
+    const auto h = s.depth();
+    std::size_t i = n - 1;
+    while (i > 0 && h[i] > 0.5 * (h0 + h1)) --i;
+    const double x_bore = c.grid.x_face(i + 1);
+    const double x_exact = o.x_wall + speed * t_end;
+    EXPECT_NEAR(x_bore, x_exact, 3 * c.grid.dx());
+    EXPECT_NEAR(h[n - 1], h1, 1e-3 * h1);
+    // a wrong beta would be visible: the bore of beta = 1 is at least 5 cells away
+    const double h1_beta1 = reflected_bore_depth(h0, u0, 1.0, kg);
+    EXPECT_GT(std::abs(o.x_wall - h0 * u0 / (h1_beta1 - h0) * t_end - x_exact), 5 * c.grid.dx());
 
-  // wall-face force, averaged once the bore has left the wall
-  double f_mean = 0;
-  int count = 0;
-  for (std::size_t k = 0; k < r.wall_time.size(); ++k)
-    if (r.wall_time[k] > 0.5 * t_end) { f_mean += r.wall_force_right[k]; ++count; }
-  f_mean /= count;
-  WallForceParams wp;
-  wp.x_section1 = 0.1;
-  const WallForce F = wall_force_balance(c, s.depth(), s.discharge(), o, wp, f_mean);
-  const double expected = F.rho1 * 0.5 * kg * h1 * h1;
-  std::printf("bore: h1 = %.6f m (exact %.6f), x_bore = %.4f m (exact %.4f), wall force %.4f N/m (exact %.4f)\n",
-              h[n - 1], h1, x_bore, x_exact, F.face, expected);
-  EXPECT_NEAR(F.face, expected, 2e-3 * expected);
-  EXPECT_LT(r.mass_error_max, 1e-13);
+    // wall-face force, averaged once the bore has left the wall
+    double f_mean = 0;
+    int count = 0;
+    for (std::size_t k = 0; k < r.wall_time.size(); ++k)
+      if (r.wall_time[k] > 0.5 * t_end) { f_mean += r.wall_force_right[k]; ++count; }
+    f_mean /= count;
+    WallForceParams wp;
+    wp.x_section1 = 0.1;
+    const WallForce F = wall_force_balance(c, s.depth(), s.discharge(), o, wp, f_mean);
+    const double expected = F.rho1 * 0.5 * kg * h1 * h1;
+    std::printf("bore (flux %d): h1 = %.6f m (exact %.6f), x_bore = %.4f m (exact %.4f), wall force %.4f N/m (exact %.4f)\n",
+                int(flux), h[n - 1], h1, x_bore, x_exact, F.face, expected);
+    EXPECT_NEAR(F.face, expected, 2e-3 * expected);
+    EXPECT_LT(r.mass_error_max, 1e-13);
+  }
 }
 
 namespace {
