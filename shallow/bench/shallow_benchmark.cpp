@@ -1,5 +1,5 @@
 // Throughput and work-precision figures of the shallow solver; prints markdown tables (docs/shallow.md).
-//   shallow_benchmark [--quick]
+//   shallow_benchmark [--quick | --throughput]   (--throughput: the throughput table only, best of 5)
 // Throughput: cell-stage updates per second on one core (periodic granular flow, 20000 cells).
 // Work-precision: L1 depth error against CPU time over a refinement ladder, per scheme variant, on
 //   A  the Mangeney et al. (2000) inclined Coulomb dam break (exact solution; kinks and a dry front),
@@ -70,9 +70,10 @@ void apply(const Variant& v, SolverConfig& c) {
 }
 
 // ---- throughput -------------------------------------------------------------------------------------
-void throughput(bool quick) {
-  std::printf("\n## Throughput (one core, periodic granular flow, 20000 cells, %d steps, best of 3)\n\n", quick ? 50 : 300);
-  std::printf("| variant | friction | cell-stage updates/s |\n|---|---|---|\n");
+void throughput(bool quick, int repeats = 3) {
+  std::printf("\n## Throughput (one core, periodic granular flow, 20000 cells, %d steps, best of %d)\n\n",
+              quick ? 50 : 300, repeats);
+  std::printf("| variant | friction | cell-stage updates / wall s | cell-stage updates / CPU s |\n|---|---|---|---|\n");
   struct Row {
     Variant v;
     FrictionKind f;
@@ -97,16 +98,20 @@ void throughput(bool quick) {
     std::vector<double> h(n), q(n, 0.02 * 1.03);
     for (std::size_t i = 0; i < n; ++i) h[i] = 0.02 * (1 + 0.05 * std::sin(2 * M_PI * c.grid.x_center(i)));
     // best of three runs: the machine is shared, the best run is the least disturbed one
-    double best = 0.0;
-    for (int rep = 0; rep < 3; ++rep) {
+    double best = 0.0, best_cpu = 0.0;
+    for (int rep = 0; rep < repeats; ++rep) {
       Solver s(c, h, q);
       RunOptions o;
       o.t_end = 1e9;
       o.max_steps = quick ? 50 : 300;
-      best = std::max(best, s.run(o).cell_stage_updates_per_second);
+      const std::size_t before = s.cell_stage_updates();
+      const RunResult res = s.run(o);
+      best = std::max(best, res.cell_stage_updates_per_second);
+      // per CPU second of this process: what one core delivers when the machine is oversubscribed
+      best_cpu = std::max(best_cpu, static_cast<double>(s.cell_stage_updates() - before) / res.cpu_seconds);
     }
     const char* fr = r.f == FrictionKind::mu_i_table ? "mu(I) table" : r.f == FrictionKind::mu_i_law ? "mu(I) law (Eq. 3)" : "Coulomb";
-    std::printf("| %s | %s | %.3g |\n", r.v.label().c_str(), fr, best);
+    std::printf("| %s | %s | %.3g | %.3g |\n", r.v.label().c_str(), fr, best, best_cpu);
   }
 }
 
@@ -239,6 +244,10 @@ void steady_path() {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  if (argc > 1 && std::strcmp(argv[1], "--throughput") == 0) {
+    throughput(false, 5);
+    return 0;
+  }
   throughput(quick);
   std::printf("\n## Work-precision\n");
   const std::vector<std::size_t> ladder_a = quick ? std::vector<std::size_t>{100, 200, 400}
