@@ -76,6 +76,13 @@ SceneResult scene_run(const SceneConfig& sc, const ProgressCallback& progress) {
     }
     const double face = span > 0.0 ? acc / span : 0.0;
     res.mean_wall_force = wall_force_balance(c, hm, qm, *sc.obstacle, wp, face);
+    // per snapshot, with the face force of the step that ended at the snapshot time
+    std::size_t k = 0;
+    for (const Snapshot& s : res.run.snapshots) {
+      while (k + 1 < res.run.wall_time.size() && res.run.wall_time[k] < s.t - 1e-12 * sc.t_end) ++k;
+      const double f = res.run.wall_time.empty() ? 0.0 : res.run.wall_force_right[k];
+      res.wall_force_history.push_back(wall_force_balance(c, s.h, s.q, *sc.obstacle, wp, f));
+    }
     if (sc.obstacle->kind == ObstacleKind::reflective_wall) res.mean_face_force = res.mean_wall_force->face;
   }
   return res;

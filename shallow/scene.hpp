@@ -48,6 +48,7 @@ struct SceneResult {
   RunResult run;            // snapshots (t, h, q), wall-force series, steps, max CFL, mass ledger
   std::optional<WallForce> mean_wall_force;  // from fields averaged over [average_from, t_end]
   double mean_face_force = 0.0;              // N/m, (c): time-averaged wall-face force over the window
+  std::vector<WallForce> wall_force_history;  // the same balance at every snapshot (transient scenes)
 };
 
 /// Runs the scene; `progress(fraction_done, cell_stage_updates_per_second)` is called about every 1 %.

@@ -57,6 +57,10 @@ TEST(Scene, AvalancheBlockAgainstAWallGivesTheFaceForce) {
   EXPECT_GT(r.mean_face_force, 0.5 * hydro);
   EXPECT_LT(r.mean_face_force, 2.0 * hydro);
   EXPECT_NEAR(r.run.mass_final, r.run.mass_initial, 1e-13 * r.run.mass_initial);
+  // time history: one balance per snapshot; no face force before the avalanche arrives, then some
+  ASSERT_EQ(r.wall_force_history.size(), r.run.snapshots.size());
+  EXPECT_LT(std::abs(r.wall_force_history.front().face), 1e-3 * std::abs(r.wall_force_history.back().face));
+  EXPECT_GT(r.wall_force_history.back().face, 0.0);
 }
 
 TEST(Scene, SteadyPredictionPicksTheIntegrationDirectionAndMatchesTheFvForce) {
