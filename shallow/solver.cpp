@@ -211,7 +211,18 @@ double Solver::mass() const {
   return m * cfg_.grid.dx();
 }
 
-StepInfo Solver::step(double dt_max) {
+StepInfo Solver::step(double dt_max) { return advance(dt_max, false); }
+
+void Solver::synchronize() {
+  if (pending_ <= 0.0) return;
+  constexpr std::size_t G = Grid::ghost;
+  friction(pending_);
+  for (std::size_t j = G; j < G + cfg_.grid.n; ++j)
+    if (hold_rest_[j]) U_.q[j] = 0.0;
+  pending_ = 0.0;
+}
+
+StepInfo Solver::advance(double dt_max, bool defer_closing) {
   constexpr std::size_t G = Grid::ghost;
   const std::size_t n = cfg_.grid.n;
   const double dx = cfg_.grid.dx();
@@ -234,7 +245,9 @@ StepInfo Solver::step(double dt_max) {
     info.cfl = 0.0;
     double clipped = 0.0;
     double max_speed = 0.0;
-    if (nm.splitting == Splitting::strang) friction(0.5 * dt);
+    // Strang: the opening half step, merged with the closing half step of the previous step when that
+    // one was deferred (S(a) S(b) ~ S(a + b): exact for Coulomb, second order for mu(I))
+    if (nm.splitting == Splitting::strang) friction(pending_ + 0.5 * dt);
     std::copy(U_.q.begin(), U_.q.end(), q_rest_.begin());
     Us_ = U_;
     bool redo = false;
@@ -275,7 +288,10 @@ StepInfo Solver::step(double dt_max) {
       hold_rest_[j] = was_rest_[j] && std::abs(Us_.q[j] - q_rest_[j] + dt * g_sin * Us_.h[j]) <=
                                           dt * mu_static_ * fp_.g_cos * Us_.h[j];
     U_ = Us_;
-    friction(nm.splitting == Splitting::strang ? 0.5 * dt : dt);
+    pending_ = 0.0;
+    if (nm.splitting == Splitting::lie) friction(dt);
+    else if (!defer_closing || dt >= dt_max) friction(0.5 * dt);
+    else pending_ = 0.5 * dt;  // deferred into the next step's opening half step (or synchronize())
     for (std::size_t j = G; j < G + n; ++j)
       if (hold_rest_[j]) U_.q[j] = 0.0;
     dt_next_ = max_speed > 0.0 ? nm.cfl * dx / max_speed : std::numeric_limits<double>::infinity();
@@ -313,7 +329,8 @@ RunResult Solver::run(const RunOptions& opt) {
   const double eps_t = 1e-12 * std::max(std::abs(opt.t_end), 1e-300);
   while (opt.t_end - t_ > eps_t && res.steps < opt.max_steps) {
     const double target = std::min(next_output, opt.t_end);
-    const StepInfo si = step(std::min(opt.dt_max, target - t_));
+    // The closing Strang half step is deferred except where the state is looked at (output times).
+    const StepInfo si = advance(std::min(opt.dt_max, target - t_), true);
     ++res.steps;
     res.max_cfl = std::max(res.max_cfl, si.cfl);
     res.mass_inflow += si.dt * (si.mass_flux_left - si.mass_flux_right);
@@ -331,6 +348,7 @@ RunResult Solver::run(const RunOptions& opt) {
       next_progress += opt.progress_interval;
     }
   }
+  synchronize();
   snapshot();
   res.cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -107,8 +107,13 @@ class Solver {
  public:
   Solver(SolverConfig config, const std::vector<double>& h0, const std::vector<double>& q0);
 
+  /// One step; the state afterwards is synchronised (all friction of the step applied).
   StepInfo step(double dt_max = 1e30);
+  /// The run loop: steps that end at an output time are synchronised, the others defer their closing
+  /// Strang half step into the next step's opening one (one friction pass per step instead of two).
   RunResult run(const RunOptions& options);
+  /// Applies a deferred half step, if any (run() and step() leave the state synchronised).
+  void synchronize();
 
   double time() const { return t_; }
   const SolverConfig& config() const { return cfg_; }
@@ -136,6 +141,8 @@ class Solver {
   template <FluxKind F>
   static RhsKernel pick_limiter(Limiter lim);
 
+  /// defer_closing: keep the closing Strang half step pending unless the step ends at dt_max.
+  StepInfo advance(double dt_max, bool defer_closing);
   Rhs evaluate(double* h, double* q, double* dh, double* dq);
   void mark_rest_interfaces();
   void check_state(const char* where);
@@ -149,6 +156,7 @@ class Solver {
   std::size_t N_ = 0;  // storage size with ghosts
   double t_ = 0.0;
   double dt_next_ = 0.0;
+  double pending_ = 0.0;  // s, closing Strang half step not yet applied (see run())
   double mass_error_max_ = 0.0;
   std::size_t cell_stage_updates_ = 0;
 

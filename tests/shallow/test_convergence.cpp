@@ -102,6 +102,35 @@ TEST(Convergence, MuIFrictionWithStrangSplittingIsSecondOrder) {
   EXPECT_LT(p, 2.4);
 }
 
+TEST(Convergence, DeferredStrangHalfStepsAgreeWithSynchronisedSteps) {
+  // run() merges each closing Strang half step into the next opening one; a loop of step() applies
+  // both. The two are the same scheme up to S(a)S(b) - S(a + b), far below the discretisation error.
+  const SmoothCase cs = granular_case();
+  SolverConfig c;
+  c.model.theta = cs.theta;
+  c.grid = {0.0, cs.length, 100};
+  c.friction.kind = cs.friction;
+  c.numerics.limiter = cs.limiter;
+  c.left.kind = c.right.kind = BoundaryKind::periodic;
+  std::vector<double> h(100), q(100, cs.h_mean * cs.u0);
+  for (std::size_t i = 0; i < 100; ++i) h[i] = cs.h_mean * (1.0 + cs.amplitude * std::sin(2 * M_PI * c.grid.x_center(i)));
+  Solver fused(c, h, q), synced(c, h, q);
+  RunOptions o;
+  o.t_end = cs.t_end;
+  const RunResult r = fused.run(o);
+  std::size_t steps = 0;
+  while (cs.t_end - synced.time() > 1e-12) {
+    synced.step(cs.t_end - synced.time());
+    ++steps;
+  }
+  EXPECT_EQ(steps, r.steps);
+  const auto a = fused.depth(), b = synced.depth();
+  double d = 0;
+  for (std::size_t i = 0; i < 100; ++i) d = std::max(d, std::abs(a[i] - b[i]) / cs.h_mean);
+  std::printf("deferred vs synchronised half steps: max rel. depth difference %.2e\n", d);
+  EXPECT_LT(d, 1e-6);  // the scheme's own error here is ~ 4e-5 / h (Convergence tests)
+}
+
 TEST(MassConservation, InflowOutflowLedgerClosesToRoundOff) {
   SolverConfig c;
   c.model.theta = 20 * deg;
