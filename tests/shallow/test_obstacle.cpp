@@ -342,7 +342,7 @@ TEST(AvalancheImpact, WallForceHistoryIsTheMomentumTheFlowLoses) {
   EXPECT_GT(peak, 0.0);
   EXPECT_LT(P, 0.5 * P0);  // the wall has stopped / reflected most of it
   // Not to round-off: the front regularisations (film damping below h_thin, q = 0 below h_dry) remove a
-  // little momentum at the fronts: measured 4.3e-4 P0 (7e-5 P0 with h_thin = 0). A wrong sign, factor or
+  // little momentum at the fronts: measured 3.7e-4 P0 (7e-5 P0 with h_thin = 0). A wrong sign, factor or
   // face would be off by O(P0).
   EXPECT_NEAR(P - P0, impulse, 1e-3 * P0);
 }
