@@ -222,12 +222,61 @@ void Solver::synchronize() {
   pending_ = 0.0;
 }
 
+bool Solver::hyperbolic_stages(double dt, StepInfo& info, double& clipped, double& max_speed) {
+  constexpr std::size_t G = Grid::ghost;
+  const std::size_t n = cfg_.grid.n;
+  const double dx = cfg_.grid.dx();
+  const SspTableau tab = ssp_tableau(cfg_.numerics.integrator);
+  Us_ = U_;
+  for (std::size_t s = 0; s < tab.stages; ++s) {
+    const Rhs r = evaluate(Us_.h.data(), Us_.q.data(), dU_.h.data(), dU_.q.data());
+    const double c = r.max_speed * dt / dx;
+    info.cfl = std::max(info.cfl, c);
+    max_speed = std::max(max_speed, r.max_speed);
+    if (c > cfg_.numerics.cfl_limit) return false;
+    const SspStage& st = tab.stage[s];
+    ssp_combine(st.a, U_.h.data() + G, st.b, Us_.h.data() + G, dt, dU_.h.data() + G, Us_.h.data() + G, n);
+    ssp_combine(st.a, U_.q.data() + G, st.b, Us_.q.data() + G, dt, dU_.q.data() + G, Us_.q.data() + G, n);
+    info.mass_flux_left += st.weight * r.mass_flux_left;
+    info.mass_flux_right += st.weight * r.mass_flux_right;
+    info.momentum_flux_left += st.weight * r.momentum_flux_left;
+    info.momentum_flux_right += st.weight * r.momentum_flux_right;
+    for (std::size_t j = G; j < G + n; ++j) {
+      double& hj = Us_.h[j];
+      if (hj >= 0.0) continue;
+      // Round-off below zero at a front is clipped and booked in the mass ledger; anything larger is a
+      // positivity failure.
+      if (hj < -1e-13 * h_ref_) { U_ = Us_; fail("h < 0", cfg_.grid, j, t_, hj, Us_.q[j]); }
+      clipped -= hj;
+      hj = 0.0;
+      Us_.q[j] = 0.0;
+    }
+  }
+  return true;
+}
+
+void Solver::check_mass_balance(double mass_before, double dt, const StepInfo& info, double clipped) {
+  const double dx = cfg_.grid.dx();
+  const double mass_after = mass();
+  const double expected = mass_before + dt * (info.mass_flux_left - info.mass_flux_right) + clipped * dx;
+  const double scale = std::max({mass_before, mass_after, std::abs(dt * info.mass_flux_left),
+                                 std::abs(dt * info.mass_flux_right), h_ref_ * dx});
+  const double defect = std::abs(mass_after - expected) / scale;
+  mass_error_max_ = std::max(mass_error_max_, defect);
+  if (defect > 64.0 * std::numeric_limits<double>::epsilon() * static_cast<double>(cfg_.grid.n)) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "shallow solver invariant violated (mass balance) at t = " << t_ << " s: mass " << mass_after
+       << " m^2, expected " << expected << " m^2 (relative defect " << defect << ")";
+    throw InvariantViolation(os.str());
+  }
+}
+
 StepInfo Solver::advance(double dt_max, bool defer_closing) {
   constexpr std::size_t G = Grid::ghost;
   const std::size_t n = cfg_.grid.n;
   const double dx = cfg_.grid.dx();
   const NumericsConfig& nm = cfg_.numerics;
-  const SspTableau tab = ssp_tableau(nm.integrator);
 
   mark_rest_interfaces();
   if (dt_next_ <= 0.0) {
@@ -240,79 +289,38 @@ StepInfo Solver::advance(double dt_max, bool defer_closing) {
   const double mass_before = mass();
   U0_ = U_;
   StepInfo info;
+  double clipped = 0.0, max_speed = 0.0;
   for (;;) {
-    info.mass_flux_left = info.mass_flux_right = info.momentum_flux_left = info.momentum_flux_right = 0.0;
-    info.cfl = 0.0;
-    double clipped = 0.0;
-    double max_speed = 0.0;
+    info = StepInfo{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, info.retries};
+    clipped = max_speed = 0.0;
     // Strang: the opening half step, merged with the closing half step of the previous step when that
     // one was deferred (S(a) S(b) ~ S(a + b): exact for Coulomb, second order for mu(I))
     if (nm.splitting == Splitting::strang) friction(pending_ + 0.5 * dt);
     std::copy(U_.q.begin(), U_.q.end(), q_rest_.begin());
-    Us_ = U_;
-    bool redo = false;
-    for (std::size_t s = 0; s < tab.stages; ++s) {
-      const Rhs r = evaluate(Us_.h.data(), Us_.q.data(), dU_.h.data(), dU_.q.data());
-      const double c = r.max_speed * dt / dx;
-      info.cfl = std::max(info.cfl, c);
-      max_speed = std::max(max_speed, r.max_speed);
-      if (c > nm.cfl_limit) { redo = true; break; }
-      const SspStage& st = tab.stage[s];
-      ssp_combine(st.a, U_.h.data() + G, st.b, Us_.h.data() + G, dt, dU_.h.data() + G, Us_.h.data() + G, n);
-      ssp_combine(st.a, U_.q.data() + G, st.b, Us_.q.data() + G, dt, dU_.q.data() + G, Us_.q.data() + G, n);
-      info.mass_flux_left += st.weight * r.mass_flux_left;
-      info.mass_flux_right += st.weight * r.mass_flux_right;
-      info.momentum_flux_left += st.weight * r.momentum_flux_left;
-      info.momentum_flux_right += st.weight * r.momentum_flux_right;
-      for (std::size_t j = G; j < G + n; ++j) {
-        double& hj = Us_.h[j];
-        if (hj >= 0.0) continue;
-        // Round-off below zero at a front is clipped and booked in the mass ledger; anything larger is a
-        // positivity failure.
-        if (hj < -1e-13 * h_ref_) { U_ = Us_; fail("h < 0", cfg_.grid, j, t_, hj, Us_.q[j]); }
-        clipped -= hj;
-        hj = 0.0;
-        Us_.q[j] = 0.0;
-      }
-    }
-    if (redo) {
-      U_ = U0_;
-      dt = nm.cfl * dx / max_speed;
-      ++info.retries;
-      continue;
-    }
-    // Coulomb threshold: a cell at rest stays at rest if the step's driving force (pressure and bed
-    // from the hyperbolic step, gravity along the slope) does not exceed mu_s g' h.
-    const double g_sin = cfg_.model.g_sin();
-    for (std::size_t j = G; j < G + n; ++j)
-      hold_rest_[j] = was_rest_[j] && std::abs(Us_.q[j] - q_rest_[j] + dt * g_sin * Us_.h[j]) <=
-                                          dt * mu_static_ * fp_.g_cos * Us_.h[j];
-    U_ = Us_;
-    pending_ = 0.0;
-    if (nm.splitting == Splitting::lie) friction(dt);
-    else if (!defer_closing || dt >= dt_max) friction(0.5 * dt);
-    else pending_ = 0.5 * dt;  // deferred into the next step's opening half step (or synchronize())
-    for (std::size_t j = G; j < G + n; ++j)
-      if (hold_rest_[j]) U_.q[j] = 0.0;
-    dt_next_ = max_speed > 0.0 ? nm.cfl * dx / max_speed : std::numeric_limits<double>::infinity();
-    const double mass_after = mass();
-    const double expected = mass_before + dt * (info.mass_flux_left - info.mass_flux_right) + clipped * dx;
-    const double scale = std::max({mass_before, mass_after, std::abs(dt * info.mass_flux_left),
-                                   std::abs(dt * info.mass_flux_right), h_ref_ * dx});
-    const double defect = std::abs(mass_after - expected) / scale;
-    mass_error_max_ = std::max(mass_error_max_, defect);
-    t_ += dt;
-    info.dt = dt;
-    check_state("non-finite or negative state");
-    if (defect > 64.0 * std::numeric_limits<double>::epsilon() * static_cast<double>(n)) {
-      std::ostringstream os;
-      os.precision(17);
-      os << "shallow solver invariant violated (mass balance) at t = " << t_ << " s: mass " << mass_after
-         << " m^2, expected " << expected << " m^2 (relative defect " << defect << ")";
-      throw InvariantViolation(os.str());
-    }
-    return info;
+    if (hyperbolic_stages(dt, info, clipped, max_speed)) break;
+    U_ = U0_;  // a stage exceeded cfl_limit: redo the step with the dt of the speed it met
+    dt = nm.cfl * dx / max_speed;
+    ++info.retries;
   }
+  // Coulomb threshold: a cell at rest stays at rest if the step's driving force (pressure and bed from
+  // the hyperbolic step, gravity along the slope) does not exceed mu_s g' h.
+  const double g_sin = cfg_.model.g_sin();
+  for (std::size_t j = G; j < G + n; ++j)
+    hold_rest_[j] = was_rest_[j] && std::abs(Us_.q[j] - q_rest_[j] + dt * g_sin * Us_.h[j]) <=
+                                        dt * mu_static_ * fp_.g_cos * Us_.h[j];
+  U_ = Us_;
+  pending_ = 0.0;
+  if (nm.splitting == Splitting::lie) friction(dt);
+  else if (!defer_closing || dt >= dt_max) friction(0.5 * dt);
+  else pending_ = 0.5 * dt;  // deferred into the next step's opening half step (or synchronize())
+  for (std::size_t j = G; j < G + n; ++j)
+    if (hold_rest_[j]) U_.q[j] = 0.0;
+  dt_next_ = max_speed > 0.0 ? nm.cfl * dx / max_speed : std::numeric_limits<double>::infinity();
+  t_ += dt;
+  info.dt = dt;
+  check_state("non-finite or negative state");
+  check_mass_balance(mass_before, dt, info, clipped);
+  return info;
 }
 
 RunResult Solver::run(const RunOptions& opt) {

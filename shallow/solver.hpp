@@ -143,6 +143,9 @@ class Solver {
 
   /// defer_closing: keep the closing Strang half step pending unless the step ends at dt_max.
   StepInfo advance(double dt_max, bool defer_closing);
+  /// SSP-RK stages over dt from U_ into Us_; false if a stage's Courant number exceeded cfl_limit.
+  bool hyperbolic_stages(double dt, StepInfo& info, double& clipped, double& max_speed);
+  void check_mass_balance(double mass_before, double dt, const StepInfo& info, double clipped);
   Rhs evaluate(double* h, double* q, double* dh, double* dq);
   void mark_rest_interfaces();
   void check_state(const char* where);
