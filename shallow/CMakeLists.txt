@@ -11,6 +11,8 @@ target_link_libraries(wallforce_shallow
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::sunlinsolspgmr_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared)
 
-# Throughput / work-precision figures (plain timers; prints markdown). Not a test.
-add_executable(shallow_benchmark bench/shallow_benchmark.cpp)
-target_link_libraries(shallow_benchmark PRIVATE wallforce_shallow)
+# Throughput / work-precision figures (plain timers, no Google Benchmark needed; prints markdown). Not a test.
+if(WALLFORCE_BENCHMARKS)
+  add_executable(shallow_benchmark bench/shallow_benchmark.cpp)
+  target_link_libraries(shallow_benchmark PRIVATE wallforce_shallow)
+endif()
