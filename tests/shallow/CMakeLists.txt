@@ -16,6 +16,6 @@ target_link_libraries(shallow_tests PRIVATE wallforce_shallow GTest::gtest_main)
 gtest_discover_tests(shallow_tests PROPERTIES LABELS shallow)
 
 # Long verification ladders: `ctest -L long` (excluded by `ctest -LE long`).
-add_executable(shallow_tests_long test_long_convergence.cpp)
+add_executable(shallow_tests_long test_long_convergence.cpp test_long_random_scenes.cpp)
 target_link_libraries(shallow_tests_long PRIVATE wallforce_shallow GTest::gtest_main)
 gtest_discover_tests(shallow_tests_long PROPERTIES LABELS long)
