@@ -36,54 +36,57 @@ double reflected_bore_depth(double h0, double u0, double beta, double kg) {
 }  // namespace
 
 TEST(BoreReflection, ShockSpeedAndWallForceMatchJumpConditions) {
-  const double h0 = 0.05, u0 = 1.0, beta = 1.25, t_end = 0.6;
-  const std::size_t n = 400;
-  SolverConfig c;
-  c.model.theta = 0.0;
-  c.model.beta = beta;
-  c.model.h_beta = 0.0;  // constant beta: the jump conditions above
-  c.model.k = 1.0;
-  c.grid = {0.0, 2.0, n};
-  c.friction.kind = FrictionKind::none;
-  c.left = {BoundaryKind::inflow, h0, h0 * u0};
-  ObstacleConfig o;
-  o.kind = ObstacleKind::reflective_wall;
-  o.x_wall = 2.0;
-  o.height = 1.0;
-  obstacle_apply(o, c);
-  Solver s(c, std::vector<double>(n, h0), std::vector<double>(n, h0 * u0));
-  RunOptions opt;
-  opt.t_end = t_end;
-  const RunResult r = s.run(opt);
+  for (FluxKind flux : {FluxKind::hll, FluxKind::hllc, FluxKind::rusanov}) {
+    const double h0 = 0.05, u0 = 1.0, beta = 1.25, t_end = 0.6;
+    const std::size_t n = 400;
+    SolverConfig c;
+    c.model.theta = 0.0;
+    c.model.beta = beta;
+    c.model.h_beta = 0.0;  // constant beta: the jump conditions above
+    c.model.k = 1.0;
+    c.grid = {0.0, 2.0, n};
+    c.friction.kind = FrictionKind::none;
+    c.numerics.flux = flux;
+    c.left = {BoundaryKind::inflow, h0, h0 * u0};
+    ObstacleConfig o;
+    o.kind = ObstacleKind::reflective_wall;
+    o.x_wall = 2.0;
+    o.height = 1.0;
+    obstacle_apply(o, c);
+    Solver s(c, std::vector<double>(n, h0), std::vector<double>(n, h0 * u0));
+    RunOptions opt;
+    opt.t_end = t_end;
+    const RunResult r = s.run(opt);
 
-  const double kg = c.model.k * c.model.g_cos();
-  const double h1 = reflected_bore_depth(h0, u0, beta, kg);
-  const double speed = -h0 * u0 / (h1 - h0);
-  const auto h = s.depth();
-  std::size_t i = n - 1;
-  while (i > 0 && h[i] > 0.5 * (h0 + h1)) --i;
-  const double x_bore = c.grid.x_face(i + 1);
-  const double x_exact = o.x_wall + speed * t_end;
-  EXPECT_NEAR(x_bore, x_exact, 3 * c.grid.dx());
-  EXPECT_NEAR(h[n - 1], h1, 1e-3 * h1);
-  // a wrong beta would be visible: the bore of beta = 1 is at least 5 cells away
-  const double h1_beta1 = reflected_bore_depth(h0, u0, 1.0, kg);
-  EXPECT_GT(std::abs(o.x_wall - h0 * u0 / (h1_beta1 - h0) * t_end - x_exact), 5 * c.grid.dx());
+    const double kg = c.model.k * c.model.g_cos();
+    const double h1 = reflected_bore_depth(h0, u0, beta, kg);
+    const double speed = -h0 * u0 / (h1 - h0);
+    const auto h = s.depth();
+    std::size_t i = n - 1;
+    while (i > 0 && h[i] > 0.5 * (h0 + h1)) --i;
+    const double x_bore = c.grid.x_face(i + 1);
+    const double x_exact = o.x_wall + speed * t_end;
+    EXPECT_NEAR(x_bore, x_exact, 3 * c.grid.dx());
+    EXPECT_NEAR(h[n - 1], h1, 1e-3 * h1);
+    // a wrong beta would be visible: the bore of beta = 1 is at least 5 cells away
+    const double h1_beta1 = reflected_bore_depth(h0, u0, 1.0, kg);
+    EXPECT_GT(std::abs(o.x_wall - h0 * u0 / (h1_beta1 - h0) * t_end - x_exact), 5 * c.grid.dx());
 
-  // wall-face force, averaged once the bore has left the wall
-  double f_mean = 0;
-  int count = 0;
-  for (std::size_t k = 0; k < r.wall_time.size(); ++k)
-    if (r.wall_time[k] > 0.5 * t_end) { f_mean += r.wall_force_right[k]; ++count; }
-  f_mean /= count;
-  WallForceParams wp;
-  wp.x_section1 = 0.1;
-  const WallForce F = wall_force_balance(c, s.depth(), s.discharge(), o, wp, f_mean);
-  const double expected = F.rho1 * 0.5 * kg * h1 * h1;
-  std::printf("bore: h1 = %.6f m (exact %.6f), x_bore = %.4f m (exact %.4f), wall force %.4f N/m (exact %.4f)\n",
-              h[n - 1], h1, x_bore, x_exact, F.face, expected);
-  EXPECT_NEAR(F.face, expected, 2e-3 * expected);
-  EXPECT_LT(r.mass_error_max, 1e-13);
+    // wall-face force, averaged once the bore has left the wall
+    double f_mean = 0;
+    int count = 0;
+    for (std::size_t k = 0; k < r.wall_time.size(); ++k)
+      if (r.wall_time[k] > 0.5 * t_end) { f_mean += r.wall_force_right[k]; ++count; }
+    f_mean /= count;
+    WallForceParams wp;
+    wp.x_section1 = 0.1;
+    const WallForce F = wall_force_balance(c, s.depth(), s.discharge(), o, wp, f_mean);
+    const double expected = F.rho1 * 0.5 * kg * h1 * h1;
+    std::printf("bore (flux %d): h1 = %.6f m (exact %.6f), x_bore = %.4f m (exact %.4f), wall force %.4f N/m (exact %.4f)\n",
+                int(flux), h[n - 1], h1, x_bore, x_exact, F.face, expected);
+    EXPECT_NEAR(F.face, expected, 2e-3 * expected);
+    EXPECT_LT(r.mass_error_max, 1e-13);
+  }
 }
 
 namespace {
@@ -171,6 +174,72 @@ TEST(DeadZoneClosure, SteadyFlowOverDeadZoneMatchesCvodeAndGivesTheWallForce) {
   EXPECT_GT(F_fv.V0, V_triangle + 0.9 * d.h_u * L);  // dead zone plus a flowing layer at least ~h1 thick
   EXPECT_LT(F_fv.V0, V_triangle + 1.5 * d.h_u * L);
   EXPECT_GT(F_fv.dynamic, 0.0);  // slowed by the dead zone (delta_u cos(alpha) < 1)
+}
+
+namespace {
+struct SubcriticalComparison {
+  double mean = 0, max = 0;
+  WallForce fv, ode;
+};
+
+/// theta = 15 deg: the uniform inflow is subcritical (beta Fr^2 = 0.04), so the dead zone (L = 1.15 m)
+/// backs the flow up to the inflow and the steady state is controlled by critical flow at the brink.
+/// FV (inflow_discharge upstream, free_overfall at the wall top) against the CVODE profile integrated
+/// upstream from just above the critical depth at the brink.
+SubcriticalComparison subcritical_dead_zone(std::size_t n) {
+  const FrictionModel f;
+  const double theta = 15 * deg, h_u = 0.02;
+  const double I = *calib::uniform_flow_inertial_number(theta, f.law);
+  const double u = calib::velocity_from_inertial_number(I, h_u, f.grain_diameter, 9.81 * std::cos(theta), f.inertial);
+  const double L = *dead_zone_length(h_u, theta, 14 * deg), x_wall = L + 0.5;
+  SolverConfig c;
+  c.model.theta = theta;
+  c.grid = {0.0, x_wall, n};
+  c.left = {BoundaryKind::inflow_discharge, h_u, h_u * u};
+  ObstacleConfig o;
+  o.height = h_u;
+  o.x_wall = x_wall;
+  obstacle_apply(o, c);
+  Solver s(c, std::vector<double>(n, h_u), std::vector<double>(n, h_u * u));
+  RunOptions ro;
+  ro.t_end = 60.0;  // several slow adjustment times (u ~ 8 cm/s)
+  s.run(ro);
+  const auto h = s.depth();
+  SteadyProfileConfig pc;
+  pc.model = c.model;
+  pc.q = h_u * u;
+  pc.h_start = critical_depth(pc.q, c.model) * (1.0 + 2e-3);
+  pc.x_start = x_wall;
+  pc.x_end = 0.0;
+  pc.bed_x = {0.0, x_wall - L, x_wall};
+  pc.bed_b = {0.0, 0.0, h_u};
+  for (std::size_t i = n; i-- > 0;) pc.x_out.push_back(c.grid.x_center(i));
+  const SteadyProfile p = steady_profile_cvode(pc);
+  EXPECT_EQ(p.status, SteadyProfileStatus::complete);
+  SubcriticalComparison r;
+  std::vector<double> h_ode(n);
+  for (std::size_t k = 0; k < n; ++k) h_ode[n - 1 - k] = p.h[k];
+  for (std::size_t i = 0; i + 3 < n; ++i) {  // the last cells hold the brink's steep drawdown
+    const double d = std::abs(h[i] - h_ode[i]) / h_u;
+    r.max = std::max(r.max, d);
+    r.mean += d / static_cast<double>(n - 3);
+  }
+  WallForceParams wp;
+  wp.x_section1 = x_wall - L;
+  r.fv = wall_force_balance(c, h, s.discharge(), o, wp);
+  r.ode = wall_force_balance(c, h_ode, std::vector<double>(n, pc.q), o, wp);
+  return r;
+}
+}  // namespace
+
+TEST(DeadZoneClosure, SubcriticalApproachIsControlledAtTheBrinkAndMatchesCvode) {
+  const SubcriticalComparison a = subcritical_dead_zone(150), b = subcritical_dead_zone(300);
+  std::printf("subcritical dead zone: FV vs CVODE mean %.2e / %.2e, max %.2e / %.2e (n = 150 / 300); "
+              "F_n %.3f (FV) vs %.3f N/m (CVODE)\n", a.mean, b.mean, a.max, b.max, b.fv.total, b.ode.total);
+  EXPECT_LT(b.max, 0.01);
+  EXPECT_LT(b.mean, 0.7 * a.mean);
+  EXPECT_NEAR(b.fv.total, b.ode.total, 0.01 * b.ode.total);
+  EXPECT_GT(b.fv.h1, 1.1 * 0.02);  // the backwater reaches S1: the flow there is thicker than uniform
 }
 
 TEST(OverflowableStep, InflowOverflowsTheStepStably) {
@@ -273,7 +342,7 @@ TEST(AvalancheImpact, WallForceHistoryIsTheMomentumTheFlowLoses) {
   EXPECT_GT(peak, 0.0);
   EXPECT_LT(P, 0.5 * P0);  // the wall has stopped / reflected most of it
   // Not to round-off: the front regularisations (film damping below h_thin, q = 0 below h_dry) remove a
-  // little momentum at the fronts: measured 4.3e-4 P0 (7e-5 P0 with h_thin = 0). A wrong sign, factor or
+  // little momentum at the fronts: measured 3.7e-4 P0 (7e-5 P0 with h_thin = 0). A wrong sign, factor or
   // face would be off by O(P0).
   EXPECT_NEAR(P - P0, impulse, 1e-3 * P0);
 }
