@@ -69,10 +69,10 @@ int main(int argc, char** argv) {
 
   // compare
   CLI::App* compare = app.add_subcommand("compare", "the scene through several models, side by side");
-  std::string compare_file, models = "analytic,shallow";
+  std::string compare_file, models = "analytic,steady,shallow";
   std::optional<std::string> reference;
   compare->add_option("scene", compare_file, "scene file (TOML)")->required();
-  compare->add_option("--models", models, "comma-separated: analytic, shallow")->capture_default_str();
+  compare->add_option("--models", models, "comma-separated: analytic, steady, shallow")->capture_default_str();
   compare->add_option("--reference", reference, "model whose Fn the others are compared with");
   compare->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
   compare->add_flag("--json", json, "print one JSON object");

@@ -20,16 +20,24 @@ ModelAnswer answer_from(const WallForcePrediction& p, double wall_seconds) {
 }
 
 ModelAnswer answer_from(const ShallowCase& c, const ShallowWallRun& run) {
+  return answer_from(c, "shallow", run.mean, run.wall_seconds);
+}
+
+ModelAnswer answer_from(const ShallowCase& c, const SteadyWallRun& run) {
+  return answer_from(c, "steady", run.prediction.force, run.wall_seconds);
+}
+
+ModelAnswer answer_from(const ShallowCase& c, const std::string& model, const shallow::WallForce& f, double wall_seconds) {
   ModelAnswer a;
-  a.model = "shallow";
-  a.Fn = run.mean.total;
-  a.F_dyn = run.mean.dynamic;
-  a.F_pressure = run.mean.pressure;
-  a.F_weight_friction = run.mean.weight_friction;
+  a.model = model;
+  a.Fn = f.total;
+  a.F_dyn = f.dynamic;
+  a.F_pressure = f.pressure;
+  a.F_weight_friction = f.weight_friction;
   a.L = c.influence_length;
-  a.alpha_zm_deg = (c.wall.theta - c.obstacle.theta_min) * 180.0 / M_PI;
+  a.alpha_zm_deg = (c.wall.theta - c.obstacle().theta_min) * 180.0 / M_PI;
   a.F0_hydro = 0.5 * c.inflow.rho1 * c.wall.g * c.inflow.h1 * c.inflow.h1 * std::cos(c.wall.theta);
-  a.wall_seconds = run.wall_seconds;
+  a.wall_seconds = wall_seconds;
   return a;
 }
 

@@ -11,7 +11,7 @@
 namespace wallforce {
 
 struct ModelAnswer {
-  std::string model;                    // "analytic", "shallow"
+  std::string model;                    // "analytic", "shallow", "steady"
   double Fn = 0.0;                      // N/m
   std::optional<double> Ft;             // N/m
   double F_dyn = 0.0, F_pressure = 0.0, F_weight_friction = 0.0;  // N/m
@@ -19,9 +19,13 @@ struct ModelAnswer {
   double alpha_zm_deg = 0.0;            // deg
   double F0_hydro = 0.0;                // N/m, of the scene's incoming flow
   double wall_seconds = 0.0;
+  std::optional<std::string> no_answer;  // why the model has no answer for this scene (then no figures)
 };
 
 ModelAnswer answer_from(const WallForcePrediction& prediction, double wall_seconds);
 ModelAnswer answer_from(const ShallowCase& scene, const ShallowWallRun& run);
+ModelAnswer answer_from(const ShallowCase& scene, const SteadyWallRun& run);
+ModelAnswer answer_from(const ShallowCase& scene, const std::string& model, const shallow::WallForce& force,
+                        double wall_seconds);
 
 }  // namespace wallforce

@@ -10,14 +10,14 @@
 
 namespace wallforce {
 
-enum class ModelKind { analytic, shallow };
+enum class ModelKind { analytic, shallow, steady };
 
 struct ModelComparison {
   std::vector<ModelAnswer> answers;
   std::optional<std::size_t> reference;  // index into answers
 };
 
-/// "analytic,shallow" -> kinds; InputError names the flag and the known models.
+/// "analytic,shallow,steady" -> kinds; InputError names the flag and the known models.
 std::vector<ModelKind> parse_model_list(const std::string& list);
 
 /// Runs each model on the scene; `reference` names one of them (or is empty).

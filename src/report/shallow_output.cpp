@@ -40,11 +40,12 @@ const ForceField kForceFields[] = {
 };
 
 std::string xdmf_index(const ShallowWallRun& run, const std::string& h5_name) {
-  const std::size_t n = run.x.size(), m = run.snapshot_time.size();
+  const std::size_t n = run.result.x.size(), m = run.result.run.snapshots.size();
   std::string s = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
                   "<Grid Name=\"fields\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (std::size_t k = 0; k < m; ++k) {
-    s += fmt::format("<Grid Name=\"t{}\" GridType=\"Uniform\">\n<Time Value=\"{:.10g}\"/>\n", k, run.snapshot_time[k]);
+    s += fmt::format("<Grid Name=\"t{}\" GridType=\"Uniform\">\n<Time Value=\"{:.10g}\"/>\n", k,
+                     run.result.run.snapshots[k].t);
     s += fmt::format("<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\"/>\n", n);
     s += fmt::format("<Geometry GeometryType=\"X_Y_Z\">\n"
                      "<DataItem Dimensions=\"{0}\" Format=\"HDF\">{1}:/grid/x</DataItem>\n"
@@ -71,32 +72,34 @@ ShallowFiles write_shallow_outputs(const ShallowCase& c, const ShallowWallRun& r
   write_provenance(h5, provenance);
   h5.set_attribute("/", "schema", "wallforce.shallow");
   h5.set_attribute("/", "schema_version", 1.0);
-  h5.set_attribute("/", "obstacle", obstacle_name(c.obstacle.kind));
-  h5.write_dataset("/grid/x", run.x, "m", "cell centres along the slope");
-  h5.write_dataset("/grid/bed", run.bed, "m", "effective bed (dead zone or step)");
-  h5.write_dataset("/grid/zero", std::vector<double>(run.x.size(), 0.0), "m", "third coordinate for XDMF");
-  const std::size_t m = run.run.snapshots.size(), n = run.x.size();
-  std::vector<double> h, q;
-  for (const shallow::Snapshot& s : run.run.snapshots) {
+  const shallow::SceneResult& r = run.result;
+  h5.set_attribute("/", "obstacle", obstacle_name(c.obstacle().kind));
+  h5.write_dataset("/grid/x", r.x, "m", "cell centres along the slope");
+  h5.write_dataset("/grid/bed", r.bed, "m", "effective bed (dead zone or step)");
+  h5.write_dataset("/grid/zero", std::vector<double>(r.x.size(), 0.0), "m", "third coordinate for XDMF");
+  const std::size_t m = r.run.snapshots.size(), n = r.x.size();
+  std::vector<double> h, q, t;
+  for (const shallow::Snapshot& s : r.run.snapshots) {
     h.insert(h.end(), s.h.begin(), s.h.end());
     q.insert(q.end(), s.q.begin(), s.q.end());
+    t.push_back(s.t);
   }
-  h5.write_dataset("/fields/t", run.snapshot_time, "s", "snapshot times");
+  h5.write_dataset("/fields/t", t, "s", "snapshot times");
   h5.write_matrix("/fields/h", m, n, h, "m", "flow depth normal to the bed, [snapshot][cell]");
   h5.write_matrix("/fields/q", m, n, q, "m^2/s", "discharge h u, [snapshot][cell]");
-  h5.write_dataset("/wall_force/t", run.snapshot_time, "s", "snapshot times");
+  h5.write_dataset("/wall_force/t", t, "s", "snapshot times");
   for (const ForceField& f : kForceFields) {
     std::vector<double> series;
-    for (const shallow::WallForce& w : run.force) series.push_back(w.*f.member);
+    for (const shallow::WallForce& w : r.wall_force_history) series.push_back(w.*f.member);
     h5.write_dataset(std::string("/wall_force/") + f.name, series, f.unit, "control-volume balance per snapshot");
     h5.set_attribute("/mean", f.name, run.mean.*f.member);
   }
-  h5.set_attribute("/mean", "window_start_s", run.window_start);
+  h5.set_attribute("/mean", "window_start_s", c.scene.average_from);
   h5.set_attribute("/mean", "Fn_relative_spread", run.force_relative_spread);
-  h5.set_attribute("/run", "steps", static_cast<long long>(run.run.steps));
-  h5.set_attribute("/run", "max_cfl", run.run.max_cfl);
-  h5.set_attribute("/run", "mass_error_max", run.run.mass_error_max);
-  h5.set_attribute("/run", "cell_stage_updates_per_second", run.run.cell_stage_updates_per_second);
+  h5.set_attribute("/run", "steps", static_cast<long long>(r.run.steps));
+  h5.set_attribute("/run", "max_cfl", r.run.max_cfl);
+  h5.set_attribute("/run", "mass_error_max", r.run.mass_error_max);
+  h5.set_attribute("/run", "cell_stage_updates_per_second", r.run.cell_stage_updates_per_second);
   h5.commit();
   write_text_file_atomically(files.xdmf, xdmf_index(run, files.hdf5.filename().string()));
   return files;
@@ -105,9 +108,9 @@ ShallowFiles write_shallow_outputs(const ShallowCase& c, const ShallowWallRun& r
 std::string shallow_summary_json(const ShallowCase& c, const ShallowWallRun& run) {
   nlohmann::ordered_json j;
   j["model"] = "shallow";
-  j["obstacle"] = obstacle_name(c.obstacle.kind);
+  j["obstacle"] = obstacle_name(c.obstacle().kind);
   for (const ForceField& f : kForceFields) j[f.name] = run.mean.*f.member;
-  if (c.obstacle.kind == shallow::ObstacleKind::reflective_wall) j["F_face"] = run.mean.face;
+  if (c.obstacle().kind == shallow::ObstacleKind::reflective_wall) j["F_face"] = run.result.mean_face_force;
   const double F0_hydro = 0.5 * c.inflow.rho1 * c.wall.g * c.inflow.h1 * c.inflow.h1 * std::cos(c.wall.theta);
   j["F0_hydro"] = F0_hydro;
   j["Fn_over_F0hydro"] = run.mean.total / F0_hydro;
@@ -115,29 +118,30 @@ std::string shallow_summary_json(const ShallowCase& c, const ShallowWallRun& run
   j["theta_deg"] = c.wall.theta * 180.0 / M_PI;
   j["inflow_h1"] = c.inflow.h1;
   j["inflow_u1"] = c.inflow.u1;
-  j["H"] = c.obstacle.height;
+  j["H"] = c.obstacle().height;
   j["L"] = c.influence_length;
-  j["cells"] = c.solver.grid.n;
-  j["t_end"] = c.t_end;
-  j["steps"] = run.run.steps;
-  j["mass_error"] = run.run.mass_error_max;
-  j["max_cfl"] = run.run.max_cfl;
+  j["cells"] = c.scene.grid.n;
+  j["t_end"] = c.scene.t_end;
+  j["steps"] = run.result.run.steps;
+  j["mass_error"] = run.result.run.mass_error_max;
+  j["max_cfl"] = run.result.run.max_cfl;
   j["wall_seconds"] = run.wall_seconds;
-  j["cell_updates_per_second"] = run.run.cell_stage_updates_per_second;
+  j["cell_updates_per_second"] = run.result.run.cell_stage_updates_per_second;
   return j.dump(2);
 }
 
 std::string shallow_summary_table(const ShallowCase& c, const ShallowWallRun& run) {
+  const shallow::RunResult& r = run.result.run;
   std::string s = fmt::format("shallow solver, obstacle {}, {} cells, t_end = {:.4g} s, {} steps\n",
-                              obstacle_name(c.obstacle.kind), c.solver.grid.n, c.t_end, run.run.steps);
-  s += fmt::format("  mean over t >= {:.4g} s (relative spread of Fn {:.2g}):\n", run.window_start,
+                              obstacle_name(c.obstacle().kind), c.scene.grid.n, c.scene.t_end, r.steps);
+  s += fmt::format("  mean over t >= {:.4g} s (relative spread of Fn {:.2g}):\n", c.scene.average_from,
                    run.force_relative_spread);
   for (const ForceField& f : kForceFields)
     s += fmt::format("  {:<18} {:>14.6g} {}\n", f.name, run.mean.*f.member, f.unit);
-  if (c.obstacle.kind == shallow::ObstacleKind::reflective_wall)
-    s += fmt::format("  {:<18} {:>14.6g} N/m\n", "F_face", run.mean.face);
+  if (c.obstacle().kind == shallow::ObstacleKind::reflective_wall)
+    s += fmt::format("  {:<18} {:>14.6g} N/m\n", "F_face", run.result.mean_face_force);
   s += fmt::format("  mass error {:.3g}, largest CFL {:.3f}, {:.3g} cell-stage updates/s, {:.3f} s wall\n",
-                   run.run.mass_error_max, run.run.max_cfl, run.run.cell_stage_updates_per_second, run.wall_seconds);
+                   r.mass_error_max, r.max_cfl, r.cell_stage_updates_per_second, run.wall_seconds);
   return s;
 }
 

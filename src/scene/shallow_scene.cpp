@@ -38,8 +38,8 @@ void declare_shallow_scene_keys(SceneSchema& s) {
       .real("shallow.flow_throughs", "1", 8.0, Range::positive(),
             "default run length in transit times of the channel at u1 (when t_end_s is not given)")
       .integer("shallow.snapshots", 200, Range::closed(2, 1e6), "field snapshots over the run (HDF5 output)")
-      .real("shallow.averaging_fraction", "1", 0.25, Range::left_open(0.0, 1.0),
-            "last fraction of the snapshots averaged for the mean wall force")
+      .real("shallow.averaging_fraction", "1", 0.25, Range::open(0.0, 1.0),
+            "last fraction of the run whose fields are averaged for the mean wall force")
       .real("shallow.inertial_number_cap", "1", 10.0, Range::positive(),
             "cap on I at thin fronts (h -> 0 gives I -> infinity)");
 }
@@ -58,7 +58,7 @@ ShallowCase build_shallow_case(const Scene& scene) {
         "grows without bound (Sec. IV A)", w.theta * 180 / M_PI, theta_min * 180 / M_PI));
   c.influence_length = *L;
 
-  shallow::SolverConfig& sc = c.solver;
+  shallow::SceneConfig& sc = c.scene;
   sc.model.g = w.g;
   sc.model.theta = w.theta;
   sc.model.beta = w.closure.beta;
@@ -100,9 +100,9 @@ ShallowCase build_shallow_case(const Scene& scene) {
   // only the discharge is imposed and the depth comes from the interior.
   const double q1 = c.inflow.h1 * c.inflow.u1;
   const bool supercritical = sc.model.beta * c.inflow.u1 * c.inflow.u1 > sc.model.k * sc.model.g_cos() * c.inflow.h1;
-  sc.left = {supercritical ? shallow::BoundaryKind::inflow : shallow::BoundaryKind::inflow_discharge, c.inflow.h1, q1};
+  sc.upstream = {supercritical ? shallow::BoundaryKind::inflow : shallow::BoundaryKind::inflow_discharge, c.inflow.h1, q1};
 
-  shallow::ObstacleConfig& o = c.obstacle;
+  shallow::ObstacleConfig o;
   o.kind = choose<shallow::ObstacleKind>(scene.text("shallow.obstacle"),
                                          {{"dead_zone_closure", shallow::ObstacleKind::dead_zone_closure},
                                           {"overflowable_step", shallow::ObstacleKind::overflowable_step},
@@ -115,21 +115,23 @@ ShallowCase build_shallow_case(const Scene& scene) {
   if (o.kind == shallow::ObstacleKind::overflowable_step && !(o.x_wall > *L))
     scene.fail("shallow.step_width_m", "the step and the room behind it do not fit the channel");
   try {
-    shallow::obstacle_apply(o, sc);
+    shallow::SolverConfig probe;
+    probe.model = sc.model;
+    probe.grid = sc.grid;
+    shallow::obstacle_apply(o, probe);  // checks that the obstacle fits the grid
   } catch (const std::invalid_argument& e) {
     scene.fail("shallow.obstacle", e.what());
   }
-  c.force.rho_p = w.rho_p;
-  c.force.mu_zm = w.closure.mu_zm;
-  c.force.x_section1 = o.x_wall - *L;
-  c.force.rho1 = c.inflow.rho1;  // the same incoming density as the control-volume model
-
-  c.h0.assign(sc.grid.n, c.inflow.h1);
-  c.q0.assign(sc.grid.n, q1);
-  c.t_end = scene.has("shallow.t_end_s") ? scene.real("shallow.t_end_s")
-                                         : scene.real("shallow.flow_throughs") * length / c.inflow.u1;
-  c.snapshots = static_cast<std::size_t>(scene.integer("shallow.snapshots"));
-  c.averaging_fraction = scene.real("shallow.averaging_fraction");
+  sc.obstacle = o;
+  sc.initial.kind = shallow::InitialKind::inflow_state;
+  sc.t_end = scene.has("shallow.t_end_s") ? scene.real("shallow.t_end_s")
+                                          : scene.real("shallow.flow_throughs") * length / c.inflow.u1;
+  sc.output_interval = sc.t_end / static_cast<double>(scene.integer("shallow.snapshots"));
+  sc.average_from = sc.t_end * (1.0 - scene.real("shallow.averaging_fraction"));
+  sc.wall.rho_p = w.rho_p;
+  sc.wall.mu_zm = w.closure.mu_zm;
+  sc.wall.x_section1 = o.x_wall - *L;
+  sc.wall.rho1 = c.inflow.rho1;  // the same incoming density as the control-volume model
   return c;
 }
 
