@@ -24,11 +24,17 @@
 
 namespace wallforce::dem {
 
+/// Cn = 2 zeta sqrt(kn m_eff); m_eff = m_a m_b / (m_a + m_b), or the mobile grain's mass against a fixed
+/// grain or a wall. A constant of the pair: the engine evaluates it when the pair enters the list.
+inline double normal_damping(const ContactLaw& law, double effective_mass) {
+  return 2.0 * law.zeta * std::sqrt(law.kn * effective_mass);
+}
+
 struct ContactKinematics {
   double overlap = 0.0;              // delta [m], > 0 in contact
   double overlap_rate = 0.0;         // d delta / dt [m/s], > 0 while approaching
   double tangential_velocity = 0.0;  // v_t [m/s]
-  double effective_mass = 0.0;       // m_eff [kg]; m of the mobile grain against a fixed grain or a wall
+  double damping = 0.0;              // Cn [N s/m] of this pair, normal_damping(law, m_eff)
 };
 
 struct ContactForce {
@@ -43,8 +49,7 @@ inline ContactForce contact_force(const ContactKinematics& k, double spring, con
                                   double dt) {
   ContactForce f;
   f.normal_elastic = law.kn * k.overlap;
-  const double damping = 2.0 * law.zeta * std::sqrt(law.kn) * std::sqrt(k.effective_mass);
-  f.normal = std::max(0.0, f.normal_elastic + damping * k.overlap_rate);
+  f.normal = std::max(0.0, f.normal_elastic + k.damping * k.overlap_rate);
   const double u = spring + k.tangential_velocity * dt;
   const double cap = law.mu * f.normal_elastic;
   const double trial = law.kt * u;

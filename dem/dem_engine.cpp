@@ -28,8 +28,8 @@ struct PairResult {
 };
 
 // Geometry and contact law of one listed pair; `spring` is updated in place.
-inline PairResult pair_interaction(const GrainView& a, const GrainView& b, double& spring, const ContactLaw& law,
-                                   double length_x, double spring_dt, double& dx, double& dz) {
+inline PairResult pair_interaction(const GrainView& a, const GrainView& b, double& spring, double damping,
+                                   const ContactLaw& law, double length_x, double spring_dt, double& dx, double& dz) {
   dx = periodic_difference(b.x - a.x, length_x);
   dz = b.z - a.z;
   const double r_sum = a.radius + b.radius;
@@ -49,7 +49,7 @@ inline PairResult pair_interaction(const GrainView& a, const GrainView& b, doubl
   k.overlap = r_sum - r;
   k.overlap_rate = -(vrx * nx + vrz * nz);
   k.tangential_velocity = vrx * tx + vrz * tz;
-  k.effective_mass = 1.0 / (a.inv_mass + b.inv_mass);
+  k.damping = damping;
   const ContactForce f = contact_force(k, spring, law, spring_dt);
   spring = f.spring;
   return {f.normal * nx + f.tangential * tx, f.normal * nz + f.tangential * tz, -a.radius * f.tangential,
@@ -110,7 +110,7 @@ void DemEngine::advance(std::uint64_t steps) {
     const double* __restrict z0 = nl.z_at_build.data();
     // Kick, drift, and whether some grain moved more than skin/2 since the last list build (fused in).
     const double limit2 = 0.25 * nl.skin * nl.skin;
-    auto kick_drift = [&](std::size_t i) -> bool {
+    auto kick_drift = [&](std::size_t i) -> int {
       vx[i] += h * fx[i] * inv_mass[i];
       vz[i] += h * fz[i] * inv_mass[i];
       omega[i] += h * torque[i] * inv_inertia[i];
@@ -118,13 +118,15 @@ void DemEngine::advance(std::uint64_t steps) {
       z[i] += dt * vz[i];
       const double ddx = periodic_difference(x[i] - x0[i], length_x);
       const double ddz = z[i] - z0[i];
-      return ddx * ddx + ddz * ddz > limit2;
+      return ddx * ddx + ddz * ddz > limit2 ? 1 : 0;
     };
     bool stale = false;
     if (setup_.threads > 1) {
       stale = max_over_indices(n, setup_.threads, [&](std::size_t i) { return kick_drift(i) ? 1.0 : 0.0; }) > 0.0;
     } else {
-      for (std::size_t i = 0; i < n; ++i) stale |= kick_drift(i);
+      int moved = 0;
+      for (std::size_t i = 0; i < n; ++i) moved |= kick_drift(i);
+      stale = moved != 0;
     }
     for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
     // Impulses by the trapezoid rule, the same quadrature the two half kicks apply to the grains, so that
@@ -157,7 +159,7 @@ std::size_t DemEngine::memory_bytes() const {
   for (const std::vector<double>* v : {&g.x, &g.z, &g.vx, &g.vz, &g.omega, &g.fx, &g.fz, &g.torque, &g.radius, &g.mass,
                                        &g.inv_mass, &g.inv_inertia, &nl.spring, &nl.x_at_build, &nl.z_at_build,
                                        &pairs_.fx, &pairs_.fz, &pairs_.branch_x, &pairs_.branch_z,
-                                       &pair_torque_first_, &pair_torque_second_})
+                                       &pair_torque_first_, &pair_torque_second_, &pair_damping_})
     b += bytes_of(*v);
   for (const std::vector<std::uint32_t>* v : {&nl.row_start, &nl.first, &nl.second, &nl.column_start, &nl.column_pair})
     b += bytes_of(*v);
@@ -178,6 +180,7 @@ Eigen::Vector2d DemEngine::fixed_force() const {
 
 void DemEngine::compute_forces(double spring_dt, bool rebuild, bool record) {
   if (rebuild) neighbor_list_build(state_.neighbors, state_.grains, setup_.length_x, setup_.skin);
+  if (rebuild || pair_damping_.size() != state_.neighbors.pair_count()) update_pair_damping();
   double worst = 0.0;
   if (setup_.threads > 1) {
     worst = pair_loop<false, true>(spring_dt);
@@ -191,10 +194,19 @@ void DemEngine::compute_forces(double spring_dt, bool rebuild, bool record) {
   compute_wall_forces(spring_dt);
 }
 
+void DemEngine::update_pair_damping() {
+  const Grains& g = state_.grains;
+  const NeighborList& nl = state_.neighbors;
+  pair_damping_.resize(nl.pair_count());
+  for (std::size_t p = 0; p < nl.pair_count(); ++p)
+    pair_damping_[p] = normal_damping(setup_.law, 1.0 / (g.inv_mass[nl.first[p]] + g.inv_mass[nl.second[p]]));
+}
+
 void DemEngine::record_pair_forces() {
   // Re-evaluates the pair forces of the current state without touching springs or grain forces: used when
   // an engine is made from a checkpoint (the recorded per-pair forces are scratch, not state).
   const std::vector<double> springs = state_.neighbors.spring;
+  update_pair_damping();
   pair_loop<false, true>(0.0);
   state_.neighbors.spring = springs;
 }
@@ -227,6 +239,7 @@ double DemEngine::pair_loop(double spring_dt) {
   const double* __restrict inv_mass = g.inv_mass.data();
   const std::uint32_t* __restrict second = nl.second.data();
   double* __restrict spring = nl.spring.data();
+  const double* __restrict cn = pair_damping_.data();
   auto view = [&](std::uint32_t i) { return GrainView{x[i], z[i], vx[i], vz[i], omega[i], radius[i], inv_mass[i]}; };
   auto store_pair = [&](std::size_t p, const PairResult& r, double dx, double dz) {
     if (store) {
@@ -246,7 +259,7 @@ double DemEngine::pair_loop(double spring_dt) {
     const std::uint32_t* first = nl.first.data();
     return max_over_indices(np, setup_.threads, [&](std::size_t p) -> double {
       double dx, dz;
-      const PairResult r = pair_interaction(view(first[p]), view(second[p]), spring[p], law, length_x, spring_dt, dx, dz);
+      const PairResult r = pair_interaction(view(first[p]), view(second[p]), spring[p], cn[p], law, length_x, spring_dt, dx, dz);
       store_pair(p, r, dx, dz);
       return r.overlap_ratio;
     });
@@ -273,7 +286,7 @@ double DemEngine::pair_loop(double spring_dt) {
     for (std::uint32_t p = p0; p < p1; ++p) {
       const std::uint32_t b = second[p];
       double dx, dz;
-      const PairResult r = pair_interaction(va, view(b), spring[p], law, length_x, spring_dt, dx, dz);
+      const PairResult r = pair_interaction(va, view(b), spring[p], cn[p], law, length_x, spring_dt, dx, dz);
       store_pair(p, r, dx, dz);
       if (!r.touching) continue;
       fx[b] += r.fx;
@@ -360,7 +373,7 @@ void DemEngine::compute_wall_forces(double spring_dt) {
       k.overlap = overlap;
       k.overlap_rate = -(vrx * nx + vrz * nz);
       k.tangential_velocity = vrx * tx + vrz * tz;
-      k.effective_mass = g.mass[i];
+      k.damping = normal_damping(law, g.mass[i]);
       const ContactForce f = contact_force(k, w.spring[i], law, spring_dt);
       if (overlap > setup_.max_overlap_ratio * 2.0 * g.radius[i])
         throw std::runtime_error(fmt::format(

@@ -82,6 +82,7 @@ class DemEngine {
   double pair_loop(double spring_dt);
   void gather_forces();
   void record_pair_forces();
+  void update_pair_damping();
   [[noreturn]] void report_overlap() const;
   void compute_wall_forces(double spring_dt);
 
@@ -90,6 +91,7 @@ class DemEngine {
   PairForces pairs_;
   std::vector<double> pair_torque_first_, pair_torque_second_;
   std::vector<std::uint32_t> fixed_grains_;
+  std::vector<double> pair_damping_;  // Cn per listed pair, set at each list build
 };
 
 /// Translational plus rotational kinetic energy of the mobile grains, J.

@@ -15,7 +15,7 @@ ContactLaw paper_law() { return make_contact_law(ContactTargets{}); }
 
 TEST(ContactLaw, NormalForceNeverTensileViscousPartLimited) {
   const ContactLaw law = paper_law();
-  ContactKinematics k{1e-6, -10.0, 0.0, 6e-7};  // separating fast: kn delta + Cn delta' < 0
+  ContactKinematics k{1e-6, -10.0, 0.0, normal_damping(law, 6e-7)};  // separating fast: kn delta + Cn delta' < 0
   const ContactForce f = contact_force(k, 0.0, law, 1e-6);
   EXPECT_EQ(f.normal, 0.0);
   EXPECT_DOUBLE_EQ(f.normal_elastic, law.kn * 1e-6);
@@ -27,7 +27,7 @@ TEST(ContactLaw, NormalForceNeverTensileViscousPartLimited) {
 TEST(ContactLaw, CoulombCapUsesElasticPartOnly) {
   const ContactLaw law = paper_law();
   // Strongly approaching: N > N_e; the cap must still be mu N_e.
-  const ContactKinematics k{1e-6, 0.5, 1.0, 6e-7};
+  const ContactKinematics k{1e-6, 0.5, 1.0, normal_damping(law, 6e-7)};
   const ContactForce f = contact_force(k, 0.0, law, 1e-5);
   ASSERT_TRUE(f.sliding);
   EXPECT_GT(f.normal, f.normal_elastic);
@@ -37,7 +37,7 @@ TEST(ContactLaw, CoulombCapUsesElasticPartOnly) {
 
 TEST(ContactLaw, StickingSpringAccumulates) {
   const ContactLaw law = paper_law();
-  const ContactKinematics k{1e-5, 0.0, -1e-3, 6e-7};
+  const ContactKinematics k{1e-5, 0.0, -1e-3, normal_damping(law, 6e-7)};
   const ContactForce f = contact_force(k, 2e-7, law, 1e-6);
   EXPECT_FALSE(f.sliding);
   EXPECT_DOUBLE_EQ(f.spring, 2e-7 - 1e-9);
@@ -48,7 +48,7 @@ TEST(ContactLaw, SlidingForceKeepsSpringDirectionWhenCapShrinks) {
   const ContactLaw law = paper_law();
   // Spring loaded positively, cap reduced below it, v_t slightly negative: the force stays -mu N_e.
   const double cap_spring = law.mu * law.kn * 1e-6 / law.kt;
-  const ContactKinematics k{1e-6, 0.0, -1e-6, 6e-7};
+  const ContactKinematics k{1e-6, 0.0, -1e-6, normal_damping(law, 6e-7)};
   const ContactForce f = contact_force(k, 3.0 * cap_spring, law, 1e-6);
   ASSERT_TRUE(f.sliding);
   EXPECT_DOUBLE_EQ(f.tangential, -law.mu * law.kn * 1e-6);
