@@ -1,8 +1,15 @@
 # Default-suite DEM tests are short (seconds); long validations carry the ctest label "long".
+# Run the default suite with `ctest -LE long`, the long validations with `ctest -L long`.
 function(wallforce_dem_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE wallforce_dem GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS dem)
+endfunction()
+
+function(wallforce_dem_long_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE wallforce_dem GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800 LABELS "dem;long")
 endfunction()
 
 wallforce_dem_test(test_dem_contact_parameters)
@@ -11,3 +18,4 @@ wallforce_dem_test(test_dem_binary_collision)
 wallforce_dem_test(test_dem_incline)
 wallforce_dem_test(test_dem_energy)
 wallforce_dem_test(test_dem_chute)
+wallforce_dem_long_test(test_dem_chute_long)
