@@ -56,6 +56,46 @@ inline PairResult pair_interaction(const GrainView& a, const GrainView& b, doubl
           -b.radius * f.tangential, k.overlap / r_sum, true};
 }
 
+// Serial kick-drift over contiguous arrays with the staleness flag of the neighbour list, and the serial
+// kick. Restrict-qualified parameters let GCC 12 vectorize the kick (SSE2); the drift loop's periodic wrap
+// still keeps it scalar.
+bool kick_drift_serial(std::size_t n, double h, double dt, double length_x, double limit2, double* __restrict x,
+                       double* __restrict z, double* __restrict vx, double* __restrict vz, double* __restrict omega,
+                       const double* __restrict fx, const double* __restrict fz, const double* __restrict torque,
+                       const double* __restrict inv_mass, const double* __restrict inv_inertia,
+                       const double* __restrict x0, const double* __restrict z0) {
+  int moved = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double vxi = vx[i] + h * fx[i] * inv_mass[i];
+    const double vzi = vz[i] + h * fz[i] * inv_mass[i];
+    vx[i] = vxi;
+    vz[i] = vzi;
+    omega[i] += h * torque[i] * inv_inertia[i];
+    double xi = x[i] + dt * vxi;
+    xi -= xi >= length_x ? length_x : 0.0;
+    xi += xi < 0.0 ? length_x : 0.0;
+    x[i] = xi;
+    const double zi = z[i] + dt * vzi;
+    z[i] = zi;
+    double ddx = xi - x0[i];
+    ddx -= ddx > 0.5 * length_x ? length_x : 0.0;
+    ddx += ddx < -0.5 * length_x ? length_x : 0.0;
+    const double ddz = zi - z0[i];
+    moved |= ddx * ddx + ddz * ddz > limit2 ? 1 : 0;
+  }
+  return moved != 0;
+}
+
+void kick_serial(std::size_t n, double h, double* __restrict vx, double* __restrict vz, double* __restrict omega,
+                 const double* __restrict fx, const double* __restrict fz, const double* __restrict torque,
+                 const double* __restrict inv_mass, const double* __restrict inv_inertia) {
+  for (std::size_t i = 0; i < n; ++i) {
+    vx[i] += h * fx[i] * inv_mass[i];
+    vz[i] += h * fz[i] * inv_mass[i];
+    omega[i] += h * torque[i] * inv_inertia[i];
+  }
+}
+
 }  // namespace
 
 DemEngine::DemEngine(DemSetup setup, DemState state) : setup_(std::move(setup)), state_(std::move(state)) {
@@ -124,9 +164,8 @@ void DemEngine::advance(std::uint64_t steps) {
     if (setup_.threads > 1) {
       stale = max_over_indices(n, setup_.threads, [&](std::size_t i) { return kick_drift(i) ? 1.0 : 0.0; }) > 0.0;
     } else {
-      int moved = 0;
-      for (std::size_t i = 0; i < n; ++i) moved |= kick_drift(i);
-      stale = moved != 0;
+      stale = kick_drift_serial(n, h, dt, length_x, limit2, x, z, vx, vz, omega, fx, fz, torque, inv_mass, inv_inertia,
+                                x0, z0);
     }
     for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
     // Impulses by the trapezoid rule, the same quadrature the two half kicks apply to the grains, so that
@@ -136,11 +175,15 @@ void DemEngine::advance(std::uint64_t steps) {
     compute_forces(dt, stale, s + 1 == steps);
     state_.fixed_impulse += h * (fixed_before + fixed_force());
     for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
-    for_each_index(n, setup_.threads, [&](std::size_t i) {
-      vx[i] += h * fx[i] * inv_mass[i];
-      vz[i] += h * fz[i] * inv_mass[i];
-      omega[i] += h * torque[i] * inv_inertia[i];
-    });
+    if (setup_.threads > 1) {
+      for_each_index(n, setup_.threads, [&](std::size_t i) {
+        vx[i] += h * fx[i] * inv_mass[i];
+        vz[i] += h * fz[i] * inv_mass[i];
+        omega[i] += h * torque[i] * inv_inertia[i];
+      });
+    } else {
+      kick_serial(n, h, vx, vz, omega, fx, fz, torque, inv_mass, inv_inertia);
+    }
     ++state_.step;
   }
 }
