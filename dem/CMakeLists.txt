@@ -7,6 +7,7 @@ add_library(wallforce_dem
   depth_profiles.cpp
   chute_scene.cpp
   lammps_deck.cpp
+  hstop_scene.cpp
 )
 target_include_directories(wallforce_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wallforce_dem PUBLIC Eigen3::Eigen wallforce_calib PRIVATE fmt::fmt)

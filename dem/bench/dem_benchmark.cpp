@@ -21,6 +21,7 @@
 
 #include "dem/binary_collision.hpp"
 #include "dem/chute_scene.hpp"
+#include "dem/hstop_scene.hpp"
 #include "dem/lammps_deck.hpp"
 
 using namespace wallforce::dem;
@@ -148,6 +149,8 @@ int main(int argc, char** argv) {
   std::vector<double> resolutions{6.0, 10.0, 20.0, 50.0};
   double wp_transient = 4.0, wp_average = 4.0;
   std::string work = "dem_benchmark_work";
+  std::vector<double> hstop_angles;
+  double hstop_transient = 3.0;
   app.add_flag("--json", json, "print JSON");
   app.add_flag("--work-precision", work_precision, "run the work-precision study instead of throughput");
   app.add_flag("--no-lammps", no_lammps, "skip LAMMPS even when lmp is on PATH");
@@ -160,7 +163,31 @@ int main(int argc, char** argv) {
   app.add_option("--wp-transient", wp_transient, "max transient [s] for --work-precision");
   app.add_option("--wp-average", wp_average, "averaging time [s] for --work-precision");
   app.add_option("--work-dir", work, "where LAMMPS decks and logs are written");
+  app.add_option("--hstop", hstop_angles, "measure h_stop at these slopes [deg] instead (L = 20 d, bracket 1-16 d)");
+  app.add_option("--hstop-transient", hstop_transient, "max transient per h_stop trial [s]");
   CLI11_PARSE(app, argc, argv);
+
+  if (!hstop_angles.empty()) {
+    for (double theta : hstop_angles) {
+      HstopConfig hc;
+      hc.chute.length_over_d = 20.0;
+      hc.chute.slope_deg = theta;
+      hc.chute.steady_window = 0.1;
+      hc.chute.max_transient = hstop_transient;
+      hc.depth_min_over_d = 1.0;
+      hc.depth_max_over_d = 16.0;
+      hc.bisections = 4;
+      const HstopResult r = hstop_measure(hc);
+      std::printf("%s{\"slope_deg\": %.3g, \"hstop_over_d\": %.3f, \"bracket\": [%.3f, %.3f], \"bracketed\": %s, "
+                  "\"trials\": [",
+                  json ? "" : "h_stop ", theta, r.hstop_over_d, r.bracket_low_over_d, r.bracket_high_over_d,
+                  r.bracketed ? "true" : "false");
+      for (std::size_t k = 0; k < r.trials.size(); ++k)
+        std::printf("%s[%.3f, %s]", k ? ", " : "", r.trials[k].depth_over_d, r.trials[k].arrested ? "\"stops\"" : "\"flows\"");
+      std::printf("]}\n");
+    }
+    return 0;
+  }
 
   if (work_precision) {
     ChuteConfig c;
