@@ -195,3 +195,24 @@ TEST(DepthProfiles, DiskSlabAreasAndFlowDepth) {
   plateau[11] = 0.4;  // bin centred at z = 10.5 half full: crossing at its centre
   EXPECT_NEAR(flow_depth(plateau, tall, 0.0), 10.5, 1e-12);
 }
+
+TEST(ChuteDisks, DiskOptionMassInertiaAndRun) {
+  ChuteConfig c = small_chute();
+  c.material.shape = GrainShape::disk;
+  c.time_step = 1e-4;  // disks per metre of thickness are far heavier: t_c ~ 4e-3 s
+  const ChuteCheckpoint cp = chute_build(c);
+  const Grains& g = cp.dem.grains;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const double d = 2.0 * g.radius[i];
+    EXPECT_NEAR(g.mass[i], 2450.0 * M_PI * d * d / 4.0, 1e-12 * g.mass[i]);
+    if (!g.fixed[i]) {
+      EXPECT_NEAR(1.0 / g.inv_inertia[i], g.mass[i] * d * d / 8.0, 1e-12 * g.mass[i] * d * d);
+    }
+  }
+  EXPECT_EQ(cp.grid.thickness, 1.0);
+  ChuteRunner r(cp);
+  r.run();  // 0.02 s transient cap + 0.02 s average at dt = 1e-4 s
+  EXPECT_TRUE(r.finished());
+  EXPECT_GT(r.progress().series.time.size(), 5u);
+  EXPECT_GT(r.progress().series.basal_normal.back(), 0.0);
+}
