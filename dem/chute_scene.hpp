@@ -62,8 +62,8 @@ struct ChuteTimeSeries {
   std::vector<double> basal_shear;       // tau_b [Pa], mean over the sample interval
   std::vector<double> basal_normal;      // sigma_b [Pa], mean over the sample interval
   std::vector<double> contact_count;     // touching pairs
-  std::vector<double> bulk_shear;        // tau_xz summed over bins in the bulk band [Pa] (averaging phase)
-  std::vector<double> bulk_normal;       // sigma_zz summed over the same bins [Pa] (averaging phase)
+  std::vector<double> bulk_shear;        // sum over bulk-band bins of tau_xz [Pa x bins] (averaging phase)
+  std::vector<double> bulk_normal;       // sum over the same bins of sigma_zz [Pa x bins] (averaging phase)
   bool operator==(const ChuteTimeSeries&) const = default;
 };
 

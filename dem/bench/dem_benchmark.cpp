@@ -140,6 +140,9 @@ std::string mwe(const MeanWithError& v) { return fmt::format("{{\"mean\": {:.6g}
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Before any OpenMP region: spinning barriers lose whole time slices on a machine shared with other jobs.
+  // An explicit OMP_WAIT_POLICY in the environment wins.
+  setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
   CLI::App app{"wallforce DEM benchmark: our engine against LAMMPS, and work-precision"};
   bool json = false, work_precision = false, no_lammps = false, no_two_threads = false;
   int repeat = 3;

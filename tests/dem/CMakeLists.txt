@@ -1,15 +1,19 @@
 # Default-suite DEM tests are short (seconds); long validations carry the ctest label "long".
 # Run the default suite with `ctest -LE long`, the long validations with `ctest -L long`.
+# OMP_WAIT_POLICY=PASSIVE: on a machine shared with other jobs, spinning OpenMP barriers lose whole scheduler
+# time slices (the 2-thread tests ran 10x slower with the default active wait).
 function(wallforce_dem_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE wallforce_dem GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS dem)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS dem
+                       ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endfunction()
 
 function(wallforce_dem_long_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE wallforce_dem fmt::fmt GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800 LABELS long)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800 LABELS long
+                       ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endfunction()
 
 wallforce_dem_test(test_dem_contact_parameters)

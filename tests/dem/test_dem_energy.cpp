@@ -120,16 +120,3 @@ TEST(InRunChecks, TimeStepAboveStabilityLimitRefused) {
     EXPECT_NE(msg.find("must be in (0, "), std::string::npos) << msg;
   }
 }
-
-TEST(Threads, ResultsIdenticalForAnyThreadCount) {
-  DemSetup setup = elastic_setup(20.0, 10);
-  setup.law = make_contact_law(ContactTargets{});
-  setup.gravity = Eigen::Vector2d(3.0, -9.0);
-  DemEngine one(setup, dense_gas(10, 10, 0.3, 11));
-  setup.threads = 2;
-  DemEngine two(setup, dense_gas(10, 10, 0.3, 11));
-  one.advance(500);
-  two.advance(500);
-  EXPECT_GT(contact_count(one), 0u);
-  EXPECT_TRUE(one.state() == two.state());
-}
