@@ -131,7 +131,7 @@ TEST(Cli, ShallowRunsTheWallSceneAndWritesFieldsAndForces) {
 
 TEST(Cli, CompareMatchesEachModelsOwnOutputExactly) {
   const std::string scene = "examples/paper_default.toml --set shallow.cells=120 --set shallow.flow_throughs=4";
-  const auto compare = run_tool("compare " + scene + " --reference analytic --json");
+  const auto compare = run_tool("compare " + scene + " --models analytic,shallow --reference analytic --json");
   const auto predict = run_tool("predict " + scene + " --json");
   const auto shallow = run_tool("shallow " + scene + " --out /tmp/wallforce_test_compare --json");
   ASSERT_EQ(compare.exit_code, 0) << compare.err;
@@ -148,7 +148,14 @@ TEST(Cli, CompareMatchesEachModelsOwnOutputExactly) {
   EXPECT_TRUE(c["models"][1]["Ft"].is_null());  // the shallow model does not give Ft
   const auto bad = run_tool("compare examples/paper_default.toml --models analytic,lammps");
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("unknown model 'lammps'; known: analytic, shallow"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("unknown model 'lammps'; known: analytic, shallow, steady"), std::string::npos) << bad.err;
+  // The steady path needs the supercritical inflow or a brink control it can integrate from: at
+  // 20 deg it has none, which the comparison reports while the other models answer.
+  const auto with_steady = run_tool("compare " + scene + " --models analytic,steady --json");
+  ASSERT_EQ(with_steady.exit_code, 0) << with_steady.err;
+  const nlohmann::json w = nlohmann::json::parse(with_steady.out);
+  EXPECT_TRUE(w["models"][1].contains("no_answer"));
+  EXPECT_TRUE(w["models"][0].contains("Fn"));
 }
 
 TEST(Cli, DemChuteRunsResumesAndRefusesAnUnstableTimeStep) {
@@ -210,6 +217,18 @@ TEST(Cli, CalibrateRunsATinySweepEndToEndAndReusesFinishedRuns) {
   const auto both = run_tool("predict '" + (out / "scene.toml").string() + "' --set rheology.b=0.4");
   EXPECT_EQ(both.exit_code, 2);  // law keys and a file at once are refused
   EXPECT_NE(both.err.find("the rheology comes from rheology.file"), std::string::npos) << both.err;
+}
+
+TEST(Cli, SteadyPathAgreesWithTheFiniteVolumeSteadyState) {
+  // Faster than the FV run by orders of magnitude, and the same steady state: at 24 deg both integrate
+  // Eq. 4 over the dead-zone bed; 1 % is the FV solver's discretisation error at 400 cells
+  // (docs/shallow.md, dead-zone test).
+  const auto run = run_tool("compare examples/paper_default.toml --set slope.theta_deg=24 --models steady,shallow "
+                            "--reference shallow --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  EXPECT_LT(std::abs(j["models"][0]["relative_difference"].get<double>()), 0.01);
+  EXPECT_LT(j["models"][0]["wall_seconds"].get<double>(), j["models"][1]["wall_seconds"].get<double>());
 }
 
 TEST(Cli, KeysDocumentsEveryScene) {
