@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <unistd.h>
 
 #include "src/base/error.hpp"
 #include "src/base/scene_schema.hpp"
@@ -22,8 +23,10 @@ SceneSchema test_schema() {
   return s;
 }
 
+// ctest runs each test in its own process, several at once: file names carry the process id.
 std::filesystem::path write_scene(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("wallforce_test_" + name + ".toml");
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("wallforce_test_" + name + "_" + std::to_string(::getpid()) + ".toml");
   std::ofstream(path) << text;
   return path;
 }
@@ -53,7 +56,7 @@ TEST(SceneSchema, DefaultsAndGivenValues) {
 
 TEST(SceneSchema, UnknownKeyIsAnErrorNamingFileKeyAndNeighbours) {
   const std::string e = error_of("[slope]\ntheta_deg = 20\nthetadeg = 3\n");
-  EXPECT_NE(e.find("wallforce_test_err.toml"), std::string::npos) << e;
+  EXPECT_NE(e.find("wallforce_test_err_"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown key 'slope.thetadeg'"), std::string::npos) << e;
   EXPECT_NE(e.find("keys of [slope]: theta_deg"), std::string::npos) << e;
   EXPECT_NE(error_of("[slope]\ntheta_deg = 20\n[bogus]\nx = 1\n").find("known tables"), std::string::npos);
