@@ -29,6 +29,6 @@ find_package(Threads REQUIRED)
 target_link_libraries(wallforce_src PUBLIC wallforce_base wallforce_calib wallforce_shallow wallforce_dem Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(wallforce cli/main.cpp cli/progress_line.cpp cli/predict_command.cpp cli/sweep_command.cpp
-  cli/shallow_command.cpp cli/compare_command.cpp cli/dem_command.cpp cli/calibrate_command.cpp
+  cli/shallow_command.cpp cli/compare_command.cpp cli/dem_command.cpp cli/hstop_command.cpp cli/calibrate_command.cpp
   cli/keys_command.cpp)
 target_link_libraries(wallforce PRIVATE wallforce_src CLI11::CLI11 nlohmann_json::nlohmann_json)

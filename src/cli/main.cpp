@@ -88,6 +88,12 @@ int main(int argc, char** argv) {
   chute->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
   chute->add_flag("--resume", resume, "continue from the folder's checkpoint when there is one");
   chute->add_flag("--json", json, "print one JSON object");
+  CLI::App* hstop = dem_app->add_subcommand("hstop", "h_stop(theta): the depth at which a flowing layer stops, by bisection");
+  std::string hstop_file;
+  hstop->add_option("scene", hstop_file, "scene file (TOML); slopes from hstop.slopes_deg")->required();
+  hstop->add_option("--out", out_dir, "output folder (default: out/dem_hstop)");
+  hstop->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
+  hstop->add_flag("--json", json, "print one JSON object");
 
   // calibrate
   CLI::App* calibrate = app.add_subcommand("calibrate", "rheology mu*(I), phi(I) from a sweep of DEM chute flows, fitted");
@@ -152,6 +158,11 @@ int main(int argc, char** argv) {
       input.file = calibrate_file;
       input.overrides = set_overrides;
       return cli::run_calibrate(input, rheology_out, runs_dir, json);
+    }
+    if (hstop->parsed()) {
+      input.file = hstop_file;
+      input.overrides = set_overrides;
+      return cli::run_dem_hstop(input, out_dir, json);
     }
     if (keys->parsed()) return cli::run_keys();
   } catch (const InputError& e) {

@@ -34,6 +34,28 @@ void declare_dem_scene_keys(SceneSchema& s) {
       .optional_real_list("calibrate.depths_over_d", "1", Range::positive(),
                           "target depths h/d of the calibration's chute flows; default [chute.depth_over_d]")
       .integer("calibrate.workers", 0, Range::closed(0, 256), "chute runs at once; 0: one per core");
+  s.optional_real_list("hstop.slopes_deg", "deg", Range::open(0.0, 90.0),
+                       "slopes of the h_stop measurement (wallforce dem hstop); default [slope.theta_deg]")
+      .real("hstop.depth_min_over_d", "1", 1.0, Range::positive(), "bracket bottom: a layer this thin must stop")
+      .real("hstop.depth_max_over_d", "1", 20.0, Range::positive(), "bracket top: a layer this deep must flow")
+      .integer("hstop.bisections", 5, Range::closed(1, 30), "bisections of the depth bracket per slope");
+}
+
+dem::HstopConfig build_hstop_config(const Scene& scene, double theta_deg) {
+  dem::HstopConfig h;
+  h.chute = build_chute_config(scene);
+  h.chute.slope_deg = theta_deg;
+  h.depth_min_over_d = scene.real("hstop.depth_min_over_d");
+  h.depth_max_over_d = scene.real("hstop.depth_max_over_d");
+  if (!(h.depth_max_over_d > h.depth_min_over_d))
+    scene.fail("hstop.depth_max_over_d", "must exceed hstop.depth_min_over_d");
+  h.bisections = static_cast<int>(scene.integer("hstop.bisections"));
+  return h;
+}
+
+std::vector<double> hstop_slopes(const Scene& scene) {
+  return scene.has("hstop.slopes_deg") ? scene.real_list("hstop.slopes_deg")
+                                       : std::vector<double>{scene.real("slope.theta_deg")};
 }
 
 dem::ChuteConfig build_chute_config(const Scene& scene) {

@@ -3,6 +3,7 @@
 // and the [chute] table (periodic steady uniform flow), with the grain material and slope shared by
 // every model ([material], [slope]).
 #include "dem/chute_scene.hpp"
+#include "dem/hstop_scene.hpp"
 #include "src/base/scene_schema.hpp"
 
 namespace wallforce {
@@ -11,6 +12,10 @@ void declare_dem_scene_keys(SceneSchema& schema);
 
 /// InputError names the key at fault.
 dem::ChuteConfig build_chute_config(const Scene& scene);
+
+/// The h_stop measurement at one slope (degrees): the chute's keys plus the [hstop] bracket.
+dem::HstopConfig build_hstop_config(const Scene& scene, double theta_deg);
+std::vector<double> hstop_slopes(const Scene& scene);
 
 /// Wall-clock seconds between checkpoints of a long DEM run (dem.checkpoint_interval_s).
 double dem_checkpoint_interval(const Scene& scene);

@@ -231,6 +231,25 @@ TEST(Cli, SteadyPathAgreesWithTheFiniteVolumeSteadyState) {
   EXPECT_LT(j["models"][0]["wall_seconds"].get<double>(), j["models"][1]["wall_seconds"].get<double>());
 }
 
+TEST(Cli, DemHstopBracketsTheStoppingDepth) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "wallforce_test_hstop";
+  const auto run = run_tool("dem hstop examples/dem_chute_small.toml --set 'hstop.slopes_deg=[20.0]' "
+                            "--set hstop.depth_max_over_d=8 --set hstop.bisections=2 --set chute.length_over_d=12 "
+                            "--out '" + out.string() + "' --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  ASSERT_EQ(j["slopes"].size(), 1u);
+  const auto& s = j["slopes"][0];
+  EXPECT_TRUE(s["bracketed"].get<bool>());  // a 1 d layer stops and an 8 d layer flows at 20 deg
+  EXPECT_LE(s["bracket_low_over_d"].get<double>(), s["hstop_over_d"].get<double>());
+  EXPECT_GE(s["bracket_high_over_d"].get<double>(), s["hstop_over_d"].get<double>());
+  EXPECT_NEAR(s["bracket_high_over_d"].get<double>() - s["bracket_low_over_d"].get<double>(), 7.0 / 4.0, 1e-12);
+  EXPECT_TRUE(std::filesystem::exists(out / "hstop.h5"));
+  const auto bad = run_tool("dem hstop examples/dem_chute_small.toml --set hstop.depth_max_over_d=0.5");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("hstop.depth_max_over_d"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, KeysDocumentsEveryScene) {
   const auto run = run_tool("keys");
   ASSERT_EQ(run.exit_code, 0);
