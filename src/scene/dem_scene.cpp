@@ -1,5 +1,9 @@
 #include "src/scene/dem_scene.hpp"
 
+#include <fmt/format.h>
+
+#include <cmath>
+
 #include "src/base/error.hpp"
 
 namespace wallforce {
@@ -87,10 +91,22 @@ dem::ChuteConfig build_chute_config(const Scene& scene) {
   c.averaging_time = scene.real("chute.averaging_time_s");
   c.blocks = static_cast<std::uint64_t>(scene.integer("chute.blocks"));
   c.bin_width_over_d = scene.real("chute.bin_width_over_d");
+  // Block averaging needs at least one sample per block, or the means and errors are empty.
+  const double samples = c.averaging_time / c.sample_interval;
+  if (samples < static_cast<double>(c.blocks))
+    scene.fail("chute.averaging_time_s", fmt::format("holds {:.0f} samples of chute.sample_interval_s = {:g} s, fewer "
+                                                     "than chute.blocks = {}; allowed: averaging_time_s >= {:g} s",
+                                                     std::floor(samples), c.sample_interval, c.blocks,
+                                                     static_cast<double>(c.blocks) * c.sample_interval));
   try {
     dem::chute_validate(c);  // cross-key checks: the time-step stability limit, e with the damping law
   } catch (const std::invalid_argument& e) {
-    throw InputError(scene.source() + ": DEM parameters (material, dem, chute tables): " + e.what());
+    // The library names its own option; the scene user sets it as dem.damping.
+    std::string message = e.what();
+    const std::string option = "DampingCalibration::tensile_formula";
+    if (const auto at = message.find(option); at != std::string::npos)
+      message.replace(at, option.size(), "dem.damping = \"tensile_formula\"");
+    throw InputError(scene.source() + ": DEM parameters (material, dem, chute tables): " + message);
   }
   return c;
 }

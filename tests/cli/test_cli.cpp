@@ -184,6 +184,10 @@ TEST(Cli, DemChuteRunsResumesAndRefusesAnUnstableTimeStep) {
   EXPECT_EQ(other.exit_code, 2);
   EXPECT_NE(other.err.find("was made with another scene"), std::string::npos) << other.err;
 
+  const auto short_average = run_tool("dem chute " + scene + " --set chute.averaging_time_s=0.02");
+  EXPECT_EQ(short_average.exit_code, 2);
+  EXPECT_NE(short_average.err.find("key 'chute.averaging_time_s': holds 4 samples"), std::string::npos) << short_average.err;
+
   const auto unstable = run_tool("dem chute " + scene + " --set dem.time_step_s=2e-5");
   EXPECT_EQ(unstable.exit_code, 2);
   EXPECT_NE(unstable.err.find("dem.time_step_s"), std::string::npos) << unstable.err;
