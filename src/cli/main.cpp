@@ -28,13 +28,22 @@ int main(int argc, char** argv) {
 
   cli::SceneInput input;
   input.command_line = joined_command_line(argc, argv);
+  std::string scene_file;  // one subcommand runs, so they share the scene, --set and --json
   std::vector<std::string> set_overrides;
   bool json = false;
+  std::optional<std::string> out_dir;
+  const auto scene_command = [&](CLI::App& parent, const char* name, const char* doc, const char* scene_doc,
+                                 bool scene_required) {
+    CLI::App* command = parent.add_subcommand(name, doc);
+    CLI::Option* scene = command->add_option("scene", scene_file, scene_doc);
+    if (scene_required) scene->required();
+    command->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
+    command->add_flag("--json", json, "print one JSON object");
+    return command;
+  };
 
-  // predict
-  CLI::App* predict = app.add_subcommand("predict", "control-volume prediction for one scene (Eqs. 9-24)");
-  std::string predict_file;
-  predict->add_option("scene", predict_file, "scene file (TOML); without it, flags and defaults only");
+  CLI::App* predict = scene_command(app, "predict", "control-volume prediction for one scene (Eqs. 9-24)",
+                                    "scene file (TOML); without it, flags and defaults only", false);
   std::optional<double> theta, h1, u1, wall_height, phi, rho_p, mass_flux, inertial;
   std::optional<std::string> closure;
   predict->add_option("--theta", theta, "slope theta (deg) [slope.theta_deg]");
@@ -46,64 +55,42 @@ int main(int argc, char** argv) {
   predict->add_option("--phi", phi, "incoming volume fraction [inflow.phi]");
   predict->add_option("--rho-p", rho_p, "grain density (kg/m^3) [material.rho_p_kg_m3]");
   predict->add_option("--closure", closure, "final | implicit [closure.kind]");
-  predict->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
-  predict->add_flag("--json", json, "print one JSON object");
 
-  // sweep
-  CLI::App* sweep = app.add_subcommand("sweep", "slope sweep of the control-volume model: CSV, HDF5 and PNG plots");
-  std::string sweep_file, theta_range = "16:32:0.5";
-  std::optional<std::string> out_dir;
-  sweep->add_option("scene", sweep_file, "scene file (TOML)")->required();
+  CLI::App* sweep = scene_command(app, "sweep", "slope sweep of the control-volume model: CSV, HDF5 and PNG plots",
+                                  "scene file (TOML)", true);
+  std::string theta_range = "16:32:0.5";
   sweep->add_option("--theta", theta_range, "slopes start:stop:step in degrees")->capture_default_str();
   sweep->add_option("--out", out_dir, "output folder (default: scene.output_dir)");
-  sweep->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
-  sweep->add_flag("--json", json, "print a JSON summary");
 
-  // shallow
-  CLI::App* shallow = app.add_subcommand("shallow", "finite-volume shallow-flow solver on the scene, wall force by the control-volume balance");
-  std::string shallow_file;
-  shallow->add_option("scene", shallow_file, "scene file (TOML)")->required();
+  CLI::App* shallow = scene_command(
+      app, "shallow", "finite-volume shallow-flow solver on the scene, wall force by the control-volume balance",
+      "scene file (TOML)", true);
   shallow->add_option("--out", out_dir, "output folder (default: scene.output_dir)");
-  shallow->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
-  shallow->add_flag("--json", json, "print one JSON object");
 
-  // compare
-  CLI::App* compare = app.add_subcommand("compare", "the scene through several models, side by side");
-  std::string compare_file, models = "analytic,steady,shallow";
+  CLI::App* compare = scene_command(app, "compare", "the scene through several models, side by side",
+                                    "scene file (TOML)", true);
+  std::string models = "analytic,steady,shallow";
   std::optional<std::string> reference;
-  compare->add_option("scene", compare_file, "scene file (TOML)")->required();
   compare->add_option("--models", models, "comma-separated: analytic, steady, shallow")->capture_default_str();
   compare->add_option("--reference", reference, "model whose Fn the others are compared with");
-  compare->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
-  compare->add_flag("--json", json, "print one JSON object");
 
-  // dem
   CLI::App* dem_app = app.add_subcommand("dem", "the 2D discrete-element engine");
   dem_app->require_subcommand(1);
-  CLI::App* chute = dem_app->add_subcommand("chute", "periodic steady uniform chute flow: rheology point and profiles");
-  std::string chute_file;
+  CLI::App* chute = scene_command(*dem_app, "chute", "periodic steady uniform chute flow: rheology point and profiles",
+                                  "scene file (TOML)", true);
   bool resume = false;
-  chute->add_option("scene", chute_file, "scene file (TOML)")->required();
   chute->add_option("--out", out_dir, "output folder (default: scene.output_dir or out/dem_chute)");
-  chute->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
   chute->add_flag("--resume", resume, "continue from the folder's checkpoint when there is one");
-  chute->add_flag("--json", json, "print one JSON object");
-  CLI::App* hstop = dem_app->add_subcommand("hstop", "h_stop(theta): the depth at which a flowing layer stops, by bisection");
-  std::string hstop_file;
-  hstop->add_option("scene", hstop_file, "scene file (TOML); slopes from hstop.slopes_deg")->required();
+  CLI::App* hstop = scene_command(*dem_app, "hstop", "h_stop(theta): the depth at which a flowing layer stops, by bisection",
+                                  "scene file (TOML); slopes from hstop.slopes_deg", true);
   hstop->add_option("--out", out_dir, "output folder (default: out/dem_hstop)");
-  hstop->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
-  hstop->add_flag("--json", json, "print one JSON object");
 
-  // calibrate
-  CLI::App* calibrate = app.add_subcommand("calibrate", "rheology mu*(I), phi(I) from a sweep of DEM chute flows, fitted");
-  std::string calibrate_file, rheology_out;
+  CLI::App* calibrate = scene_command(app, "calibrate", "rheology mu*(I), phi(I) from a sweep of DEM chute flows, fitted",
+                                      "scene file (TOML) with a [calibrate] table", true);
+  std::string rheology_out;
   std::optional<std::string> runs_dir;
-  calibrate->add_option("scene", calibrate_file, "scene file (TOML) with a [calibrate] table")->required();
   calibrate->add_option("--out", rheology_out, "rheology file to write (HDF5)")->required();
   calibrate->add_option("--runs", runs_dir, "folder of the individual runs (default: <out>_runs beside the file)");
-  calibrate->add_option("--set", set_overrides, "override any scene key: --set table.key=value (repeatable)");
-  calibrate->add_flag("--json", json, "print one JSON object");
 
   CLI::App* keys = app.add_subcommand("keys", "print every scene key with unit, default, range and meaning");
 
@@ -114,8 +101,9 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (!scene_file.empty()) input.file = scene_file;
     if (predict->parsed()) {
-      if (!predict_file.empty()) input.file = predict_file;
+      // The flags-only form: each flag is the scene key named in its help, applied before any --set.
       auto set = [&](const char* key, const std::optional<double>& v) {
         if (v) input.overrides.push_back(std::string(key) + "=" + number(*v));
       };
@@ -131,39 +119,15 @@ int main(int argc, char** argv) {
       set("inflow.phi", phi);
       set("material.rho_p_kg_m3", rho_p);
       if (closure) input.overrides.push_back("closure.kind=\"" + *closure + "\"");
-      input.overrides.insert(input.overrides.end(), set_overrides.begin(), set_overrides.end());
-      return cli::run_predict(input, json);
     }
-    if (sweep->parsed()) {
-      input.file = sweep_file;
-      input.overrides = set_overrides;
-      return cli::run_sweep(input, theta_range, out_dir, json);
-    }
-    if (shallow->parsed()) {
-      input.file = shallow_file;
-      input.overrides = set_overrides;
-      return cli::run_shallow(input, out_dir, json);
-    }
-    if (compare->parsed()) {
-      input.file = compare_file;
-      input.overrides = set_overrides;
-      return cli::run_compare(input, models, reference, json);
-    }
-    if (chute->parsed()) {
-      input.file = chute_file;
-      input.overrides = set_overrides;
-      return cli::run_dem_chute(input, out_dir, resume, json);
-    }
-    if (calibrate->parsed()) {
-      input.file = calibrate_file;
-      input.overrides = set_overrides;
-      return cli::run_calibrate(input, rheology_out, runs_dir, json);
-    }
-    if (hstop->parsed()) {
-      input.file = hstop_file;
-      input.overrides = set_overrides;
-      return cli::run_dem_hstop(input, out_dir, json);
-    }
+    input.overrides.insert(input.overrides.end(), set_overrides.begin(), set_overrides.end());
+    if (predict->parsed()) return cli::run_predict(input, json);
+    if (sweep->parsed()) return cli::run_sweep(input, theta_range, out_dir, json);
+    if (shallow->parsed()) return cli::run_shallow(input, out_dir, json);
+    if (compare->parsed()) return cli::run_compare(input, models, reference, json);
+    if (chute->parsed()) return cli::run_dem_chute(input, out_dir, resume, json);
+    if (hstop->parsed()) return cli::run_dem_hstop(input, out_dir, json);
+    if (calibrate->parsed()) return cli::run_calibrate(input, rheology_out, runs_dir, json);
     if (keys->parsed()) return cli::run_keys();
   } catch (const InputError& e) {
     std::cerr << "wallforce: error: " << e.what() << "\n";
