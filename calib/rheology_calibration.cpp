@@ -96,9 +96,11 @@ Rheology rheology_from_calibration(const RheologyCalibration& c) {
     law.theta_max = std::atan(c.eq3.parameters[1]);
     law.I0 = c.eq3.parameters[2];
   } else {
-    law.theta_min = std::atan(c.eq2.parameters[0]);
     law.theta_max = std::atan(c.eq2.parameters[0] + c.eq2.parameters[1] * c.I_max);
   }
+  // theta_min is mu_min of the law the table follows, so the table, the closure (alpha_zm = theta -
+  // theta_min) and the fit covariance read back with it all describe the same law.
+  if (c.best_friction_law == "eq2" || !c.eq3_fitted) law.theta_min = std::atan(c.eq2.parameters[0]);
   law.phi_max = c.eq6.parameters[0];
   law.phi_min = c.eq6.parameters[1];
   law.friction = c.best_friction_law == "eq3" ? FrictionLaw::saturating_eq3 : FrictionLaw::linear_eq2;

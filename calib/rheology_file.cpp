@@ -64,6 +64,42 @@ Rheology read_rheology_file(const std::filesystem::path& path) {
   }
 }
 
+std::optional<RheologyUncertainty> read_rheology_uncertainty(const std::filesystem::path& path) {
+  const Hdf5Reader file(path);
+  const auto friction = file.read_string_attribute("/law", "friction_law");
+  const std::string law_group = "/fits/" + friction.value_or("eq3");
+  if (!file.exists(law_group) || !file.exists("/fits/eq6")) return std::nullopt;
+  struct Block {
+    std::string group;
+    std::vector<std::string> names;
+  };
+  const Block blocks[] = {{law_group, *friction == "eq2" ? std::vector<std::string>{"mu_min", "b"}
+                                                         : std::vector<std::string>{"mu_min", "mu_max", "I0"}},
+                          {"/fits/eq6", {"phi_max", "phi_min"}}};
+  RheologyUncertainty u;
+  const std::size_t n = blocks[0].names.size() + blocks[1].names.size();
+  u.values = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+  u.covariance = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  Eigen::Index offset = 0;
+  for (const Block& b : blocks) {
+    const std::vector<double> p = file.read_dataset(b.group + "/parameters");
+    const std::vector<double> c = file.read_dataset(b.group + "/covariance");
+    const auto k = static_cast<Eigen::Index>(b.names.size());
+    if (p.size() != b.names.size() || c.size() != b.names.size() * b.names.size())
+      throw InputError("rheology file '" + path.string() + "': " + b.group + " holds " + std::to_string(p.size()) +
+                       " parameters, expected " + std::to_string(b.names.size()));
+    const double birge = file.read_double_attribute(b.group, "birge_ratio").value_or(1.0);
+    for (Eigen::Index i = 0; i < k; ++i) {
+      u.values[offset + i] = p[static_cast<std::size_t>(i)];
+      for (Eigen::Index j = 0; j < k; ++j)
+        u.covariance(offset + i, offset + j) = c[static_cast<std::size_t>(i * k + j)] * birge * birge;
+    }
+    u.names.insert(u.names.end(), b.names.begin(), b.names.end());
+    offset += k;
+  }
+  return u;
+}
+
 namespace {
 
 void write_law_and_table(Hdf5Writer& file, const Rheology& rheology) {

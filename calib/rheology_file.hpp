@@ -3,14 +3,20 @@
 // law's parameters as attributes of /law and, optionally, a dense monotone table /table/{I, mu, phi}
 // for the continuum models. The reader checks the schema and every value and names what is wrong.
 #include <filesystem>
+#include <optional>
 
 #include "calib/rheology.hpp"
 #include "calib/rheology_calibration.hpp"
+#include "calib/rheology_uncertainty.hpp"
 #include "src/base/provenance.hpp"
 
 namespace wallforce::calib {
 
 Rheology read_rheology_file(const std::filesystem::path& path);
+
+/// The fit covariance of a calibrated file (/fits of the file's friction law and /fits/eq6, Birge-scaled);
+/// empty for a file without /fits (a law or table written by hand).
+std::optional<RheologyUncertainty> read_rheology_uncertainty(const std::filesystem::path& path);
 
 void write_rheology_file(const std::filesystem::path& path, const Rheology& rheology, const Provenance& provenance);
 

@@ -22,7 +22,9 @@ add_library(wallforce_src
   control_volume/wall_force_closure.cpp control_volume/wall_force_model.cpp
   scene/scene_keys.cpp scene/wall_scene.cpp scene/shallow_scene.cpp scene/dem_scene.cpp sweep/slope_sweep.cpp runners/shallow_runner.cpp
   report/prediction_fields.cpp report/prediction_report.cpp report/gnuplot_figure.cpp report/sweep_output.cpp
-  report/shallow_output.cpp compare/model_answer.cpp compare/model_comparison.cpp
+  report/shallow_output.cpp compare/model_answer.cpp compare/model_comparison.cpp compare/dem_wall_data.cpp
+  compare/prediction_band.cpp compare/validation_set.cpp compare/comparison_sweep.cpp scene/compare_scene.cpp
+  report/comparison_output.cpp report/cross_validation_report.cpp
   report/chute_output.cpp checkpoint/chute_checkpoint_file.cpp runners/chute_runner.cpp
   runners/calibration_sweep.cpp report/calibration_output.cpp)
 find_package(Threads REQUIRED)

@@ -11,7 +11,7 @@
 namespace wallforce {
 
 Interpolation1D::Interpolation1D(std::vector<double> x, std::vector<double> y, InterpolationKind kind)
-    : x_(std::move(x)), y_(std::move(y)) {
+    : x_(std::move(x)), y_(std::move(y)), kind_(kind) {
   const gsl_interp_type* type = kind == InterpolationKind::linear ? gsl_interp_linear : gsl_interp_steffen;
   if (x_.size() != y_.size()) throw InputError("interpolation table: x and y differ in length");
   if (x_.size() < gsl_interp_type_min_size(type))
@@ -32,13 +32,14 @@ Interpolation1D::~Interpolation1D() {
 }
 
 Interpolation1D::Interpolation1D(Interpolation1D&& o) noexcept
-    : x_(std::move(o.x_)), y_(std::move(o.y_)), interp_(o.interp_) {
+    : x_(std::move(o.x_)), y_(std::move(o.y_)), kind_(o.kind_), interp_(o.interp_) {
   o.interp_ = nullptr;
 }
 
 Interpolation1D& Interpolation1D::operator=(Interpolation1D&& o) noexcept {
   std::swap(x_, o.x_);
   std::swap(y_, o.y_);
+  std::swap(kind_, o.kind_);
   std::swap(interp_, o.interp_);
   return *this;
 }

@@ -16,6 +16,8 @@ class Interpolation1D {
   ~Interpolation1D();
   Interpolation1D(Interpolation1D&&) noexcept;
   Interpolation1D& operator=(Interpolation1D&&) noexcept;
+  Interpolation1D(const Interpolation1D& o) : Interpolation1D(o.x_, o.y_, o.kind_) {}
+  Interpolation1D& operator=(const Interpolation1D& o) { return *this = Interpolation1D(o); }
 
   /// Thread-safe (no lookup cache). y(x) for x inside [x_min, x_max]; outside, the end value (callers decide the policy).
   double operator()(double x) const;
@@ -27,6 +29,7 @@ class Interpolation1D {
 
  private:
   std::vector<double> x_, y_;
+  InterpolationKind kind_;
   void* interp_ = nullptr;  // gsl_interp*, kept opaque so GSL stays behind this module
 };
 

@@ -17,8 +17,17 @@ int run_predict(const SceneInput& input, bool json);
 int run_sweep(const SceneInput& input, const std::string& theta_range, const std::optional<std::string>& out_dir,
               bool json);
 int run_shallow(const SceneInput& input, const std::optional<std::string>& out_dir, bool json);
-int run_compare(const SceneInput& input, const std::string& models, const std::optional<std::string>& reference,
-                bool json);
+struct CompareOptions {
+  std::optional<std::string> models, reference, sweep, bands, out_dir;
+  std::optional<double> tolerance;
+};
+int run_compare(const SceneInput& input, const CompareOptions& options, bool json);
+struct CrossValidateOptions {
+  std::string sweep = "theta=16:32:2";
+  std::string report = "docs/cross_validation.md";
+  std::optional<std::string> record, models, bands;
+};
+int run_cross_validate(const SceneInput& input, const CrossValidateOptions& options);
 int run_dem_chute(const SceneInput& input, const std::optional<std::string>& out_dir, bool resume, bool json);
 int run_calibrate(const SceneInput& input, const std::string& out_file, const std::optional<std::string>& runs_dir,
                   bool json);

@@ -1,16 +1,120 @@
+#include <fmt/format.h>
+
 #include <iostream>
 
+#include "src/base/error.hpp"
 #include "src/cli/commands.hpp"
-#include "src/compare/model_comparison.hpp"
+#include "src/cli/progress_line.hpp"
+#include "src/compare/comparison_sweep.hpp"
+#include "src/report/comparison_output.hpp"
+#include "src/report/cross_validation_report.hpp"
+#include "src/base/atomic_file.hpp"
 #include "src/scene/scene_keys.hpp"
+#include "src/scene/wall_scene.hpp"
 
 namespace wallforce::cli {
+namespace {
 
-int run_compare(const SceneInput& input, const std::string& models, const std::optional<std::string>& reference,
-                bool json) {
+std::optional<BandPolicy> parse_bands(const std::optional<std::string>& bands) {
+  if (!bands) return std::nullopt;
+  if (*bands == "none") return BandPolicy::none;
+  if (*bands == "cheap") return BandPolicy::cheap;
+  if (*bands == "all") return BandPolicy::all;
+  throw InputError("--bands '" + *bands + "': allowed none, cheap, all");
+}
+
+CompareRequest make_request(const Scene& scene, const std::optional<std::string>& models,
+                            const std::optional<std::string>& reference, const std::optional<std::string>& bands) {
+  CompareRequest request;
+  request.models = parse_model_list(models.value_or(scene.has("compare.dem_data") ? "analytic,steady,shallow,dem"
+                                                                                   : "analytic,steady,shallow"));
+  request.reference = reference;
+  request.bands = parse_bands(bands);
+  return request;
+}
+
+std::function<Scene(double)> scene_at(const SceneInput& input) {
+  return [input](double theta_deg) {
+    std::vector<std::string> overrides = input.overrides;
+    overrides.push_back(fmt::format("slope.theta_deg={:.17g}", theta_deg));
+    return Scene::load(scene_keys(), input.file, overrides);
+  };
+}
+
+}  // namespace
+
+int run_compare(const SceneInput& input, const CompareOptions& o, bool json) {
   const Scene scene = Scene::load(scene_keys(), input.file, input.overrides);
-  const ModelComparison comparison = compare_models(scene, parse_model_list(models), reference);
-  std::cout << (json ? comparison_json(comparison) + "\n" : comparison_table(comparison));
+  if (o.tolerance && o.models)
+    throw InputError("--tolerance chooses the model from the validation set; drop --models (or --tolerance)");
+  if (o.tolerance && !(*o.tolerance > 0.0)) throw InputError("--tolerance: allowed > 0 (a relative error, e.g. 0.1)");
+  std::function<ModelComparison(const Scene&)> compare;
+  if (o.tolerance) {
+    const std::optional<BandPolicy> bands = parse_bands(o.bands);
+    compare = [tolerance = *o.tolerance, bands](const Scene& s) { return compare_within_tolerance(s, tolerance, bands); };
+  } else {
+    const CompareRequest request = make_request(scene, o.models, o.reference, o.bands);
+    compare = [request](const Scene& s) { return compare_models(s, request); };
+  }
+  if (!o.sweep) {
+    const ModelComparison comparison = compare(scene);
+    std::cout << (json ? comparison_json(comparison) + "\n" : comparison_table(comparison));
+    return 0;
+  }
+  ProgressLine progress("compare", "");
+  const ComparisonSweep sweep =
+      compare_sweep(scene_at(input), parse_sweep_spec(*o.sweep), compare, [&](double f) { progress.update(f, 0.0); });
+  progress.finish();
+  if (sweep.slopes.empty())
+    throw ModelDomainError("no slope of " + *o.sweep + " has an answer; first reason: " + sweep.skipped.front().second);
+  const WallScene wall = build_wall_scene(scene);
+  const std::filesystem::path folder = o.out_dir ? std::filesystem::path(*o.out_dir) : wall.output_dir / "compare";
+  const ComparisonFiles files =
+      write_comparison_outputs(sweep, folder, wall.name, make_provenance(input.command_line, scene.resolved_toml()));
+  for (const auto& [theta, reason] : sweep.skipped)
+    std::cerr << fmt::format("warning: theta = {:g} deg skipped: {}\n", theta, reason);
+  if (!files.figure_error.empty()) std::cerr << "warning: " << files.figure_error << "\n";
+  if (json) {
+    std::cout << comparison_sweep_json(sweep) << "\n";
+    return 0;
+  }
+  for (const ModelComparison& c : sweep.slopes) std::cout << comparison_table(c) << "\n";
+  std::cout << "  " << files.csv.string() << "\n  " << files.h5.string() << "\n";
+  for (const auto& p : files.figures) std::cout << "  " << p.string() << "\n";
+  return 0;
+}
+
+int run_cross_validate(const SceneInput& input, const CrossValidateOptions& o) {
+  const Scene scene = Scene::load(scene_keys(), input.file, input.overrides);
+  if (!scene.has("compare.dem_data"))
+    scene.fail("compare.dem_data", "cross-validation measures every model against the DEM: name its data set");
+  CompareRequest request = make_request(scene, o.models, std::string("dem"), o.bands.value_or("all"));
+  bool has_dem = false;
+  for (ModelKind k : request.models) has_dem = has_dem || k == ModelKind::dem;
+  if (!has_dem) request.models.push_back(ModelKind::dem);
+  ProgressLine progress("cross-validate", "");
+  const ComparisonSweep sweep = compare_sweep(
+      scene_at(input), parse_sweep_spec(o.sweep), [&](const Scene& s) { return compare_models(s, request); },
+      [&](double f) { progress.update(f, 0.0); });
+  progress.finish();
+  if (sweep.slopes.empty())
+    throw ModelDomainError("no slope of " + o.sweep + " has an answer; first reason: " + sweep.skipped.front().second);
+  const WallScene wall = build_wall_scene(scene);
+  const std::filesystem::path report = o.report;
+  const std::filesystem::path figures_dir = report.parent_path() / report.stem();
+  const Provenance provenance = make_provenance(input.command_line, scene.resolved_toml());
+  const ComparisonFiles files = write_comparison_outputs(sweep, figures_dir, wall.name, provenance);
+  if (!files.figure_error.empty()) std::cerr << "warning: " << files.figure_error << "\n";
+  std::vector<std::string> figures;
+  for (const auto& p : files.figures) figures.push_back((report.stem() / p.filename()).string());
+  const std::string rheology = wall.rheology.describe() + (wall.rheology_file.empty() ? "" : " from " + wall.rheology_file.string());
+  write_text_file_atomically(report, cross_validation_markdown(sweep, wall.name, input.command_line, figures));
+  std::cout << "  " << report.string() << "\n  " << files.h5.string() << "\n";
+  for (const auto& p : files.figures) std::cout << "  " << p.string() << "\n";
+  if (o.record) {
+    write_validation_set(*o.record, validation_set_from(sweep, rheology, scene.text("compare.dem_data")), provenance);
+    std::cout << "  " << *o.record << "\n";
+  }
   return 0;
 }
 

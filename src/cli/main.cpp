@@ -69,10 +69,28 @@ int main(int argc, char** argv) {
 
   CLI::App* compare = scene_command(app, "compare", "the scene through several models, side by side",
                                     "scene file (TOML)", true);
-  std::string models = "analytic,steady,shallow";
-  std::optional<std::string> reference;
-  compare->add_option("--models", models, "comma-separated: analytic, steady, shallow")->capture_default_str();
-  compare->add_option("--reference", reference, "model whose Fn the others are compared with");
+  cli::CompareOptions compare_options;
+  compare->add_option("--models", compare_options.models,
+                      "comma-separated: analytic, steady, shallow, dem (default: the first three, and dem when "
+                      "compare.dem_data is set)");
+  compare->add_option("--reference", compare_options.reference,
+                      "model whose Fn the others are compared with (default: dem when it answers)");
+  compare->add_option("--tolerance", compare_options.tolerance,
+                      "relative error allowed: run the cheapest model known (compare.validation_set) to be within it");
+  compare->add_option("--sweep", compare_options.sweep, "theta=start:stop:step (deg): the comparison at each slope");
+  compare->add_option("--bands", compare_options.bands, "none | cheap | all (default: compare.bands)");
+  compare->add_option("--out", compare_options.out_dir, "output folder of a sweep (default: scene.output_dir/compare)");
+
+  CLI::App* cross = scene_command(app, "cross-validate",
+                                  "every model against the recorded DEM over a slope sweep: Markdown report, PNGs, "
+                                  "validation set", "scene file (TOML) with compare.dem_data", true);
+  cli::CrossValidateOptions cross_options;
+  cross->add_option("--sweep", cross_options.sweep, "theta=start:stop:step (deg)")->capture_default_str();
+  cross->add_option("--report", cross_options.report, "Markdown file; PNGs go to a folder of its stem beside it")
+      ->capture_default_str();
+  cross->add_option("--record", cross_options.record, "validation set to write (HDF5), read by compare --tolerance");
+  cross->add_option("--models", cross_options.models, "comma-separated models (default: all)");
+  cross->add_option("--bands", cross_options.bands, "none | cheap | all (default: all)");
 
   CLI::App* dem_app = app.add_subcommand("dem", "the 2D discrete-element engine");
   dem_app->require_subcommand(1);
@@ -124,7 +142,8 @@ int main(int argc, char** argv) {
     if (predict->parsed()) return cli::run_predict(input, json);
     if (sweep->parsed()) return cli::run_sweep(input, theta_range, out_dir, json);
     if (shallow->parsed()) return cli::run_shallow(input, out_dir, json);
-    if (compare->parsed()) return cli::run_compare(input, models, reference, json);
+    if (compare->parsed()) return cli::run_compare(input, compare_options, json);
+    if (cross->parsed()) return cli::run_cross_validate(input, cross_options);
     if (chute->parsed()) return cli::run_dem_chute(input, out_dir, resume, json);
     if (hstop->parsed()) return cli::run_dem_hstop(input, out_dir, json);
     if (calibrate->parsed()) return cli::run_calibrate(input, rheology_out, runs_dir, json);

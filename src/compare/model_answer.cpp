@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "src/control_volume/control_volume_geometry.hpp"
+
 namespace wallforce {
 
 ModelAnswer answer_from(const WallForcePrediction& p, double wall_seconds) {
@@ -15,6 +17,7 @@ ModelAnswer answer_from(const WallForcePrediction& p, double wall_seconds) {
   a.L = p.closure.L;
   a.alpha_zm_deg = p.closure.alpha_zm * 180.0 / M_PI;
   a.F0_hydro = p.F0_hydro;
+  a.I = p.I;
   a.wall_seconds = wall_seconds;
   return a;
 }
@@ -36,8 +39,34 @@ ModelAnswer answer_from(const ShallowCase& c, const std::string& model, const sh
   a.F_weight_friction = f.weight_friction;
   a.L = c.influence_length;
   a.alpha_zm_deg = (c.wall.theta - c.obstacle().theta_min) * 180.0 / M_PI;
+  const double g_cos = c.wall.g * std::cos(c.wall.theta);
   a.F0_hydro = 0.5 * c.inflow.rho1 * c.wall.g * c.inflow.h1 * c.inflow.h1 * std::cos(c.wall.theta);
+  a.I = calib::inertial_number(c.inflow.u1, c.inflow.h1, c.inflow.d, g_cos, c.inflow.inertial_number);
   a.wall_seconds = wall_seconds;
+  return a;
+}
+
+ModelAnswer answer_from(const DemWallRecord& r, const ClosureParameters& closure, double g, const std::string& source) {
+  constexpr double kDeg = M_PI / 180.0;
+  ModelAnswer a;
+  a.model = "dem";
+  a.Fn = r.Fn;
+  a.Ft = r.Ft;
+  const double theta = r.theta_deg * kDeg, alpha = r.alpha_deg * kDeg;
+  const double delta_u = r.h1 / r.h2;
+  const double V0 = control_volume_area(r.L, r.h1, r.H, r.h2, alpha);
+  a.F_dyn = closure.beta * r.rho1 * r.u1 * r.u1 * r.h1 * (1.0 - delta_u * std::cos(alpha));
+  a.F_pressure = 0.5 * closure.k * r.rho1 * g * r.h1 * r.h1 * std::cos(theta);
+  a.F_weight_friction = r.rho1 * g * V0 * (std::sin(theta) - r.mu_zm * std::cos(theta));
+  a.L = r.L;
+  a.alpha_zm_deg = r.alpha_zm_deg;
+  a.F0_hydro = 0.5 * r.rho1 * g * r.h1 * r.h1 * std::cos(theta);
+  a.I = r.I;
+  a.Fn_band = r.Fn_ci;
+  a.band_note = "95 % confidence interval of the block-averaged mean";
+  a.wall_seconds = r.wall_seconds;
+  a.recorded_cost = true;
+  a.source = source;
   return a;
 }
 

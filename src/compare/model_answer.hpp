@@ -6,19 +6,26 @@
 #include <vector>
 
 #include "src/control_volume/wall_force_model.hpp"
+#include "src/compare/dem_wall_data.hpp"
 #include "src/runners/shallow_runner.hpp"
 
 namespace wallforce {
 
 struct ModelAnswer {
-  std::string model;                    // "analytic", "shallow", "steady"
+  std::string model;                    // "analytic", "steady", "shallow", "dem"
   double Fn = 0.0;                      // N/m
   std::optional<double> Ft;             // N/m
   double F_dyn = 0.0, F_pressure = 0.0, F_weight_friction = 0.0;  // N/m
   double L = 0.0;                       // m
   double alpha_zm_deg = 0.0;            // deg
   double F0_hydro = 0.0;                // N/m, of the scene's incoming flow
+  double I = 0.0;                       // inertial number of the incoming flow the model saw
+  std::optional<double> Fn_band;        // N/m, half-width at 95 %: DEM confidence interval, or the band
+                                        // propagated from the rheology fit covariance (prediction_band.hpp)
+  std::string band_note;                // how the band was obtained, or why there is none
   double wall_seconds = 0.0;
+  bool recorded_cost = false;           // wall_seconds is what the recorded run cost (DEM read from disk)
+  std::string source;                   // where a recorded answer was read from
   std::optional<std::string> no_answer;  // why the model has no answer for this scene (then no figures)
 };
 
@@ -27,5 +34,10 @@ ModelAnswer answer_from(const ShallowCase& scene, const ShallowWallRun& run);
 ModelAnswer answer_from(const ShallowCase& scene, const SteadyWallRun& run);
 ModelAnswer answer_from(const ShallowCase& scene, const std::string& model, const shallow::WallForce& force,
                         double wall_seconds);
+/// A recorded DEM wall run. Fn and Ft are measured; the contributions are the control-volume balance
+/// (Eqs. 12-16) evaluated with the DEM's measured L, alpha, h2 and mu_zm (delta_u = h1/h2 by mass
+/// conservation at equal density), so each model's terms can be set against the DEM's.
+ModelAnswer answer_from(const DemWallRecord& record, const ClosureParameters& closure, double g,
+                        const std::string& source);
 
 }  // namespace wallforce

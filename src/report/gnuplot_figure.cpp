@@ -27,6 +27,7 @@ std::string gnuplot_script(const std::vector<Figure>& figures) {
         s += fmt::format("{:.10g} {:.10g}", series.x[i], series.y[i]);
         if (!series.x_error.empty()) s += fmt::format(" {:.10g}", series.x_error[i]);
         if (!series.y_error.empty()) s += fmt::format(" {:.10g}", series.y_error[i]);
+        if (!series.y_low.empty()) s += fmt::format(" {:.10g} {:.10g}", series.y_low[i], series.y_high[i]);
         s += "\n";
       }
       s += "EOD\n";
@@ -48,7 +49,8 @@ std::string gnuplot_script(const std::vector<Figure>& figures) {
     s += "plot ";
     for (std::size_t k = 0; k < fig.series.size(); ++k)
       s += fmt::format("{}$d{}_{} using {} with {} title {}", k ? ", \\\n     " : "", f, k,
-                       fig.series[k].x_error.empty() == fig.series[k].y_error.empty()
+                       !fig.series[k].y_low.empty() ? "1:3:4"
+                       : fig.series[k].x_error.empty() == fig.series[k].y_error.empty()
                            ? (fig.series[k].x_error.empty() ? "1:2" : "1:2:3:4")
                            : "1:2:3",
                        fig.series[k].style, quoted(fig.series[k].label));

@@ -14,6 +14,7 @@ struct FigureSeries {
   std::vector<double> x, y;
   std::string style = "linespoints";  // gnuplot "with" clause
   std::vector<double> x_error, y_error;  // optional error bars (style xerrorbars, yerrorbars or xyerrorbars)
+  std::vector<double> y_low, y_high;     // optional band (style filledcurves): drawn between them
 };
 
 struct Figure {

@@ -1,5 +1,6 @@
 #include "src/scene/scene_keys.hpp"
 
+#include "src/scene/compare_scene.hpp"
 #include "src/scene/dem_scene.hpp"
 #include "src/scene/shallow_scene.hpp"
 #include "src/scene/wall_scene.hpp"
@@ -12,6 +13,7 @@ const SceneSchema& scene_keys() {
     declare_wall_scene_keys(s);
     declare_shallow_scene_keys(s);
     declare_dem_scene_keys(s);
+    declare_compare_scene_keys(s);
     return s;
   }();
   return schema;

@@ -44,9 +44,9 @@ void declare_shallow_scene_keys(SceneSchema& s) {
             "cap on I at thin fronts (h -> 0 gives I -> infinity)");
 }
 
-ShallowCase build_shallow_case(const Scene& scene) {
+ShallowCase build_shallow_case(const Scene& scene, const WallSceneOverrides& overrides) {
   ShallowCase c;
-  c.wall = build_wall_scene(scene);
+  c.wall = build_wall_scene(scene, overrides);
   const WallScene& w = c.wall;
   c.inflow = incoming_flow_at(w, w.theta);
   const double H = c.inflow.wall_height;

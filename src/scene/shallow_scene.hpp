@@ -19,6 +19,6 @@ struct ShallowCase {
 void declare_shallow_scene_keys(SceneSchema& schema);
 
 /// InputError names the key at fault; ModelDomainError where no dead zone exists (theta <= theta_min).
-ShallowCase build_shallow_case(const Scene& scene);
+ShallowCase build_shallow_case(const Scene& scene, const WallSceneOverrides& overrides = {});
 
 }  // namespace wallforce

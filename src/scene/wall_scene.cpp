@@ -97,7 +97,7 @@ std::vector<double> to_radians(std::vector<double> deg) {
 
 }  // namespace
 
-WallScene build_wall_scene(const Scene& scene) {
+WallScene build_wall_scene(const Scene& scene, const WallSceneOverrides& overrides) {
   WallScene w;
   w.name = scene.has("scene.name") ? scene.text("scene.name")
            : scene.source() == "command line" ? "predict"
@@ -156,6 +156,15 @@ WallScene build_wall_scene(const Scene& scene) {
     scene.fail("inflow.phi", "not used with inflow.phi_source = 'rheology'; remove it");
   w.wall_height_given = scene.has("wall.height_m");
   if (w.wall_height_given) w.wall_height = scene.real("wall.height_m");
+  if (overrides.inflow) {
+    w.inflow_rule = InflowRule::velocity;
+    w.h1 = overrides.inflow->h1;
+    w.u1 = overrides.inflow->u1;
+    w.phi = overrides.inflow->phi;
+    w.phi_from_rheology = false;
+    w.wall_height_given = true;
+    w.wall_height = overrides.inflow->wall_height;
+  }
 
   if (scene.text("rheology.source") == "file") {
     if (!scene.has("rheology.file")) scene.fail("rheology.file", "rheology.source = 'file' needs this key");
@@ -181,6 +190,7 @@ WallScene build_wall_scene(const Scene& scene) {
     law.B = scene.real("rheology.hstop_B");
     w.rheology = calib::Rheology::from_law(law);
   }
+  if (overrides.rheology) w.rheology = *overrides.rheology;
   w.inertial_definition.form = scene.text("rheology.inertial_number") == "eq1" ? calib::InertialNumberForm::paper_eq1
                                                                               : calib::InertialNumberForm::bagnold_phi;
   w.inertial_definition.phi = w.phi;

@@ -3,6 +3,7 @@
 // output), built once from a scene file against its declared keys (scene_keys.hpp).
 // Units are SI; angles are degrees in files and radians here.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,8 +58,18 @@ struct WallScene {
 /// Declares the keys of the scene, material, slope, inflow, wall, rheology and closure tables.
 void declare_wall_scene_keys(SceneSchema& schema);
 
+/// What a comparison imposes on a scene after reading it: the same scene with a perturbed rheology
+/// (prediction bands) or with the incoming flow measured by the DEM at S1 (cross-validation).
+struct WallSceneOverrides {
+  std::optional<calib::Rheology> rheology;  // replaces the scene's; the closure follows it as usual
+  struct Inflow {
+    double h1 = 0, u1 = 0, phi = 0, wall_height = 0;  // m, m/s, 1, m
+  };
+  std::optional<Inflow> inflow;  // replaces the inflow rule by h1, u1, phi and H given
+};
+
 /// Builds the typed scene; InputError names the key at fault.
-WallScene build_wall_scene(const Scene& scene);
+WallScene build_wall_scene(const Scene& scene, const WallSceneOverrides& overrides = {});
 
 /// The incoming flow and wall at slope theta (rad) under the scene's inflow rule.
 IncomingFlow incoming_flow_at(const WallScene& scene, double theta);

@@ -148,7 +148,7 @@ TEST(Cli, CompareMatchesEachModelsOwnOutputExactly) {
   EXPECT_TRUE(c["models"][1]["Ft"].is_null());  // the shallow model does not give Ft
   const auto bad = run_tool("compare examples/paper_default.toml --models analytic,lammps");
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("unknown model 'lammps'; known: analytic, shallow, steady"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("unknown model 'lammps'; known: analytic, steady, shallow, dem"), std::string::npos) << bad.err;
   // The steady path needs the supercritical inflow or a brink control it can integrate from: at
   // 20 deg it has none, which the comparison reports while the other models answer.
   const auto with_steady = run_tool("compare " + scene + " --models analytic,steady --json");

@@ -1,0 +1,72 @@
+#include "src/compare/dem_wall_data.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "src/base/error.hpp"
+#include "src/base/hdf5_file.hpp"
+
+namespace wallforce {
+
+std::optional<DemWallRecord> DemWallData::at(double theta_deg, double tolerance_deg) const {
+  for (const DemWallRecord& r : records)
+    if (std::abs(r.theta_deg - theta_deg) <= tolerance_deg) return r;
+  return std::nullopt;
+}
+
+DemWallData read_dem_wall_data(const std::filesystem::path& path) {
+  DemWallData data;
+  data.file = std::filesystem::is_directory(path) ? path / "wall_sweep.h5" : path;
+  if (!std::filesystem::exists(data.file))
+    throw InputError("DEM wall data set '" + data.file.string() +
+                     "' does not exist (made by `wallforce dem wall-sweep`, see docs/dem_wall.md)");
+  const Hdf5Reader file(data.file);
+  const auto schema = file.read_string_attribute("/", "schema");
+  if (!schema || *schema != "wallforce.dem_wall_sweep")
+    throw InputError("file '" + data.file.string() + "' is not a DEM wall sweep (root attribute schema = '" +
+                     schema.value_or("") + "', expected 'wallforce.dem_wall_sweep')");
+  const std::vector<double> theta = file.read_dataset("/sweep/theta_deg");
+  const auto column = [&](const char* name) {
+    std::vector<double> v = file.read_dataset(std::string("/sweep/") + name);
+    if (v.size() != theta.size())
+      throw InputError("DEM wall data set '" + data.file.string() + "': /sweep/" + name + " has " +
+                       std::to_string(v.size()) + " values for " + std::to_string(theta.size()) + " slopes");
+    return v;
+  };
+  struct Field {
+    const char* name;
+    double DemWallRecord::*member;
+  };
+  const Field fields[] = {{"H", &DemWallRecord::H},
+                          {"h1", &DemWallRecord::h1},
+                          {"u1", &DemWallRecord::u1},
+                          {"phi1", &DemWallRecord::phi1},
+                          {"rho1", &DemWallRecord::rho1},
+                          {"I", &DemWallRecord::I},
+                          {"Fr", &DemWallRecord::Fr},
+                          {"Fn", &DemWallRecord::Fn},
+                          {"Fn_ci", &DemWallRecord::Fn_ci},
+                          {"Ft", &DemWallRecord::Ft},
+                          {"Ft_ci", &DemWallRecord::Ft_ci},
+                          {"L", &DemWallRecord::L},
+                          {"alpha_zm_deg", &DemWallRecord::alpha_zm_deg},
+                          {"alpha_sl_deg", &DemWallRecord::alpha_sl_deg},
+                          {"alpha_deg", &DemWallRecord::alpha_deg},
+                          {"h2", &DemWallRecord::h2},
+                          {"mu_zm", &DemWallRecord::mu_zm},
+                          {"averaging_time_s", &DemWallRecord::averaging_time_s},
+                          {"wall_seconds", &DemWallRecord::wall_seconds}};
+  data.records.resize(theta.size());
+  for (std::size_t i = 0; i < theta.size(); ++i) data.records[i].theta_deg = theta[i];
+  for (const Field& f : fields) {
+    const std::vector<double> v = column(f.name);
+    for (std::size_t i = 0; i < v.size(); ++i) data.records[i].*f.member = v[i];
+  }
+  const std::vector<double> steady = column("steady_reached");
+  for (std::size_t i = 0; i < steady.size(); ++i) data.records[i].steady_reached = steady[i] != 0.0;
+  std::sort(data.records.begin(), data.records.end(),
+            [](const DemWallRecord& a, const DemWallRecord& b) { return a.theta_deg < b.theta_deg; });
+  return data;
+}
+
+}  // namespace wallforce

@@ -1,0 +1,32 @@
+#pragma once
+// The cross-validation report (issue 7, deliverable 4): for a slope sweep with the DEM as reference,
+// each model's Fn error against our DEM, contribution by contribution (the DEM's contributions are the
+// control-volume balance with its measured geometry, model_answer.hpp), with its wall time; where a
+// model departs from the DEM by more than the combined uncertainty (its band plus the DEM's interval),
+// the report names the contribution whose difference is largest. Markdown with the PNGs beside it, and
+// the validation set that `compare --tolerance` reads.
+#include <filesystem>
+#include <string>
+
+#include "src/compare/comparison_sweep.hpp"
+#include "src/compare/validation_set.hpp"
+
+namespace wallforce {
+
+struct ContributionVerdict {
+  bool departs = false;          // |Fn - Fn_dem| > band + ci
+  std::string responsible;       // contribution with the largest |difference| (when it departs)
+  double difference = 0;         // N/m, of that contribution
+};
+
+/// a against the DEM answer d of the same slope.
+ContributionVerdict contribution_verdict(const ModelAnswer& a, const ModelAnswer& dem);
+
+/// The validation set of a sweep: each continuum model's error against the DEM where both answered.
+ValidationSet validation_set_from(const ComparisonSweep& sweep, const std::string& rheology, const std::string& dem_data);
+
+/// Markdown; `figures` are the PNG paths relative to the Markdown file, `command` how it was made.
+std::string cross_validation_markdown(const ComparisonSweep& sweep, const std::string& title, const std::string& command,
+                                      const std::vector<std::string>& figures);
+
+}  // namespace wallforce

@@ -1,0 +1,287 @@
+// The comparator (issue 7): DEM records read from disk, the DEM's control-volume contributions,
+// prediction bands from the rheology covariance, model selection from the validation set.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "calib/rheology_uncertainty.hpp"
+#include "src/base/error.hpp"
+#include "src/base/hdf5_file.hpp"
+#include "src/compare/comparison_sweep.hpp"
+#include "src/compare/dem_wall_data.hpp"
+#include "src/compare/model_comparison.hpp"
+#include "src/compare/prediction_band.hpp"
+#include "src/compare/validation_set.hpp"
+#include "src/report/cross_validation_report.hpp"
+#include "src/scene/scene_keys.hpp"
+#include "src/scene/wall_scene.hpp"
+
+namespace wallforce {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+std::filesystem::path temp_path(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("wallforce_test_" + std::to_string(getpid()) + "_" + name);
+}
+
+/// A DEM record whose geometry is exactly the closure's prediction for its incoming flow.
+DemWallRecord record_from_closure(double theta_deg, double h1, double u1, double phi1, double Fn_offset) {
+  const WallScene w = build_wall_scene(Scene::load(scene_keys(), std::nullopt, {"slope.theta_deg=20", "inflow.h1_m=0.01", "inflow.u1_m_s=0.2"}));
+  IncomingFlow f;
+  f.theta = theta_deg * kDeg;
+  f.h1 = h1;
+  f.u1 = u1;
+  f.rho1 = phi1 * 2450.0;
+  f.wall_height = h1;
+  const WallForcePrediction p = predict_wall_force(f, w.closure);
+  DemWallRecord r;
+  r.theta_deg = theta_deg;
+  r.H = h1;
+  r.h1 = h1;
+  r.u1 = u1;
+  r.phi1 = phi1;
+  r.rho1 = f.rho1;
+  r.I = p.I;
+  r.Fr = p.Fr;
+  r.Fn = p.Fn + Fn_offset;
+  r.Fn_ci = 0.05 * p.Fn;
+  r.Ft = 0.01;
+  r.Ft_ci = 0.02;
+  r.L = p.closure.L;
+  r.alpha_zm_deg = p.closure.alpha_zm / kDeg;
+  r.alpha_sl_deg = p.closure.alpha_sl / kDeg;
+  r.alpha_deg = p.closure.alpha / kDeg;
+  r.h2 = p.closure.delta_h * h1;
+  r.mu_zm = w.closure.mu_zm;
+  r.steady_reached = true;
+  r.averaging_time_s = 2.0;
+  r.wall_seconds = 300.0;
+  return r;
+}
+
+void write_dem_data(const std::filesystem::path& path, const std::vector<DemWallRecord>& records) {
+  Hdf5Writer file(path);
+  file.set_attribute("/", "schema", "wallforce.dem_wall_sweep");
+  file.set_attribute("/", "schema_version", 1.0);
+  const auto column = [&](const char* name, auto get) {
+    std::vector<double> v;
+    for (const DemWallRecord& r : records) v.push_back(get(r));
+    file.write_dataset(std::string("/sweep/") + name, v, "1");
+  };
+#define WALLFORCE_COLUMN(field) column(#field, [](const DemWallRecord& r) { return static_cast<double>(r.field); })
+  WALLFORCE_COLUMN(theta_deg); WALLFORCE_COLUMN(H); WALLFORCE_COLUMN(h1); WALLFORCE_COLUMN(u1);
+  WALLFORCE_COLUMN(phi1); WALLFORCE_COLUMN(rho1); WALLFORCE_COLUMN(I); WALLFORCE_COLUMN(Fr);
+  WALLFORCE_COLUMN(Fn); WALLFORCE_COLUMN(Fn_ci); WALLFORCE_COLUMN(Ft); WALLFORCE_COLUMN(Ft_ci);
+  WALLFORCE_COLUMN(L); WALLFORCE_COLUMN(alpha_zm_deg); WALLFORCE_COLUMN(alpha_sl_deg); WALLFORCE_COLUMN(alpha_deg);
+  WALLFORCE_COLUMN(h2); WALLFORCE_COLUMN(mu_zm); WALLFORCE_COLUMN(steady_reached);
+  WALLFORCE_COLUMN(averaging_time_s); WALLFORCE_COLUMN(wall_seconds);
+#undef WALLFORCE_COLUMN
+  file.commit();
+}
+
+TEST(DemAnswer, ContributionsOfClosureGeometryEqualTheControlVolumeModel) {
+  // With the closure's own L, alpha, h2 and mu_zm, the DEM's balance is the model's, term by term.
+  const DemWallRecord r = record_from_closure(24.0, 0.012, 0.35, 0.52, 0.0);
+  const WallScene w = build_wall_scene(Scene::load(scene_keys(), std::nullopt, {"slope.theta_deg=24", "inflow.h1_m=0.01", "inflow.u1_m_s=0.2"}));
+  IncomingFlow f;
+  f.theta = 24 * kDeg;
+  f.h1 = f.wall_height = 0.012;
+  f.u1 = 0.35;
+  f.rho1 = 0.52 * 2450.0;
+  const WallForcePrediction p = predict_wall_force(f, w.closure);
+  const ModelAnswer a = answer_from(r, w.closure, 9.81, "synthetic");
+  EXPECT_NEAR(a.F_dyn, p.F_dyn, 1e-12 * p.Fn);
+  EXPECT_NEAR(a.F_pressure, p.F_pressure, 1e-12 * p.Fn);
+  EXPECT_NEAR(a.F_weight_friction, p.F_weight_friction, 1e-12 * p.Fn);
+  EXPECT_EQ(a.Fn, r.Fn);  // the measured force, not the balance
+  EXPECT_EQ(*a.Fn_band, r.Fn_ci);
+  EXPECT_TRUE(a.recorded_cost);
+}
+
+TEST(DemData, ReadsRecordsAndRefusesOtherFiles) {
+  const std::filesystem::path file = temp_path("dem.h5");
+  write_dem_data(file, {record_from_closure(24, 0.01, 0.3, 0.5, 0), record_from_closure(20, 0.01, 0.2, 0.52, 0)});
+  const DemWallData data = read_dem_wall_data(file);
+  ASSERT_EQ(data.records.size(), 2u);
+  EXPECT_EQ(data.records[0].theta_deg, 20.0);  // sorted by slope
+  EXPECT_TRUE(data.at(24.0).has_value());
+  EXPECT_FALSE(data.at(22.0).has_value());
+  EXPECT_TRUE(data.records[1].steady_reached);
+  try {
+    read_dem_wall_data(temp_path("absent.h5"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("wallforce dem wall-sweep"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(file);
+}
+
+Scene comparison_scene(const std::filesystem::path& dem, double theta_deg, const std::vector<std::string>& more = {}) {
+  std::vector<std::string> o = {"slope.theta_deg=" + std::to_string(theta_deg), "inflow.h1_m=0.01",
+                                "inflow.u1_m_s=0.25", "compare.dem_data=\"" + dem.string() + "\""};
+  o.insert(o.end(), more.begin(), more.end());
+  return Scene::load(scene_keys(), std::nullopt, o);
+}
+
+TEST(Comparator, DemIsTheReferenceAndFeedsTheIncomingFlow) {
+  const std::filesystem::path file = temp_path("dem_ref.h5");
+  const DemWallRecord r = record_from_closure(24, 0.012, 0.35, 0.52, 0.5);
+  write_dem_data(file, {r});
+  CompareRequest request;
+  request.models = {ModelKind::analytic, ModelKind::dem};
+  const ModelComparison c = compare_models(comparison_scene(file, 24), request);
+  ASSERT_EQ(c.answers.size(), 2u);
+  ASSERT_TRUE(c.reference.has_value());
+  EXPECT_EQ(c.answers[*c.reference].model, "dem");
+  // The analytic model saw the DEM's h1, u1, phi1 and H, not the scene's u1 = 0.25 m/s.
+  const double model_Fn = r.Fn - 0.5;  // record_from_closure put the closure's Fn + 0.5
+  EXPECT_NEAR(c.answers[0].Fn, model_Fn, 1e-12 * model_Fn);
+  EXPECT_NEAR(relative_difference(c.answers[0], c.answers[1]), -0.5 / r.Fn, 1e-12);
+  EXPECT_NE(c.inflow.find("DEM control flow"), std::string::npos);
+  // A slope the data set lacks: the DEM has no answer and says what to run; the scene's inflow is used.
+  const ModelComparison other = compare_models(comparison_scene(file, 22), request);
+  EXPECT_TRUE(other.answers[1].no_answer.has_value());
+  EXPECT_NE(other.answers[1].no_answer->find("no DEM result at 22 deg"), std::string::npos) << *other.answers[1].no_answer;
+  EXPECT_FALSE(other.reference.has_value());
+  EXPECT_NE(other.inflow.find("scene's inflow rule"), std::string::npos);
+  std::filesystem::remove(file);
+}
+
+TEST(Comparator, NoModelAnswersBelowThetaMin) {
+  const Scene scene = Scene::load(scene_keys(), std::nullopt, {"slope.theta_deg=12", "inflow.h1_m=0.01", "inflow.u1_m_s=0.2"});
+  CompareRequest request;
+  request.models = {ModelKind::analytic, ModelKind::shallow};
+  try {
+    compare_models(scene, request);
+    FAIL();
+  } catch (const ModelDomainError& e) {
+    EXPECT_NE(std::string(e.what()).find("no model has an answer"), std::string::npos) << e.what();
+  }
+  // A rheology file that is not there is bad input, named.
+  const Scene missing = Scene::load(scene_keys(), std::nullopt,
+                                    {"slope.theta_deg=22", "inflow.h1_m=0.01", "inflow.u1_m_s=0.2",
+                                     "rheology.source=\"file\"", "rheology.file=\"/nonexistent/rheology.h5\""});
+  EXPECT_THROW(compare_models(missing, request), InputError);
+}
+
+TEST(PredictionBand, EqualsTheDeltaMethodForALinearResponse) {
+  // Fn linear in the parameters: the principal-axis differences give J C J^T exactly.
+  calib::RheologyUncertainty u;
+  u.names = {"mu_min", "mu_max", "I0", "phi_max", "phi_min"};
+  u.values.resize(5);
+  u.values << 0.25, 0.45, 0.3, 0.55, 0.4;
+  Eigen::MatrixXd A(5, 5);
+  A << 1, 0.2, 0.1, 0, 0, 0, 1, 0.3, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 1, -0.5, 0, 0, 0, 0, 1;
+  u.covariance = 1e-4 * A * A.transpose();
+  const calib::RheologyLaw nominal = calib::law_with_parameters({}, u.names, u.values);
+  Eigen::VectorXd J(5);
+  J << 3.0, -2.0, 0.7, 5.0, 1.5;
+  const auto fn = [&](const calib::Rheology& r) {
+    const calib::RheologyLaw& l = r.law();
+    return 3.0 * std::tan(l.theta_min) - 2.0 * std::tan(l.theta_max) + 0.7 * l.I0 + 5.0 * l.phi_max + 1.5 * l.phi_min;
+  };
+  const PredictionBand band = prediction_band(u, calib::Rheology::from_law(nominal), fn);
+  ASSERT_TRUE(band.half_width.has_value()) << band.note;
+  EXPECT_NEAR(*band.half_width, 1.96 * std::sqrt(J.dot(u.covariance * J)), 1e-10);
+  EXPECT_EQ(band.evaluations, 10);
+}
+
+TEST(PredictionBand, PerturbedTableMovesWithTheLaw) {
+  calib::RheologyLaw law;
+  std::vector<double> I = {0.0, 0.1, 0.2, 0.4}, mu, phi;
+  for (double i : I) {
+    mu.push_back(calib::friction_mu(i, law) + 0.01 * i);  // a table that is not exactly the law
+    phi.push_back(calib::volume_fraction_phi(i, law));
+  }
+  const calib::Rheology table = calib::Rheology::from_table(law, I, mu, phi);
+  calib::RheologyLaw moved = law;
+  moved.theta_min += 0.5 * kDeg;
+  const calib::Rheology p = calib::perturbed_rheology(table, moved);
+  for (double i : {0.05, 0.3})
+    EXPECT_NEAR(p.mu(i) - table.mu(i), calib::friction_mu(i, moved) - calib::friction_mu(i, law), 2e-4);
+  EXPECT_DOUBLE_EQ(calib::perturbed_rheology(table, law).mu(0.2), table.mu(0.2));
+}
+
+ValidationSet synthetic_validation() {
+  ValidationSet set;
+  set.dem_data = "synthetic";
+  // analytic: cheap, 20 % off; steady: 1 ms, 4 % off from 18 to 26 deg; shallow: 1 s, 2 % off from 16 to 30 deg.
+  ModelValidation analytic{"analytic", {}}, steady{"steady", {}}, shallow{"shallow", {}};
+  for (double t = 16; t <= 30; t += 2) {
+    analytic.points.push_back({t, 0.1, 0.2, 1e-5});
+    if (t >= 18 && t <= 26) steady.points.push_back({t, 0.1, t == 24 ? -0.06 : 0.04, 1e-3});
+    shallow.points.push_back({t, 0.1, 0.02, 1.0});
+  }
+  set.models = {shallow, analytic, steady};
+  return set;
+}
+
+TEST(ModelSelection, CheapestWithinToleranceInsideTheValidatedRange) {
+  const ValidationSet set = synthetic_validation();
+  ModelChoice c = choose_model(set, 20.0, 0.05, false);
+  ASSERT_TRUE(c.model.has_value());
+  EXPECT_EQ(*c.model, "steady");
+  EXPECT_NE(c.reason.find("analytic: known error 20.0 %"), std::string::npos) << c.reason;
+  // Between 22 and 24 deg the steady path's known error is the larger bracketing one, 6 %.
+  c = choose_model(set, 23.0, 0.05, false);
+  EXPECT_EQ(*c.model, "shallow");
+  EXPECT_EQ(*choose_model(set, 23.0, 0.5, false).model, "analytic");
+  // Outside the steady path's validated slopes, only the others are candidates.
+  EXPECT_EQ(*choose_model(set, 29.0, 0.05, false).model, "shallow");
+  // Tighter than every model: the DEM when it is on disk, else nothing.
+  EXPECT_EQ(*choose_model(set, 20.0, 0.01, true).model, "dem");
+  c = choose_model(set, 20.0, 0.01, false);
+  EXPECT_FALSE(c.model.has_value());
+  EXPECT_NE(c.reason.find("run `wallforce dem wall`"), std::string::npos) << c.reason;
+  // Outside every validated range: said so, no guess.
+  c = choose_model(set, 34.0, 0.5, true);
+  EXPECT_FALSE(c.model.has_value());
+  EXPECT_NE(c.reason.find("outside every model's validated range"), std::string::npos) << c.reason;
+}
+
+TEST(ModelSelection, ValidationSetRoundTripsAndDrivesTheComparator) {
+  const std::filesystem::path set_file = temp_path("validation.h5"), dem_file = temp_path("dem_sel.h5");
+  write_validation_set(set_file, synthetic_validation(), Provenance{});
+  const ValidationSet back = read_validation_set(set_file);
+  ASSERT_EQ(back.models.size(), 3u);
+  EXPECT_EQ(back.models[2].model, "steady");
+  EXPECT_EQ(back.models[2].points.size(), 5u);
+  write_dem_data(dem_file, {record_from_closure(20, 0.012, 0.3, 0.53, 0)});
+  const Scene scene = comparison_scene(dem_file, 20, {"compare.validation_set=\"" + set_file.string() + "\""});
+  const ModelComparison c = compare_within_tolerance(scene, 0.3, BandPolicy::none);
+  ASSERT_EQ(c.answers.size(), 1u);
+  EXPECT_EQ(c.answers[0].model, "analytic");
+  ASSERT_TRUE(c.selection.has_value());
+  const ModelComparison d = compare_within_tolerance(scene, 0.01, BandPolicy::none);
+  EXPECT_EQ(d.answers[0].model, "dem");
+  EXPECT_THROW(compare_within_tolerance(comparison_scene(dem_file, 40, {"compare.validation_set=\"" + set_file.string() + "\""}),
+                                        0.3, BandPolicy::none),
+               ModelDomainError);
+  std::filesystem::remove(set_file);
+  std::filesystem::remove(dem_file);
+}
+
+TEST(CrossValidation, NamesTheContributionResponsibleForADeparture) {
+  const DemWallRecord r = record_from_closure(24, 0.012, 0.35, 0.52, 0.0);
+  const WallScene w = build_wall_scene(Scene::load(scene_keys(), std::nullopt, {"slope.theta_deg=24", "inflow.h1_m=0.01", "inflow.u1_m_s=0.2"}));
+  const ModelAnswer dem = answer_from(r, w.closure, 9.81, "synthetic");
+  ModelAnswer model = dem;
+  model.model = "analytic";
+  model.Fn_band = 0.0;
+  model.F_weight_friction += 3.0 * *dem.Fn_band;
+  model.F_dyn += 0.5 * *dem.Fn_band;
+  model.Fn = model.F_dyn + model.F_pressure + model.F_weight_friction;
+  const ContributionVerdict v = contribution_verdict(model, dem);
+  EXPECT_TRUE(v.departs);
+  EXPECT_EQ(v.responsible, "F_weight-friction (Eq. 16)");
+  model = dem;
+  model.F_dyn += 0.5 * *dem.Fn_band;
+  model.Fn = dem.Fn + 0.5 * *dem.Fn_band;
+  EXPECT_FALSE(contribution_verdict(model, dem).departs);  // within the DEM's interval
+}
+
+}  // namespace
+}  // namespace wallforce
