@@ -69,6 +69,8 @@ std::vector<Figure> comparison_figures(const ComparisonSweep& sweep, const std::
   Figure speed{folder / "speed_vs_error.png", "Speed against error (reference: DEM) - " + escaped(title),
                "wall time of one answer (s)", "|F_n - F_n^{DEM}| / F_n^{DEM}", true, true, {}, {}, "inside right top"};
   int point_type = 4;
+  const char* colors[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e"};
+  std::size_t color_index = 0;
   for (const ModelSeries& s : series_by_model(sweep)) {
     const std::vector<double> I = column(s, "I"), theta = column(s, "theta_deg"), Fn = column(s, "Fn"),
                               F0 = column(s, "F0_hydro"), band = column(s, "Fn_band");
@@ -96,18 +98,21 @@ std::vector<Figure> comparison_figures(const ComparisonSweep& sweep, const std::
       force.series.push_back(forces);
       continue;
     }
+    const std::string color = fmt::format("lc rgb '{}'", colors[color_index++ % std::size(colors)]);
+    const std::string fill = "filledcurves fs transparent solid 0.2 noborder " + color;
     if (has_band) {
-      FigureSeries b(s.model + " 95 % band", I, ratio_y, "filledcurves fs transparent solid 0.2 noborder");
+      FigureSeries b(s.model + " 95 % band", I, ratio_y, fill);
       b.y_low = low;
       b.y_high = high;
       ratio.series.push_back(b);
-      FigureSeries fb(s.model + " 95 % band", theta, Fn, "filledcurves fs transparent solid 0.2 noborder");
+      FigureSeries fb(s.model + " 95 % band", theta, Fn, fill);
       fb.y_low = force_low;
       fb.y_high = force_high;
       force.series.push_back(fb);
     }
-    ratio.series.emplace_back(s.model, I, ratio_y, fmt::format("linespoints pt {} ps 0.9", point_type));
-    force.series.emplace_back(s.model, theta, Fn, fmt::format("linespoints pt {} ps 0.9", point_type));
+    const std::string line = fmt::format("linespoints pt {} ps 0.9 {}", point_type, color);
+    ratio.series.emplace_back(s.model, I, ratio_y, line);
+    force.series.emplace_back(s.model, theta, Fn, line);
     std::vector<double> seconds, error;
     const std::vector<double> rel = column(s, "relative_difference"), t = column(s, "wall_seconds");
     for (std::size_t i = 0; i < rel.size(); ++i)
@@ -116,7 +121,7 @@ std::vector<Figure> comparison_figures(const ComparisonSweep& sweep, const std::
         seconds.push_back(t[i]);
         error.push_back(std::max(std::abs(rel[i]), 1e-4));  // a log axis cannot show 0
       }
-    if (!seconds.empty()) speed.series.emplace_back(s.model, seconds, error, fmt::format("points pt {} ps 1.3", point_type));
+    if (!seconds.empty()) speed.series.emplace_back(s.model, seconds, error, fmt::format("points pt {} ps 1.3 {}", point_type, color));
     point_type += 2;
   }
   std::vector<Figure> figures = {ratio, force};

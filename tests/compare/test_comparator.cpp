@@ -14,6 +14,7 @@
 #include "src/compare/model_comparison.hpp"
 #include "src/compare/prediction_band.hpp"
 #include "src/compare/validation_set.hpp"
+#include "src/report/comparison_output.hpp"
 #include "src/report/cross_validation_report.hpp"
 #include "src/scene/scene_keys.hpp"
 #include "src/scene/wall_scene.hpp"
@@ -281,6 +282,43 @@ TEST(CrossValidation, NamesTheContributionResponsibleForADeparture) {
   model.F_dyn += 0.5 * *dem.Fn_band;
   model.Fn = dem.Fn + 0.5 * *dem.Fn_band;
   EXPECT_FALSE(contribution_verdict(model, dem).departs);  // within the DEM's interval
+}
+
+}  // namespace
+}  // namespace wallforce
+
+namespace wallforce {
+namespace {
+
+TEST(ComparisonSweep, ReportAndValidationSetFromASyntheticDemDataSet) {
+  const std::filesystem::path dem_file = temp_path("dem_sweep.h5"), out = temp_path("sweep_out");
+  std::vector<DemWallRecord> records;
+  for (double t : {20.0, 24.0, 28.0}) records.push_back(record_from_closure(t, 0.012, 0.1 * (t - 16), 0.52, 0.3));
+  write_dem_data(dem_file, records);
+  CompareRequest request;
+  request.models = {ModelKind::analytic, ModelKind::dem};
+  const auto scene_at = [&](double theta) { return comparison_scene(dem_file, theta); };
+  const ComparisonSweep sweep =
+      compare_sweep(scene_at, parse_sweep_spec("theta=12:28:4"), [&](const Scene& s) { return compare_models(s, request); });
+  // 12 deg: below theta_min (no model); 16 deg: no DEM record, the analytic model alone.
+  ASSERT_EQ(sweep.skipped.size(), 1u);
+  EXPECT_EQ(sweep.skipped[0].first, 12.0);
+  ASSERT_EQ(sweep.slopes.size(), 4u);
+  const ValidationSet set = validation_set_from(sweep, "law", dem_file.string());
+  ASSERT_EQ(set.models.size(), 1u);
+  ASSERT_EQ(set.models[0].points.size(), 3u);  // where both answered
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_NEAR(set.models[0].points[i].relative_error, -0.3 / records[i].Fn, 1e-12);
+  const std::string md = cross_validation_markdown(sweep, "synthetic", "wallforce cross-validate ...", {});
+  EXPECT_NE(md.find("| 24 |"), std::string::npos);
+  EXPECT_NE(md.find("| 16 | - | no DEM |"), std::string::npos);
+  EXPECT_NE(md.find("- 12 deg:"), std::string::npos);  // the slope without any answer, with its reason
+  const ComparisonFiles files = write_comparison_outputs(sweep, out, "synthetic", Provenance{});
+  const Hdf5Reader h5(files.h5);
+  EXPECT_EQ(h5.read_dataset("/models/analytic/Fn").size(), 4u);
+  EXPECT_EQ(h5.read_dataset("/models/dem/Fn").size(), 3u);
+  std::filesystem::remove(dem_file);
+  std::filesystem::remove_all(out);
 }
 
 }  // namespace
