@@ -16,7 +16,9 @@ RheologyCalibration calibrate_rheology(const std::vector<ChutePointInput>& runs)
     std::string reason;
     if (r.arrested)
       reason = "the flow stopped (below h_stop)";
-    else if (!r.steady_reached)
+    else if (r.nonuniform && !(std::isfinite(r.mu_star) && r.mu_star > 0.0))
+      reason = "Eq. 5 gave no positive finite mu*";
+    else if (!r.steady_reached && !r.nonuniform)
       reason = "no steady state within chute.max_transient_s (accelerating or slow to settle)";
     else if (!(std::isfinite(r.I) && r.I > 0.0 && std::isfinite(r.phi) && r.phi > 0.0))
       reason = "no finite inertial number or volume fraction";
@@ -26,8 +28,9 @@ RheologyCalibration calibrate_rheology(const std::vector<ChutePointInput>& runs)
     }
     c.points.I.push_back(r.I);
     c.points.I_se.push_back(r.I_se);
-    c.points.mu.push_back(std::tan(r.theta_deg * M_PI / 180.0));
-    c.points.mu_se.push_back(0.0);
+    c.points.mu.push_back(r.nonuniform ? r.mu_star : std::tan(r.theta_deg * M_PI / 180.0));
+    c.points.mu_se.push_back(r.nonuniform ? r.mu_star_se : 0.0);
+    c.kind.push_back(r.nonuniform ? "eq5" : "uniform");
     c.points.phi.push_back(r.phi);
     c.points.phi_se.push_back(r.phi_se);
     c.theta_deg.push_back(r.theta_deg);
@@ -45,29 +48,29 @@ RheologyCalibration calibrate_rheology(const std::vector<ChutePointInput>& runs)
   // In steady uniform flow mu* = tan(theta) is exact (set by the slope, Sec. II B 1) and the measured
   // scatter is in I. Each fit therefore uses the effective-variance method (Orear, Am. J. Phys. 50, 912
   // (1982)): the error of I is carried to the fitted quantity through the law's slope, taken from a
-  // first fit, and the fit is repeated; phi adds its own error in quadrature.
+  // first fit, and the fit is repeated; phi, and the mu* of Eq. 5 points, add their own errors in quadrature.
   const auto effective = [&](auto&& slope, const std::vector<double>& own) {
     std::vector<double> sigma;
     for (std::size_t i = 0; i < n; ++i) sigma.push_back(std::hypot(slope(c.points.I[i]) * c.points.I_se[i], own[i]));
     return sigma;
   };
-  const std::vector<double> none(n, 0.0);
+  const std::vector<double> own_mu_se = c.points.mu_se;  // zero for uniform points
   RheologyPoints work = c.points;
   c.eq2 = fit_friction_linear_eq2(work);
-  work.mu_se = effective([&](double) { return c.eq2.parameters[1]; }, none);
+  work.mu_se = effective([&](double) { return c.eq2.parameters[1]; }, own_mu_se);
   c.eq2 = fit_friction_linear_eq2(work);
   c.eq6 = fit_volume_fraction_eq6(work);
   work.phi_se = effective([&](double) { return c.eq6.parameters[1] - c.eq6.parameters[0]; }, c.points.phi_se);
   c.eq6 = fit_volume_fraction_eq6(work);
   if (n >= 4) {
     try {
-      work.mu_se = none;
+      work.mu_se = own_mu_se;
       c.eq3 = fit_friction_saturating_eq3(work);
       const auto slope3 = [&](double I) {
         const std::vector<double>& p = c.eq3.parameters;
         return (p[1] - p[0]) * p[2] / ((p[2] + I) * (p[2] + I));
       };
-      work.mu_se = effective(slope3, none);
+      work.mu_se = effective(slope3, own_mu_se);
       c.eq3 = fit_friction_saturating_eq3(work);
       // Eq. 3 counts as determined only when the points pin down its saturation: I0 and the friction
       // rise mu_max - mu_min each known better than their own size (else the data are in Eq. 2's range).

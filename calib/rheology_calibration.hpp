@@ -11,9 +11,12 @@
 
 namespace wallforce::calib {
 
-/// One steady run of the sweep as measured (theta in degrees).
+/// One steady run of the sweep as measured (theta in degrees): a steady uniform flow (mu* = tan theta),
+/// or a point of a gradually varied flow whose mu* comes from Eq. 5 (calib/nonuniform_friction.hpp).
 struct ChutePointInput {
   double theta_deg = 0.0;
+  bool nonuniform = false;                 // mu* from Eq. 5 instead of tan(theta)
+  double mu_star = 0.0, mu_star_se = 0.0;  // Eq. 5 (nonuniform points only)
   double depth_over_d = 0.0;  // target depth of the run
   bool steady_reached = false, arrested = false;
   double I = 0.0, I_se = 0.0;
@@ -30,6 +33,7 @@ struct RejectedRun {
 struct RheologyCalibration {
   RheologyPoints points;
   std::vector<double> theta_deg, depth_over_d, basal_friction, basal_friction_se;  // per accepted point
+  std::vector<std::string> kind;  // per accepted point: "uniform" (mu* = tan theta) or "eq5"
   std::vector<RejectedRun> rejected;
   FitResult eq2, eq3, eq6;
   bool eq3_fitted = false;

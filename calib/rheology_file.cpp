@@ -160,7 +160,9 @@ void write_calibrated_rheology_file(const std::filesystem::path& path, const Rhe
   file.write_dataset("/points/depth_over_d", c.depth_over_d, "1", "target depth of the run");
   file.write_dataset("/points/I", p.I, "1", "inertial number (Eq. 1), block-averaged");
   file.write_dataset("/points/I_se", p.I_se, "1", "standard error of I");
-  file.write_dataset("/points/mu", p.mu, "1", "mu* = tan(theta) (steady uniform flow)");
+  file.write_dataset("/points/mu", p.mu, "1", "mu*: tan(theta) (steady uniform flow) or Eq. 5 (kind eq5)");
+  file.write_dataset("/points/mu_se", p.mu_se, "1", "standard error of mu* (0: exact, uniform flow)");
+  file.write_strings("/points/kind", c.kind);
   file.write_dataset("/points/basal_friction", c.basal_friction, "1", "measured tau_b / sigma_b (cross-check of mu*)");
   file.write_dataset("/points/basal_friction_se", c.basal_friction_se, "1", "its standard error");
   file.write_dataset("/points/phi", p.phi, "1", "bulk volume fraction, 3D-equivalent");

@@ -9,7 +9,8 @@ function(wallforce_unit_test name)
 endfunction()
 
 wallforce_unit_test(test_base base/test_scene_schema.cpp base/test_hdf5_file.cpp base/test_numerics.cpp)
-wallforce_unit_test(test_calib calib/test_rheology.cpp calib/test_rheology_fits.cpp calib/test_rheology_calibration.cpp)
+wallforce_unit_test(test_calib calib/test_rheology.cpp calib/test_rheology_fits.cpp calib/test_rheology_calibration.cpp
+                    calib/test_nonuniform_friction.cpp)
 wallforce_unit_test(test_control_volume control_volume/test_geometry.cpp control_volume/test_closure.cpp
                     control_volume/test_wall_force_model.cpp)
 wallforce_unit_test(test_scene scene/test_wall_scene.cpp)
