@@ -1,0 +1,124 @@
+#include "tests/dem/lammps_cross_case.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "dem/lammps_deck.hpp"
+#include "src/base/hdf5_file.hpp"
+
+namespace wallforce::dem {
+namespace {
+
+void measure(const Grains& g, const ProfileGrid& grid, double z_base, CrossSamples& out) {
+  double m = 0.0, p = 0.0;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (!g.fixed[i]) m += g.mass[i], p += g.mass[i] * g.vx[i];
+  out.u_bar.push_back(p / m);
+  const std::vector<double> phi = phi_2d_instant(grid, g);
+  const double h = flow_depth(phi, grid, z_base);
+  double sum = 0.0;
+  int bins = 0;
+  for (std::size_t b = 0; b < grid.bins; ++b) {
+    const double zc = grid.z_min + (b + 0.5) * grid.bin_width - z_base;
+    if (zc >= 0.25 * h && zc <= 0.75 * h) sum += phi[b], ++bins;
+  }
+  out.phi_3d.push_back(2.0 / 3.0 * sum / bins);
+}
+
+}  // namespace
+
+std::optional<CrossCase> make_cross_case() {
+  CrossCase c;
+  ChuteConfig& cfg = c.config;
+  cfg.length_over_d = 20.0;
+  cfg.depth_over_d = 10.0;
+  cfg.slope_deg = 21.0;
+  cfg.sample_interval = 0.01;
+  cfg.steady_window = 0.25;
+  cfg.max_transient = 3.0;
+  cfg.averaging_time = 0.01;
+  ChuteRunner runner(chute_build(cfg));
+  while (runner.progress().phase == ChutePhase::transient) runner.run(2500);
+  if (!runner.progress().steady_reached) return std::nullopt;
+  c.start = runner.engine().state();
+  c.grid = runner.profile_grid();
+  c.z_base = 0.5 * cfg.material.diameter;
+  return c;
+}
+
+CrossSamples run_ours(const CrossCase& c) {
+  CrossSamples ours;
+  DemEngine engine(chute_setup(c.config), c.start);
+  for (std::uint64_t k = 0; k < c.samples; ++k) {
+    engine.advance(c.per_sample);
+    measure(engine.state().grains, c.grid, c.z_base, ours);
+  }
+  return ours;
+}
+
+std::optional<CrossSamples> run_lammps(const CrossCase& c, std::string& why_not) {
+  if (std::system("command -v lmp > /dev/null 2>&1") != 0) {
+    why_not = "lmp (LAMMPS) is not on PATH";
+    return std::nullopt;
+  }
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("wallforce_dem_cross_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const DemSetup setup = chute_setup(c.config);
+  const double m_mean = grain_mass(c.config.material.diameter, c.config.material.density, c.config.material.shape);
+  const LammpsDeck deck = lammps_deck(setup, c.start, c.per_sample * c.samples, m_mean, "chute.data");
+  std::string input = deck.input.substr(0, deck.input.rfind("run "));
+  input += fmt::format("dump samples mobile custom {} dump.txt id x y radius mass vx\ndump_modify samples sort id\n",
+                       c.per_sample);
+  input += fmt::format("run {}\n", c.per_sample * c.samples);
+  std::ofstream(dir / "chute.data") << deck.data;
+  std::ofstream(dir / "in.chute") << input;
+  const std::string command = "cd '" + dir.string() + "' && lmp -in in.chute -log log.lammps > lmp.out 2>&1";
+  if (std::system(command.c_str()) != 0) {
+    why_not = "lmp failed; see " + dir.string();
+    return std::nullopt;
+  }
+  std::size_t mobile = 0;
+  for (std::uint8_t f : c.start.grains.fixed) mobile += f ? 0 : 1;
+  CrossSamples lammps;
+  std::ifstream dump(dir / "dump.txt");
+  std::string line;
+  int frame = 0;
+  while (std::getline(dump, line)) {
+    if (line.rfind("ITEM: ATOMS", 0) != 0) continue;
+    Grains g;
+    for (std::size_t k = 0; k < mobile && std::getline(dump, line); ++k) {
+      std::istringstream in(line);
+      double id, x, y, r, m, vx;
+      in >> id >> x >> y >> r >> m >> vx;
+      const std::size_t i = g.add(x, y, r, m, 1.0, false);
+      g.vx[i] = vx;
+    }
+    if (frame++ > 0) measure(g, c.grid, c.z_base, lammps);  // frame 0 is the shared start
+  }
+  std::filesystem::remove_all(dir);
+  return lammps;
+}
+
+void write_lammps_reference(const std::filesystem::path& path, const CrossSamples& s, const std::string& version) {
+  Hdf5Writer file(path);
+  file.set_attribute("/", "schema", "wallforce.lammps_reference");
+  file.set_attribute("/", "schema_version", 1.0);
+  file.set_attribute("/", "lammps_version", version);
+  file.set_attribute("/", "case", "periodic chute L = 20 d, h ~ 10 d, theta = 21 deg, 4 s sampled every 0.01 s "
+                                  "(tests/dem/lammps_cross_case.hpp)");
+  file.write_dataset("/lammps/u_bar", s.u_bar, "m/s", "depth-averaged velocity per sample");
+  file.write_dataset("/lammps/phi_3d", s.phi_3d, "1", "bulk volume fraction per sample");
+  file.commit();
+}
+
+CrossSamples read_lammps_reference(const std::filesystem::path& path) {
+  const Hdf5Reader file(path);
+  return {file.read_dataset("/lammps/u_bar"), file.read_dataset("/lammps/phi_3d")};
+}
+
+}  // namespace wallforce::dem

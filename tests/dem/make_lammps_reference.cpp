@@ -1,0 +1,37 @@
+// Stores the LAMMPS side of the cross-code check, for machines without LAMMPS:
+//   build/tests/dem/make_lammps_reference data/lammps_reference/small_chute_21deg.h5
+// (needs `lmp` on PATH; about 30 s).
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "tests/dem/lammps_cross_case.hpp"
+
+int main(int argc, char** argv) {
+  using namespace wallforce::dem;
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s OUTPUT.h5\n", argv[0]);
+    return 2;
+  }
+  const auto c = make_cross_case();
+  if (!c) {
+    std::fprintf(stderr, "the chute did not reach steady state\n");
+    return 1;
+  }
+  std::string why;
+  const auto samples = run_lammps(*c, why);
+  if (!samples) {
+    std::fprintf(stderr, "%s\n", why.c_str());
+    return 1;
+  }
+  std::string version = "unknown";
+  if (FILE* p = popen("lmp -h 2>/dev/null | grep -m1 'Large-scale'", "r")) {
+    char buf[256] = {0};
+    if (std::fgets(buf, sizeof buf, p)) version = buf;
+    pclose(p);
+    while (!version.empty() && (version.back() == '\n' || version.back() == ' ')) version.pop_back();
+  }
+  write_lammps_reference(argv[1], *samples, version);
+  std::printf("wrote %s (%zu samples, %s)\n", argv[1], samples->u_bar.size(), version.c_str());
+  return 0;
+}
