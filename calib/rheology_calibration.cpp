@@ -9,8 +9,61 @@
 
 namespace wallforce::calib {
 
-RheologyCalibration calibrate_rheology(const std::vector<ChutePointInput>& runs) {
+namespace {
+
+// A bisection bracket of width w holds h_stop uniformly: standard deviation w / sqrt(12).
+double bracket_se(const HstopPointInput& p) { return (p.bracket_high_over_d - p.bracket_low_over_d) / std::sqrt(12.0); }
+
+}  // namespace
+
+HstopCalibration calibrate_hstop(const std::vector<HstopPointInput>& slopes, const RheologyLaw& law) {
+  HstopCalibration h;
+  h.slopes = slopes;
+  std::vector<double> theta, value, se;
+  for (const HstopPointInput& p : slopes)
+    if (p.bracketed) {
+      theta.push_back(p.theta_deg * M_PI / 180.0);
+      value.push_back(p.hstop_over_d);
+      se.push_back(bracket_se(p));
+    }
+  if (theta.size() >= 4) {
+    try {
+      h.free_fit = fit_hstop(theta, value, se);
+    } catch (const InputError&) {
+      h.free_fit.reset();
+    }
+  }
+  // With the law's angles the model is linear in B, h = B f(theta): weighted least squares in closed form,
+  // B = sum(w f h) / sum(w f^2), var(B) = 1 / sum(w f^2), scaled by the reduced chi^2 when it exceeds 1.
+  double swfh = 0.0, swff = 0.0;
+  std::vector<std::pair<double, double>> used;  // (f, h) with weight
+  for (std::size_t i = 0; i < theta.size(); ++i) {
+    if (!(theta[i] > law.theta_min && theta[i] < law.theta_max) || !(se[i] > 0.0)) continue;
+    const double f = (law.theta_max - theta[i]) / (theta[i] - law.theta_min), w = 1.0 / (se[i] * se[i]);
+    swfh += w * f * value[i];
+    swff += w * f * f;
+    used.emplace_back(f, value[i]);
+  }
+  h.B_points = used.size();
+  if (swff > 0.0) {
+    h.B = swfh / swff;
+    double chi2 = 0.0;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < theta.size(); ++i) {
+      if (!(theta[i] > law.theta_min && theta[i] < law.theta_max) || !(se[i] > 0.0)) continue;
+      const double r = (value[i] - h.B * used[k++].first) / se[i];
+      chi2 += r * r;
+    }
+    const double reduced = used.size() > 1 ? chi2 / static_cast<double>(used.size() - 1) : 1.0;
+    h.B_se = std::sqrt(std::max(1.0, reduced) / swff);
+  }
+  return h;
+}
+
+RheologyCalibration calibrate_rheology(const std::vector<ChutePointInput>& runs,
+                                       const std::vector<HstopPointInput>& hstop) {
   RheologyCalibration c;
+  for (const HstopPointInput& p : hstop) c.total_wall_seconds += p.wall_seconds;
   for (const ChutePointInput& r : runs) {
     c.total_wall_seconds += r.wall_seconds;
     std::string reason;
@@ -84,6 +137,13 @@ RheologyCalibration calibrate_rheology(const std::vector<ChutePointInput>& runs)
   const double reduced2 = c.eq2.chi2 / c.eq2.dof;
   const double reduced3 = c.eq3_fitted ? c.eq3.chi2 / c.eq3.dof : INFINITY;
   c.best_friction_law = reduced3 < reduced2 ? "eq3" : "eq2";
+  if (!hstop.empty()) {
+    RheologyLaw angles;
+    const Rheology r = rheology_from_calibration(c);
+    angles.theta_min = r.law().theta_min;
+    angles.theta_max = r.law().theta_max;
+    c.hstop = calibrate_hstop(hstop, angles);
+  }
   c.verdict = fmt::format("over I in [{:.3g}, {:.3g}] ({} points): Eq. 2 reduced chi2 = {:.3g}{}; best: {}", c.I_min,
                           c.I_max, n, reduced2,
                           c.eq3_fitted ? fmt::format(", Eq. 3 reduced chi2 = {:.3g}", reduced3) : ", Eq. 3 not determined",
@@ -107,6 +167,7 @@ Rheology rheology_from_calibration(const RheologyCalibration& c) {
   law.phi_max = c.eq6.parameters[0];
   law.phi_min = c.eq6.parameters[1];
   law.friction = c.best_friction_law == "eq3" ? FrictionLaw::saturating_eq3 : FrictionLaw::linear_eq2;
+  if (c.hstop.B > 0.0) law.B = c.hstop.B;
   // Dense table of the best law from I = 0 (the static limit) to the largest calibrated I.
   std::vector<double> I, mu, phi;
   const int samples = 201;

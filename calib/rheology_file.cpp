@@ -143,6 +143,28 @@ void write_fit(Hdf5Writer& file, const std::string& group, const FitResult& fit,
 
 }  // namespace
 
+void write_hstop_group(Hdf5Writer& file, const HstopCalibration& h) {
+  std::vector<double> theta, value, low, high, bracketed, seconds;
+  for (const HstopPointInput& p : h.slopes) {
+    theta.push_back(p.theta_deg);
+    value.push_back(p.hstop_over_d);
+    low.push_back(p.bracket_low_over_d);
+    high.push_back(p.bracket_high_over_d);
+    bracketed.push_back(p.bracketed ? 1.0 : 0.0);
+    seconds.push_back(p.wall_seconds);
+  }
+  file.write_dataset("/hstop/theta_deg", theta, "deg", "slopes of the h_stop measurement");
+  file.write_dataset("/hstop/hstop_over_d", value, "1", "midpoint of the final bisection bracket");
+  file.write_dataset("/hstop/bracket_low_over_d", low, "1", "deepest layer that stopped");
+  file.write_dataset("/hstop/bracket_high_over_d", high, "1", "shallowest layer that flowed");
+  file.write_dataset("/hstop/bracketed", bracketed, "1", "1 when the bracket holds h_stop");
+  file.write_dataset("/hstop/wall_seconds", seconds, "s", "run time per slope");
+  file.set_attribute("/hstop", "B_with_law_angles", h.B);
+  file.set_attribute("/hstop", "B_with_law_angles_se", h.B_se);
+  file.set_attribute("/hstop", "B_points", static_cast<long long>(h.B_points));
+  if (h.free_fit) write_fit(file, "/fits/hstop", *h.free_fit, "theta_min (rad), theta_max (rad), B");
+}
+
 void write_rheology_file(const std::filesystem::path& path, const Rheology& rheology, const Provenance& provenance) {
   Hdf5Writer file(path);
   write_provenance(file, provenance);
@@ -180,6 +202,7 @@ void write_calibrated_rheology_file(const std::filesystem::path& path, const Rhe
   write_fit(file, "/fits/eq2", c.eq2, "mu_min, b");
   if (c.eq3_fitted) write_fit(file, "/fits/eq3", c.eq3, "mu_min, mu_max, I0");
   write_fit(file, "/fits/eq6", c.eq6, "phi_max, phi_min");
+  if (!c.hstop.slopes.empty()) write_hstop_group(file, c.hstop);
   file.set_attribute("/range", "I_min", c.I_min);
   file.set_attribute("/range", "I_max", c.I_max);
   file.set_attribute("/calibration", "best_friction_law", c.best_friction_law);

@@ -8,6 +8,7 @@
 #include "calib/rheology.hpp"
 #include "calib/rheology_calibration.hpp"
 #include "calib/rheology_uncertainty.hpp"
+#include "src/base/hdf5_file.hpp"
 #include "src/base/provenance.hpp"
 
 namespace wallforce::calib {
@@ -19,6 +20,10 @@ Rheology read_rheology_file(const std::filesystem::path& path);
 std::optional<RheologyUncertainty> read_rheology_uncertainty(const std::filesystem::path& path);
 
 void write_rheology_file(const std::filesystem::path& path, const Rheology& rheology, const Provenance& provenance);
+
+/// /hstop (the measured slopes, B with the law's angles) and /fits/hstop (the free fit) of an h_stop
+/// measurement; written into calibrated rheology files and into `wallforce dem hstop`'s file.
+void write_hstop_group(Hdf5Writer& file, const HstopCalibration& hstop);
 
 /// The rheology of a calibration (law and dense table, rheology_from_calibration) with what it came
 /// from: /points (with errors), /rejected, /fits/{eq2,eq3,eq6} (parameters, covariance, chi2, dof,

@@ -24,7 +24,7 @@ add_library(wallforce_src
   report/prediction_fields.cpp report/prediction_report.cpp report/gnuplot_figure.cpp report/sweep_output.cpp
   report/shallow_output.cpp compare/model_answer.cpp compare/model_comparison.cpp compare/dem_wall_data.cpp
   compare/prediction_band.cpp compare/validation_set.cpp compare/comparison_sweep.cpp scene/compare_scene.cpp
-  report/comparison_output.cpp report/cross_validation_report.cpp
+  report/comparison_output.cpp report/cross_validation_report.cpp report/hstop_output.cpp
   report/chute_output.cpp checkpoint/chute_checkpoint_file.cpp runners/chute_runner.cpp
   runners/calibration_sweep.cpp report/calibration_output.cpp)
 find_package(Threads REQUIRED)

@@ -18,11 +18,11 @@ int run_calibrate(const SceneInput& input, const std::string& out_file, const st
   const std::filesystem::path runs =
       runs_dir ? std::filesystem::path(*runs_dir) : out.parent_path() / (out.stem().string() + "_runs");
   const CalibrationSweep sweep = run_calibration_sweep(scene, runs, input.command_line, [](const CalibrationSweepEvent& e) {
-    std::cerr << fmt::format("calibrate: run {}/{} (theta = {:g} deg, h/d = {:g}) {}{}\n", e.index + 1, e.total,
-                             e.theta_deg, e.depth_over_d, e.what,
+    std::cerr << fmt::format("calibrate: run {}/{} (theta = {:g} deg, {}) {}{}\n", e.index + 1, e.total, e.theta_deg,
+                             e.depth_over_d > 0.0 ? fmt::format("h/d = {:g}", e.depth_over_d) : std::string("h_stop"), e.what,
                              e.what == "finished" ? fmt::format(" in {:.1f} s", e.wall_seconds) : "");
   });
-  calib::RheologyCalibration calibration = calib::calibrate_rheology(sweep.runs);
+  calib::RheologyCalibration calibration = calib::calibrate_rheology(sweep.runs, sweep.hstop);
   calibration.rejected.insert(calibration.rejected.end(), sweep.failures.begin(), sweep.failures.end());
   calib::write_calibrated_rheology_file(out, calibration, make_provenance(input.command_line, scene.resolved_toml()));
   std::string warning;

@@ -46,8 +46,46 @@ std::vector<std::filesystem::path> write_calibration_plots(const calib::Rheology
   phi.series.push_back(curve("paper: Eq. 6, {/Symbol f}_{max} = 0.55, {/Symbol f}_{min} = 0.4", c.I_max,
                              calib::model_volume_fraction_eq6, {0.55, 0.40}));
   phi.series.back().style = "lines dashtype 2";
-  if (!render_figures({mu, phi}, warning)) return {};
-  return {mu.png, phi.png};
+  std::vector<Figure> figures = {mu, phi};
+  if (!c.hstop.slopes.empty()) {
+    // Fig. 1a: bracketed slopes with their brackets, the free fit, B with the friction law's angles, the paper.
+    Figure h{folder / "hstop_of_theta.png", "h_{stop}({/Symbol q}) from flowing layers that stop (cf. Fig. 1a)",
+             "slope {/Symbol q} (deg)", "h_{stop} / d", false, false, {}, {}, "inside right top"};
+    std::vector<double> theta, value, half;
+    for (const calib::HstopPointInput& q : c.hstop.slopes)
+      if (q.bracketed) {
+        theta.push_back(q.theta_deg);
+        value.push_back(q.hstop_over_d);
+        half.push_back(0.5 * (q.bracket_high_over_d - q.bracket_low_over_d));
+      }
+    FigureSeries points("DEM (bisection bracket)", theta, value, "yerrorbars pt 7 ps 1");
+    points.y_error = half;
+    h.series.push_back(points);
+    const auto law_curve = [&](const std::string& label, double tmin, double tmax, double B, const char* style) {
+      std::vector<double> x, y;
+      for (int k = 1; k < 100; ++k) {
+        const double t = tmin + (tmax - tmin) * k / 100.0;
+        const double v = B * (tmax - t) / (t - tmin);
+        if (v > 25.0) continue;
+        x.push_back(t * 180 / M_PI);
+        y.push_back(v);
+      }
+      h.series.emplace_back(label, x, y, style);
+    };
+    if (const auto& f = c.hstop.free_fit)
+      law_curve("free fit", f->parameters[0], f->parameters[1], f->parameters[2], "lines");
+    if (c.hstop.B_points > 0) {
+      const calib::Rheology r = calib::rheology_from_calibration(c);
+      law_curve("B with the friction law's {/Symbol q}_{min}, {/Symbol q}_{max}", r.law().theta_min, r.law().theta_max,
+                c.hstop.B, "lines dashtype 3");
+    }
+    law_curve("paper: B = 2.3, 14-24 deg", 14 * M_PI / 180, 24 * M_PI / 180, 2.3, "lines dashtype 2");
+    figures.push_back(h);
+  }
+  if (!render_figures(figures, warning)) return {};
+  std::vector<std::filesystem::path> pngs;
+  for (const Figure& f : figures) pngs.push_back(f.png);
+  return pngs;
 }
 
 std::string calibration_summary_json(const calib::RheologyCalibration& c, const std::filesystem::path& file,
@@ -85,6 +123,12 @@ std::string calibration_summary_json(const calib::RheologyCalibration& c, const 
     j["eq3"]["theta_max_deg"] = std::atan(c.eq3.parameters[1]) * 180 / M_PI;
   }
   j["eq6"] = fit_json(c.eq6, {"phi_max", "phi_min"});
+  if (const auto& f = c.hstop.free_fit) {
+    j["hstop"] = fit_json(*f, {"theta_min_rad", "theta_max_rad", "B"});
+    j["hstop"]["theta_min_deg"] = f->parameters[0] * 180 / M_PI;
+    j["hstop"]["theta_max_deg"] = f->parameters[1] * 180 / M_PI;
+  }
+  if (c.hstop.B_points > 0) j["hstop_B_with_law_angles"] = {{"B", c.hstop.B}, {"B_se", c.hstop.B_se}};
   j["best_friction_law"] = c.best_friction_law;
   j["verdict"] = c.verdict;
   j["total_run_wall_seconds"] = c.total_wall_seconds;

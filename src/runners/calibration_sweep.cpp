@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 
 #include <atomic>
+#include <chrono>
 #include <mutex>
 #include <thread>
 
 #include "src/base/error.hpp"
+#include "src/report/hstop_output.hpp"
 #include "src/runners/chute_runner.hpp"
 #include "src/scene/dem_scene.hpp"
 
@@ -14,7 +16,7 @@ namespace wallforce {
 namespace {
 
 struct PlannedRun {
-  double theta_deg, depth_over_d;
+  double theta_deg, depth_over_d;  // depth 0: an h_stop measurement at this slope
   std::filesystem::path folder;
 };
 
@@ -46,10 +48,16 @@ CalibrationSweep run_calibration_sweep(const Scene& scene, const std::filesystem
   for (double depth : depths)
     for (double theta : scene.real_list("calibrate.slopes_deg"))
       plan.push_back({theta, depth, runs_folder / fmt::format("theta_{:g}_h_{:g}", theta, depth)});
+  if (scene.boolean("calibrate.hstop"))
+    for (double theta : hstop_slopes(scene)) {
+      build_hstop_config(scene, theta);  // checks the bracket keys up front
+      plan.push_back({theta, 0.0, runs_folder / fmt::format("hstop_theta_{:g}", theta)});
+    }
   const dem::ChuteConfig base = build_chute_config(scene);  // checks every shared key once, up front
 
   CalibrationSweep out;
   std::vector<std::optional<calib::ChutePointInput>> results(plan.size());
+  std::vector<std::optional<calib::HstopPointInput>> hstop_results(plan.size());
   std::mutex lock;
   std::atomic<std::size_t> next{0};
   const auto worker = [&] {
@@ -57,8 +65,28 @@ CalibrationSweep run_calibration_sweep(const Scene& scene, const std::filesystem
       const PlannedRun& r = plan[k];
       CalibrationSweepEvent event{k, plan.size(), r.theta_deg, r.depth_over_d, "", 0.0};
       try {
+        const std::filesystem::path hstop_file = r.folder / "hstop.h5";
         const std::filesystem::path result_file = r.folder / "chute.h5";
-        if (std::filesystem::exists(result_file)) {
+        if (r.depth_over_d == 0.0 && std::filesystem::exists(hstop_file)) {
+          hstop_results[k] = read_hstop_file(hstop_file).at(0);
+          event.what = "reused";
+          event.wall_seconds = hstop_results[k]->wall_seconds;
+        } else if (r.depth_over_d == 0.0) {
+          dem::HstopConfig config = build_hstop_config(scene, r.theta_deg);
+          config.chute.threads = 1;  // parallelism is across runs
+          const auto start = std::chrono::steady_clock::now();
+          const dem::HstopResult measured = dem::hstop_measure(config);
+          const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          hstop_results[k] = hstop_point(r.theta_deg, measured, seconds);
+          calib::HstopCalibration one;
+          one.slopes = {*hstop_results[k]};
+          std::filesystem::create_directories(r.folder);
+          write_hstop_file(hstop_file, one,
+                           make_provenance(command_line, scene.resolved_toml() +
+                                                             fmt::format("\n# calibration h_stop: theta_deg = {:g}\n", r.theta_deg)));
+          event.what = "finished";
+          event.wall_seconds = seconds;
+        } else if (std::filesystem::exists(result_file)) {
           results[k] = point_from(read_chute_summary(result_file), r.depth_over_d);
           event.what = "reused";
           event.wall_seconds = results[k]->wall_seconds;
@@ -99,6 +127,8 @@ CalibrationSweep run_calibration_sweep(const Scene& scene, const std::filesystem
   for (std::thread& t : pool) t.join();
   for (const auto& r : results)
     if (r) out.runs.push_back(*r);
+  for (const auto& h : hstop_results)
+    if (h) out.hstop.push_back(*h);
   return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The calibration sweep: independent periodic-chute runs, one per (slope, depth), each in its own
-// folder under `runs_folder` (theta_<deg>_h_<d>/), run by a pool of workers. A run whose chute.h5
+// folder under `runs_folder` (theta_<deg>_h_<d>/), and, with calibrate.hstop, one h_stop bisection per
+// slope of hstop.slopes_deg (hstop_theta_<deg>/hstop.h5), all run by one pool of workers. A run whose chute.h5
 // exists is reused, one with a checkpoint is resumed, so a sweep interrupted or spread over sessions
 // picks up where it stopped; each finished run's small chute.h5 is what a sweep commits.
 #include <filesystem>
@@ -15,13 +16,14 @@ namespace wallforce {
 
 struct CalibrationSweepEvent {
   std::size_t index = 0, total = 0;
-  double theta_deg = 0.0, depth_over_d = 0.0;
+  double theta_deg = 0.0, depth_over_d = 0.0;  // depth 0: an h_stop measurement
   std::string what;  // "reused", "finished", "failed: ..."
   double wall_seconds = 0.0;
 };
 
 struct CalibrationSweep {
   std::vector<calib::ChutePointInput> runs;   // every run that produced a result
+  std::vector<calib::HstopPointInput> hstop;  // every h_stop slope measured
   std::vector<calib::RejectedRun> failures;   // runs that stopped with an error
   std::size_t reused = 0, ran = 0;
 };

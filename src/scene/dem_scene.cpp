@@ -37,12 +37,19 @@ void declare_dem_scene_keys(SceneSchema& s) {
                        "slopes of the calibration's chute flows (wallforce calibrate)")
       .optional_real_list("calibrate.depths_over_d", "1", Range::positive(),
                           "target depths h/d of the calibration's chute flows; default [chute.depth_over_d]")
-      .integer("calibrate.workers", 0, Range::closed(0, 256), "chute runs at once; 0: one per core");
+      .integer("calibrate.workers", 0, Range::closed(0, 256), "chute runs at once; 0: one per core")
+      .boolean("calibrate.hstop", false,
+               "also measure h_stop at hstop.slopes_deg and fit h_stop/d = B (theta_max - theta)/(theta - theta_min)");
   s.optional_real_list("hstop.slopes_deg", "deg", Range::open(0.0, 90.0),
                        "slopes of the h_stop measurement (wallforce dem hstop); default [slope.theta_deg]")
       .real("hstop.depth_min_over_d", "1", 1.0, Range::positive(), "bracket bottom: a layer this thin must stop")
       .real("hstop.depth_max_over_d", "1", 20.0, Range::positive(), "bracket top: a layer this deep must flow")
-      .integer("hstop.bisections", 5, Range::closed(1, 30), "bisections of the depth bracket per slope");
+      .integer("hstop.bisections", 5, Range::closed(1, 30), "bisections of the depth bracket per slope")
+      .optional_real("hstop.length_over_d", "1", Range::at_least(10.0),
+                     "periodic length of each trial, in d; default chute.length_over_d")
+      .optional_real("hstop.max_trial_s", "s", Range::positive(),
+                     "simulated time after which a trial that has not stopped counts as flowing; default "
+                     "chute.max_transient_s");
 }
 
 dem::HstopConfig build_hstop_config(const Scene& scene, double theta_deg) {
@@ -54,6 +61,8 @@ dem::HstopConfig build_hstop_config(const Scene& scene, double theta_deg) {
   if (!(h.depth_max_over_d > h.depth_min_over_d))
     scene.fail("hstop.depth_max_over_d", "must exceed hstop.depth_min_over_d");
   h.bisections = static_cast<int>(scene.integer("hstop.bisections"));
+  if (scene.has("hstop.length_over_d")) h.chute.length_over_d = scene.real("hstop.length_over_d");
+  if (scene.has("hstop.max_trial_s")) h.chute.max_transient = scene.real("hstop.max_trial_s");
   return h;
 }
 

@@ -84,5 +84,30 @@ TEST(RheologyCalibration, TooFewSteadyPointsIsAClearError) {
   }
 }
 
+TEST(HstopCalibration, RecoversBAndTheAnglesOfSyntheticBrackets) {
+  // Brackets of width 0.5 d centred on the paper's law (B = 2.3, 14-24 deg) displaced by up to a quarter
+  // width: B with the law's angles within 3 of its standard errors, the free fit's angles within 3 SE too.
+  const RheologyLaw law;
+  std::vector<HstopPointInput> slopes;
+  const double offsets[] = {0.1, -0.12, 0.05, -0.08, 0.11, -0.03};
+  int k = 0;
+  for (double theta : {15.0, 16.0, 17.0, 18.0, 20.0, 22.0}) {
+    const double h = *hstop_over_d(theta * M_PI / 180, law) + offsets[k++];
+    slopes.push_back({theta, h, h - 0.25, h + 0.25, true, 1.0});
+  }
+  slopes.push_back({12.0, 20.0, 20.0, 20.0, false, 1.0});  // not bracketed: not used
+  const HstopCalibration h = calibrate_hstop(slopes, law);
+  EXPECT_EQ(h.B_points, 6u);
+  EXPECT_NEAR(h.B, 2.3, 3 * h.B_se);
+  EXPECT_LT(h.B_se, 0.1);
+  ASSERT_TRUE(h.free_fit.has_value());
+  EXPECT_NEAR(h.free_fit->parameters[0], law.theta_min, 3 * h.free_fit->standard_error(0));
+  EXPECT_NEAR(h.free_fit->parameters[1], law.theta_max, 3 * h.free_fit->standard_error(1));
+  // In a calibration, the rheology's B is the one fitted with the friction law's angles.
+  const RheologyCalibration c = calibrate_rheology(synthetic_runs(RheologyLaw{}, 0.004), slopes);
+  EXPECT_EQ(rheology_from_calibration(c).law().B, c.hstop.B);
+  EXPECT_GT(c.hstop.B, 0.0);
+}
+
 }  // namespace
 }  // namespace wallforce::calib

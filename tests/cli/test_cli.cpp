@@ -212,6 +212,16 @@ TEST(Cli, CalibrateRunsATinySweepEndToEndAndReusesFinishedRuns) {
   EXPECT_EQ(b["runs_ran"], 0);
   EXPECT_EQ(b["runs_reused"], 4);
   EXPECT_EQ(b["eq2"]["b"], a["eq2"]["b"]);
+  // h_stop slopes join the same pool and the same resumable folder: only they run now.
+  const auto with_hstop = run_tool(args + " --set calibrate.hstop=true --set 'hstop.slopes_deg=[18.0, 30.0]' "
+                                          "--set hstop.depth_max_over_d=4 --set hstop.bisections=1");
+  ASSERT_EQ(with_hstop.exit_code, 0) << with_hstop.err;
+  const nlohmann::json h = nlohmann::json::parse(with_hstop.out);
+  EXPECT_EQ(h["runs_ran"], 2);
+  EXPECT_EQ(h["runs_reused"], 4);
+  EXPECT_TRUE(std::filesystem::exists(out / "rheology_runs" / "hstop_theta_18" / "hstop.h5"));
+  EXPECT_TRUE(std::filesystem::exists(out / "hstop_of_theta.png"));
+  EXPECT_EQ(Hdf5Reader(out / "rheology.h5").read_dataset("/hstop/theta_deg").size(), 2u);
   // A scene can then point at the file (relative to the scene's folder).
   std::ofstream(out / "scene.toml") << "[slope]\ntheta_deg = 22.0\n[inflow]\nrule = 'uniform_flow'\nh1_m = 0.02\n"
                                        "[rheology]\nsource = 'file'\nfile = 'rheology.h5'\n";
