@@ -5,6 +5,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_multifit_nlinear.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -35,6 +36,11 @@ int residuals(const gsl_vector* p, void* data, gsl_vector* f) {
 
 double FitResult::standard_error(std::size_t k) const {
   return std::sqrt(covariance[k * parameters.size() + k]);
+}
+
+double FitResult::birge_ratio() const {
+  if (!errors_given || dof <= 0) return 1.0;
+  return std::sqrt(std::max(1.0, chi2 / dof));
 }
 
 FitResult fit_least_squares(const std::function<double(double, const std::vector<double>&)>& model,

@@ -19,6 +19,12 @@ struct FitResult {
   bool errors_given = false;
   int iterations = 0;
   double standard_error(std::size_t k) const;
+  /// sqrt(chi^2/dof) when the errors were given and the scatter exceeds them (> 1), else 1: scatter
+  /// beyond the statistical errors is model error (Birge, Phys. Rev. 40, 207 (1932)). Without given
+  /// errors the covariance is already scaled by chi^2/dof.
+  double birge_ratio() const;
+  /// standard_error(k) times birge_ratio(): the uncertainty the tool reports.
+  double standard_error_scaled(std::size_t k) const { return birge_ratio() * standard_error(k); }
 };
 
 /// model(x, parameters) -> y; fits y_i (with standard errors sigma_i, or all zero) from `start`.

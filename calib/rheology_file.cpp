@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "calib/fit_file.hpp"
 #include "src/base/error.hpp"
 #include "src/base/hdf5_file.hpp"
 
@@ -85,26 +86,6 @@ void write_law_and_table(Hdf5Writer& file, const Rheology& rheology) {
   }
 }
 
-void write_fit(Hdf5Writer& file, const std::string& group, const FitResult& fit, const std::string& parameters) {
-  const std::size_t p = fit.parameters.size();
-  file.write_dataset(group + "/parameters", fit.parameters, "1", parameters);
-  file.write_matrix(group + "/covariance", p, p, fit.covariance, "1", "parameter covariance");
-  std::vector<double> se;
-  for (std::size_t k = 0; k < p; ++k) se.push_back(fit.standard_error(k));
-  file.write_dataset(group + "/standard_error", se, "1", "square roots of the covariance diagonal");
-  // Scatter beyond the statistical errors (reduced chi^2 > 1) is model error: the Birge ratio
-  // sqrt(chi^2/dof) scales the errors up to it (Birge, Phys. Rev. 40, 207 (1932)).
-  const double birge = std::sqrt(std::max(1.0, fit.chi2 / fit.dof));
-  for (double& e : se) e *= birge;
-  file.write_dataset(group + "/standard_error_scaled", se, "1", "standard_error times the Birge ratio (if > 1)");
-  file.set_attribute(group, "birge_ratio", birge);
-  file.set_attribute(group, "chi2", fit.chi2);
-  file.set_attribute(group, "dof", static_cast<long long>(fit.dof));
-  file.set_attribute(group, "reduced_chi2", fit.chi2 / fit.dof);
-  file.set_attribute(group, "p_value", fit.p_value);
-  file.set_attribute(group, "errors_given", static_cast<long long>(fit.errors_given));
-}
-
 }  // namespace
 
 void write_rheology_file(const std::filesystem::path& path, const Rheology& rheology, const Provenance& provenance) {
@@ -139,9 +120,9 @@ void write_calibrated_rheology_file(const std::filesystem::path& path, const Rhe
   file.write_dataset("/rejected/theta_deg", rejected_theta, "deg", "runs not used");
   file.write_dataset("/rejected/depth_over_d", rejected_depth, "1", "their target depths");
   file.write_strings("/rejected/reason", rejected_reason);
-  write_fit(file, "/fits/eq2", c.eq2, "mu_min, b");
-  if (c.eq3_fitted) write_fit(file, "/fits/eq3", c.eq3, "mu_min, mu_max, I0");
-  write_fit(file, "/fits/eq6", c.eq6, "phi_max, phi_min");
+  write_fit_group(file, "/fits/eq2", c.eq2, "mu_min, b");
+  if (c.eq3_fitted) write_fit_group(file, "/fits/eq3", c.eq3, "mu_min, mu_max, I0");
+  write_fit_group(file, "/fits/eq6", c.eq6, "phi_max, phi_min");
   file.set_attribute("/range", "I_min", c.I_min);
   file.set_attribute("/range", "I_max", c.I_max);
   file.set_attribute("/calibration", "best_friction_law", c.best_friction_law);

@@ -55,17 +55,14 @@ std::string calibration_summary_json(const calib::RheologyCalibration& c, const 
   const auto fit_json = [](const calib::FitResult& f, std::initializer_list<const char*> names) {
     nlohmann::ordered_json j;
     std::size_t k = 0;
-    // With reduced chi^2 > 1 the scatter exceeds the points' statistical errors (model error); the
-    // scaled errors multiply by the Birge ratio sqrt(chi^2/dof) (Birge, Phys. Rev. 40, 207 (1932)).
-    const double birge = std::sqrt(std::max(1.0, f.chi2 / f.dof));
     for (const char* name : names) {
       j[name] = f.parameters[k];
       j[std::string(name) + "_se"] = f.standard_error(k);
-      j[std::string(name) + "_se_scaled"] = birge * f.standard_error(k);
+      j[std::string(name) + "_se_scaled"] = f.standard_error_scaled(k);
       ++k;
     }
     j["reduced_chi2"] = f.chi2 / f.dof;
-    j["birge_ratio"] = birge;
+    j["birge_ratio"] = f.birge_ratio();
     j["p_value"] = f.p_value;
     return j;
   };
