@@ -29,6 +29,13 @@ int run_sweep(const SceneInput& input, const std::string& theta_range, const std
 
   for (const SkippedSlope& s : sweep.skipped)
     std::cerr << fmt::format("warning: theta = {:.4g} deg skipped: {}\n", s.theta * 180.0 / M_PI, s.reason);
+  std::size_t extrapolated = 0;
+  for (const SweepPoint& p : sweep.points) extrapolated += p.prediction.closure.extrapolated;
+  if (extrapolated > 0)
+    std::cerr << fmt::format("warning: {} slope(s) outside the closure file's calibrated slopes [{:.4g}, {:.4g}] deg "
+                             "were extrapolated (closure.outside_range = \"extrapolate\")\n",
+                             extrapolated, wall.closure.theta_valid_min * 180.0 / M_PI,
+                             wall.closure.theta_valid_max * 180.0 / M_PI);
   if (!files.plot_warning.empty()) std::cerr << "warning: " << files.plot_warning << "\n";
   if (json) {
     nlohmann::ordered_json j;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "calib/dead_zone_closure.hpp"
 #include "src/base/error.hpp"
 #include "src/base/root_bracketed.hpp"
 #include "src/control_volume/control_volume_geometry.hpp"
@@ -33,8 +34,16 @@ double free_surface_angle(double theta, const ClosureParameters& p) {
         "slope theta = {:.4g} deg is at or above theta_c = {:.4g} deg, where the free-surface angle of "
         "Eq. (18) reaches 90 deg; allowed: theta < theta_c",
         deg(theta), deg(p.theta_c)));
-  if (theta <= p.theta_max) return p.alpha_sl_c / (p.theta_max - p.theta_min) * (theta - p.theta_min);  // Eq. (17)
-  return (p.alpha_sl_c - M_PI / 2.0) / (p.theta_max - p.theta_c) * (theta - p.theta_c) + M_PI / 2.0;  // Eq. (18)
+  return calib::free_surface_angle_law(theta, p.theta_min, p.theta_max, p.alpha_sl_c, p.theta_c);  // Eqs. (17)-(18)
+}
+
+bool closure_extrapolates(double theta, const ClosureParameters& p) {
+  if (theta >= p.theta_valid_min && theta <= p.theta_valid_max) return false;
+  if (p.extrapolate) return true;
+  throw ModelDomainError(fmt::format(
+      "slope theta = {:.4g} deg is outside the slopes [{:.4g}, {:.4g}] deg the closure was calibrated on; "
+      "set closure.outside_range = \"extrapolate\" to use it there anyway (docs/closure.md)",
+      deg(theta), deg(p.theta_valid_min), deg(p.theta_valid_max)));
 }
 
 double eq20_tan_alpha_zm(double alpha_zm, double alpha_sl, double h1, double H, const ClosureParameters& p) {
@@ -46,11 +55,18 @@ double eq20_tan_alpha_zm(double alpha_zm, double alpha_sl, double h1, double H, 
 
 ClosureState solve_closure(double theta, double h1, double H, const ClosureParameters& p) {
   ClosureState s;
+  s.extrapolated = closure_extrapolates(theta, p);
   s.alpha_sl = free_surface_angle(theta, p);
   if (p.kind == ClosureKind::final_sec4) {
-    s.alpha_zm = theta - p.theta_min;  // (theta - alpha_zm) ~ theta_min, Fig. 6(b)
+    const double dead_zone = dead_zone_angle_to_horizontal(p);  // (theta - alpha_zm) ~ theta_min, Fig. 6(b)
+    if (!(theta > dead_zone))
+      throw ModelDomainError(fmt::format(
+          "slope theta = {:.4g} deg is at or below the dead-zone angle theta - alpha_zm = {:.4g} deg of the "
+          "closure: the dead zone grows without bound; allowed: theta > {:.4g} deg",
+          deg(theta), deg(dead_zone), deg(dead_zone)));
+    s.alpha_zm = theta - dead_zone;
     finish_velocity_ratios(s, p);
-    s.L = H / std::tan(theta - p.theta_min);
+    s.L = H / std::tan(theta - dead_zone);
     return s;
   }
   // Eq. (20) is implicit because delta_h depends on alpha = (alpha_sl + alpha_zm)/2. Its left side

@@ -6,10 +6,13 @@
 //                   and (theta_c, pi/2); Eqs. (23)-(24) are alpha_sl_c = theta_min, theta_c = pi/2.
 //   Eq. (19): alpha = (alpha_sl + alpha_zm) / 2
 //   Eq. (21): delta_u = 1 - kappa alpha;  Eq. (22): delta_h = 1 / delta_u;  kappa_e = (1 - e) / (pi/2)
-//   final closure (Sec. IV A): alpha_zm = theta - theta_min, L = H / tan(theta - theta_min)
+//   final closure (Sec. IV A): alpha_zm = theta - theta_min, L = H / tan(theta - theta_min); a closure
+//                   file (calib/closure_file.hpp) may give the dead-zone angle theta - alpha_zm apart
+//                   from theta_min, and the slopes it was calibrated on
 //   implicit closure (Sec. III B): alpha_zm solves Eq. (20) and L follows Eq. (11), both generalised
 //   to H != h1 (docs/control_volume_model.md).
 #include <cmath>
+#include <optional>
 
 namespace wallforce {
 
@@ -31,7 +34,20 @@ struct ClosureParameters {
   double mu_zm = 0.24932800284318071;       // basal friction in the dead zone; tan(theta_min)
   Eq20Form eq20_form = Eq20Form::geometric;
   double root_tolerance = 1e-12;            // rad, on alpha_zm (implicit closure)
+  std::optional<double> theta_dead_zone;    // rad, theta - alpha_zm of the final closure; empty: theta_min (Fig. 6b)
+  // Slopes the constants were calibrated on (a closure file); outside them a slope is refused
+  // (ModelDomainError) or, with extrapolate, computed and flagged in ClosureState::extrapolated.
+  double theta_valid_min = 0.0;             // rad
+  double theta_valid_max = M_PI / 2.0;      // rad
+  bool extrapolate = false;
 };
+
+/// The dead zone's surface angle to the horizontal, theta - alpha_zm, of the final closure.
+inline double dead_zone_angle_to_horizontal(const ClosureParameters& p) { return p.theta_dead_zone.value_or(p.theta_min); }
+
+/// Whether theta lies outside the closure's calibrated slopes: false inside; true outside with
+/// extrapolate; throws ModelDomainError outside without it.
+bool closure_extrapolates(double theta, const ClosureParameters& p);
 
 struct ClosureState {
   double alpha_sl = 0;  // rad
@@ -42,6 +58,7 @@ struct ClosureState {
   double L = 0;         // m, influence length
   double eq20_residual = 0;  // tan(alpha_zm) minus the right side of Eq. (20) (implicit closure)
   int iterations = 0;        // root-finder iterations (implicit closure)
+  bool extrapolated = false; // theta outside the closure's calibrated slopes (ClosureParameters::extrapolate)
 };
 
 /// Restitution-based kappa_e = (1 - e) / (pi/2) (Sec. IV A).

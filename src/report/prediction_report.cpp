@@ -27,6 +27,8 @@ std::string prediction_json(const IncomingFlow& flow, const WallForcePrediction&
   j["k"] = c.k;
   j["kappa"] = c.kappa;
   j["mu_zm"] = c.mu_zm;
+  j["closure_dead_zone_angle_deg"] = dead_zone_angle_to_horizontal(c) * 180.0 / M_PI;
+  j["closure_extrapolated"] = p.closure.extrapolated;
   if (c.kind == ClosureKind::implicit_sec3) {
     j["eq20_residual"] = p.closure.eq20_residual;
     j["eq20_iterations"] = p.closure.iterations;
@@ -41,6 +43,9 @@ std::string prediction_table(const IncomingFlow& flow, const WallForcePrediction
                                 closure_name(c), c.beta, c.k, c.kappa, c.mu_zm);
   for (const PredictionField& field : prediction_fields())
     out += fmt::format("  {:<18} {:>14.6g} {:<7} {}\n", field.name, field.value(flow, p), field.unit, field.doc);
+  if (p.closure.extrapolated)
+    out += fmt::format("  warning: theta is outside the slopes [{:.4g}, {:.4g}] deg the closure was calibrated on "
+                       "(extrapolation)\n", c.theta_valid_min * 180.0 / M_PI, c.theta_valid_max * 180.0 / M_PI);
   return out;
 }
 

@@ -50,12 +50,16 @@ ShallowCase build_shallow_case(const Scene& scene) {
   const WallScene& w = c.wall;
   c.inflow = incoming_flow_at(w, w.theta);
   const double H = c.inflow.wall_height;
-  const double theta_min = w.rheology.law().theta_min;
-  const std::optional<double> L = shallow::dead_zone_length(H, w.theta, theta_min);
+  // The dead zone's surface angle to the horizontal: theta_min of the rheology with the paper's
+  // closure, the calibrated theta - alpha_zm with a closure file (which must cover the slope).
+  closure_extrapolates(w.theta, w.closure);
+  const double dead_zone_angle = dead_zone_angle_to_horizontal(w.closure);
+  const std::optional<double> L = shallow::dead_zone_length(H, w.theta, dead_zone_angle);
   if (!L)
     throw ModelDomainError(fmt::format(
-        "slope theta = {:.4g} deg is at or below theta_min = {:.4g} deg: no steady flow exists and the dead zone "
-        "grows without bound (Sec. IV A)", w.theta * 180 / M_PI, theta_min * 180 / M_PI));
+        "slope theta = {:.4g} deg is at or below {} = {:.4g} deg: no steady flow exists and the dead zone "
+        "grows without bound (Sec. IV A)", w.theta * 180 / M_PI,
+        w.closure.theta_dead_zone ? "the closure's dead-zone angle theta - alpha_zm" : "theta_min", dead_zone_angle * 180 / M_PI));
   c.influence_length = *L;
 
   shallow::SceneConfig& sc = c.scene;
@@ -108,7 +112,7 @@ ShallowCase build_shallow_case(const Scene& scene) {
                                           {"overflowable_step", shallow::ObstacleKind::overflowable_step},
                                           {"reflective_wall", shallow::ObstacleKind::reflective_wall}});
   o.height = H;
-  o.theta_min = theta_min;
+  o.theta_min = dead_zone_angle;
   o.step_width = scene.has("shallow.step_width_m") ? scene.real("shallow.step_width_m") : H;
   // The step needs room downstream of it; the other two obstacles end the grid.
   o.x_wall = o.kind == shallow::ObstacleKind::overflowable_step ? length - 2.0 * o.step_width : length;

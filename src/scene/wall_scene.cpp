@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "calib/closure_file.hpp"
 #include "calib/rheology_file.hpp"
 #include "src/base/error.hpp"
 #include "src/base/interpolation_1d.hpp"
@@ -58,6 +59,13 @@ void declare_wall_scene_keys(SceneSchema& s) {
       .text("rheology.inertial_number", "eq1", {"eq1", "bagnold_phi"},
             "definition of I: the paper's Eq. 1 (implies phi = 1/2) or the Bagnold form with phi "
             "(docs/inertial_number.md)");
+  s.text("closure.source", "paper", {"paper", "file"},
+         "closure constants: the paper's laws (Eqs. 23-24, theta - alpha_zm = theta_min, kappa_e, mu_zm = "
+         "tan theta_min) with the rheology's theta_min, theta_max and the closure keys below, or a closure file "
+         "calibrated from DEM wall runs (docs/closure.md)")
+      .optional_text("closure.file", "closure HDF5 file (wallforce calibrate-closure), relative to the scene file")
+      .text("closure.outside_range", "refuse", {"refuse", "extrapolate"},
+            "a slope outside the closure file's calibrated slopes: refused, or computed and flagged as extrapolation");
   s.text("closure.kind", "final", {"final", "implicit"},
          "final closure of Sec. IV (alpha_zm = theta - theta_min, L = H/tan(theta - theta_min)) or the implicit "
          "closure of Sec. III (Eqs. 11, 20)")
@@ -198,7 +206,32 @@ WallScene build_wall_scene(const Scene& scene) {
   c.kappa = scene.has("closure.kappa") ? scene.real("closure.kappa") : kappa_from_restitution(w.dem.restitution);
   c.mu_zm = scene.has("closure.mu_zm") ? scene.real("closure.mu_zm") : std::tan(law.theta_min);
   c.eq20_form = scene.text("closure.eq20_form") == "geometric" ? Eq20Form::geometric : Eq20Form::as_printed;
+  if (scene.text("closure.source") == "file") {
+    if (!scene.has("closure.file")) scene.fail("closure.file", "closure.source = 'file' needs this key");
+    for (const char* key : {"closure.kappa", "closure.mu_zm", "closure.alpha_sl_c_deg", "closure.theta_c_deg"})
+      if (scene.given(key)) scene.fail(key, "the closure comes from closure.file; remove this key");
+    std::filesystem::path file = scene.text("closure.file");
+    if (file.is_relative()) file = scene.folder() / file;
+    w.closure_file = file;
+    apply_closure_file(calib::read_closure_file(file), c);
+    c.extrapolate = scene.text("closure.outside_range") == "extrapolate";
+  } else {
+    for (const char* key : {"closure.file", "closure.outside_range"})
+      if (scene.given(key)) scene.fail(key, "used only with closure.source = 'file'; remove it");
+  }
   return w;
+}
+
+void apply_closure_file(const calib::DeadZoneClosure& file, ClosureParameters& c) {
+  c.theta_min = file.theta_min;
+  c.theta_max = file.theta_max;
+  c.alpha_sl_c = file.alpha_sl_c;
+  c.theta_c = file.theta_c;
+  c.theta_dead_zone = file.dead_zone_angle;
+  c.kappa = file.kappa;
+  c.mu_zm = file.mu_zm;
+  c.theta_valid_min = file.theta_valid_min;
+  c.theta_valid_max = file.theta_valid_max;
 }
 
 IncomingFlow incoming_flow_at(const WallScene& w, double theta) {

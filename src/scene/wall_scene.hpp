@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "calib/dead_zone_closure.hpp"
 #include "calib/rheology.hpp"
 #include "src/base/scene_schema.hpp"
 #include "src/control_volume/wall_force_model.hpp"
@@ -52,6 +53,7 @@ struct WallScene {
   std::filesystem::path rheology_file;  // empty: law parameters from the scene
   calib::InertialNumberDefinition inertial_definition;
   ClosureParameters closure;
+  std::filesystem::path closure_file;  // empty: the built-in (paper) closure
 };
 
 /// Declares the keys of the scene, material, slope, inflow, wall, rheology and closure tables.
@@ -59,6 +61,10 @@ void declare_wall_scene_keys(SceneSchema& schema);
 
 /// Builds the typed scene; InputError names the key at fault.
 WallScene build_wall_scene(const Scene& scene);
+
+/// The closure constants of a closure file in place of the scene's (theta_min and theta_max of
+/// Eqs. 17-18 included); beta, k, the closure kind and Eq. 20's form stay the scene's.
+void apply_closure_file(const calib::DeadZoneClosure& file, ClosureParameters& closure);
 
 /// The incoming flow and wall at slope theta (rad) under the scene's inflow rule.
 IncomingFlow incoming_flow_at(const WallScene& scene, double theta);
