@@ -9,13 +9,14 @@ function(wallforce_unit_test name)
 endfunction()
 
 wallforce_unit_test(test_base base/test_scene_schema.cpp base/test_hdf5_file.cpp base/test_numerics.cpp)
-wallforce_unit_test(test_calib calib/test_rheology.cpp calib/test_rheology_fits.cpp calib/test_rheology_calibration.cpp)
+wallforce_unit_test(test_calib calib/test_rheology.cpp calib/test_rheology_fits.cpp calib/test_rheology_calibration.cpp
+                    calib/test_closure_fits.cpp calib/test_closure_file.cpp)
 wallforce_unit_test(test_control_volume control_volume/test_geometry.cpp control_volume/test_closure.cpp
                     control_volume/test_wall_force_model.cpp)
-wallforce_unit_test(test_scene scene/test_wall_scene.cpp)
+wallforce_unit_test(test_scene scene/test_wall_scene.cpp scene/test_closure_scene.cpp)
 wallforce_unit_test(test_checkpoint checkpoint/test_chute_checkpoint_file.cpp)
 
-add_executable(test_cli cli/test_cli.cpp cli/test_examples.cpp)
+add_executable(test_cli cli/test_cli.cpp cli/test_examples.cpp cli/test_calibrate_closure.cpp)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_cli PRIVATE wallforce_src toml11::toml11 nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_cli PRIVATE WALLFORCE_EXE="$<TARGET_FILE:wallforce>"

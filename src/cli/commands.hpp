@@ -25,4 +25,16 @@ int run_calibrate(const SceneInput& input, const std::string& out_file, const st
 int run_dem_hstop(const SceneInput& input, const std::optional<std::string>& out_dir, bool json);
 int run_keys();
 
+/// `calibrate-closure`: a DEM wall sweep in, a closure file out (or the paper's closure with --paper).
+struct ClosureCalibrationInput {
+  std::optional<std::string> wall_sweep;
+  std::string out_file;
+  bool paper = false;
+  std::optional<double> theta_min_deg, theta_max_deg;  // Eqs. 17-18 anchors; default the paper's 14 / 24
+  std::optional<std::string> rheology_file;            // or theta_min, theta_max of a rheology file's law
+  double restitution = 0.5;                            // e of kappa_e
+  std::string command_line;
+};
+int run_calibrate_closure(const ClosureCalibrationInput& input, bool json);
+
 }  // namespace wallforce::cli

@@ -92,6 +92,21 @@ int main(int argc, char** argv) {
   calibrate->add_option("--out", rheology_out, "rheology file to write (HDF5)")->required();
   calibrate->add_option("--runs", runs_dir, "folder of the individual runs (default: <out>_runs beside the file)");
 
+  cli::ClosureCalibrationInput closure_input;
+  CLI::App* calibrate_closure = app.add_subcommand(
+      "calibrate-closure", "the control-volume closure (alpha_sl, alpha_zm, kappa, mu_zm) fitted to a DEM wall sweep");
+  calibrate_closure->add_option("wall_sweep", closure_input.wall_sweep, "DEM wall sweep file (wallforce.dem_wall_sweep)");
+  calibrate_closure->add_option("--out", closure_input.out_file, "closure file to write (HDF5)")->required();
+  calibrate_closure->add_flag("--paper", closure_input.paper, "write the paper's closure (Sec. IV A) instead of fitting");
+  calibrate_closure->add_option("--theta-min", closure_input.theta_min_deg, "theta_min of Eq. 17 (deg); default 14");
+  calibrate_closure->add_option("--theta-max", closure_input.theta_max_deg,
+                                "theta_max, the dense/dilute boundary of Eqs. 17-18 (deg); default 24");
+  calibrate_closure->add_option("--rheology", closure_input.rheology_file,
+                                "take theta_min and theta_max from a rheology file's law instead");
+  calibrate_closure->add_option("--restitution", closure_input.restitution, "restitution e of kappa_e = (1 - e)/(pi/2)")
+      ->capture_default_str();
+  calibrate_closure->add_flag("--json", json, "print one JSON object");
+
   CLI::App* keys = app.add_subcommand("keys", "print every scene key with unit, default, range and meaning");
 
   try {
@@ -128,6 +143,10 @@ int main(int argc, char** argv) {
     if (chute->parsed()) return cli::run_dem_chute(input, out_dir, resume, json);
     if (hstop->parsed()) return cli::run_dem_hstop(input, out_dir, json);
     if (calibrate->parsed()) return cli::run_calibrate(input, rheology_out, runs_dir, json);
+    if (calibrate_closure->parsed()) {
+      closure_input.command_line = input.command_line;
+      return cli::run_calibrate_closure(closure_input, json);
+    }
     if (keys->parsed()) return cli::run_keys();
   } catch (const InputError& e) {
     std::cerr << "wallforce: error: " << e.what() << "\n";

@@ -1,0 +1,84 @@
+// wallforce calibrate-closure: the control-volume closure (Faug et al. 2009, Sec. IV A) from a DEM wall
+// sweep, written as a closure file with plots; or the paper's closure as a closure file (--paper).
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "calib/closure_file.hpp"
+#include "calib/rheology_file.hpp"
+#include "src/base/error.hpp"
+#include "src/cli/commands.hpp"
+#include "src/compare/closure_force_comparison.hpp"
+#include "src/report/closure_output.hpp"
+
+namespace wallforce::cli {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+calib::ClosureFitSettings fit_settings(const ClosureCalibrationInput& in) {
+  calib::ClosureFitSettings s;
+  if (in.rheology_file) {
+    if (in.theta_min_deg || in.theta_max_deg)
+      throw InputError("--rheology gives theta_min and theta_max; do not also give --theta-min or --theta-max");
+    const calib::RheologyLaw law = calib::read_rheology_file(*in.rheology_file).law();
+    s.theta_min = law.theta_min;
+    s.theta_max = law.theta_max;
+    s.theta_bounds_source = "rheology file " + *in.rheology_file;
+  } else if (in.theta_min_deg || in.theta_max_deg) {
+    if (in.theta_min_deg) s.theta_min = *in.theta_min_deg * kDeg;
+    if (in.theta_max_deg) s.theta_max = *in.theta_max_deg * kDeg;
+    s.theta_bounds_source = "command line (--theta-min, --theta-max; the paper's 14 / 24 deg otherwise)";
+  }
+  s.restitution = in.restitution;
+  if (!(s.restitution > 0.0 && s.restitution <= 1.0))
+    throw InputError(fmt::format("--restitution {:g}: allowed (0, 1]", s.restitution));
+  return s;
+}
+
+std::string settings_toml(const ClosureCalibrationInput& in, const calib::ClosureFitSettings& s) {
+  return fmt::format("[calibrate_closure]\nwall_sweep = \"{}\"\ntheta_min_deg = {:.17g}\ntheta_max_deg = {:.17g}\n"
+                     "theta_bounds_source = \"{}\"\nrestitution = {:.17g}\n",
+                     in.wall_sweep.value_or(""), s.theta_min / kDeg, s.theta_max / kDeg, s.theta_bounds_source,
+                     s.restitution);
+}
+
+}  // namespace
+
+int run_calibrate_closure(const ClosureCalibrationInput& in, bool json) {
+  const std::filesystem::path out = in.out_file;
+  if (in.paper) {
+    if (in.wall_sweep) throw InputError("--paper writes the paper's closure; give no wall sweep file with it");
+    calib::write_closure_file(out, calib::paper_dead_zone_closure(),
+                              make_provenance(in.command_line, "[calibrate_closure]\npaper = true\n"));
+    std::cout << (json ? fmt::format("{{\n  \"closure_file\": \"{}\",\n  \"source\": \"paper\"\n}}\n", out.string())
+                       : "the paper's closure (Sec. IV A)\n  " + out.string() + "\n");
+    return 0;
+  }
+  if (!in.wall_sweep) throw InputError("give a DEM wall sweep file (wallforce.dem_wall_sweep), or --paper");
+  const calib::ClosureFitSettings settings = fit_settings(in);
+  const calib::WallSweep sweep = calib::read_wall_sweep_file(*in.wall_sweep);
+  const calib::ClosureCalibration calibration = calib::calibrate_closure(sweep, settings);
+  const ClosureForceComparison forces =
+      compare_closure_forces(sweep, calibration.rows, calib::paper_dead_zone_closure(), calibration.closure);
+  calib::write_calibrated_closure_file(out, calibration, sweep,
+                                       make_provenance(in.command_line, settings_toml(in, settings)));
+  std::string warning;
+  const auto pngs = write_closure_plots(calibration, sweep, forces, out.parent_path().empty() ? "." : out.parent_path(),
+                                        out.stem().string(), warning);
+  if (!warning.empty()) std::cerr << "warning: " << warning << "\n";
+  for (const calib::RejectedSlope& r : calibration.rejected)
+    std::cerr << fmt::format("calibrate-closure: theta = {:g} deg rejected: {}\n", r.theta / kDeg, r.reason);
+  if (!calibration.closure.theta_c_determined)
+    std::cerr << "warning: theta_c is not determined by the sweep (no dilute slope above theta_max, or a dilute "
+                 "branch that does not rise); the file keeps Eq. 24's 90 deg\n";
+  if (json) {
+    std::cout << closure_summary_json(calibration, forces, out, pngs) << "\n";
+  } else {
+    std::cout << closure_summary_table(calibration, forces) << "  " << out.string() << "\n";
+    for (const auto& p : pngs) std::cout << "  " << p.string() << "\n";
+  }
+  return 0;
+}
+
+}  // namespace wallforce::cli
