@@ -31,26 +31,39 @@ class ClosureAttributes {
   const Hdf5Reader& file_;
 };
 
+/// The numeric attributes of /closure, each with the range the reader accepts.
+struct ConstantSpec {
+  const char* name;
+  double DeadZoneClosure::*member;
+  double lo, hi;
+  bool open_lo;
+};
+
+constexpr double kRight = M_PI / 2.0, kHugeError = 1e6;
+const ConstantSpec kConstants[] = {
+    {"theta_min_rad", &DeadZoneClosure::theta_min, 0.0, kRight, true},
+    {"theta_max_rad", &DeadZoneClosure::theta_max, 0.0, kRight, true},
+    {"alpha_sl_c_rad", &DeadZoneClosure::alpha_sl_c, 0.0, kRight, true},
+    {"theta_c_rad", &DeadZoneClosure::theta_c, 0.0, M_PI, true},
+    {"dead_zone_angle_rad", &DeadZoneClosure::dead_zone_angle, 0.0, kRight, true},
+    {"kappa", &DeadZoneClosure::kappa, 0.0, 1.0, false},
+    {"mu_zm", &DeadZoneClosure::mu_zm, 0.0, 5.0, false},
+    {"theta_valid_min_rad", &DeadZoneClosure::theta_valid_min, 0.0, kRight, false},
+    {"theta_valid_max_rad", &DeadZoneClosure::theta_valid_max, 0.0, kRight, false},
+    {"alpha_sl_c_se_rad", &DeadZoneClosure::alpha_sl_c_se, 0.0, kHugeError, false},
+    {"theta_c_se_rad", &DeadZoneClosure::theta_c_se, 0.0, kHugeError, false},
+    {"dead_zone_angle_se_rad", &DeadZoneClosure::dead_zone_angle_se, 0.0, kHugeError, false},
+    {"kappa_se", &DeadZoneClosure::kappa_se, 0.0, kHugeError, false},
+    {"mu_zm_se", &DeadZoneClosure::mu_zm_se, 0.0, kHugeError, false},
+};
+
 void write_constants(Hdf5Writer& file, const DeadZoneClosure& c) {
   file.set_attribute("/", "schema", "wallforce.closure");
   file.set_attribute("/", "schema_version", 1.0);
   const std::string g = "/closure";
   file.set_attribute(g, "source", c.source);
-  file.set_attribute(g, "theta_min_rad", c.theta_min);
-  file.set_attribute(g, "theta_max_rad", c.theta_max);
-  file.set_attribute(g, "alpha_sl_c_rad", c.alpha_sl_c);
-  file.set_attribute(g, "alpha_sl_c_se_rad", c.alpha_sl_c_se);
-  file.set_attribute(g, "theta_c_rad", c.theta_c);
-  file.set_attribute(g, "theta_c_se_rad", c.theta_c_se);
+  for (const ConstantSpec& k : kConstants) file.set_attribute(g, k.name, c.*k.member);
   file.set_attribute(g, "theta_c_determined", static_cast<long long>(c.theta_c_determined));
-  file.set_attribute(g, "dead_zone_angle_rad", c.dead_zone_angle);
-  file.set_attribute(g, "dead_zone_angle_se_rad", c.dead_zone_angle_se);
-  file.set_attribute(g, "kappa", c.kappa);
-  file.set_attribute(g, "kappa_se", c.kappa_se);
-  file.set_attribute(g, "mu_zm", c.mu_zm);
-  file.set_attribute(g, "mu_zm_se", c.mu_zm_se);
-  file.set_attribute(g, "theta_valid_min_rad", c.theta_valid_min);
-  file.set_attribute(g, "theta_valid_max_rad", c.theta_valid_max);
   file.set_attribute(g, "summary",
                      fmt::format("theta_min = {:.4f} deg, theta_max = {:.4f} deg, alpha_sl_c = {:.4f} deg, theta_c = "
                                  "{:.4f} deg, theta - alpha_zm = {:.4f} deg, kappa = {:.5f}, mu_zm = {:.5f}, valid for "
@@ -75,39 +88,17 @@ void set_estimate(Hdf5Writer& file, const std::string& name, const Estimate& e, 
 DeadZoneClosure read_closure_file(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw InputError("closure file '" + path.string() + "' does not exist");
   const Hdf5Reader file(path);
-  const auto schema = file.read_string_attribute("/", "schema");
-  if (!schema || *schema != "wallforce.closure")
-    throw InputError("file '" + path.string() + "' is not a wallforce closure file (root attribute schema = '" +
-                     schema.value_or("") + "', expected 'wallforce.closure')");
-  const auto version = file.read_double_attribute("/", "schema_version");
-  if (!version || *version != 1.0)
-    throw InputError("closure file '" + path.string() + "': schema_version " +
-                     (version ? std::to_string(*version) : std::string("missing")) + ", this build reads 1");
+  file.require_schema("wallforce.closure", 1.0, "wallforce closure file");
   if (!file.exists("/closure")) throw InputError("closure file '" + path.string() + "': group /closure is missing");
   const ClosureAttributes a(file);
   DeadZoneClosure c;
   c.source = file.read_string_attribute("/closure", "source").value_or("");
   if (c.source.empty()) a.fail("source", "is missing");
-  const double right = M_PI / 2.0;
-  c.theta_min = a.get("theta_min_rad", 0.0, right, true);
-  c.theta_max = a.get("theta_max_rad", 0.0, right, true);
+  for (const ConstantSpec& k : kConstants) c.*k.member = a.get(k.name, k.lo, k.hi, k.open_lo);
   if (!(c.theta_max > c.theta_min)) a.fail("theta_max_rad", "must exceed /closure/theta_min_rad");
-  c.alpha_sl_c = a.get("alpha_sl_c_rad", 0.0, right, true);
-  c.theta_c = a.get("theta_c_rad", 0.0, M_PI, true);
   if (!(c.theta_c > c.theta_max)) a.fail("theta_c_rad", "must exceed /closure/theta_max_rad");
-  c.theta_c_determined = a.get("theta_c_determined", 0.0, 1.0) != 0.0;
-  c.dead_zone_angle = a.get("dead_zone_angle_rad", 0.0, right, true);
-  c.kappa = a.get("kappa", 0.0, 1.0);
-  c.mu_zm = a.get("mu_zm", 0.0, 5.0);
-  c.theta_valid_min = a.get("theta_valid_min_rad", 0.0, right);
-  c.theta_valid_max = a.get("theta_valid_max_rad", 0.0, right);
   if (!(c.theta_valid_max >= c.theta_valid_min)) a.fail("theta_valid_max_rad", "must not be below theta_valid_min_rad");
-  const double huge = 1e6;
-  c.alpha_sl_c_se = a.get("alpha_sl_c_se_rad", 0.0, huge);
-  c.theta_c_se = a.get("theta_c_se_rad", 0.0, huge);
-  c.dead_zone_angle_se = a.get("dead_zone_angle_se_rad", 0.0, huge);
-  c.kappa_se = a.get("kappa_se", 0.0, huge);
-  c.mu_zm_se = a.get("mu_zm_se", 0.0, huge);
+  c.theta_c_determined = a.get("theta_c_determined", 0.0, 1.0) != 0.0;
   return c;
 }
 

@@ -38,6 +38,15 @@ void drop_partial_errors(Columns& c) {
   if (!all) std::fill(c.se.begin(), c.se.end(), 0.0);
 }
 
+/// The rows a one-parameter closure fit can use; InputError when fewer than 2 (1 parameter + its error).
+Columns fit_rows(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& se,
+                 const std::string& what) {
+  Columns c = finite_rows(x, y, se);
+  drop_partial_errors(c);
+  if (c.size() < 2) throw InputError(fmt::format("{}: {} steady point(s) with finite values; need 2", what, c.size()));
+  return c;
+}
+
 double line(double x, const std::vector<double>& p) { return p[0] + p[1] * x; }
 
 std::optional<FitResult> fit_line(const Columns& c, const std::string& what) {
@@ -113,10 +122,7 @@ FreeSurfaceFit fit_free_surface_angle(const std::vector<double>& theta, const st
 
 DeadZoneAngleFit fit_dead_zone_angle(const std::vector<double>& theta, const std::vector<double>& alpha_zm,
                                      const std::vector<double>& alpha_zm_se, double theta_min) {
-  Columns c = finite_rows(theta, alpha_zm, alpha_zm_se);
-  drop_partial_errors(c);
-  if (c.size() < 2)
-    throw InputError(fmt::format("alpha_zm fit (Fig. 6b): {} steady point(s) with a measured alpha_zm; need 2", c.size()));
+  const Columns c = fit_rows(theta, alpha_zm, alpha_zm_se, "alpha_zm fit (Fig. 6b)");
   DeadZoneAngleFit r;
   r.constant = fit_least_squares([](double t, const std::vector<double>& p) { return t - p[0]; }, c.x, c.y, c.se,
                                  {theta_min}, "alpha_zm fit, alpha_zm = theta - dead-zone angle (Fig. 6b)");
@@ -136,10 +142,7 @@ KappaFit fit_kappa(const std::vector<double>& alpha, const std::vector<double>& 
     const double s1 = h1_se[i] / h2[i], s2 = h1[i] * h2_se[i] / (h2[i] * h2[i]);
     se[i] = h2_se[i] > 0.0 ? std::sqrt(s1 * s1 + s2 * s2) : 0.0;  // h2's error is the one that matters
   }
-  Columns c = finite_rows(alpha, y, se);
-  drop_partial_errors(c);
-  if (c.size() < 2)
-    throw InputError(fmt::format("kappa fit (Eq. 22): {} steady point(s) with h1, h2 and alpha; need 2", c.size()));
+  const Columns c = fit_rows(alpha, y, se, "kappa fit (Eq. 22), points with h1, h2 and alpha");
   KappaFit r;
   r.points = c.size();
   r.fit = fit_least_squares([](double a, const std::vector<double>& p) { return p[0] * a; }, c.x, c.y, c.se,
@@ -152,10 +155,7 @@ KappaFit fit_kappa(const std::vector<double>& alpha, const std::vector<double>& 
 
 DeadZoneFrictionFit fit_dead_zone_friction(const std::vector<double>& I, const std::vector<double>& mu_zm,
                                            const std::vector<double>& mu_zm_se, double theta_min) {
-  Columns c = finite_rows(I, mu_zm, mu_zm_se);
-  drop_partial_errors(c);
-  if (c.size() < 2)
-    throw InputError(fmt::format("mu_zm (Fig. 7b): {} steady point(s) with I and mu_zm; need 2", c.size()));
+  const Columns c = fit_rows(I, mu_zm, mu_zm_se, "mu_zm (Fig. 7b), points with I and mu_zm");
   DeadZoneFrictionFit r;
   r.points = c.size();
   const double mean = std::accumulate(c.y.begin(), c.y.end(), 0.0) / c.size();
@@ -200,11 +200,17 @@ InfluenceLengthCheck check_influence_length(const std::vector<double>& theta, co
     Columns c{r.theta, r.L_over_H, r.L_over_H_se};
     drop_partial_errors(c);
     const double lowest = *std::min_element(c.x.begin(), c.x.end());
-    // Start below the smallest slope so that every point has tan(theta - angle) > 0.
-    r.fit = fit_least_squares([](double t, const std::vector<double>& p) { return 1.0 / std::tan(t - p[0]); }, c.x,
-                              c.y, c.se, {std::min(dead_zone_angle, lowest - 0.01)},
-                              "dead-zone angle from L/H = 1/tan(theta - angle) (Fig. 6c)");
-    r.angle_from_L = parameter_estimate(*r.fit, 0);
+    // Start below the smallest slope so that every point has tan(theta - angle) > 0. This is a check,
+    // not a closure constant: when L/H does not follow the law closely enough for the fit to converge,
+    // the angle stays undetermined rather than stopping the calibration.
+    try {
+      r.fit = fit_least_squares([](double t, const std::vector<double>& p) { return 1.0 / std::tan(t - p[0]); }, c.x,
+                                c.y, c.se, {std::min(dead_zone_angle, lowest - 0.01)},
+                                "dead-zone angle from L/H = 1/tan(theta - angle) (Fig. 6c)");
+      r.angle_from_L = parameter_estimate(*r.fit, 0);
+    } catch (const InputError&) {
+      r.fit.reset();
+    }
   }
   return r;
 }

@@ -25,14 +25,7 @@ double required_attribute(const Hdf5Reader& file, const std::string& name, doubl
 
 Rheology read_rheology_file(const std::filesystem::path& path) {
   const Hdf5Reader file(path);
-  const auto schema = file.read_string_attribute("/", "schema");
-  if (!schema || *schema != "wallforce.rheology")
-    throw InputError("file '" + path.string() + "' is not a wallforce rheology file (root attribute schema = '" +
-                     schema.value_or("") + "', expected 'wallforce.rheology')");
-  const auto version = file.read_double_attribute("/", "schema_version");
-  if (!version || *version != 1.0)
-    throw InputError("rheology file '" + path.string() + "': schema_version " +
-                     (version ? std::to_string(*version) : std::string("missing")) + ", this build reads 1");
+  file.require_schema("wallforce.rheology", 1.0, "wallforce rheology file");
   RheologyLaw law;
   law.theta_min = required_attribute(file, "theta_min_deg", 0.0, 89.0) * kDeg;
   law.theta_max = required_attribute(file, "theta_max_deg", 0.0, 89.0) * kDeg;

@@ -58,14 +58,7 @@ class SweepColumns {
 WallSweep read_wall_sweep_file(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw InputError("wall sweep file '" + path.string() + "' does not exist");
   const Hdf5Reader file(path);
-  const auto schema = file.read_string_attribute("/", "schema");
-  if (!schema || *schema != "wallforce.dem_wall_sweep")
-    throw InputError("file '" + path.string() + "' is not a DEM wall sweep (root attribute schema = '" +
-                     schema.value_or("") + "', expected 'wallforce.dem_wall_sweep')");
-  const auto version = file.read_double_attribute("/", "schema_version");
-  if (!version || *version != 1.0)
-    throw InputError("wall sweep file '" + path.string() + "': schema_version " +
-                     (version ? std::to_string(*version) : std::string("missing")) + ", this build reads 1");
+  file.require_schema("wallforce.dem_wall_sweep", 1.0, "DEM wall sweep file");
   WallSweep s;
   s.path = path;
   s.domain = file.exists("/sweep") ? file.read_string_attribute("/sweep", "domain").value_or("") : "";

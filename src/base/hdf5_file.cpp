@@ -1,5 +1,7 @@
 #include "src/base/hdf5_file.hpp"
 
+#include <fmt/format.h>
+
 #include <hdf5.h>
 
 #include "src/base/atomic_file.hpp"
@@ -183,6 +185,18 @@ bool Hdf5Reader::exists(const std::string& path) const {
     if (slash == std::string::npos) return true;
     start = slash + 1;
   }
+}
+
+void Hdf5Reader::require_schema(const std::string& schema, double version, const std::string& kind) const {
+  const auto found = read_string_attribute("/", "schema");
+  if (!found || *found != schema)
+    throw InputError("file '" + path_.string() + "' is not a " + kind + " (root attribute schema = '" +
+                     found.value_or("") + "', expected '" + schema + "')");
+  const auto found_version = read_double_attribute("/", "schema_version");
+  if (!found_version || *found_version != version)
+    throw InputError(kind + " '" + path_.string() + "': schema_version " +
+                     (found_version ? fmt::format("{:g}", *found_version) : std::string("missing")) +
+                     fmt::format(", this build reads {:g}", version));
 }
 
 std::vector<std::size_t> Hdf5Reader::dataset_shape(const std::string& path) const {

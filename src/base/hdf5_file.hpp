@@ -64,6 +64,9 @@ class Hdf5Reader {
   std::optional<std::string> read_string_attribute(const std::string& object_path,
                                                    const std::string& name) const;
   const std::filesystem::path& path() const { return path_; }
+  /// Throws InputError unless the root attributes say `schema` version `version`; `kind` names the
+  /// file in the message ("wallforce closure file").
+  void require_schema(const std::string& schema, double version, const std::string& kind) const;
 
  private:
   long long open_attribute(const std::string& object_path, const std::string& name) const;  // -1 if absent

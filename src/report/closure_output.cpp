@@ -47,16 +47,16 @@ FigureSeries points(const std::string& label, std::vector<double> x, std::vector
   return s;
 }
 
-/// y(I) of a law at the points' own I, sorted by I (the sweep's I follows its slopes).
-FigureSeries at_points_by_I(const std::string& label, const std::vector<double>& I, const std::vector<double>& y,
-                            const std::string& style) {
-  std::vector<std::size_t> order(I.size());
+/// A model evaluated at the points, as a line through them sorted by x (the sweep's I follows its slopes).
+FigureSeries sorted_by_x(const std::string& label, const std::vector<double>& x_values, const std::vector<double>& y,
+                        const std::string& style) {
+  std::vector<std::size_t> order(x_values.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return I[a] < I[b]; });
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x_values[a] < x_values[b]; });
   std::vector<double> x, v;
   for (std::size_t k : order)
-    if (std::isfinite(I[k]) && std::isfinite(y[k])) {
-      x.push_back(I[k]);
+    if (std::isfinite(x_values[k]) && std::isfinite(y[k])) {
+      x.push_back(x_values[k]);
       v.push_back(y[k]);
     }
   return FigureSeries(label, x, v, style);
@@ -128,9 +128,9 @@ std::vector<std::filesystem::path> write_closure_plots(const calib::ClosureCalib
   Figure cfig{folder / (stem + "_influence_length.png"), "Influence length (cf. Fig. 6c)", "inertial number I",
               "L / H", false, false, {}, {}, "inside right top"};
   cfig.series.push_back(points("DEM", L.I, L.L_over_H, L.L_over_H_se));
-  cfig.series.push_back(at_points_by_I(ours_label + ": 1/tan({/Symbol q} - ({/Symbol q} - {/Symbol a}_{zm}))", L.I,
+  cfig.series.push_back(sorted_by_x(ours_label + ": 1/tan({/Symbol q} - ({/Symbol q} - {/Symbol a}_{zm}))", L.I,
                                        L.closure_L_over_H, "linespoints pt 6"));
-  cfig.series.push_back(at_points_by_I("paper: 1/tan({/Symbol q} - {/Symbol q}_{min})", L.I, L.paper_L_over_H,
+  cfig.series.push_back(sorted_by_x("paper: 1/tan({/Symbol q} - {/Symbol q}_{min})", L.I, L.paper_L_over_H,
                                        "linespoints dashtype 2 pt 4"));
   figures.push_back(cfig);
 
@@ -149,9 +149,9 @@ std::vector<std::filesystem::path> write_closure_plots(const calib::ClosureCalib
     dh_paper.push_back(eq22(s.theta[i], paper));
   }
   d.series.push_back(points("DEM", I, dh, dh_se));
-  d.series.push_back(at_points_by_I(fmt::format("{}: Eq. 22, {{/Symbol k}} = {:.3f}", ours_label, ours.kappa), I, dh_ours,
+  d.series.push_back(sorted_by_x(fmt::format("{}: Eq. 22, {{/Symbol k}} = {:.3f}", ours_label, ours.kappa), I, dh_ours,
                                     "linespoints pt 6"));
-  d.series.push_back(at_points_by_I("paper: Eq. 22, {/Symbol k}_e = 0.32", I, dh_paper, "linespoints dashtype 2 pt 4"));
+  d.series.push_back(sorted_by_x("paper: Eq. 22, {/Symbol k}_e = 0.32", I, dh_paper, "linespoints dashtype 2 pt 4"));
   figures.push_back(d);
 
   Figure e{folder / (stem + "_mu_zm.png"), "Basal friction in the dead zone (cf. Fig. 7b)", "inertial number I",
@@ -172,8 +172,8 @@ std::vector<std::filesystem::path> write_closure_plots(const calib::ClosureCalib
   Figure f{folder / (stem + "_wall_force.png"), "Normal force on the wall (cf. Fig. 8a)", "slope {/Symbol q} (deg)",
            "F_n (N/m)", false, false, {}, {}, "inside left top"};
   f.series.push_back(points("DEM", degrees(forces.theta), forces.Fn_dem, forces.Fn_dem_se));
-  f.series.push_back(at_points_by_I("analytic model, our closure", degrees(forces.theta), forces.Fn_closure, "linespoints pt 6"));
-  f.series.push_back(at_points_by_I("analytic model, paper's closure", degrees(forces.theta), forces.Fn_paper,
+  f.series.push_back(sorted_by_x("analytic model, our closure", degrees(forces.theta), forces.Fn_closure, "linespoints pt 6"));
+  f.series.push_back(sorted_by_x("analytic model, paper's closure", degrees(forces.theta), forces.Fn_paper,
                                     "linespoints dashtype 2 pt 4"));
   figures.push_back(f);
 

@@ -151,7 +151,7 @@ TEST(ClosureFile, WrongWallSweepFilesNameTheObjectAtFault) {
     f.commit();
   }
   message = error_of([&] { read_wall_sweep_file(path); });
-  EXPECT_NE(message.find("is not a DEM wall sweep"), std::string::npos) << message;
+  EXPECT_NE(message.find("is not a DEM wall sweep file"), std::string::npos) << message;
   // Without the optional _ci datasets every standard error is 0 (unknown: residual-based fits).
   test::write_synthetic_wall_sweep(path, sweep, false);
   const WallSweep bare = read_wall_sweep_file(path);
