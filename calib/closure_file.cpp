@@ -155,6 +155,9 @@ void write_calibrated_closure_file(const std::filesystem::path& path, const Clos
   write_fit_group(file, "/fits/alpha_zm", c.dead_zone.constant, "dead-zone angle (alpha_zm = theta - angle)", "rad");
   if (c.dead_zone.line) write_fit_group(file, "/fits/alpha_zm_line", *c.dead_zone.line, "c0, c1 (alpha_zm = c0 + c1 theta)", "rad, 1");
   write_fit_group(file, "/fits/kappa", c.kappa.fit, "kappa (1 - h1/h2 = kappa alpha)");
+  if (c.kappa_measured_alpha)
+    write_fit_group(file, "/fits/kappa_measured_alpha", c.kappa_measured_alpha->fit,
+                    "kappa (1 - h1/h2 = kappa alpha, alpha as the DEM measured it)");
   write_fit_group(file, "/fits/mu_zm_mean", c.friction.mean_fit, "mean mu_zm");
   if (c.friction.line) write_fit_group(file, "/fits/mu_zm_line", *c.friction.line, "m0, m1 (mu_zm = m0 + m1 I)");
   if (c.influence.fit) write_fit_group(file, "/fits/dead_zone_angle_from_L", *c.influence.fit, "angle (L/H = 1/tan(theta - angle))", "rad");
@@ -175,6 +178,7 @@ void write_calibrated_closure_file(const std::filesystem::path& path, const Clos
   set_estimate(file, "kappa", c.kappa.kappa);
   file.set_attribute("/checks", "kappa_e", c.kappa.kappa_e);
   file.set_attribute("/checks", "kappa_z_vs_kappa_e", c.kappa.z_vs_kappa_e);
+  if (c.kappa_measured_alpha) set_estimate(file, "kappa_measured_alpha", c.kappa_measured_alpha->kappa);
   set_estimate(file, "mu_zm_mean", c.friction.mean);
   file.set_attribute("/checks", "mu_zm_spread", c.friction.spread);
   file.set_attribute("/checks", "tan_theta_min", c.friction.tan_theta_min);

@@ -241,6 +241,10 @@ ClosureCalibration calibrate_closure(const WallSweep& s, const ClosureFitSetting
   std::vector<double> alpha;  // Eq. (19) of the measured angles: the alpha the model multiplies kappa by
   for (std::size_t k = 0; k < theta.size(); ++k) alpha.push_back(0.5 * (alpha_sl[k] + alpha_zm[k]));
   c.kappa = fit_kappa(alpha, column(s.h1), column(s.h1_se), column(s.h2), column(s.h2_se), settings.restitution);
+  const std::vector<double> measured_alpha = column(s.alpha);
+  if (std::count_if(measured_alpha.begin(), measured_alpha.end(), [](double a) { return std::isfinite(a); }) >= 2)
+    c.kappa_measured_alpha =
+        fit_kappa(measured_alpha, column(s.h1), column(s.h1_se), column(s.h2), column(s.h2_se), settings.restitution);
   c.friction = fit_dead_zone_friction(column(s.I), column(s.mu_zm), column(s.mu_zm_se), settings.theta_min);
   std::vector<double> L_over_H, L_over_H_se;
   for (std::size_t i : c.rows) {

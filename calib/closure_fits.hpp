@@ -99,6 +99,7 @@ struct ClosureCalibration {
   FreeSurfaceFit free_surface;
   DeadZoneAngleFit dead_zone;
   KappaFit kappa;
+  std::optional<KappaFit> kappa_measured_alpha;  // the same with the DEM's own alpha (alpha_deg), a cross-check
   DeadZoneFrictionFit friction;
   InfluenceLengthCheck influence;
   DeadZoneClosure closure;  // what the closure file carries

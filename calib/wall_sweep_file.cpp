@@ -1,5 +1,6 @@
 #include "calib/wall_sweep_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "src/base/error.hpp"
@@ -61,7 +62,18 @@ WallSweep read_wall_sweep_file(const std::filesystem::path& path) {
   file.require_schema("wallforce.dem_wall_sweep", 1.0, "DEM wall sweep file");
   WallSweep s;
   s.path = path;
-  s.domain = file.exists("/sweep") ? file.read_string_attribute("/sweep", "domain").value_or("") : "";
+  // The flow domain: an attribute of /sweep, or a string dataset with one entry per slope (its
+  // distinct values, in order of appearance).
+  if (file.exists("/sweep/domain")) {
+    std::vector<std::string> seen;
+    for (const std::string& d : file.read_strings("/sweep/domain"))
+      if (std::find(seen.begin(), seen.end(), d) == seen.end()) {
+        s.domain += (seen.empty() ? "" : ", ") + d;
+        seen.push_back(d);
+      }
+  } else if (file.exists("/sweep")) {
+    s.domain = file.read_string_attribute("/sweep", "domain").value_or("");
+  }
   s.git_commit = file.read_string_attribute("/", "git_commit").value_or("");
   s.created_utc = file.read_string_attribute("/", "created_utc").value_or("");
   SweepColumns c(file);

@@ -14,7 +14,7 @@ namespace wallforce::calib {
 /// One sweep as plain columns (same length; a value the DEM could not measure is NaN).
 struct WallSweep {
   std::filesystem::path path;
-  std::string domain;        // /sweep attribute `domain` when present
+  std::string domain;        // /sweep attribute `domain`, or the distinct values of the string dataset /sweep/domain
   std::string git_commit;    // provenance of the file (root attributes), when present
   std::string created_utc;
   std::vector<double> theta;                  // rad

@@ -205,8 +205,11 @@ std::string closure_summary_table(const calib::ClosureCalibration& c, const Clos
                      f.dense_points, pm(f.dense_zero, kDeg, 2), pm(f.dense_at_theta_max, kDeg, 2));
   out += fmt::format("    dilute line ({} pts): alpha_sl(theta_max) = {} deg, reaches 90 deg at {} deg\n", f.dilute_points,
                      pm(f.dilute_at_theta_max, kDeg, 2), pm(f.dilute_theta_c, kDeg, 1));
-  out += fmt::format("    theta - alpha_zm - theta_min = {:.2f} standard errors; slope of alpha_zm(theta) = {} (law: 1)\n",
+  out += fmt::format("    (theta - alpha_zm) - theta_min = {:.2f} standard errors; slope of alpha_zm(theta) = {} (law: 1)\n",
                      c.dead_zone.z_vs_theta_min, pm(c.dead_zone.line_slope, 1.0, 3));
+  if (c.kappa_measured_alpha)
+    out += fmt::format("    kappa with the DEM's measured alpha in place of Eq. 19: {}\n",
+                       pm(c.kappa_measured_alpha->kappa, 1.0, 4));
   out += fmt::format("    kappa - kappa_e = {:.2f} standard errors; mu_zm - tan(theta_min) = {:.2f} standard errors; "
                      "mu_zm spread {:.4f}{}\n",
                      c.kappa.z_vs_kappa_e, c.friction.z_vs_tan_theta_min, c.friction.spread,
@@ -254,6 +257,7 @@ std::string closure_summary_json(const calib::ClosureCalibration& c, const Closu
                  {"alpha_zm_line_slope", estimate_json(c.dead_zone.line_slope)},
                  {"kappa_e", c.kappa.kappa_e},
                  {"kappa_z_vs_kappa_e", c.kappa.z_vs_kappa_e},
+                 {"kappa_measured_alpha", c.kappa_measured_alpha ? estimate_json(c.kappa_measured_alpha->kappa) : nullptr},
                  {"mu_zm_spread", c.friction.spread},
                  {"mu_zm_z_vs_tan_theta_min", c.friction.z_vs_tan_theta_min},
                  {"mu_zm_line_slope", c.friction.line ? estimate_json(calib::parameter_estimate(*c.friction.line, 1)) : nullptr},

@@ -80,6 +80,7 @@ TEST(ClosureFile, CalibratedClosureReadsBackWithItsFits) {
   EXPECT_EQ(file.read_dataset("/fits/alpha_sl/covariance").size(), 4u);
   EXPECT_EQ(file.read_dataset("/points/theta_deg").size(), sweep.size() - 1);
   EXPECT_EQ(file.read_strings("/rejected/reason").size(), 1u);
+  EXPECT_TRUE(file.exists("/fits/kappa_measured_alpha/covariance"));
   EXPECT_EQ(file.read_string_attribute("/input", "wall_sweep_file").value(), sweep_path.string());
   EXPECT_TRUE(file.read_string_attribute("/", "git_commit").has_value());
   std::filesystem::remove(path);

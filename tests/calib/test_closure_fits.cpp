@@ -100,6 +100,8 @@ TEST(ClosureFits, ExactDataGiveTheConstantsAndThePaperLawChecks) {
   EXPECT_LT(c.influence.rms_relative_closure, 1e-12);
   EXPECT_GT(c.influence.rms_relative_paper, 0.05);  // theta_min = 14 deg is not this material's angle
   EXPECT_NEAR(c.kappa.kappa_e, 1.0 / M_PI, 1e-15);
+  ASSERT_TRUE(c.kappa_measured_alpha.has_value());  // the sweep's alpha_deg column
+  EXPECT_NEAR(c.kappa_measured_alpha->kappa.value, truth.kappa, 1e-10);
   EXPECT_NEAR(c.closure.theta_valid_min, 16 * kDegree, 1e-12);
   EXPECT_NEAR(c.closure.theta_valid_max, 32 * kDegree, 1e-12);
 }

@@ -101,7 +101,6 @@ inline void write_synthetic_wall_sweep(const std::filesystem::path& path, const 
   file.set_attribute("/", "schema_version", 1.0);
   file.set_attribute("/", "git_commit", "synthetic");
   file.set_attribute("/", "created_utc", "2026-01-01T00:00:00Z");
-  file.set_attribute("/sweep", "domain", "synthetic");
   const auto put = [&](const std::string& name, std::vector<double> v, const std::string& unit, double scale = 1.0) {
     if (name == skip) return;
     for (double& x : v) x /= scale;
@@ -141,6 +140,7 @@ inline void write_synthetic_wall_sweep(const std::filesystem::path& path, const 
   put("averaging_time_s", s.averaging_time_s, "s");
   put("grains", s.grains, "1");
   put("wall_seconds", s.wall_seconds, "s");
+  file.write_strings("/sweep/domain", std::vector<std::string>(s.size(), "synthetic"));  // as the DEM sweep writes it
   file.commit();
 }
 
