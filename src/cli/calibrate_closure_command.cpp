@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "calib/closure_file.hpp"
 #include "calib/rheology_file.hpp"
@@ -51,7 +52,7 @@ int run_calibrate_closure(const ClosureCalibrationInput& in, bool json) {
     if (in.wall_sweep) throw InputError("--paper writes the paper's closure; give no wall sweep file with it");
     calib::write_closure_file(out, calib::paper_dead_zone_closure(),
                               make_provenance(in.command_line, "[calibrate_closure]\npaper = true\n"));
-    std::cout << (json ? fmt::format("{{\n  \"closure_file\": \"{}\",\n  \"source\": \"paper\"\n}}\n", out.string())
+    std::cout << (json ? nlohmann::ordered_json{{"closure_file", out.string()}, {"source", "paper"}}.dump(2) + "\n"
                        : "the paper's closure (Sec. IV A)\n  " + out.string() + "\n");
     return 0;
   }

@@ -219,10 +219,11 @@ std::string closure_summary_table(const calib::ClosureCalibration& c, const Clos
   out += fmt::format("    L/H: rms relative deviation {:.3f} (our angle), {:.3f} (theta_min); angle fitting L/H best {} deg\n",
                      c.influence.rms_relative_closure, c.influence.rms_relative_paper,
                      pm(c.influence.angle_from_L, kDeg, 2));
-  out += fmt::format("  analytic Fn on the DEM's incoming flows ({} slopes): rms relative deviation from the DEM {:.3f} "
-                     "(paper's closure), {:.3f} (ours); ours changes Fn by {:+.3f} on average, at most {:.3f}\n",
-                     forces.compared, forces.rms_relative_paper, forces.rms_relative_closure,
-                     forces.mean_relative_change, forces.max_abs_relative_change);
+  out += fmt::format("  analytic Fn on the DEM's incoming flows ({} slopes): rms relative deviation from the DEM's Fn "
+                     "{:.1f} % with the paper's closure, {:.1f} % with ours; ours changes Fn by {:+.1f} % on average "
+                     "(largest |change| {:.1f} %)\n",
+                     forces.compared, 100 * forces.rms_relative_paper, 100 * forces.rms_relative_closure,
+                     100 * forces.mean_relative_change, 100 * forces.max_abs_relative_change);
   return out;
 }
 
