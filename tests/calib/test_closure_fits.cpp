@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "calib/closure_fits.hpp"
 #include "src/base/error.hpp"
@@ -29,6 +30,7 @@ struct Rates {
 void expect_coverage(const Rates& r, const char* what, double rate_one = 0.6827, double rate_two = 0.9545) {
   const auto band = [&](double rate) { return 3.0 * std::sqrt(rate * (1.0 - rate) / r.trials); };
   const double one = static_cast<double>(r.one) / r.trials, two = static_cast<double>(r.two) / r.trials;
+  std::cout << "  coverage of " << what << ": " << one << " within 1 se, " << two << " within 2 se\n";
   EXPECT_GT(one, rate_one - band(rate_one)) << what;
   EXPECT_LT(one, rate_one + band(rate_one) + 0.08) << what;
   EXPECT_GT(two, rate_two - band(rate_two)) << what;
