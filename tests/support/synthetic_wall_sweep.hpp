@@ -108,7 +108,7 @@ inline void write_synthetic_wall_sweep(const std::filesystem::path& path, const 
   };
   const auto ci = [&](const std::string& name, std::vector<double> se, const std::string& unit, double scale = 1.0) {
     if (!with_errors) return;
-    for (double& x : se) x *= 1.959963984540054;
+    for (double& x : se) x /= calib::standard_error_from_ci95(1.0);  // back to the 95 % half-width
     put(name + "_ci", se, unit, scale);
   };
   std::vector<double> steady;
