@@ -29,6 +29,16 @@ HstopCalibration calibrate_hstop(const std::vector<HstopPointInput>& slopes, con
   if (theta.size() >= 4) {
     try {
       h.free_fit = fit_hstop(theta, value, se);
+      // Determined only when the angles bracket the measured slopes inside (0, 90 deg) and every parameter is
+      // known better than its own size: four slopes near the middle of the range do not pin down a 3-parameter
+      // law that diverges at both ends.
+      const std::vector<double>& q = h.free_fit->parameters;
+      const double lowest = *std::min_element(theta.begin(), theta.end());
+      const double highest = *std::max_element(theta.begin(), theta.end());
+      bool determined = q[0] > 0.0 && q[0] < lowest && q[1] > highest && q[1] < M_PI / 2 && q[2] > 0.0;
+      for (std::size_t k = 0; k < 3; ++k)
+        determined = determined && std::isfinite(h.free_fit->standard_error(k)) && h.free_fit->standard_error(k) < std::abs(q[k]);
+      if (!determined) h.free_fit.reset();
     } catch (const InputError&) {
       h.free_fit.reset();
     }

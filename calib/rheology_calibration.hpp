@@ -39,7 +39,7 @@ struct HstopPointInput {
 /// law's theta_min and theta_max held (the B a continuum model uses with that law).
 struct HstopCalibration {
   std::vector<HstopPointInput> slopes;   // every slope measured
-  std::optional<FitResult> free_fit;     // >= 4 bracketed slopes
+  std::optional<FitResult> free_fit;     // >= 4 bracketed slopes that determine it (angles around them, SE < value)
   double B = 0.0, B_se = 0.0;            // with the law's angles; 0 when no slope is usable
   std::size_t B_points = 0;              // bracketed slopes inside (theta_min, theta_max) of the law
 };
