@@ -1,6 +1,8 @@
 add_library(wallforce_shallow
   solver.cpp
   steady_profile_cvode.cpp
+  steady_profile_jump.cpp
+  hydraulic_jump.cpp
   wall_force.cpp
   imex_arkode.cpp
   scene.cpp

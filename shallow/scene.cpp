@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "shallow/steady_profile_cvode.hpp"
+#include "shallow/steady_profile_jump.hpp"
 
 namespace wallforce::shallow {
 
@@ -101,10 +102,13 @@ SteadyPrediction scene_steady_profile(const SceneConfig& sc) {
   const ObstacleConfig& o = *sc.obstacle;
   const double L = *dead_zone_length(o.height, c.model.theta, o.theta_min);
   const double x_toe = o.x_wall - L;
-  SteadyProfileConfig pc;
+  ControlledProfileConfig pc;
   pc.model = c.model;
   pc.friction = c.friction;
   pc.q = sc.upstream.q;
+  pc.h_inflow = sc.upstream.h;
+  pc.x_inflow = c.grid.x_left;
+  pc.x_brink = o.x_wall;
   if (x_toe > c.grid.x_left) {
     pc.bed_x = {c.grid.x_left, x_toe, o.x_wall};
     pc.bed_b = {0.0, 0.0, o.height};
@@ -115,33 +119,15 @@ SteadyPrediction scene_steady_profile(const SceneConfig& sc) {
   SteadyPrediction out;
   out.q = pc.q;
   for (std::size_t i = 0; i < c.grid.n; ++i) out.x.push_back(c.grid.x_center(i));
-  const double h_in = sc.upstream.h, u_in = pc.q / h_in;
-  const BetaEffective b = beta_effective(h_in, c.model.beta, c.model.h_beta);
-  out.supercritical_inflow = (b.value - b.h_derivative) * u_in * u_in > c.model.k * c.model.g_cos() * h_in;
-  SteadyProfile p;
-  if (out.supercritical_inflow) {
-    pc.h_start = h_in;
-    pc.x_start = c.grid.x_left;
-    pc.x_end = o.x_wall;
-    pc.x_out = out.x;
-    p = steady_profile_cvode(pc);
-    out.choked = p.status == SteadyProfileStatus::critical_point;
-    out.h = p.h;
-  }
-  if (!out.supercritical_inflow || out.choked) {
-    pc.h_start = critical_depth(pc.q, c.model) * (1.0 + 2e-3);
-    pc.x_start = o.x_wall;
-    pc.x_end = c.grid.x_left;
-    pc.x_out.assign(out.x.rbegin(), out.x.rend());
-    const SteadyProfile up = steady_profile_cvode(pc);
-    out.h.assign(up.h.rbegin(), up.h.rend());
-    p.rhs_evaluations += up.rhs_evaluations;
-    if (up.status != SteadyProfileStatus::complete) throw std::runtime_error("steady profile: upstream integration failed");
-  }
-  if (out.h.size() != out.x.size()) throw std::runtime_error("steady profile: integration stopped early");
-  out.rhs_evaluations = p.rhs_evaluations;
+  pc.x_out = out.x;
+  out.supercritical_inflow = steady_profile_terms(pc.h_inflow, pc.q, 0.0, c.model, c.friction).denominator < 0.0;
+  out.profile = steady_profile_controlled(pc);
+  out.h = out.profile.h;
+  out.rhs_evaluations = out.profile.rhs_evaluations;
   WallForceParams wp = sc.wall;
   if (wp.x_section1 < 0.0) wp.x_section1 = std::max(c.grid.x_left, x_toe);
+  // S2 at the wall top: the critical depth of a controlled profile, the branch's own depth otherwise
+  if (out.profile.regime != ProfileRegime::supercritical) wp.h_section2 = critical_depth(pc.q, c.model);
   out.force = wall_force_balance(c, out.h, std::vector<double>(c.grid.n, pc.q), o, wp);
   return out;
 }

@@ -10,6 +10,7 @@
 
 #include "shallow/obstacle.hpp"
 #include "shallow/solver.hpp"
+#include "shallow/steady_profile_jump.hpp"
 #include "shallow/wall_force.hpp"
 
 namespace wallforce::shallow {
@@ -54,17 +55,17 @@ struct SceneResult {
 /// Runs the scene; `progress(fraction_done, cell_stage_updates_per_second)` is called about every 1 %.
 SceneResult scene_run(const SceneConfig& scene, const ProgressCallback& progress = {});
 
-/// Fastest prediction path: the steady profile of a steady inflow over the dead-zone closure (a),
-/// integrated with CVODE (steady_profile_cvode.hpp) in the direction of the characteristics —
-/// downstream from the inflow if it is supercritical, upstream from the critical depth at the brink if
-/// it is subcritical or if the supercritical profile chokes (a jump would form; the jump itself is not
-/// placed, so such a prediction is flagged) — and the wall force of the same control-volume balance.
+/// Fastest prediction path: the steady profile of a steady inflow over the dead-zone closure (a)
+/// (steady_profile_jump.hpp): the supercritical branch from the inflow if it reaches the wall top;
+/// else the branch controlled by critical flow at the wall top, joined to the supercritical one by a
+/// standing jump placed where the two are conjugate (mass and momentum conserved); then the wall force
+/// of the same control-volume balance.
 struct SteadyPrediction {
   std::vector<double> x;  // m, cell centres of the scene's grid
   std::vector<double> h;  // m, steady depth there
   double q = 0.0;         // m^2/s
   bool supercritical_inflow = false;
-  bool choked = false;    // supercritical inflow that reaches the critical point over the dead zone
+  ControlledProfile profile;  // regime, jump position and depths, control section
   WallForce force;
   long rhs_evaluations = 0;
 };

@@ -78,13 +78,19 @@ void check(int flag, const char* what) {
 
 }  // namespace
 
-double steady_profile_slope(double h, double q, double bed_slope, const ModelParams& m, const FrictionModel& f) {
+SteadyProfileTerms steady_profile_terms(double h, double q, double bed_slope, const ModelParams& m,
+                                        const FrictionModel& f) {
   const double gc = m.g_cos();
   const double u = q / h;
   const double I = calib::inertial_number(std::abs(u), h, f.grain_diameter, gc, f.inertial);
   const double mu = friction_mu(I, f) * (u > 0.0 ? 1.0 : (u < 0.0 ? -1.0 : 0.0));
   const BetaEffective b = beta_effective(h, m.beta, m.h_beta);
-  return (std::tan(m.theta) - mu - m.k * bed_slope) / (m.k - (b.value - b.h_derivative) * u * u / (gc * h));
+  return {std::tan(m.theta) - mu - m.k * bed_slope, m.k - (b.value - b.h_derivative) * u * u / (gc * h)};
+}
+
+double steady_profile_slope(double h, double q, double bed_slope, const ModelParams& m, const FrictionModel& f) {
+  const SteadyProfileTerms t = steady_profile_terms(h, q, bed_slope, m, f);
+  return t.numerator / t.denominator;
 }
 
 double critical_depth(double q, const ModelParams& m) {

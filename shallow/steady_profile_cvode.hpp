@@ -53,7 +53,16 @@ SteadyProfile steady_profile_cvode(const SteadyProfileConfig& config);
 /// free overfall (the wall top) is controlled there: integrate upstream from just above it.
 double critical_depth(double q, const ModelParams& model);
 
-/// Slope dh/dx of the backwater equation (for tests and for the critical-point diagnosis).
+/// Numerator tan(theta) - mu*(I) - k db/dx and denominator k - (b - h b') q^2 / (g' h^3) of dh/dx: the
+/// critical point is where the denominator vanishes; it is regular only where the numerator does too.
+struct SteadyProfileTerms {
+  double numerator = 0.0;
+  double denominator = 0.0;
+};
+SteadyProfileTerms steady_profile_terms(double h, double q, double bed_slope, const ModelParams& model,
+                                        const FrictionModel& friction);
+
+/// Slope dh/dx = numerator / denominator of the backwater equation.
 double steady_profile_slope(double h, double q, double bed_slope, const ModelParams& model,
                             const FrictionModel& friction);
 

@@ -46,7 +46,9 @@ WallForce wall_force_balance(const SolverConfig& c, const std::vector<double>& h
   std::size_t i2 = g.n - 1;
   if (o.kind == ObstacleKind::overflowable_step)
     while (i2 > 0 && g.x_center(i2) > o.x_wall + o.step_width) --i2;
-  F.h2 = h[i2];
+  // The depth at the brink leaves the critical depth like a square root (steady_profile_jump.hpp), so
+  // the last cell centre, dx/2 upstream, is an O(sqrt(dx)) estimate of it; a caller that knows it says so.
+  F.h2 = p.h_section2 > 0.0 ? p.h_section2 : h[i2];
   const double q2 = q[i2];
   F.u2 = F.h2 > m.h_dry ? q2 / F.h2 : 0.0;
   F.alpha = 0.0;

@@ -27,6 +27,8 @@ struct WallForceParams {
   double x_section1 = 0.0;                    // m, position of S1 (upstream end of the control volume)
   double rho1 = 0.0;                          // kg/m^3; > 0: the incoming density given by the scene,
                                               // else phi(I1) rho_p from Eq. (6)
+  double h_section2 = 0.0;                    // m; > 0: the depth at S2 itself (the steady path's
+                                              // control depth at the wall top), else the last cell's
 };
 
 struct WallForce {

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "calib/rheology_law.hpp"
+#include "shallow/hydraulic_jump.hpp"
 #include "shallow/scene.hpp"
 
 using namespace wallforce::shallow;
@@ -81,14 +82,16 @@ TEST(Scene, SteadyPredictionPicksTheIntegrationDirectionAndMatchesTheFvForce) {
     sc.obstacle->x_wall = L + length_extra;
     const SteadyPrediction p = scene_steady_profile(sc);
     EXPECT_EQ(p.supercritical_inflow, supercritical);
-    EXPECT_FALSE(p.choked);
+    EXPECT_EQ(p.profile.regime, supercritical ? ProfileRegime::supercritical : ProfileRegime::subcritical);
     EXPECT_NEAR(p.force.total, fv_force, 0.01 * fv_force) << theta_deg;
     EXPECT_GT(p.rhs_evaluations, 10);
   }
 }
 
-TEST(Scene, SteadyPredictionFlagsAChokedSupercriticalInflow) {
-  // HardCases.TranscriticalFlowOverTheDeadZone: 16 deg, h = 5 cm, supercritical but choked by the dead zone.
+TEST(Scene, SteadyPredictionPlacesTheJumpOfAChokedSupercriticalInflow) {
+  // HardCases.TranscriticalFlowOverTheDeadZone: 16 deg, h = 5 cm, supercritical but choked by the dead
+  // zone: the steady path joins it to the brink-controlled branch by a jump (or, if the subcritical
+  // branch out-pushes the inflow, puts the jump at the inflow).
   SceneConfig sc;
   sc.model.theta = 16 * M_PI / 180;
   const double I = *calib::uniform_flow_inertial_number(sc.model.theta, sc.friction.law);
@@ -99,7 +102,13 @@ TEST(Scene, SteadyPredictionFlagsAChokedSupercriticalInflow) {
   sc.obstacle->x_wall = 1.0;
   const SteadyPrediction p = scene_steady_profile(sc);
   EXPECT_TRUE(p.supercritical_inflow);
-  EXPECT_TRUE(p.choked);
+  ASSERT_TRUE(p.profile.regime == ProfileRegime::jump || p.profile.regime == ProfileRegime::jump_at_inflow);
+  if (p.profile.regime == ProfileRegime::jump) {
+    EXPECT_GT(p.profile.h_jump_downstream, p.profile.h_jump_upstream);
+    EXPECT_NEAR(jump_momentum_function(p.profile.h_jump_upstream, p.q, sc.model),
+                jump_momentum_function(p.profile.h_jump_downstream, p.q, sc.model),
+                1e-8 * jump_momentum_function(p.profile.h_jump_upstream, p.q, sc.model));
+  }
   EXPECT_TRUE(std::isfinite(p.force.total));
   EXPECT_EQ(p.h.size(), 200u);
 }
