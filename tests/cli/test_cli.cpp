@@ -149,9 +149,10 @@ TEST(Cli, CompareMatchesEachModelsOwnOutputExactly) {
   const auto bad = run_tool("compare examples/paper_default.toml --models analytic,lammps");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("unknown model 'lammps'; known: analytic, shallow, steady"), std::string::npos) << bad.err;
-  // The steady path needs the supercritical inflow or a brink control it can integrate from: at
-  // 20 deg it has none, which the comparison reports while the other models answer.
-  const auto with_steady = run_tool("compare " + scene + " --models analytic,steady --json");
+  // The steady path needs the dead-zone closure: with the reflective wall it has no answer, which the
+  // comparison reports while the other models answer.
+  const auto with_steady =
+      run_tool("compare " + scene + " --set 'shallow.obstacle=\"reflective_wall\"' --models analytic,steady --json");
   ASSERT_EQ(with_steady.exit_code, 0) << with_steady.err;
   const nlohmann::json w = nlohmann::json::parse(with_steady.out);
   EXPECT_TRUE(w["models"][1].contains("no_answer"));
@@ -224,15 +225,20 @@ TEST(Cli, CalibrateRunsATinySweepEndToEndAndReusesFinishedRuns) {
 }
 
 TEST(Cli, SteadyPathAgreesWithTheFiniteVolumeSteadyState) {
-  // Faster than the FV run by orders of magnitude, and the same steady state: at 24 deg both integrate
-  // Eq. 4 over the dead-zone bed; 1 % is the FV solver's discretisation error at 400 cells
-  // (docs/shallow.md, dead-zone test).
-  const auto run = run_tool("compare examples/paper_default.toml --set slope.theta_deg=24 --models steady,shallow "
-                            "--reference shallow --json");
-  ASSERT_EQ(run.exit_code, 0) << run.err;
-  const nlohmann::json j = nlohmann::json::parse(run.out);
-  EXPECT_LT(std::abs(j["models"][0]["relative_difference"].get<double>()), 0.01);
-  EXPECT_LT(j["models"][0]["wall_seconds"].get<double>(), j["models"][1]["wall_seconds"].get<double>());
+  // Faster than the FV run by orders of magnitude, and the same steady state. At 24 deg both integrate
+  // Eq. 4 over the dead-zone bed (supercritical throughout); 1 % is the FV solver's discretisation error
+  // at 400 cells (docs/shallow.md, dead-zone test). At the default 20 deg the dead zone chokes the
+  // inflow: the steady path places a standing jump (shallow/steady_profile_jump.hpp) and the FV forms
+  // one; measured differences 1.4, 0.9, 0.6 % at 200, 400, 800 cells (the FV depth at the wall top
+  // converges like sqrt(dx) to the critical depth), hence 1.5 % at the default 400.
+  for (const auto& [args, tolerance] : {std::pair{std::string("--set slope.theta_deg=24"), 0.01}, std::pair{std::string(""), 0.015}}) {
+    const auto run = run_tool("compare examples/paper_default.toml " + args + " --models steady,shallow --reference shallow --json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const nlohmann::json j = nlohmann::json::parse(run.out);
+    ASSERT_TRUE(j["models"][0].contains("relative_difference")) << run.out;
+    EXPECT_LT(std::abs(j["models"][0]["relative_difference"].get<double>()), tolerance) << args;
+    EXPECT_LT(j["models"][0]["wall_seconds"].get<double>(), j["models"][1]["wall_seconds"].get<double>());
+  }
 }
 
 TEST(Cli, DemHstopBracketsTheStoppingDepth) {
