@@ -6,6 +6,7 @@ add_library(wallforce_shallow
   wall_force.cpp
   imex_arkode.cpp
   scene.cpp
+  verification.cpp
 )
 target_include_directories(wallforce_shallow PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wallforce_shallow

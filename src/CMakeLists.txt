@@ -20,7 +20,7 @@ target_link_libraries(wallforce_base PUBLIC fmt::fmt PRIVATE toml11::toml11 GSL:
 # The src stage: control-volume model, scenes, sweeps and reports.
 add_library(wallforce_src
   control_volume/wall_force_closure.cpp control_volume/wall_force_model.cpp
-  scene/scene_keys.cpp scene/wall_scene.cpp scene/shallow_scene.cpp scene/dem_scene.cpp sweep/slope_sweep.cpp runners/shallow_runner.cpp
+  scene/scene_keys.cpp scene/wall_scene.cpp scene/shallow_scene.cpp scene/dem_scene.cpp scene/verification_scene.cpp sweep/slope_sweep.cpp runners/shallow_runner.cpp
   report/prediction_fields.cpp report/prediction_report.cpp report/gnuplot_figure.cpp report/sweep_output.cpp
   report/shallow_output.cpp compare/model_answer.cpp compare/model_comparison.cpp
   report/chute_output.cpp checkpoint/chute_checkpoint_file.cpp runners/chute_runner.cpp
@@ -30,5 +30,5 @@ target_link_libraries(wallforce_src PUBLIC wallforce_base wallforce_calib wallfo
 
 add_executable(wallforce cli/main.cpp cli/progress_line.cpp cli/predict_command.cpp cli/sweep_command.cpp
   cli/shallow_command.cpp cli/compare_command.cpp cli/dem_command.cpp cli/hstop_command.cpp cli/calibrate_command.cpp
-  cli/keys_command.cpp)
+  cli/keys_command.cpp cli/verify_command.cpp)
 target_link_libraries(wallforce PRIVATE wallforce_src CLI11::CLI11 nlohmann_json::nlohmann_json)

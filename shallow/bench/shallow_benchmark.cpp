@@ -1,5 +1,6 @@
 // Throughput and work-precision figures of the shallow solver; prints markdown tables (docs/shallow.md).
-//   shallow_benchmark [--quick | --throughput]   (--throughput: the throughput table only, best of 5)
+//   shallow_benchmark [--quick] [--png FILE] | --throughput   (--throughput: the throughput table only,
+//   best of 5; --png: also the work-precision plot, log-log, through gnuplot: docs/shallow_work_precision.png)
 // Throughput: cell-stage updates per second on one core (periodic granular flow, 20000 cells).
 // Work-precision: L1 depth error against CPU time over a refinement ladder, per scheme variant, on
 //   A  the Mangeney et al. (2000) inclined Coulomb dam break (exact solution; kinks and a dry front),
@@ -10,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <ctime>
@@ -21,6 +23,7 @@
 #include "shallow/reference_solutions.hpp"
 #include "shallow/solver.hpp"
 #include "shallow/steady_profile_cvode.hpp"
+#include "shallow/verification.hpp"
 #include "shallow/wall_force.hpp"
 
 using namespace wallforce::shallow;
@@ -180,19 +183,94 @@ std::vector<double> smooth(const Variant& v, std::size_t n, double* cpu) {
   return s.depth();
 }
 
-void table(const char* title, const std::vector<Variant>& variants, const std::vector<std::size_t>& ladder,
-           const std::function<Point(const Variant&, std::size_t)>& run) {
+/// One panel of the work-precision PNG: a curve (error against CPU s over the ladder) per variant.
+struct Panel {
+  std::string title, y_label;
+  std::vector<std::pair<std::string, std::vector<Point>>> curves;
+};
+
+Panel table(const char* title, const std::vector<Variant>& variants, const std::vector<std::size_t>& ladder,
+            const std::function<Point(const Variant&, std::size_t)>& run) {
+  Panel panel{title, "L1 error", {}};
   std::printf("\n### %s\n\n| variant | n | L1 error | CPU s | order |\n|---|---|---|---|---|\n", title);
   for (const Variant& v : variants) {
     double prev = 0;
+    panel.curves.push_back({v.label(), {}});
     for (std::size_t n : ladder) {
       const Point p = run(v, n);
+      panel.curves.back().second.push_back(p);
       char order[32] = "";
       if (prev > 0) std::snprintf(order, sizeof order, "%.2f", std::log2(prev / p.error));
       std::printf("| %s | %zu | %.3e | %.4f | %s |\n", v.label().c_str(), n, p.error, p.cpu, order);
       prev = p.error;
     }
   }
+  return panel;
+}
+
+/// C: every verification case (shallow/verification.hpp, the examples/verify_*.toml scenes) with the
+/// default scheme, over a ladder of its own.
+Panel verification_cases(bool quick) {
+  Panel panel{"C: verification cases, HLL / minmod / SSP-RK2 / Strang (examples/verify_*.toml)",
+              "error (each case's own measure)", {}};
+  struct Case {
+    const char* label;
+    VerificationCase kind;
+    double theta_deg, delta_deg, k;
+    std::size_t coarsest;
+  };
+  const std::vector<Case> cases = {{"Ritter dam break", VerificationCase::ritter, 0, 0, 0.8, 100},
+                                   {"Mangeney dam break", VerificationCase::mangeney, 30, 20, 1, 100},
+                                   {"Savage-Hutter cap", VerificationCase::parabolic_cap, 35, 25, 1, 125},
+                                   {"relaxation vs CVODE", VerificationCase::uniform_relaxation, 20, 0, 1, 50},
+                                   {"bore reflection", VerificationCase::bore_reflection, 0, 0, 1, 100}};
+  std::printf("\n### %s\n\n| case | n | error | CPU s | order |\n|---|---|---|---|---|\n", panel.title.c_str());
+  for (const Case& c : cases) {
+    VerificationConfig v;
+    v.kind = c.kind;
+    v.theta = c.theta_deg * deg;
+    v.delta = c.delta_deg * deg;
+    v.k = c.k;
+    v.cells.clear();
+    for (int l = 0; l < (quick ? 3 : 5); ++l) v.cells.push_back(c.coarsest << l);
+    const VerificationResult r = verification_run(v);
+    panel.curves.push_back({c.label, {}});
+    double prev = 0;
+    for (const VerificationLevel& l : r.levels) {
+      panel.curves.back().second.push_back({l.cells, l.error, l.cpu_seconds});
+      char order[32] = "";
+      if (prev > 0) std::snprintf(order, sizeof order, "%.2f", std::log2(prev / l.error));
+      std::printf("| %s | %zu | %.3e | %.4f | %s |\n", c.label, l.cells, l.error, l.cpu_seconds, order);
+      prev = l.error;
+    }
+  }
+  return panel;
+}
+
+/// The panels as one log-log PNG through gnuplot (pngcairo), data inline in the script.
+void work_precision_png(const std::vector<Panel>& panels, const std::string& png) {
+  const std::string script_path = png + ".gp";
+  std::FILE* f = std::fopen(script_path.c_str(), "w");
+  if (!f) { std::fprintf(stderr, "cannot write %s\n", script_path.c_str()); return; }
+  std::fprintf(f, "set terminal pngcairo size 1500,1500 font ',10'\nset output '%s'\n", png.c_str());
+  std::fprintf(f, "set multiplot layout 2,2 title 'shallow solver: error against CPU time over refinement ladders (shallow\\_benchmark --png)'\n");
+  std::fprintf(f, "set logscale xy\nset format x '10^{%%L}'\nset format y '10^{%%L}'\nset grid\nset key bottom left font ',8'\n");
+  for (const Panel& p : panels) {
+    std::fprintf(f, "set title '%s' noenhanced\nset xlabel 'CPU s (one core)'\nset ylabel '%s'\nplot \\\n", p.title.c_str(),
+                 p.y_label.c_str());
+    for (std::size_t k = 0; k < p.curves.size(); ++k)
+      std::fprintf(f, "  '-' using 1:2 with linespoints lw 1.5 pt %zu title '%s' noenhanced%s\n", k % 12 + 1,
+                   p.curves[k].first.c_str(), k + 1 < p.curves.size() ? ", \\" : "");
+    for (const auto& [label, points] : p.curves) {
+      for (const Point& q : points) std::fprintf(f, "%.6e %.6e\n", std::max(q.cpu, 1e-5), q.error);
+      std::fprintf(f, "e\n");
+    }
+  }
+  std::fprintf(f, "unset multiplot\n");
+  std::fclose(f);
+  const std::string command = "gnuplot '" + script_path + "'";
+  if (std::system(command.c_str()) != 0) std::fprintf(stderr, "gnuplot failed on %s\n", script_path.c_str());
+  else std::remove(script_path.c_str());
 }
 
 // ---- steady path -------------------------------------------------------------------------------------
@@ -243,7 +321,12 @@ void steady_path() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  bool quick = false;
+  std::string png;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0) quick = true;
+    if (std::strcmp(argv[i], "--png") == 0 && i + 1 < argc) png = argv[++i];
+  }
   if (argc > 1 && std::strcmp(argv[1], "--throughput") == 0) {
     throughput(false, 5);
     return 0;
@@ -260,7 +343,8 @@ int main(int argc, char** argv) {
                              {FluxKind::rusanov, Limiter::van_leer},
                              {FluxKind::hll, Limiter::first_order},
                              {FluxKind::hll, Limiter::van_leer, TimeIntegrator::ssp_rk3}};
-  table("A: Mangeney et al. (2000) dam break, theta = 30 deg, delta = 20 deg, t = 0.3 s", va, ladder_a, mangeney);
+  std::vector<Panel> panels;
+  panels.push_back(table("A: Mangeney et al. (2000) dam break, theta = 30 deg, delta = 20 deg, t = 0.3 s", va, ladder_a, mangeney));
 
   const std::vector<std::size_t> ladder_b = quick ? std::vector<std::size_t>{50, 100, 200}
                                                   : std::vector<std::size_t>{50, 100, 200, 400, 800};
@@ -290,7 +374,9 @@ int main(int argc, char** argv) {
   std::snprintf(title, sizeof title,
                 "B: smooth mu*(I) flow, periodic 20 deg incline, t = 0.3 s (reference: n = %zu, HLL / van Leer / SSP-RK3)",
                 n_ref);
-  table(title, vb, ladder_b, smooth_point);
+  panels.push_back(table(title, vb, ladder_b, smooth_point));
+  panels.push_back(verification_cases(quick));
   steady_path();
+  if (!png.empty()) work_precision_png(panels, png);
   return 0;
 }

@@ -74,6 +74,10 @@ int main(int argc, char** argv) {
   compare->add_option("--models", models, "comma-separated: analytic, steady, shallow")->capture_default_str();
   compare->add_option("--reference", reference, "model whose Fn the others are compared with");
 
+  CLI::App* verify = scene_command(app, "verify",
+                                   "a verification case of the shallow solver (scene with [verification]) against its reference",
+                                   "scene file (TOML)", true);
+
   CLI::App* dem_app = app.add_subcommand("dem", "the 2D discrete-element engine");
   dem_app->require_subcommand(1);
   CLI::App* chute = scene_command(*dem_app, "chute", "periodic steady uniform chute flow: rheology point and profiles",
@@ -125,6 +129,7 @@ int main(int argc, char** argv) {
     if (sweep->parsed()) return cli::run_sweep(input, theta_range, out_dir, json);
     if (shallow->parsed()) return cli::run_shallow(input, out_dir, json);
     if (compare->parsed()) return cli::run_compare(input, models, reference, json);
+    if (verify->parsed()) return cli::run_verify(input, json);
     if (chute->parsed()) return cli::run_dem_chute(input, out_dir, resume, json);
     if (hstop->parsed()) return cli::run_dem_hstop(input, out_dir, json);
     if (calibrate->parsed()) return cli::run_calibrate(input, rheology_out, runs_dir, json);

@@ -2,6 +2,7 @@
 
 #include "src/scene/dem_scene.hpp"
 #include "src/scene/shallow_scene.hpp"
+#include "src/scene/verification_scene.hpp"
 #include "src/scene/wall_scene.hpp"
 
 namespace wallforce {
@@ -12,6 +13,7 @@ const SceneSchema& scene_keys() {
     declare_wall_scene_keys(s);
     declare_shallow_scene_keys(s);
     declare_dem_scene_keys(s);
+    declare_verification_scene_keys(s);
     return s;
   }();
   return schema;

@@ -44,6 +44,27 @@ void declare_shallow_scene_keys(SceneSchema& s) {
             "cap on I at thin fronts (h -> 0 gives I -> infinity)");
 }
 
+shallow::NumericsConfig shallow_numerics(const Scene& scene) {
+  shallow::NumericsConfig n;
+  n.flux = choose<shallow::FluxKind>(scene.text("shallow.flux"),
+                                               {{"hll", shallow::FluxKind::hll},
+                                                {"hll_einfeldt", shallow::FluxKind::hll_einfeldt},
+                                                {"hllc", shallow::FluxKind::hllc},
+                                                {"rusanov", shallow::FluxKind::rusanov}});
+  n.limiter = choose<shallow::Limiter>(scene.text("shallow.limiter"),
+                                                 {{"minmod", shallow::Limiter::minmod},
+                                                  {"first_order", shallow::Limiter::first_order},
+                                                  {"van_leer", shallow::Limiter::van_leer},
+                                                  {"mc", shallow::Limiter::mc}});
+  n.integrator = choose<shallow::TimeIntegrator>(
+      scene.text("shallow.integrator"),
+      {{"ssp_rk2", shallow::TimeIntegrator::ssp_rk2}, {"ssp_rk3", shallow::TimeIntegrator::ssp_rk3}});
+  n.splitting = choose<shallow::Splitting>(
+      scene.text("shallow.splitting"), {{"strang", shallow::Splitting::strang}, {"lie", shallow::Splitting::lie}});
+  n.cfl = scene.real("shallow.cfl");
+  return n;
+}
+
 ShallowCase build_shallow_case(const Scene& scene) {
   ShallowCase c;
   c.wall = build_wall_scene(scene);
@@ -67,22 +88,7 @@ ShallowCase build_shallow_case(const Scene& scene) {
   const double length = scene.has("shallow.domain_length_m") ? scene.real("shallow.domain_length_m")
                                                               : scene.real("shallow.upstream_length_over_L") * *L;
   sc.grid = {0.0, length, static_cast<std::size_t>(scene.integer("shallow.cells"))};
-  sc.numerics.flux = choose<shallow::FluxKind>(scene.text("shallow.flux"),
-                                               {{"hll", shallow::FluxKind::hll},
-                                                {"hll_einfeldt", shallow::FluxKind::hll_einfeldt},
-                                                {"hllc", shallow::FluxKind::hllc},
-                                                {"rusanov", shallow::FluxKind::rusanov}});
-  sc.numerics.limiter = choose<shallow::Limiter>(scene.text("shallow.limiter"),
-                                                 {{"minmod", shallow::Limiter::minmod},
-                                                  {"first_order", shallow::Limiter::first_order},
-                                                  {"van_leer", shallow::Limiter::van_leer},
-                                                  {"mc", shallow::Limiter::mc}});
-  sc.numerics.integrator = choose<shallow::TimeIntegrator>(
-      scene.text("shallow.integrator"),
-      {{"ssp_rk2", shallow::TimeIntegrator::ssp_rk2}, {"ssp_rk3", shallow::TimeIntegrator::ssp_rk3}});
-  sc.numerics.splitting = choose<shallow::Splitting>(
-      scene.text("shallow.splitting"), {{"strang", shallow::Splitting::strang}, {"lie", shallow::Splitting::lie}});
-  sc.numerics.cfl = scene.real("shallow.cfl");
+  sc.numerics = shallow_numerics(scene);
 
   shallow::FrictionModel& f = sc.friction;
   f.inertial = c.inflow.inertial_number;

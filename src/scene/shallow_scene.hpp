@@ -18,6 +18,9 @@ struct ShallowCase {
 
 void declare_shallow_scene_keys(SceneSchema& schema);
 
+/// The scheme from the [shallow] table (flux, limiter, integrator, splitting, cfl).
+shallow::NumericsConfig shallow_numerics(const Scene& scene);
+
 /// InputError names the key at fault; ModelDomainError where no dead zone exists (theta <= theta_min).
 ShallowCase build_shallow_case(const Scene& scene);
 

@@ -27,7 +27,7 @@ void declare_wall_scene_keys(SceneSchema& s) {
       .real("material.friction_coefficient", "1", 0.5, Range::closed(0.0, 10.0), "DEM inter-grain friction mu")
       .real("material.polydispersity", "1", 0.1, Range{0.0, 0.5, false, true},
             "half-width of the uniform grain-size distribution relative to d");
-  s.real("slope.theta_deg", "deg", std::nullopt, Range::open(0.0, 90.0), "bed inclination theta")
+  s.real("slope.theta_deg", "deg", std::nullopt, Range{0.0, 90.0, false, true}, "bed inclination theta")
       .real("slope.gravity_m_s2", "m/s^2", 9.81, Range::positive(), "gravitational acceleration g");
   s.text("inflow.rule", "velocity",
          {"velocity", "mass_flux", "inertial_number", "uniform_flow", "uniform_mass_flux", "table"},

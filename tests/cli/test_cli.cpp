@@ -57,7 +57,9 @@ TEST(Cli, InvalidInputsExitNonZeroWithTheirMessages) {
   const BadCase cases[] = {
       {"predict --theta 14 --h1 0.02 --u1 0.3", 3, "at or below theta_min = 14 deg: no steady flow"},
       {"predict --theta 10 --h1 0.02 --u1 0.3", 3, "dead zone grows without bound"},
-      {"predict --theta 90 --h1 0.02 --u1 0.3", 2, "key 'slope.theta_deg' = 90.0 is outside the allowed range (0.0, 90.0) deg"},
+      {"predict --theta 90 --h1 0.02 --u1 0.3", 2, "key 'slope.theta_deg' = 90.0 is outside the allowed range [0.0, 90.0) deg"},
+      {"verify examples/verify_ritter.toml --set verification.case=nope", 2, "key 'verification.case': unknown case 'nope'"},
+      {"verify examples/paper_default.toml", 2, "`wallforce verify` needs a verification case"},
       {"predict --theta 20 --h1 0 --u1 0.3", 2, "key 'inflow.h1_m' = 0.0 is outside the allowed range > 0.0 m"},
       {"predict --theta 20 --h1 0.02 --u1 -0.3", 2, "key 'inflow.u1_m_s' = -0.3 is outside the allowed range > 0.0 m/s"},
       {"predict --theta 20 --h1 0.02 --u1 0.3 --wall-height 0", 2, "key 'wall.height_m' = 0.0 is outside the allowed range"},

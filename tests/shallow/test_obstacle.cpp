@@ -13,6 +13,7 @@
 #include <cstdio>
 
 #include "calib/rheology_law.hpp"
+#include "shallow/reference_solutions.hpp"
 #include "shallow/steady_profile_cvode.hpp"
 #include "shallow/wall_force.hpp"
 
@@ -22,17 +23,7 @@ namespace calib = wallforce::calib;
 namespace {
 constexpr double deg = M_PI / 180.0;
 
-/// Bore depth behind a reflected bore (q1 = 0) by bisection on the momentum jump condition.
-double reflected_bore_depth(double h0, double u0, double beta, double kg) {
-  const double q0 = h0 * u0;
-  auto f = [&](double h1) { return 0.5 * kg * (h1 * h1 - h0 * h0) - beta * q0 * u0 - q0 * q0 / (h1 - h0); };
-  double lo = h0 * (1 + 1e-12), hi = 100 * h0;
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (f(mid) < 0 ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
+using reference::reflected_bore_depth;
 }  // namespace
 
 TEST(BoreReflection, ShockSpeedAndWallForceMatchJumpConditions) {

@@ -12,9 +12,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "shallow/reference_solutions.hpp"
 #include "shallow/solver.hpp"
 
 using namespace wallforce::shallow;
+namespace ref = wallforce::shallow::reference;
 
 namespace {
 constexpr double deg = M_PI / 180.0;
@@ -22,23 +24,6 @@ constexpr double deg = M_PI / 180.0;
 struct Cap {
   double theta = 35 * deg, delta = 25 * deg, k = 1.0, H0 = 0.05, L0 = 1.0, x0 = 0.0, t_end = 0.5;
 };
-
-/// L(t) and L'(t) by RK4 on the similarity ODE (smooth, non-stiff: 2000 steps are exact to 1e-12).
-std::pair<double, double> half_length(const Cap& c, double kg, double t) {
-  double L = c.L0, V = 0.0;
-  const int steps = 2000;
-  const double dt = t / steps;
-  auto acc = [&](double l) { return 2.0 * kg * c.H0 * c.L0 / (l * l); };
-  for (int i = 0; i < steps; ++i) {
-    const double k1l = V, k1v = acc(L);
-    const double k2l = V + 0.5 * dt * k1v, k2v = acc(L + 0.5 * dt * k1l);
-    const double k3l = V + 0.5 * dt * k2v, k3v = acc(L + 0.5 * dt * k2l);
-    const double k4l = V + dt * k3v, k4v = acc(L + dt * k3l);
-    L += dt / 6 * (k1l + 2 * k2l + 2 * k3l + k4l);
-    V += dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-  }
-  return {L, V};
-}
 
 /// L1 depth error against the similarity solution (spreading = false: against a rigidly sliding cap).
 double cap_error(const Cap& cap, std::size_t n, Limiter lim, bool spreading = true) {
@@ -66,7 +51,7 @@ double cap_error(const Cap& cap, std::size_t n, Limiter lim, bool spreading = tr
   EXPECT_LT(std::abs(r.mass_final - r.mass_initial) / r.mass_initial, 1e-13);
   const double kg = cap.k * c.model.g_cos();
   const double m = c.model.g_cos() * (std::tan(cap.theta) - std::tan(cap.delta));
-  const double L = spreading ? half_length(cap, kg, cap.t_end).first : cap.L0;
+  const double L = spreading ? ref::parabolic_cap_half_length(cap.L0, cap.H0, kg, cap.t_end).first : cap.L0;
   const double H = cap.H0 * cap.L0 / L, xc = cap.x0 + 0.5 * m * cap.t_end * cap.t_end;
   const auto hn = s.depth();
   double e = 0;

@@ -1,0 +1,64 @@
+#pragma once
+// Verification cases of the shallow solver as plain data -> run -> figures, so that a scene under
+// examples/ (`wallforce verify SCENE`) and the work-precision benchmark run the same thing the tests do.
+// Each case runs the solver over a refinement ladder and measures it against an independent reference:
+//   ritter              dam break on a dry flat frictionless bed, L1(h) against Ritter (1892)
+//   mangeney            dam break on an incline with Coulomb friction, L1(h) against Mangeney et al. (2000)
+//   parabolic_cap       Savage & Hutter (1989) parabolic cap sliding and spreading, L1(h)
+//   uniform_flow        steady uniform mu*(I) flow (periodic): max relative drift of h and q
+//   uniform_relaxation  inflow 30 % thicker than uniform: FV steady state against the CVODE profile
+//   pile_at_rest        pile with faces static friction can hold: largest change of h and q (exactly 0)
+//   pile_sliding        block on a slope steeper than its friction angle: plateau velocity against
+//                       m t, m = g cos(theta)(tan(theta) - tan(delta))
+//   bore_reflection     inflow reflected by a wall: bore depth, position and wall-face force against the
+//                       Rankine-Hugoniot conditions with beta and k
+//   steady_vs_fv        steady inflow over the dead-zone closure: FV steady state against the steady path
+//                       (jump position where the inflow is choked, wall force)
+// Formulas and their sources: reference_solutions.hpp, hydraulic_jump.hpp, the tests in tests/shallow.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "shallow/solver.hpp"
+
+namespace wallforce::shallow {
+
+enum class VerificationCase {
+  ritter, mangeney, parabolic_cap, uniform_flow, uniform_relaxation, pile_at_rest, pile_sliding,
+  bore_reflection, steady_vs_fv,
+};
+
+/// The names used in scenes, in enum order.
+const std::vector<std::pair<const char*, VerificationCase>>& verification_case_names();
+
+struct VerificationConfig {
+  VerificationCase kind = VerificationCase::ritter;
+  NumericsConfig numerics{};
+  double theta = 0.0;          // rad, slope
+  double delta = 0.0;          // rad, Coulomb friction angle (mangeney, parabolic_cap, piles)
+  double k = 1.0;              // earth-pressure coefficient
+  double beta = 1.25;          // profile factor where the reference allows it (bore, uniform, steady cases)
+  double h0 = 0.0;             // m, depth scale of the case; <= 0: the case's default
+  double u0 = 0.0;             // m/s, speed of the bore case's inflow; <= 0: the case's default
+  double t_end = 0.0;          // s; <= 0: the case's default
+  std::vector<std::size_t> cells{200, 400};  // refinement ladder, increasing
+};
+
+struct VerificationLevel {
+  std::size_t cells = 0;
+  double error = 0.0;        // the case's error measure (header)
+  double cpu_seconds = 0.0;  // solver run only
+  double mass_error = 0.0;   // largest in-run mass-balance defect (relative)
+};
+
+struct VerificationResult {
+  std::string name;
+  std::string error_measure;  // what `error` is
+  std::vector<VerificationLevel> levels;
+  double order = 0.0;         // log2(e_coarse / e_fine) / log2(n_fine / n_coarse) of the last two levels
+  std::vector<std::pair<std::string, double>> figures;  // case-specific figures on the finest grid
+};
+
+VerificationResult verification_run(const VerificationConfig& config);
+
+}  // namespace wallforce::shallow
