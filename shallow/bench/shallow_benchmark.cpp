@@ -212,7 +212,7 @@ Panel table(const char* title, const std::vector<Variant>& variants, const std::
 /// default scheme, over a ladder of its own.
 Panel verification_cases(bool quick) {
   Panel panel{"C: verification cases, HLL / minmod / SSP-RK2 / Strang (examples/verify_*.toml)",
-              "error (each case's own measure)", {}};
+              "error (each case: its own measure, docs/shallow.md)", {}};
   struct Case {
     const char* label;
     VerificationCase kind;
