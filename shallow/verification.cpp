@@ -24,6 +24,7 @@ const std::vector<std::pair<const char*, VerificationCase>>& verification_case_n
       {"pile_at_rest", VerificationCase::pile_at_rest},
       {"pile_sliding", VerificationCase::pile_sliding},
       {"bore_reflection", VerificationCase::bore_reflection},
+      {"avalanche_impact", VerificationCase::avalanche_impact},
       {"steady_vs_fv", VerificationCase::steady_vs_fv},
   };
   return names;
@@ -39,6 +40,7 @@ struct Level {
   double cpu_seconds = 0.0;
   double mass_error = 0.0;
   std::vector<std::pair<std::string, double>> figures;
+  std::vector<std::pair<double, double>> history;
 };
 
 struct Timed {
@@ -285,6 +287,57 @@ Level bore_reflection(const VerificationConfig& v, std::size_t n) {
   return l;
 }
 
+/// Frictionless block of depth h0 on [0.1, 0.5] m at rest, a reflective wall at x = 1 m (and at x = 0).
+/// The external forces are the two wall pressures and gravity, so P(t) - P(0) = int (F_left - F_right)
+/// dt + g sin(theta) M t. Error: the defect of that balance over g sin(theta) M t_end (or the inflow
+/// momentum scale on a flat bed); not round-off, since the front regularisations (film damping below
+/// h_thin, q = 0 below h_dry) remove a little momentum (AvalancheImpact tests: 3.7e-4 P0).
+Level avalanche_impact(const VerificationConfig& v, std::size_t n) {
+  const double h0 = or_default(v.h0, 0.03), t_end = or_default(v.t_end, 1.0);
+  SolverConfig c = base(v, 0.0, 1.0, n);
+  c.model.beta = v.beta;
+  c.model.h_beta = 1e-3;
+  c.friction.kind = FrictionKind::none;
+  c.left.kind = c.right.kind = BoundaryKind::wall;
+  std::vector<double> h(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double xl = c.grid.x_face(i);
+    h[i] = h0 * std::max(0.0, std::min(xl + c.grid.dx(), 0.5) - std::max(xl, 0.1)) / c.grid.dx();
+  }
+  Solver s(c, h, std::vector<double>(n, 0.0));
+  const Timed t = run_timed(s, t_end);
+  const double M = t.run.mass_initial, gravity = c.model.g * std::sin(v.theta) * M * t_end;
+  double impulse = 0.0, t_prev = 0.0, peak = 0.0, t_peak = 0.0, t_arrival = -1.0;
+  Level l;
+  const std::size_t stride = std::max<std::size_t>(1, t.run.wall_time.size() / 200);
+  for (std::size_t k = 0; k < t.run.wall_time.size(); ++k) {
+    const double tk = t.run.wall_time[k], f = t.run.wall_force_right[k];
+    impulse += (tk - t_prev) * (t.run.wall_force_left[k] - f);
+    t_prev = tk;
+    if (f > peak) { peak = f; t_peak = tk; }
+    if (k % stride == 0 || k + 1 == t.run.wall_time.size()) l.history.push_back({tk, f});
+  }
+  // arrival: the face force first exceeds that of a layer of 1 % of h0 at rest against the wall
+  const double kg = v.k * c.model.g_cos(), h_a = 1e-2 * h0;
+  for (std::size_t k = 0; k < t.run.wall_time.size() && t_arrival < 0.0; ++k)
+    if (t.run.wall_force_right[k] > 0.5 * kg * h_a * h_a) t_arrival = t.run.wall_time[k];
+  double P = 0.0;
+  for (double qi : s.discharge()) P += qi * c.grid.dx();
+  const double scale = gravity > 0.0 ? gravity : 0.5 * c.model.g * h0 * h0 * t_end;
+  l.error = std::abs(P - impulse - gravity) / scale;
+  l.cpu_seconds = t.cpu_seconds;
+  l.mass_error = t.run.mass_error_max;
+  // Mangeney et al. (2000) with delta = 0 (frictionless dam break on the slope, beta = 1) reaches the
+  // depth h_a at the wall, 0.5 m from the front, when sqrt(9 k g' h_a) t = 2 c0 t - 0.5 + m t^2/2
+  // (reference::mangeney); the reflected depth only exceeds the incident one, so the computed arrival
+  // may be earlier by the time the fan takes to thicken, never later beyond the front's smearing.
+  const double c0 = std::sqrt(kg * h0), m = c.model.g * std::sin(v.theta), b = 2.0 * c0 - 3.0 * std::sqrt(kg * h_a);
+  const double t_front = m > 0.0 ? (-b + std::sqrt(b * b + 2.0 * m * 0.5)) / m : 0.5 / b;
+  l.figures = {{"peak_face_force_m3_s2", peak}, {"peak_time_s", t_peak}, {"arrival_time_s", t_arrival},
+               {"arrival_time_exact_s", t_front}, {"arrival_time_relative_error", t_arrival / t_front - 1.0}, {"final_face_force_m3_s2", t.run.wall_force_right.back()}};
+  return l;
+}
+
 /// Dead-zone closure at the slope, inflow of uniform depth h0 (paper's Eq. 3 law): error = |Fn_FV -
 /// Fn_steady| / Fn_steady; figures: the jump positions where the steady path places one.
 Level steady_vs_fv(const VerificationConfig& v, std::size_t n) {
@@ -343,6 +396,7 @@ Level run_level(const VerificationConfig& v, std::size_t n) {
     case VerificationCase::pile_at_rest: return pile_at_rest(v, n);
     case VerificationCase::pile_sliding: return pile_sliding(v, n);
     case VerificationCase::bore_reflection: return bore_reflection(v, n);
+    case VerificationCase::avalanche_impact: return avalanche_impact(v, n);
     case VerificationCase::steady_vs_fv: return steady_vs_fv(v, n);
   }
   throw std::invalid_argument("verification: unknown case");
@@ -358,6 +412,7 @@ const char* error_measure(VerificationCase k) {
     case VerificationCase::pile_at_rest: return "max |h - h0| / H and max |q| (m^2/s); exact: 0";
     case VerificationCase::pile_sliding: return "relative error of the median plateau velocity against m t";
     case VerificationCase::bore_reflection: return "|h_wall - h1| / h1, h1 from the jump conditions";
+    case VerificationCase::avalanche_impact: return "|P - P0 - wall impulse - g sin(theta) M t| / (g sin(theta) M t)";
     case VerificationCase::steady_vs_fv: return "|Fn_FV - Fn_steady| / Fn_steady";
   }
   return "";
@@ -376,6 +431,7 @@ VerificationResult verification_run(const VerificationConfig& v) {
     Level l = run_level(v, n);
     out.levels.push_back({n, l.error, l.cpu_seconds, l.mass_error});
     out.figures = std::move(l.figures);
+    out.wall_force_history = std::move(l.history);
   }
   const std::size_t m = out.levels.size();
   if (m >= 2 && out.levels[m - 1].error > 0.0 && out.levels[m - 2].error > 0.0)

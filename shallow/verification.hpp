@@ -12,6 +12,9 @@
 //                       m t, m = g cos(theta)(tan(theta) - tan(delta))
 //   bore_reflection     inflow reflected by a wall: bore depth, position and wall-face force against the
 //                       Rankine-Hugoniot conditions with beta and k
+//   avalanche_impact    a frictionless block released at rest on the slope slides into a reflective wall:
+//                       the flow's momentum change against the impulse of the recorded wall forces plus
+//                       gravity's, g sin(theta) M t; the wall-face force history is returned
 //   steady_vs_fv        steady inflow over the dead-zone closure: FV steady state against the steady path
 //                       (jump position where the inflow is choked, wall force)
 // Formulas and their sources: reference_solutions.hpp, hydraulic_jump.hpp, the tests in tests/shallow.
@@ -25,7 +28,7 @@ namespace wallforce::shallow {
 
 enum class VerificationCase {
   ritter, mangeney, parabolic_cap, uniform_flow, uniform_relaxation, pile_at_rest, pile_sliding,
-  bore_reflection, steady_vs_fv,
+  bore_reflection, avalanche_impact, steady_vs_fv,
 };
 
 /// The names used in scenes, in enum order.
@@ -57,6 +60,9 @@ struct VerificationResult {
   std::vector<VerificationLevel> levels;
   double order = 0.0;         // log2(e_coarse / e_fine) / log2(n_fine / n_coarse) of the last two levels
   std::vector<std::pair<std::string, double>> figures;  // case-specific figures on the finest grid
+  // avalanche_impact: (t in s, wall-face force per unit density in m^3/s^2) on the finest grid, about
+  // 200 samples (multiply by the bulk density for N/m)
+  std::vector<std::pair<double, double>> wall_force_history;
 };
 
 VerificationResult verification_run(const VerificationConfig& config);

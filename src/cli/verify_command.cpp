@@ -37,6 +37,7 @@ int run_verify(const SceneInput& input, bool json) {
     for (const auto& l : r.levels)
       j["levels"].push_back({{"cells", l.cells}, {"error", l.error}, {"cpu_seconds", l.cpu_seconds}, {"mass_error", l.mass_error}});
     for (const auto& [name, value] : r.figures) j[name] = value;
+    for (const auto& [t, f] : r.wall_force_history) j["wall_force_history"].push_back({t, f});
     std::cout << j.dump() << "\n";
     return 0;
   }

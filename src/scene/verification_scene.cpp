@@ -12,7 +12,7 @@ void declare_verification_scene_keys(SceneSchema& s) {
   s.optional_text("verification.case",
                   "verification case of the shallow solver run by `wallforce verify` (one of: ritter, mangeney, "
                   "parabolic_cap, uniform_flow, uniform_relaxation, pile_at_rest, pile_sliding, bore_reflection, "
-                  "steady_vs_fv; docs/shallow.md)")
+                  "avalanche_impact, steady_vs_fv; docs/shallow.md)")
       .integer("verification.cells", 400, Range::closed(8, 1e6), "cells of the finest grid of the refinement ladder")
       .integer("verification.levels", 2, Range::closed(1, 8), "grids in the ladder, each half the cells of the next")
       .real("verification.friction_angle_deg", "deg", 0.0, Range::closed(0.0, 89.0),
