@@ -58,7 +58,7 @@ TEST(Examples, EverySceneRunsAndEveryExpectedFigureHolds) {
     }
   }
   EXPECT_GT(checks, 0);
-  EXPECT_GE(verification_scenes, 10);  // issue 5: every verification case is a scene
+  EXPECT_GE(verification_scenes, 11);  // issue 5: every verification case is a scene
 }
 
 }  // namespace
