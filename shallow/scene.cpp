@@ -36,6 +36,7 @@ SceneResult scene_run(const SceneConfig& sc, const ProgressCallback& progress) {
         const double xl = c.grid.x_face(i), xr = xl + c.grid.dx();
         const double overlap = std::max(0.0, std::min(xr, sc.initial.block_x_end) - std::max(xl, sc.initial.block_x_begin));
         h[i] = sc.initial.block_h * overlap / c.grid.dx();
+        q[i] = h[i] * sc.initial.block_u;
       }
       break;
   }
@@ -177,6 +178,7 @@ std::vector<ParameterDoc> shallow_parameter_docs() {
       {"initial.block_h", "m", "0", "> 0", "avalanche depth (block)"},
       {"initial.block_x_begin", "m", "0", "any", "avalanche start (block)"},
       {"initial.block_x_end", "m", "0", "> block_x_begin", "avalanche end (block)"},
+      {"initial.block_u", "m/s", "0", "any", "avalanche initial velocity (block)"},
       {"run.t_end", "s", "2", "> 0", "simulated time"},
       {"run.output_interval", "s", "0.1", "any (<= 0: final only)", "snapshot interval"},
       {"run.average_from", "s", "1", "[0, t_end)", "start of the mean-force window"},

@@ -18,7 +18,7 @@ namespace wallforce::shallow {
 enum class InitialKind {
   inflow_state,  // every cell holds the upstream boundary state (h, q) (steady-inflow scenes)
   dry,           // empty channel
-  block,         // a finite avalanche: depth block_h on [block_x_begin, block_x_end], at rest
+  block,         // a finite avalanche: depth block_h on [block_x_begin, block_x_end], velocity block_u
 };
 
 struct InitialState {
@@ -26,6 +26,7 @@ struct InitialState {
   double block_h = 0.0;        // m, block only, > 0
   double block_x_begin = 0.0;  // m
   double block_x_end = 0.0;    // m, > block_x_begin
+  double block_u = 0.0;        // m/s, block only: its initial velocity (0: released at rest)
 };
 
 struct SceneConfig {

@@ -94,6 +94,11 @@ ShallowFiles write_shallow_outputs(const ShallowCase& c, const ShallowWallRun& r
     h5.write_dataset(std::string("/wall_force/") + f.name, series, f.unit, "control-volume balance per snapshot");
     h5.set_attribute("/mean", f.name, run.mean.*f.member);
   }
+  if (c.obstacle().kind == shallow::ObstacleKind::reflective_wall) {
+    std::vector<double> face;
+    for (const shallow::WallForce& w : r.wall_force_history) face.push_back(w.face);
+    h5.write_dataset("/wall_force/F_face", face, "N/m", "pressure force on the wall face per snapshot (reflective wall)");
+  }
   h5.set_attribute("/mean", "window_start_s", c.scene.average_from);
   h5.set_attribute("/mean", "Fn_relative_spread", run.force_relative_spread);
   h5.set_attribute("/run", "steps", static_cast<long long>(r.run.steps));
@@ -115,6 +120,24 @@ std::string shallow_summary_json(const ShallowCase& c, const ShallowWallRun& run
   j["F0_hydro"] = F0_hydro;
   j["Fn_over_F0hydro"] = run.mean.total / F0_hydro;
   j["Fn_relative_spread"] = run.force_relative_spread;
+  // Time history (transient scenes, e.g. shallow.release = 'finite_avalanche'): the largest balance force
+  // over the snapshots and, for the reflective wall, the largest face force over the steps.
+  double peak = 0.0, t_peak = 0.0;
+  for (std::size_t k = 0; k < run.result.wall_force_history.size(); ++k)
+    if (run.result.wall_force_history[k].total > peak) {
+      peak = run.result.wall_force_history[k].total;
+      t_peak = run.result.run.snapshots[k].t;
+    }
+  j["Fn_peak"] = peak;
+  j["Fn_peak_time"] = t_peak;
+  if (c.obstacle().kind == shallow::ObstacleKind::reflective_wall) {
+    double face_peak = 0.0, face_t = 0.0;
+    const auto& series = run.result.run.wall_force_right;
+    for (std::size_t k = 0; k < series.size(); ++k)
+      if (series[k] > face_peak) { face_peak = series[k]; face_t = run.result.run.wall_time[k]; }
+    j["F_face_peak"] = face_peak * run.mean.rho1;
+    j["F_face_peak_time"] = face_t;
+  }
   j["theta_deg"] = c.wall.theta * 180.0 / M_PI;
   j["inflow_h1"] = c.inflow.h1;
   j["inflow_u1"] = c.inflow.u1;

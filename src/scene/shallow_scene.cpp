@@ -33,6 +33,12 @@ void declare_shallow_scene_keys(SceneSchema& s) {
       .text("shallow.limiter", "minmod", {"first_order", "minmod", "van_leer", "mc"}, "MUSCL slope limiter")
       .text("shallow.integrator", "ssp_rk2", {"ssp_rk2", "ssp_rk3"}, "time integrator of the hyperbolic part")
       .text("shallow.splitting", "strang", {"strang", "lie"}, "splitting of the gravity-friction source step")
+      .text("shallow.release", "steady_inflow", {"steady_inflow", "finite_avalanche"},
+            "what enters the channel: the steady incoming flow at the upstream boundary (mean wall force), or a "
+            "finite avalanche, a block of the incoming flow (h1, u1) released at the upstream end of a channel "
+            "closed there (time history of the wall force, the paper's open question)")
+      .optional_real("shallow.avalanche_length_m", "m", Range::positive(),
+                     "length of the released block (finite_avalanche); default L = H/tan(theta - theta_min)")
       .real("shallow.cfl", "1", 0.4, Range::left_open(0.0, 0.5), "target Courant number")
       .optional_real("shallow.t_end_s", "s", Range::positive(), "simulated time; default flow_throughs channel transits")
       .real("shallow.flow_throughs", "1", 8.0, Range::positive(),
@@ -130,6 +136,14 @@ ShallowCase build_shallow_case(const Scene& scene) {
   }
   sc.obstacle = o;
   sc.initial.kind = shallow::InitialKind::inflow_state;
+  if (scene.text("shallow.release") == "finite_avalanche") {
+    const double block = scene.optional_real("shallow.avalanche_length_m").value_or(*L);
+    if (!(block < o.x_wall)) scene.fail("shallow.avalanche_length_m", "the block must fit upstream of the wall");
+    sc.upstream = {shallow::BoundaryKind::wall, 0.0, 0.0};
+    sc.initial = {shallow::InitialKind::block, c.inflow.h1, 0.0, block, c.inflow.u1};
+  } else if (scene.given("shallow.avalanche_length_m")) {
+    scene.fail("shallow.avalanche_length_m", "used only with shallow.release = 'finite_avalanche'; remove it");
+  }
   sc.t_end = scene.has("shallow.t_end_s") ? scene.real("shallow.t_end_s")
                                           : scene.real("shallow.flow_throughs") * length / c.inflow.u1;
   sc.output_interval = sc.t_end / static_cast<double>(scene.integer("shallow.snapshots"));

@@ -1,6 +1,7 @@
 // The wallforce command as a user meets it: output formats, files, exit codes and messages.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -129,6 +130,33 @@ TEST(Cli, ShallowRunsTheWallSceneAndWritesFieldsAndForces) {
   const auto bad = run_tool("shallow examples/paper_default.toml --set slope.theta_deg=13 --out '" + out.string() + "'");
   EXPECT_EQ(bad.exit_code, 3);
   EXPECT_NE(bad.err.find("outside the model's domain: no steady uniform flow at theta = 13 deg"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, ShallowFiniteAvalancheGivesTheWallForceHistory) {
+  // shallow.release = 'finite_avalanche': a block of the incoming flow (h1, u1, length L) released at the
+  // closed upstream end runs into the reflective wall 2 L downstream. No face force before the block
+  // can arrive, a peak after, mass conserved in the closed channel, the history in the HDF5 file.
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("wallforce_test_avalanche_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  const auto run = run_tool("shallow examples/paper_default.toml --set shallow.release=finite_avalanche "
+                            "--set 'shallow.obstacle=\"reflective_wall\"' --set shallow.cells=200 --set shallow.t_end_s=2 "
+                            "--out '" + out.string() + "' --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  EXPECT_LT(j["mass_error"].get<double>(), 1e-13);
+  EXPECT_GT(j["F_face_peak"].get<double>(), 0.0);
+  const Hdf5Reader h5(out / "shallow.h5");
+  const std::vector<double> t = h5.read_dataset("/wall_force/t"), face = h5.read_dataset("/wall_force/F_face");
+  ASSERT_EQ(t.size(), face.size());
+  // first snapshot (t = 0.01 s): the block front is 0.38 m upstream of the wall
+  EXPECT_EQ(face.front(), 0.0);
+  EXPECT_GT(*std::max_element(face.begin(), face.end()), 0.0);
+  EXPECT_GT(j["F_face_peak_time"].get<double>(), t.front());
+  const auto stray = run_tool("shallow examples/paper_default.toml --set shallow.avalanche_length_m=0.1 --out '" + out.string() + "'");
+  EXPECT_EQ(stray.exit_code, 2);
+  EXPECT_NE(stray.err.find("used only with shallow.release = 'finite_avalanche'"), std::string::npos) << stray.err;
+  std::filesystem::remove_all(out);
 }
 
 TEST(Cli, CompareMatchesEachModelsOwnOutputExactly) {
