@@ -63,6 +63,8 @@ SolverConfig base(const VerificationConfig& v, double x_left, double length, std
   c.model.k = v.k;
   c.model.beta = 1.0;   // the similarity references are for beta = 1; cases that allow beta set it
   c.model.h_beta = 0.0;
+  if (v.h_thin >= 0.0) c.model.h_thin = v.h_thin;
+  if (v.h_dry > 0.0) c.model.h_dry = v.h_dry;
   c.numerics = v.numerics;
   c.grid = {x_left, length, n};
   c.left.kind = c.right.kind = BoundaryKind::transmissive;

@@ -44,6 +44,11 @@ struct VerificationConfig {
   double h0 = 0.0;             // m, depth scale of the case; <= 0: the case's default
   double u0 = 0.0;             // m/s, speed of the bore case's inflow; <= 0: the case's default
   double t_end = 0.0;          // s; <= 0: the case's default
+  // m, the thin-front regularisations of ModelParams (film damping below h_thin, rest below h_dry);
+  // < 0 (h_thin) or <= 0 (h_dry): the model's defaults. They hold back fronts spreading onto a dry bed
+  // by a little per newly wetted cell, which the exact references do not have (docs/shallow.md).
+  double h_thin = -1.0;
+  double h_dry = 0.0;
   std::vector<std::size_t> cells{200, 400};  // refinement ladder, increasing
 };
 

@@ -218,10 +218,12 @@ Panel verification_cases(bool quick) {
     VerificationCase kind;
     double theta_deg, delta_deg, k;
     std::size_t coarsest;
+    bool regularised = true;  // false: h_thin = 0, h_dry = 1e-12 m (as examples/verify_parabolic_cap.toml)
   };
   const std::vector<Case> cases = {{"Ritter dam break", VerificationCase::ritter, 0, 0, 0.8, 100},
                                    {"Mangeney dam break", VerificationCase::mangeney, 30, 20, 1, 100},
-                                   {"Savage-Hutter cap", VerificationCase::parabolic_cap, 35, 25, 1, 125},
+                                   {"Savage-Hutter cap", VerificationCase::parabolic_cap, 35, 25, 1, 125, false},
+                                   {"Savage-Hutter cap, default film regularisation", VerificationCase::parabolic_cap, 35, 25, 1, 125},
                                    {"relaxation vs CVODE", VerificationCase::uniform_relaxation, 20, 0, 1, 50},
                                    {"bore reflection", VerificationCase::bore_reflection, 0, 0, 1, 100}};
   std::printf("\n### %s\n\n| case | n | error | CPU s | order |\n|---|---|---|---|---|\n", panel.title.c_str());
@@ -231,6 +233,10 @@ Panel verification_cases(bool quick) {
     v.theta = c.theta_deg * deg;
     v.delta = c.delta_deg * deg;
     v.k = c.k;
+    if (!c.regularised) {
+      v.h_thin = 0.0;
+      v.h_dry = 1e-12;
+    }
     v.cells.clear();
     for (int l = 0; l < (quick ? 3 : 5); ++l) v.cells.push_back(c.coarsest << l);
     const VerificationResult r = verification_run(v);

@@ -24,7 +24,10 @@ void declare_verification_scene_keys(SceneSchema& s) {
       .optional_real("verification.depth_m", "m", Range::positive(),
                      "depth scale: reservoir, cap centre, pile plateau, inflow (default per case, docs/shallow.md)")
       .optional_real("verification.speed_m_s", "m/s", Range::positive(), "inflow speed of bore_reflection (default 1)")
-      .optional_real("verification.t_end_s", "s", Range::positive(), "simulated time (default per case)");
+      .optional_real("verification.t_end_s", "s", Range::positive(), "simulated time (default per case)")
+      .optional_real("verification.film_depth_m", "m", Range::at_least(0.0),
+                     "film depth h_thin below which velocities are damped (default 1e-5 m; 0: off)")
+      .optional_real("verification.dry_depth_m", "m", Range::positive(), "dry threshold h_dry (default 1e-6 m)");
 }
 
 shallow::VerificationConfig build_verification_case(const Scene& scene) {
@@ -42,6 +45,8 @@ shallow::VerificationConfig build_verification_case(const Scene& scene) {
   v.h0 = scene.optional_real("verification.depth_m").value_or(0.0);
   v.u0 = scene.optional_real("verification.speed_m_s").value_or(0.0);
   v.t_end = scene.optional_real("verification.t_end_s").value_or(0.0);
+  v.h_thin = scene.optional_real("verification.film_depth_m").value_or(-1.0);
+  v.h_dry = scene.optional_real("verification.dry_depth_m").value_or(0.0);
   v.numerics = shallow_numerics(scene);
   const auto finest = static_cast<std::size_t>(scene.integer("verification.cells"));
   const auto levels = static_cast<int>(scene.integer("verification.levels"));
