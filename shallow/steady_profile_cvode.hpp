@@ -7,9 +7,10 @@
 // vanishes at the critical point (b - h b') u^2 = k g' h (where the FV system has a zero eigenvalue);
 // CVODE's root finding stops the integration where |k - (b - h b') Fr^2| = 1e-3 k, within O(1e-6) of
 // it, with status `critical_point` (the singularity itself cannot be stepped onto), since
-// beyond it the steady solution needs a hydraulic jump or a control section (the FV solver resolves
-// those). Integrate in the direction of the characteristics: downstream for supercritical
-// (beta Fr^2 > k) flow, upstream (x_end < x_start) for subcritical flow.
+// beyond it the steady solution needs a hydraulic jump or a control section (steady_profile_jump.hpp
+// places both from branches of this integrator; the FV solver resolves them by itself). Integrate in
+// the direction of the characteristics: downstream for supercritical (beta Fr^2 > k) flow, upstream
+// (x_end < x_start) for subcritical flow.
 // The bed is piecewise linear between knots; CVODE is restarted at every knot (slope jumps).
 // This file and its .cpp are the only ones in shallow/ that see SUNDIALS.
 #include <cstddef>

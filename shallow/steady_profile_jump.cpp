@@ -98,6 +98,10 @@ ControlledProfile steady_profile_controlled(const ControlledProfileConfig& c) {
       for (double x : c.x_out) out.h.push_back(*sup.depth(x));
       return out;
     }
+    if (sup.status != SteadyProfileStatus::critical_point)
+      throw std::runtime_error(std::string("steady profile: the supercritical branch from the inflow ") +
+                               (sup.status == SteadyProfileStatus::dry ? "thins to the dry depth" : "failed") +
+                               " at x = " + std::to_string(sup.reach()) + " m");
   }
 
   // The brink control: the square-root departure from the critical depth (header).
