@@ -1,9 +1,12 @@
 add_library(wallforce_shallow
   solver.cpp
   steady_profile_cvode.cpp
+  steady_profile_jump.cpp
+  hydraulic_jump.cpp
   wall_force.cpp
   imex_arkode.cpp
   scene.cpp
+  verification.cpp
 )
 target_include_directories(wallforce_shallow PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wallforce_shallow

@@ -10,6 +10,7 @@
 
 #include "shallow/obstacle.hpp"
 #include "shallow/solver.hpp"
+#include "shallow/steady_profile_jump.hpp"
 #include "shallow/wall_force.hpp"
 
 namespace wallforce::shallow {
@@ -17,7 +18,7 @@ namespace wallforce::shallow {
 enum class InitialKind {
   inflow_state,  // every cell holds the upstream boundary state (h, q) (steady-inflow scenes)
   dry,           // empty channel
-  block,         // a finite avalanche: depth block_h on [block_x_begin, block_x_end], at rest
+  block,         // a finite avalanche: depth block_h on [block_x_begin, block_x_end], velocity block_u
 };
 
 struct InitialState {
@@ -25,6 +26,7 @@ struct InitialState {
   double block_h = 0.0;        // m, block only, > 0
   double block_x_begin = 0.0;  // m
   double block_x_end = 0.0;    // m, > block_x_begin
+  double block_u = 0.0;        // m/s, block only: its initial velocity (0: released at rest)
 };
 
 struct SceneConfig {
@@ -54,17 +56,17 @@ struct SceneResult {
 /// Runs the scene; `progress(fraction_done, cell_stage_updates_per_second)` is called about every 1 %.
 SceneResult scene_run(const SceneConfig& scene, const ProgressCallback& progress = {});
 
-/// Fastest prediction path: the steady profile of a steady inflow over the dead-zone closure (a),
-/// integrated with CVODE (steady_profile_cvode.hpp) in the direction of the characteristics —
-/// downstream from the inflow if it is supercritical, upstream from the critical depth at the brink if
-/// it is subcritical or if the supercritical profile chokes (a jump would form; the jump itself is not
-/// placed, so such a prediction is flagged) — and the wall force of the same control-volume balance.
+/// Fastest prediction path: the steady profile of a steady inflow over the dead-zone closure (a)
+/// (steady_profile_jump.hpp): the supercritical branch from the inflow if it reaches the wall top;
+/// else the branch controlled by critical flow at the wall top, joined to the supercritical one by a
+/// standing jump placed where the two are conjugate (mass and momentum conserved); then the wall force
+/// of the same control-volume balance.
 struct SteadyPrediction {
   std::vector<double> x;  // m, cell centres of the scene's grid
   std::vector<double> h;  // m, steady depth there
   double q = 0.0;         // m^2/s
   bool supercritical_inflow = false;
-  bool choked = false;    // supercritical inflow that reaches the critical point over the dead zone
+  ControlledProfile profile;  // regime, jump position and depths, control section
   WallForce force;
   long rhs_evaluations = 0;
 };

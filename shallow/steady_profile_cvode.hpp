@@ -7,9 +7,10 @@
 // vanishes at the critical point (b - h b') u^2 = k g' h (where the FV system has a zero eigenvalue);
 // CVODE's root finding stops the integration where |k - (b - h b') Fr^2| = 1e-3 k, within O(1e-6) of
 // it, with status `critical_point` (the singularity itself cannot be stepped onto), since
-// beyond it the steady solution needs a hydraulic jump or a control section (the FV solver resolves
-// those). Integrate in the direction of the characteristics: downstream for supercritical
-// (beta Fr^2 > k) flow, upstream (x_end < x_start) for subcritical flow.
+// beyond it the steady solution needs a hydraulic jump or a control section (steady_profile_jump.hpp
+// places both from branches of this integrator; the FV solver resolves them by itself). Integrate in
+// the direction of the characteristics: downstream for supercritical (beta Fr^2 > k) flow, upstream
+// (x_end < x_start) for subcritical flow.
 // The bed is piecewise linear between knots; CVODE is restarted at every knot (slope jumps).
 // This file and its .cpp are the only ones in shallow/ that see SUNDIALS.
 #include <cstddef>
@@ -53,7 +54,16 @@ SteadyProfile steady_profile_cvode(const SteadyProfileConfig& config);
 /// free overfall (the wall top) is controlled there: integrate upstream from just above it.
 double critical_depth(double q, const ModelParams& model);
 
-/// Slope dh/dx of the backwater equation (for tests and for the critical-point diagnosis).
+/// Numerator tan(theta) - mu*(I) - k db/dx and denominator k - (b - h b') q^2 / (g' h^3) of dh/dx: the
+/// critical point is where the denominator vanishes; it is regular only where the numerator does too.
+struct SteadyProfileTerms {
+  double numerator = 0.0;
+  double denominator = 0.0;
+};
+SteadyProfileTerms steady_profile_terms(double h, double q, double bed_slope, const ModelParams& model,
+                                        const FrictionModel& friction);
+
+/// Slope dh/dx = numerator / denominator of the backwater equation.
 double steady_profile_slope(double h, double q, double bed_slope, const ModelParams& model,
                             const FrictionModel& friction);
 

@@ -92,6 +92,10 @@ int main(int argc, char** argv) {
   cross->add_option("--models", cross_options.models, "comma-separated models (default: all)");
   cross->add_option("--bands", cross_options.bands, "none | cheap | all (default: all)");
 
+  CLI::App* verify = scene_command(app, "verify",
+                                   "a verification case of the shallow solver (scene with [verification]) against its reference",
+                                   "scene file (TOML)", true);
+
   CLI::App* dem_app = app.add_subcommand("dem", "the 2D discrete-element engine");
   dem_app->require_subcommand(1);
   CLI::App* chute = scene_command(*dem_app, "chute", "periodic steady uniform chute flow: rheology point and profiles",
@@ -159,6 +163,7 @@ int main(int argc, char** argv) {
     if (shallow->parsed()) return cli::run_shallow(input, out_dir, json);
     if (compare->parsed()) return cli::run_compare(input, compare_options, json);
     if (cross->parsed()) return cli::run_cross_validate(input, cross_options);
+    if (verify->parsed()) return cli::run_verify(input, json);
     if (chute->parsed()) return cli::run_dem_chute(input, out_dir, resume, json);
     if (hstop->parsed()) return cli::run_dem_hstop(input, out_dir, json);
     if (calibrate->parsed()) return cli::run_calibrate(input, rheology_out, runs_dir, json);

@@ -3,6 +3,7 @@
 #include "src/scene/compare_scene.hpp"
 #include "src/scene/dem_scene.hpp"
 #include "src/scene/shallow_scene.hpp"
+#include "src/scene/verification_scene.hpp"
 #include "src/scene/wall_scene.hpp"
 
 namespace wallforce {
@@ -14,6 +15,7 @@ const SceneSchema& scene_keys() {
     declare_shallow_scene_keys(s);
     declare_dem_scene_keys(s);
     declare_compare_scene_keys(s);
+    declare_verification_scene_keys(s);
     return s;
   }();
   return schema;

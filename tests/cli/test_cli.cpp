@@ -1,6 +1,7 @@
 // The wallforce command as a user meets it: output formats, files, exit codes and messages.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -57,7 +58,9 @@ TEST(Cli, InvalidInputsExitNonZeroWithTheirMessages) {
   const BadCase cases[] = {
       {"predict --theta 14 --h1 0.02 --u1 0.3", 3, "at or below theta_min = 14 deg: no steady flow"},
       {"predict --theta 10 --h1 0.02 --u1 0.3", 3, "dead zone grows without bound"},
-      {"predict --theta 90 --h1 0.02 --u1 0.3", 2, "key 'slope.theta_deg' = 90.0 is outside the allowed range (0.0, 90.0) deg"},
+      {"predict --theta 90 --h1 0.02 --u1 0.3", 2, "key 'slope.theta_deg' = 90.0 is outside the allowed range [0.0, 90.0) deg"},
+      {"verify examples/verify_ritter.toml --set verification.case=nope", 2, "key 'verification.case': unknown case 'nope'"},
+      {"verify examples/paper_default.toml", 2, "`wallforce verify` needs a verification case"},
       {"predict --theta 20 --h1 0 --u1 0.3", 2, "key 'inflow.h1_m' = 0.0 is outside the allowed range > 0.0 m"},
       {"predict --theta 20 --h1 0.02 --u1 -0.3", 2, "key 'inflow.u1_m_s' = -0.3 is outside the allowed range > 0.0 m/s"},
       {"predict --theta 20 --h1 0.02 --u1 0.3 --wall-height 0", 2, "key 'wall.height_m' = 0.0 is outside the allowed range"},
@@ -129,6 +132,33 @@ TEST(Cli, ShallowRunsTheWallSceneAndWritesFieldsAndForces) {
   EXPECT_NE(bad.err.find("outside the model's domain: no steady uniform flow at theta = 13 deg"), std::string::npos) << bad.err;
 }
 
+TEST(Cli, ShallowFiniteAvalancheGivesTheWallForceHistory) {
+  // shallow.release = 'finite_avalanche': a block of the incoming flow (h1, u1, length L) released at the
+  // closed upstream end runs into the reflective wall 2 L downstream. No face force before the block
+  // can arrive, a peak after, mass conserved in the closed channel, the history in the HDF5 file.
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("wallforce_test_avalanche_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  const auto run = run_tool("shallow examples/paper_default.toml --set shallow.release=finite_avalanche "
+                            "--set 'shallow.obstacle=\"reflective_wall\"' --set shallow.cells=200 --set shallow.t_end_s=2 "
+                            "--out '" + out.string() + "' --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  EXPECT_LT(j["mass_error"].get<double>(), 1e-13);
+  EXPECT_GT(j["F_face_peak"].get<double>(), 0.0);
+  const Hdf5Reader h5(out / "shallow.h5");
+  const std::vector<double> t = h5.read_dataset("/wall_force/t"), face = h5.read_dataset("/wall_force/F_face");
+  ASSERT_EQ(t.size(), face.size());
+  // first snapshot (t = 0.01 s): the block front is 0.38 m upstream of the wall
+  EXPECT_EQ(face.front(), 0.0);
+  EXPECT_GT(*std::max_element(face.begin(), face.end()), 0.0);
+  EXPECT_GT(j["F_face_peak_time"].get<double>(), t.front());
+  const auto stray = run_tool("shallow examples/paper_default.toml --set shallow.avalanche_length_m=0.1 --out '" + out.string() + "'");
+  EXPECT_EQ(stray.exit_code, 2);
+  EXPECT_NE(stray.err.find("used only with shallow.release = 'finite_avalanche'"), std::string::npos) << stray.err;
+  std::filesystem::remove_all(out);
+}
+
 TEST(Cli, CompareMatchesEachModelsOwnOutputExactly) {
   const std::string scene = "examples/paper_default.toml --set shallow.cells=120 --set shallow.flow_throughs=4";
   const auto compare = run_tool("compare " + scene + " --models analytic,shallow --reference analytic --json");
@@ -149,9 +179,10 @@ TEST(Cli, CompareMatchesEachModelsOwnOutputExactly) {
   const auto bad = run_tool("compare examples/paper_default.toml --models analytic,lammps");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("unknown model 'lammps'; known: analytic, steady, shallow, dem"), std::string::npos) << bad.err;
-  // The steady path needs the supercritical inflow or a brink control it can integrate from: at
-  // 20 deg it has none, which the comparison reports while the other models answer.
-  const auto with_steady = run_tool("compare " + scene + " --models analytic,steady --json");
+  // The steady path needs the dead-zone closure: with the reflective wall it has no answer, which the
+  // comparison reports while the other models answer.
+  const auto with_steady =
+      run_tool("compare " + scene + " --set 'shallow.obstacle=\"reflective_wall\"' --models analytic,steady --json");
   ASSERT_EQ(with_steady.exit_code, 0) << with_steady.err;
   const nlohmann::json w = nlohmann::json::parse(with_steady.out);
   EXPECT_TRUE(w["models"][1].contains("no_answer"));
@@ -234,15 +265,20 @@ TEST(Cli, CalibrateRunsATinySweepEndToEndAndReusesFinishedRuns) {
 }
 
 TEST(Cli, SteadyPathAgreesWithTheFiniteVolumeSteadyState) {
-  // Faster than the FV run by orders of magnitude, and the same steady state: at 24 deg both integrate
-  // Eq. 4 over the dead-zone bed; 1 % is the FV solver's discretisation error at 400 cells
-  // (docs/shallow.md, dead-zone test).
-  const auto run = run_tool("compare examples/paper_default.toml --set slope.theta_deg=24 --models steady,shallow "
-                            "--reference shallow --json");
-  ASSERT_EQ(run.exit_code, 0) << run.err;
-  const nlohmann::json j = nlohmann::json::parse(run.out);
-  EXPECT_LT(std::abs(j["models"][0]["relative_difference"].get<double>()), 0.01);
-  EXPECT_LT(j["models"][0]["wall_seconds"].get<double>(), j["models"][1]["wall_seconds"].get<double>());
+  // Faster than the FV run by orders of magnitude, and the same steady state. At 24 deg both integrate
+  // Eq. 4 over the dead-zone bed (supercritical throughout); 1 % is the FV solver's discretisation error
+  // at 400 cells (docs/shallow.md, dead-zone test). At the default 20 deg the dead zone chokes the
+  // inflow: the steady path places a standing jump (shallow/steady_profile_jump.hpp) and the FV forms
+  // one; measured differences 1.4, 0.9, 0.6 % at 200, 400, 800 cells (the FV depth at the wall top
+  // converges like sqrt(dx) to the critical depth), hence 1.5 % at the default 400.
+  for (const auto& [args, tolerance] : {std::pair{std::string("--set slope.theta_deg=24"), 0.01}, std::pair{std::string(""), 0.015}}) {
+    const auto run = run_tool("compare examples/paper_default.toml " + args + " --models steady,shallow --reference shallow --json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const nlohmann::json j = nlohmann::json::parse(run.out);
+    ASSERT_TRUE(j["models"][0].contains("relative_difference")) << run.out;
+    EXPECT_LT(std::abs(j["models"][0]["relative_difference"].get<double>()), tolerance) << args;
+    EXPECT_LT(j["models"][0]["wall_seconds"].get<double>(), j["models"][1]["wall_seconds"].get<double>());
+  }
 }
 
 TEST(Cli, DemHstopBracketsTheStoppingDepth) {
