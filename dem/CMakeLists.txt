@@ -8,6 +8,8 @@ add_library(wallforce_dem
   chute_scene.cpp
   lammps_deck.cpp
   hstop_scene.cpp
+  grain_exchange.cpp
+  wall_scene.cpp
 )
 target_include_directories(wallforce_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wallforce_dem PUBLIC Eigen3::Eigen wallforce_calib PRIVATE fmt::fmt)

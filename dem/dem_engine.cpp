@@ -116,6 +116,7 @@ DemEngine::DemEngine(DemSetup setup, DemState state) : setup_(std::move(setup)),
           2.0 * (2.0 * r_max + setup_.skin)));
   }
   for (PlaneWall& w : state_.walls) w.spring.resize(g.size(), 0.0);
+  for (SegmentWall& w : state_.segments) w.spring.resize(g.size(), 0.0);
   for (std::size_t i = 0; i < g.size(); ++i)
     if (g.fixed[i]) fixed_grains_.push_back(static_cast<std::uint32_t>(i));
   if (!state_.forces_current) {
@@ -172,9 +173,11 @@ void DemEngine::advance(std::uint64_t steps) {
     // momentum balances close to round-off.
     const Eigen::Vector2d fixed_before = fixed_force();
     for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
+    for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
     compute_forces(dt, stale, s + 1 == steps);
     state_.fixed_impulse += h * (fixed_before + fixed_force());
     for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
+    for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
     if (setup_.threads > 1) {
       for_each_index(n, setup_.threads, [&](std::size_t i) {
         vx[i] += h * fx[i] * inv_mass[i];
@@ -208,6 +211,7 @@ std::size_t DemEngine::memory_bytes() const {
     b += bytes_of(*v);
   b += bytes_of(g.fixed) + bytes_of(pairs_.touching) + bytes_of(fixed_grains_);
   for (const PlaneWall& w : state_.walls) b += bytes_of(w.spring) + bytes_of(w.contacts);
+  for (const SegmentWall& w : state_.segments) b += bytes_of(w.spring) + bytes_of(w.contacts);
   return b;
 }
 
@@ -235,6 +239,7 @@ void DemEngine::compute_forces(double spring_dt, bool rebuild, bool record) {
   }
   if (worst > setup_.max_overlap_ratio) report_overlap();
   compute_wall_forces(spring_dt);
+  compute_segment_forces(spring_dt);
 }
 
 void DemEngine::update_pair_damping() {
@@ -362,9 +367,12 @@ void DemEngine::report_overlap() const {
   throw std::runtime_error(fmt::format(
       "overlap exploded at step {}: grains {} and {} overlap by {:.3g} of r_a + r_b, above "
       "max_overlap_ratio = {} (allowed range (0, 1)); reduce time_step (now {:.4g} s) or raise "
-      "normal_stiffness (now {:.4g} N/m)",
+      "normal_stiffness (now {:.4g} N/m); the pair: x = ({:.6g}, {:.6g}) m, z = ({:.6g}, {:.6g}) m, "
+      "v = ({:.3g}, {:.3g}) and ({:.3g}, {:.3g}) m/s, fixed = ({}, {})",
       state_.step, nl.first[bad], nl.second[bad], bad_ratio, setup_.max_overlap_ratio, setup_.time_step,
-      setup_.law.kn));
+      setup_.law.kn, g.x[nl.first[bad]], g.x[nl.second[bad]], g.z[nl.first[bad]], g.z[nl.second[bad]],
+      g.vx[nl.first[bad]], g.vz[nl.first[bad]], g.vx[nl.second[bad]], g.vz[nl.second[bad]], g.fixed[nl.first[bad]],
+      g.fixed[nl.second[bad]]));
 }
 
 void DemEngine::gather_forces() {
@@ -435,6 +443,54 @@ void DemEngine::compute_wall_forces(double spring_dt) {
   }
 }
 
+void DemEngine::compute_segment_forces(double spring_dt) {
+  Grains& g = state_.grains;
+  const ContactLaw law = setup_.law;
+  for (SegmentWall& w : state_.segments) {
+    w.contacts.clear();
+    w.force.setZero();
+    const double x_lo = std::min(w.bottom.x(), w.top.x()), x_hi = std::max(w.bottom.x(), w.top.x());
+    const double z_lo = std::min(w.bottom.y(), w.top.y()), z_hi = std::max(w.bottom.y(), w.top.y());
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      const double r = g.radius[i];
+      // Bounding-box rejection keeps the loop a few compares per grain away from the wall.
+      if (g.fixed[i] || g.x[i] < x_lo - r || g.x[i] > x_hi + r || g.z[i] < z_lo - r || g.z[i] > z_hi + r) {
+        w.spring[i] = 0.0;
+        continue;
+      }
+      const SegmentGeometry c = segment_contact(g.x[i], g.z[i], r, w);
+      if (c.overlap <= 0.0) {
+        w.spring[i] = 0.0;
+        continue;
+      }
+      if (c.overlap > setup_.max_overlap_ratio * 2.0 * r)
+        throw std::runtime_error(fmt::format(
+            "overlap exploded at step {}: grain {} overlaps a wall by {:.3g} of its diameter, above "
+            "max_overlap_ratio = {} (allowed range (0, 1)); reduce time_step (now {:.4g} s)",
+            state_.step, i, c.overlap / (2.0 * r), setup_.max_overlap_ratio, setup_.time_step));
+      // The wall is grain a (at rest), the grain is b: n from wall to grain, t = (-n_z, n_x); the grain's
+      // contact point sits at -R n from its centre, moving at v - omega R t.
+      const double tx = -c.nz, tz = c.nx;
+      const double vrx = g.vx[i] - g.omega[i] * r * tx;
+      const double vrz = g.vz[i] - g.omega[i] * r * tz;
+      ContactKinematics k;
+      k.overlap = c.overlap;
+      k.overlap_rate = -(vrx * c.nx + vrz * c.nz);
+      k.tangential_velocity = vrx * tx + vrz * tz;
+      k.damping = normal_damping(law, g.mass[i]);
+      const ContactForce f = contact_force(k, w.spring[i], law, spring_dt);
+      w.spring[i] = f.spring;
+      const double fx = f.normal * c.nx + f.tangential * tx;
+      const double fz = f.normal * c.nz + f.tangential * tz;
+      g.fx[i] += fx;
+      g.fz[i] += fz;
+      g.torque[i] += -r * f.tangential;
+      w.force -= Eigen::Vector2d(fx, fz);
+      w.contacts.push_back({static_cast<std::uint32_t>(i), c.overlap, -fx, -fz, f.normal, c.contact_z, c.face});
+    }
+  }
+}
+
 double kinetic_energy(const Grains& g) {
   double e = 0.0;
   for (std::size_t i = 0; i < g.size(); ++i) {
@@ -461,6 +517,9 @@ double elastic_energy(const DemEngine& engine) {
       e += 0.5 * law.kn * c.overlap * c.overlap + 0.5 * law.kt * w.spring[c.grain] * w.spring[c.grain];
     }
   }
+  for (const SegmentWall& w : engine.state().segments)
+    for (const SegmentContactRecord& c : w.contacts)
+      e += 0.5 * law.kn * c.overlap * c.overlap + 0.5 * law.kt * w.spring[c.grain] * w.spring[c.grain];
   return e;
 }
 
@@ -468,6 +527,7 @@ std::size_t contact_count(const DemEngine& engine) {
   std::size_t c = 0;
   for (std::uint8_t t : engine.pair_forces().touching) c += t;
   for (const PlaneWall& w : engine.state().walls) c += w.contacts.size();
+  for (const SegmentWall& w : engine.state().segments) c += w.contacts.size();
   return c;
 }
 

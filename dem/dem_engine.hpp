@@ -23,6 +23,7 @@
 #include "dem/grains.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/plane_wall.hpp"
+#include "dem/segment_wall.hpp"
 
 namespace wallforce::dem {
 
@@ -43,6 +44,7 @@ struct DemState {
   Grains grains;
   NeighborList neighbors;
   std::vector<PlaneWall> walls;
+  std::vector<SegmentWall> segments;  // walls of finite height (segment_wall.hpp)
   std::uint64_t step = 0;
   bool forces_current = false;  // grains.fx/fz/torque hold the forces of the current positions
   Eigen::Vector2d fixed_impulse = Eigen::Vector2d::Zero();  // N s, time integral of the force on fixed grains
@@ -69,6 +71,10 @@ class DemEngine {
 
   const DemSetup& setup() const { return setup_; }
   const DemState& state() const { return state_; }
+  /// For scenes that prescribe the motion of some grains (inv_mass = inv_inertia = 0) between steps: their
+  /// positions and velocities may be set here; the next step notices moves beyond the skin and rebuilds the
+  /// list. Adding or removing grains needs a new engine (grain_exchange.hpp).
+  DemState& prescribed_state() { return state_; }
   const PairForces& pair_forces() const { return pairs_; }
   double time() const { return state_.time(setup_.time_step); }
   /// Heap bytes held by the state and the per-pair scratch (capacities).
@@ -85,6 +91,7 @@ class DemEngine {
   void update_pair_damping();
   [[noreturn]] void report_overlap() const;
   void compute_wall_forces(double spring_dt);
+  void compute_segment_forces(double spring_dt);
 
   DemSetup setup_;
   DemState state_;

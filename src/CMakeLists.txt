@@ -24,11 +24,12 @@ add_library(wallforce_src
   report/prediction_fields.cpp report/prediction_report.cpp report/gnuplot_figure.cpp report/sweep_output.cpp
   report/shallow_output.cpp compare/model_answer.cpp compare/model_comparison.cpp
   report/chute_output.cpp checkpoint/chute_checkpoint_file.cpp runners/chute_runner.cpp
-  runners/calibration_sweep.cpp report/calibration_output.cpp)
+  runners/calibration_sweep.cpp report/calibration_output.cpp report/particle_snapshot.cpp report/wall_output.cpp
+  report/wall_sweep_output.cpp checkpoint/wall_checkpoint_file.cpp runners/wall_runner.cpp runners/wall_sweep.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(wallforce_src PUBLIC wallforce_base wallforce_calib wallforce_shallow wallforce_dem Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(wallforce cli/main.cpp cli/progress_line.cpp cli/predict_command.cpp cli/sweep_command.cpp
   cli/shallow_command.cpp cli/compare_command.cpp cli/dem_command.cpp cli/hstop_command.cpp cli/calibrate_command.cpp
-  cli/keys_command.cpp)
+  cli/keys_command.cpp cli/wall_command.cpp)
 target_link_libraries(wallforce PRIVATE wallforce_src CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -2,107 +2,14 @@
 
 #include "src/base/error.hpp"
 #include "src/base/hdf5_file.hpp"
+#include "src/checkpoint/dem_state_archive.hpp"
 
 namespace wallforce {
 namespace {
 
-// One list of fields serves writing and reading, so the two can never disagree. Integers are stored
-// as doubles, exact below 2^53 (indices, counts and step numbers are far below).
-struct CheckpointWriter {
-  Hdf5Writer& file;
-  void field(const std::string& path, std::vector<double>& v) { file.write_dataset(path, v, "SI"); }
-  template <typename Int>
-  void field(const std::string& path, std::vector<Int>& v) {
-    file.write_dataset(path, std::vector<double>(v.begin(), v.end()), "1");
-  }
-  void field(const std::string& path, double& x) { file.write_dataset(path, std::vector<double>{x}, "SI"); }
-  void field(const std::string& path, std::uint64_t& x) { scalar(path, static_cast<double>(x)); }
-  void field(const std::string& path, int& x) { scalar(path, static_cast<double>(x)); }
-  void field(const std::string& path, bool& x) { scalar(path, x ? 1.0 : 0.0); }
-  void field(const std::string& path, Eigen::Vector2d& v) {
-    file.write_dataset(path, std::vector<double>{v.x(), v.y()}, "SI");
-  }
-  template <typename Enum>
-  void choice(const std::string& path, Enum& e) {
-    scalar(path, static_cast<double>(static_cast<int>(e)));
-  }
-  void scalar(const std::string& path, double x) { file.write_dataset(path, std::vector<double>{x}, "1"); }
-};
-
-struct CheckpointReader {
-  const Hdf5Reader& file;
-  std::vector<double> read(const std::string& path) {
-    if (!file.exists(path))
-      throw InputError("checkpoint '" + file.path().string() + "' lacks '" + path +
-                       "': made by another version of wallforce, or damaged");
-    return file.read_dataset(path);
-  }
-  double scalar(const std::string& path) {
-    const std::vector<double> v = read(path);
-    if (v.size() != 1) throw InputError("checkpoint '" + file.path().string() + "': '" + path + "' is not a scalar");
-    return v[0];
-  }
-  void field(const std::string& path, std::vector<double>& v) { v = read(path); }
-  template <typename Int>
-  void field(const std::string& path, std::vector<Int>& v) {
-    const std::vector<double> d = read(path);
-    v.assign(d.begin(), d.end());
-  }
-  void field(const std::string& path, double& x) { x = scalar(path); }
-  void field(const std::string& path, std::uint64_t& x) { x = static_cast<std::uint64_t>(scalar(path)); }
-  void field(const std::string& path, int& x) { x = static_cast<int>(scalar(path)); }
-  void field(const std::string& path, bool& x) { x = scalar(path) != 0.0; }
-  void field(const std::string& path, Eigen::Vector2d& v) {
-    const std::vector<double> d = read(path);
-    if (d.size() != 2) throw InputError("checkpoint '" + file.path().string() + "': '" + path + "' is not a 2-vector");
-    v = Eigen::Vector2d(d[0], d[1]);
-  }
-  template <typename Enum>
-  void choice(const std::string& path, Enum& e) {
-    e = static_cast<Enum>(static_cast<int>(scalar(path)));
-  }
-};
-
-template <typename Archive>
-void visit(Archive& a, dem::Grains& g) {
-  a.field("/state/grains/x", g.x);
-  a.field("/state/grains/z", g.z);
-  a.field("/state/grains/vx", g.vx);
-  a.field("/state/grains/vz", g.vz);
-  a.field("/state/grains/omega", g.omega);
-  a.field("/state/grains/fx", g.fx);
-  a.field("/state/grains/fz", g.fz);
-  a.field("/state/grains/torque", g.torque);
-  a.field("/state/grains/radius", g.radius);
-  a.field("/state/grains/mass", g.mass);
-  a.field("/state/grains/inv_mass", g.inv_mass);
-  a.field("/state/grains/inv_inertia", g.inv_inertia);
-  a.field("/state/grains/fixed", g.fixed);
-}
-
-template <typename Archive>
-void visit(Archive& a, dem::NeighborList& n) {
-  a.field("/state/neighbors/row_start", n.row_start);
-  a.field("/state/neighbors/first", n.first);
-  a.field("/state/neighbors/second", n.second);
-  a.field("/state/neighbors/spring", n.spring);
-  a.field("/state/neighbors/column_start", n.column_start);
-  a.field("/state/neighbors/column_pair", n.column_pair);
-  a.field("/state/neighbors/x_at_build", n.x_at_build);
-  a.field("/state/neighbors/z_at_build", n.z_at_build);
-  a.field("/state/neighbors/skin", n.skin);
-  a.field("/state/neighbors/builds", n.builds);
-}
-
-template <typename Archive>
-void visit(Archive& a, dem::PlaneWall& w, const std::string& at) {
-  a.field(at + "/point", w.point);
-  a.field(at + "/normal", w.normal);
-  a.field(at + "/velocity", w.velocity);
-  a.field(at + "/spring", w.spring);
-  a.field(at + "/force", w.force);
-  a.field(at + "/impulse", w.impulse);
-}
+using checkpoint_archive::CheckpointReader;
+using checkpoint_archive::CheckpointWriter;
+using checkpoint_archive::visit;
 
 template <typename Archive>
 void visit(Archive& a, dem::ChuteTimeSeries& s) {
@@ -151,8 +58,8 @@ void visit(Archive& a, dem::ChuteProgress& p) {
 
 template <typename Archive>
 void visit(Archive& a, dem::ChuteCheckpoint& c, std::uint64_t& wall_count) {
-  visit(a, c.dem.grains);
-  visit(a, c.dem.neighbors);
+  visit(a, c.dem.grains, "/state");
+  visit(a, c.dem.neighbors, "/state");
   a.field("/state/step", c.dem.step);
   a.field("/state/forces_current", c.dem.forces_current);
   a.field("/state/fixed_impulse", c.dem.fixed_impulse);

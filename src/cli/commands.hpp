@@ -23,6 +23,9 @@ int run_dem_chute(const SceneInput& input, const std::optional<std::string>& out
 int run_calibrate(const SceneInput& input, const std::string& out_file, const std::optional<std::string>& runs_dir,
                   bool json);
 int run_dem_hstop(const SceneInput& input, const std::optional<std::string>& out_dir, bool json);
+int run_dem_wall(const SceneInput& input, const std::optional<std::string>& out_dir, bool resume, bool json);
+int run_dem_wall_sweep(const SceneInput& input, const std::string& theta_range, const std::optional<std::string>& out_dir,
+                       bool json);
 int run_keys();
 
 }  // namespace wallforce::cli

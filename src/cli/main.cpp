@@ -84,6 +84,17 @@ int main(int argc, char** argv) {
   CLI::App* hstop = scene_command(*dem_app, "hstop", "h_stop(theta): the depth at which a flowing layer stops, by bisection",
                                   "scene file (TOML); slopes from hstop.slopes_deg", true);
   hstop->add_option("--out", out_dir, "output folder (default: out/dem_hstop)");
+  CLI::App* wall = scene_command(*dem_app, "wall",
+                                 "dense flow overflowing a wall (minimal domain fed by a periodic cell): force, dead zone",
+                                 "scene file (TOML) with the [chute] control flow and a [wall_dem] table", true);
+  wall->add_option("--out", out_dir, "output folder (default: scene.output_dir or out/dem_wall)");
+  wall->add_flag("--resume", resume, "continue from the folder's checkpoint when there is one");
+  CLI::App* wall_sweep = scene_command(*dem_app, "wall-sweep",
+                                       "the wall scene over a slope range, slopes in parallel, resumable",
+                                       "scene file (TOML)", true);
+  std::string wall_theta_range = "16:32:2";
+  wall_sweep->add_option("--theta", wall_theta_range, "slopes start:stop:step in degrees")->capture_default_str();
+  wall_sweep->add_option("--out", out_dir, "output folder (default: out/dem_wall_sweep)");
 
   CLI::App* calibrate = scene_command(app, "calibrate", "rheology mu*(I), phi(I) from a sweep of DEM chute flows, fitted",
                                       "scene file (TOML) with a [calibrate] table", true);
@@ -127,6 +138,8 @@ int main(int argc, char** argv) {
     if (compare->parsed()) return cli::run_compare(input, models, reference, json);
     if (chute->parsed()) return cli::run_dem_chute(input, out_dir, resume, json);
     if (hstop->parsed()) return cli::run_dem_hstop(input, out_dir, json);
+    if (wall->parsed()) return cli::run_dem_wall(input, out_dir, resume, json);
+    if (wall_sweep->parsed()) return cli::run_dem_wall_sweep(input, wall_theta_range, out_dir, json);
     if (calibrate->parsed()) return cli::run_calibrate(input, rheology_out, runs_dir, json);
     if (keys->parsed()) return cli::run_keys();
   } catch (const InputError& e) {

@@ -4,9 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "src/base/atomic_file.hpp"
 #include "src/base/error.hpp"
 #include "src/base/hdf5_file.hpp"
+#include "src/report/particle_snapshot.hpp"
 
 namespace wallforce {
 namespace {
@@ -66,21 +66,6 @@ const ProfileField kProfileFields[] = {
     {"tau_xz_kinetic", "Pa", &dem::DepthProfiles::tau_xz_kinetic},
 };
 
-std::string particles_xdmf(std::size_t n, double time, const std::string& h5) {
-  std::string s = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n<Grid Name=\"grains\" GridType=\"Uniform\">\n";
-  s += fmt::format("<Time Value=\"{:.10g}\"/>\n<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\"/>\n", time, n);
-  s += fmt::format("<Geometry GeometryType=\"X_Y_Z\">\n"
-                   "<DataItem Dimensions=\"{0}\" Format=\"HDF\">{1}:/particles/x</DataItem>\n"
-                   "<DataItem Dimensions=\"{0}\" Format=\"HDF\">{1}:/particles/y</DataItem>\n"
-                   "<DataItem Dimensions=\"{0}\" Format=\"HDF\">{1}:/particles/z</DataItem>\n</Geometry>\n",
-                   n, h5);
-  for (const char* field : {"radius", "vx", "vz", "omega", "fixed"})
-    s += fmt::format("<Attribute Name=\"{0}\" Center=\"Node\">\n<DataItem Dimensions=\"{1}\" Format=\"HDF\">"
-                     "{2}:/particles/{0}</DataItem>\n</Attribute>\n",
-                     field, n, h5);
-  return s + "</Grid>\n</Domain>\n</Xdmf>\n";
-}
-
 }  // namespace
 
 ChuteFiles write_chute_outputs(const dem::ChuteConfig& config, const dem::ChuteResult& r, const dem::Grains& grains,
@@ -116,24 +101,9 @@ ChuteFiles write_chute_outputs(const dem::ChuteConfig& config, const dem::ChuteR
                        "coarse-grained over the averaging phase, per depth bin");
     h5.commit();
   }
-  {
-    Hdf5Writer h5(files.particles);
-    write_provenance(h5, provenance);
-    h5.set_attribute("/", "schema", "wallforce.dem_particles");
-    h5.set_attribute("/", "schema_version", 1.0);
-    h5.set_attribute("/particles", "time_s", time);
-    h5.write_dataset("/particles/x", grains.x, "m", "along the flow (periodic)");
-    h5.write_dataset("/particles/y", std::vector<double>(grains.size(), 0.0), "m", "out of plane (0)");
-    h5.write_dataset("/particles/z", grains.z, "m", "normal to the bed");
-    h5.write_dataset("/particles/radius", grains.radius, "m");
-    h5.write_dataset("/particles/vx", grains.vx, "m/s");
-    h5.write_dataset("/particles/vz", grains.vz, "m/s");
-    h5.write_dataset("/particles/omega", grains.omega, "rad/s");
-    h5.write_dataset("/particles/fixed", std::vector<double>(grains.fixed.begin(), grains.fixed.end()), "1",
-                     "1 for the rough base");
-    h5.commit();
-  }
-  write_text_file_atomically(files.xdmf, particles_xdmf(grains.size(), time, files.particles.filename().string()));
+  const ParticleFiles snapshot = write_particle_snapshot(grains, time, folder, "along the flow (periodic)", provenance);
+  files.particles = snapshot.h5;
+  files.xdmf = snapshot.xdmf;
   return files;
 }
 

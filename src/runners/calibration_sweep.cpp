@@ -2,12 +2,11 @@
 
 #include <fmt/format.h>
 
-#include <atomic>
 #include <mutex>
-#include <thread>
 
 #include "src/base/error.hpp"
 #include "src/runners/chute_runner.hpp"
+#include "src/runners/job_pool.hpp"
 #include "src/scene/dem_scene.hpp"
 
 namespace wallforce {
@@ -51,9 +50,8 @@ CalibrationSweep run_calibration_sweep(const Scene& scene, const std::filesystem
   CalibrationSweep out;
   std::vector<std::optional<calib::ChutePointInput>> results(plan.size());
   std::mutex lock;
-  std::atomic<std::size_t> next{0};
-  const auto worker = [&] {
-    for (std::size_t k = next++; k < plan.size(); k = next++) {
+  const auto job = [&](std::size_t k) {
+    {
       const PlannedRun& r = plan[k];
       CalibrationSweepEvent event{k, plan.size(), r.theta_deg, r.depth_over_d, "", 0.0};
       try {
@@ -91,12 +89,7 @@ CalibrationSweep run_calibration_sweep(const Scene& scene, const std::filesystem
       if (on_event) on_event(event);
     }
   };
-  const long long requested = scene.integer("calibrate.workers");
-  const std::size_t workers = std::min<std::size_t>(
-      plan.size(), requested > 0 ? static_cast<std::size_t>(requested) : std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (std::size_t w = 0; w < workers; ++w) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
+  run_job_pool(plan.size(), static_cast<std::size_t>(scene.integer("calibrate.workers")), job);
   for (const auto& r : results)
     if (r) out.runs.push_back(*r);
   return out;

@@ -33,6 +33,34 @@ void declare_dem_scene_keys(SceneSchema& s) {
       .real("chute.averaging_time_s", "s", 5.0, Range::positive(), "simulated time averaged once steady")
       .integer("chute.blocks", 10, Range::at_least(2), "blocks of the block-averaged standard errors")
       .real("chute.bin_width_over_d", "1", 0.5, Range::positive(), "width of the depth-profile bins, in d");
+  s.real("wall_dem.height_over_d", "1", 0.0, Range::at_least(0.0),
+         "wall height H/d normal to the bed; 0: H = h1 of the control flow (paper)")
+      .real("wall_dem.theta_min_deg", "deg", 14.0, Range::open(0.0, 90.0),
+            "theta_min of the first estimate L = H / tan(theta - theta_min) (paper: 14 deg); below the slope")
+      .real("wall_dem.upstream_factor", "1", 1.5, Range::at_least(1.0),
+            "channel upstream of the wall = factor H / tan(theta - theta_min) + margin")
+      .real("wall_dem.upstream_margin_over_d", "1", 20.0, Range::at_least(0.0), "margin added to it, in d")
+      .real("wall_dem.upstream_min_over_d", "1", 30.0, Range::at_least(5.0), "shortest channel upstream of the wall, in d")
+      .real("wall_dem.upstream_max_over_d", "1", 300.0, Range::at_least(5.0),
+            "longest channel upstream of the wall, in d (the run warns if the influence zone reaches the inlet)")
+      .real("wall_dem.downstream_over_d", "1", 10.0, Range::at_least(2.0),
+            "bed beyond the wall, in d; grains past its end are removed (outflow)")
+      .real("wall_dem.exchange_interval_s", "s", 2e-4, Range::positive(),
+            "time between inflow hand-overs (ghost to free grain) and outflow removals")
+      .real("wall_dem.force_interval_s", "s", 2e-4, Range::positive(), "time between wall-force records")
+      .real("wall_dem.sample_interval_s", "s", 0.005, Range::positive(), "time between field samples")
+      .real("wall_dem.steady_window_s", "s", 0.1, Range::positive(), "window of the steady-state test (Fn and held grains)")
+      .real("wall_dem.steady_tolerance", "1", 0.05, Range::positive(), "relative drift allowed for a steady state")
+      .real("wall_dem.max_transient_s", "s", 3.0, Range::at_least(0.0), "give up waiting for a steady state after this")
+      .real("wall_dem.averaging_time_s", "s", 1.0, Range::positive(), "simulated time averaged once steady")
+      .integer("wall_dem.blocks", 10, Range::at_least(2), "blocks of the block-averaged confidence intervals")
+      .real("wall_dem.dead_velocity_ratio", "1", 0.05, Range::open(0.0, 1.0),
+            "dead zone: cells whose mean speed is below this fraction of u_bar of the control flow (paper: 0.05)")
+      .real("wall_dem.cell_over_d", "1", 1.0, Range::positive(), "cell of the x-z field grid, in d")
+      .real("wall_dem.basal_bin_over_d", "1", 2.0, Range::positive(), "bin of the basal friction profile, in d")
+      .integer("wall_dem.friction_fit_degree", 3, Range::closed(0, 6), "degree of the polynomial P_mu(x) (Fig. 7a)")
+      .integer("wall_dem.workers", 0, Range::closed(0, 256), "slopes run at once by wall-sweep; 0: one per core")
+      .boolean("wall_dem.particles", true, "write the final particle snapshot (particles.h5 + .xdmf)");
   s.optional_real_list("calibrate.slopes_deg", "deg", Range::open(0.0, 90.0),
                        "slopes of the calibration's chute flows (wallforce calibrate)")
       .optional_real_list("calibrate.depths_over_d", "1", Range::positive(),
@@ -109,6 +137,40 @@ dem::ChuteConfig build_chute_config(const Scene& scene) {
     throw InputError(scene.source() + ": DEM parameters (material, dem, chute tables): " + message);
   }
   return c;
+}
+
+dem::WallConfig build_wall_dem_config(const Scene& scene) {
+  dem::WallConfig w;
+  w.control = build_chute_config(scene);
+  w.wall_height_over_d = scene.real("wall_dem.height_over_d");
+  w.theta_min_deg = scene.real("wall_dem.theta_min_deg");
+  w.upstream_factor = scene.real("wall_dem.upstream_factor");
+  w.upstream_margin_over_d = scene.real("wall_dem.upstream_margin_over_d");
+  w.upstream_min_over_d = scene.real("wall_dem.upstream_min_over_d");
+  w.upstream_max_over_d = scene.real("wall_dem.upstream_max_over_d");
+  w.downstream_over_d = scene.real("wall_dem.downstream_over_d");
+  w.exchange_interval = scene.real("wall_dem.exchange_interval_s");
+  w.force_interval = scene.real("wall_dem.force_interval_s");
+  w.sample_interval = scene.real("wall_dem.sample_interval_s");
+  w.steady_window = scene.real("wall_dem.steady_window_s");
+  w.steady_tolerance = scene.real("wall_dem.steady_tolerance");
+  w.max_transient = scene.real("wall_dem.max_transient_s");
+  w.averaging_time = scene.real("wall_dem.averaging_time_s");
+  w.blocks = static_cast<std::uint64_t>(scene.integer("wall_dem.blocks"));
+  w.dead_velocity_ratio = scene.real("wall_dem.dead_velocity_ratio");
+  w.cell_over_d = scene.real("wall_dem.cell_over_d");
+  w.basal_bin_over_d = scene.real("wall_dem.basal_bin_over_d");
+  w.friction_fit_degree = static_cast<int>(scene.integer("wall_dem.friction_fit_degree"));
+  if (!(w.theta_min_deg < w.control.slope_deg))
+    scene.fail("wall_dem.theta_min_deg", fmt::format("= {:g} deg must be below slope.theta_deg = {:g} deg: the "
+                                                     "estimate L = H / tan(theta - theta_min) needs theta > theta_min",
+                                                     w.theta_min_deg, w.control.slope_deg));
+  try {
+    dem::wall_validate(w);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(scene.source() + ": DEM wall parameters ([wall_dem] table, s = seconds): " + e.what());
+  }
+  return w;
 }
 
 double dem_checkpoint_interval(const Scene& scene) { return scene.real("dem.checkpoint_interval_s"); }

@@ -4,6 +4,7 @@
 // every model ([material], [slope]).
 #include "dem/chute_scene.hpp"
 #include "dem/hstop_scene.hpp"
+#include "dem/wall_scene.hpp"
 #include "src/base/scene_schema.hpp"
 
 namespace wallforce {
@@ -16,6 +17,10 @@ dem::ChuteConfig build_chute_config(const Scene& scene);
 /// The h_stop measurement at one slope (degrees): the chute's keys plus the [hstop] bracket.
 dem::HstopConfig build_hstop_config(const Scene& scene, double theta_deg);
 std::vector<double> hstop_slopes(const Scene& scene);
+
+/// The DEM wall scene (wallforce dem wall): the control flow from the [chute] keys (its periodic cell is the
+/// inflow) plus the [wall_dem] table.
+dem::WallConfig build_wall_dem_config(const Scene& scene);
 
 /// Wall-clock seconds between checkpoints of a long DEM run (dem.checkpoint_interval_s).
 double dem_checkpoint_interval(const Scene& scene);

@@ -1,0 +1,122 @@
+#include "src/checkpoint/wall_checkpoint_file.hpp"
+
+#include "src/base/error.hpp"
+#include "src/base/hdf5_file.hpp"
+#include "src/checkpoint/dem_state_archive.hpp"
+
+namespace wallforce {
+namespace {
+
+using checkpoint_archive::CheckpointReader;
+using checkpoint_archive::CheckpointWriter;
+using checkpoint_archive::visit;
+
+template <typename Archive>
+void visit(Archive& a, dem::WallGeometry& g) {
+  a.field("/geometry/x0", g.x0);
+  a.field("/geometry/x_inlet", g.x_inlet);
+  a.field("/geometry/x_wall", g.x_wall);
+  a.field("/geometry/x_outlet", g.x_outlet);
+  a.field("/geometry/cell_length", g.cell_length);
+  a.field("/geometry/wall_height", g.wall_height);
+  a.field("/geometry/z_base", g.z_base);
+  a.field("/geometry/upstream_estimate", g.upstream_estimate);
+  a.field("/geometry/thickness", g.thickness);
+  a.field("/geometry/base_grains", g.base_grains);
+  a.field("/geometry/ghost_grains", g.ghost_grains);
+  a.field("/geometry/inflow_base_grains", g.inflow_base_grains);
+}
+
+template <typename Archive>
+void visit(Archive& a, dem::IncomingFlow& f) {
+  a.field("/progress/incoming/steady_reached", f.steady_reached);
+  a.field("/progress/incoming/u1", f.u1);
+  a.field("/progress/incoming/u1_se", f.u1_se);
+  a.field("/progress/incoming/h1", f.h1);
+  a.field("/progress/incoming/h1_se", f.h1_se);
+  a.field("/progress/incoming/phi1", f.phi1);
+  a.field("/progress/incoming/phi1_se", f.phi1_se);
+  a.field("/progress/incoming/inertial_number", f.inertial_number);
+  a.field("/progress/incoming/inertial_number_se", f.inertial_number_se);
+  a.field("/progress/incoming/averaging_time", f.averaging_time);
+}
+
+template <typename Archive>
+void visit(Archive& a, dem::WallProgress& p) {
+  a.choice("/progress/phase", p.phase);
+  visit(a, p.incoming);
+  a.field("/progress/crossed", p.crossed);
+  a.field("/progress/initial_grains", p.initial_grains);
+  a.field("/progress/grains_in", p.grains_in);
+  a.field("/progress/grains_out", p.grains_out);
+  a.field("/progress/impulse_at_last_record", p.impulse_at_last_record);
+  a.field("/progress/window_force", p.window_force);
+  a.field("/progress/window_held", p.window_held);
+  a.field("/progress/window_force_sum", p.window_force_sum);
+  a.field("/progress/window_held_sum", p.window_held_sum);
+  a.field("/progress/window_records", p.window_records);
+  a.field("/progress/window_samples", p.window_samples);
+  a.field("/progress/steady_reached", p.steady_reached);
+  a.field("/progress/steady_time", p.steady_time);
+  a.field("/progress/averaging_first_record", p.averaging_first_record);
+  a.field("/progress/series/time", p.series.time);
+  a.field("/progress/series/normal", p.series.normal);
+  a.field("/progress/series/tangential", p.series.tangential);
+  a.field("/progress/series/max_ratio", p.series.max_ratio);
+  a.field("/progress/series/contacts", p.series.contacts);
+  a.field("/progress/samples/time", p.samples.time);
+  a.field("/progress/samples/held", p.samples.held);
+  a.field("/progress/samples/kinetic_energy", p.samples.kinetic_energy);
+  dem::WallFieldSums& f = p.fields;
+  a.field("/progress/fields/samples", f.samples);
+  std::uint64_t nx = f.nx, nz = f.nz, bins = f.basal_bins;
+  a.field("/progress/fields/nx", nx);
+  a.field("/progress/fields/nz", nz);
+  a.field("/progress/fields/basal_bins", bins);
+  f.nx = nx, f.nz = nz, f.basal_bins = bins;
+  a.field("/progress/fields/area", f.area);
+  a.field("/progress/fields/mass", f.mass);
+  a.field("/progress/fields/mom_x", f.mom_x);
+  a.field("/progress/fields/mom_z", f.mom_z);
+  a.field("/progress/fields/basal_fx", f.basal_fx);
+  a.field("/progress/fields/basal_fz", f.basal_fz);
+}
+
+template <typename Archive>
+void visit(Archive& a, dem::WallCheckpoint& c) {
+  visit(a, c.geometry);
+  visit(a, c.inflow, "/inflow");
+  visit(a, c.channel, "/channel");
+  std::uint64_t segments = c.channel.segments.size();
+  a.field("/channel/segment_count", segments);
+  c.channel.segments.resize(segments);
+  for (std::size_t k = 0; k < segments; ++k) visit(a, c.channel.segments[k], "/channel/segments/" + std::to_string(k));
+  visit(a, c.progress);
+}
+
+}  // namespace
+
+void write_wall_checkpoint(const std::filesystem::path& path, const dem::WallCheckpoint& checkpoint,
+                           const Provenance& provenance) {
+  Hdf5Writer file(path);
+  write_provenance(file, provenance);
+  file.set_attribute("/", "schema", "wallforce.dem_wall_checkpoint");
+  file.set_attribute("/", "schema_version", 1.0);
+  CheckpointWriter writer{file};
+  dem::WallCheckpoint copy = checkpoint;  // the visitor takes references for both directions
+  visit(writer, copy);
+  file.commit();
+}
+
+dem::WallCheckpoint read_wall_checkpoint(const std::filesystem::path& path, std::string& scene_toml) {
+  const Hdf5Reader file(path);
+  if (file.read_string_attribute("/", "schema").value_or("") != "wallforce.dem_wall_checkpoint")
+    throw InputError("file '" + path.string() + "' is not a wallforce DEM wall checkpoint");
+  scene_toml = file.read_string_attribute("/", "scene_toml").value_or("");
+  CheckpointReader reader{file};
+  dem::WallCheckpoint c;
+  visit(reader, c);
+  return c;
+}
+
+}  // namespace wallforce

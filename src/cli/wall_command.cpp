@@ -1,0 +1,89 @@
+#include <fmt/format.h>
+
+#include <iostream>
+#include <mutex>
+
+#include "src/base/error.hpp"
+#include "src/cli/commands.hpp"
+#include "src/cli/progress_line.hpp"
+#include "src/report/wall_sweep_output.hpp"
+#include "src/runners/wall_runner.hpp"
+#include "src/runners/wall_sweep.hpp"
+#include "src/scene/dem_scene.hpp"
+#include "src/scene/scene_keys.hpp"
+#include "src/sweep/slope_sweep.hpp"
+
+namespace wallforce::cli {
+
+int run_dem_wall(const SceneInput& input, const std::optional<std::string>& out_dir, bool resume, bool json) {
+  const Scene scene = Scene::load(scene_keys(), input.file, input.overrides);
+  const dem::WallConfig config = build_wall_dem_config(scene);
+  ProgressLine progress("dem wall", "particle-steps/s");
+  WallRunOptions options;
+  options.folder = out_dir ? std::filesystem::path(*out_dir)
+                           : (scene.has("scene.output_dir") ? std::filesystem::path(scene.text("scene.output_dir"))
+                                                            : std::filesystem::path("out") / "dem_wall");
+  options.checkpoint_interval = dem_checkpoint_interval(scene);
+  options.resume = resume;
+  options.particles = scene.boolean("wall_dem.particles");
+  options.provenance = make_provenance(input.command_line, scene.resolved_toml());
+  options.progress = [&](double fraction, double rate) { progress.update(fraction, rate); };
+  options.notice = [&](const std::string& message) {
+    progress.finish();
+    std::cerr << "dem wall: " << message << "\n";
+  };
+  const WallRunOutcome run = run_wall_in_folder(config, options);
+  progress.finish();
+  const WallSummary& s = run.summary;
+  if (json) {
+    std::cout << wall_summary_json(s) << "\n";
+  } else {
+    std::cout << fmt::format(
+        "theta = {:g} deg, H = {:.2f} d: Fn = {:.4g} +- {:.2g} N/m, Ft = {:.3g} +- {:.2g} N/m (95 % CI); "
+        "L = {:.1f} d, alpha_zm = {:.1f}, alpha_sl = {:.1f}, alpha = {:.1f} deg, h2 = {:.2f} d, mu_zm = {:.3f}; "
+        "incoming h1 = {:.2f} d, u1 = {:.3g} m/s, I = {:.3g}, Fr = {:.3g}; steady: {}\n",
+        s.theta_deg, s.H / config.control.material.diameter, s.Fn, s.Fn_ci, s.Ft, s.Ft_ci,
+        s.L / config.control.material.diameter, s.alpha_zm_deg, s.alpha_sl_deg, s.alpha_deg,
+        s.h2 / config.control.material.diameter, s.mu_zm, s.h1 / config.control.material.diameter, s.u1, s.I, s.Fr,
+        s.steady_reached ? "yes" : "no");
+    std::cout << "  " << run.files.results.string() << "\n  " << run.checkpoint.string() << "\n";
+  }
+  return 0;
+}
+
+int run_dem_wall_sweep(const SceneInput& input, const std::string& theta_range, const std::optional<std::string>& out_dir,
+                       bool json) {
+  const auto load = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> overrides = input.overrides;
+    overrides.insert(overrides.end(), extra.begin(), extra.end());
+    return Scene::load(scene_keys(), input.file, overrides);
+  };
+  const Scene scene = load({});
+  const std::filesystem::path folder = out_dir ? std::filesystem::path(*out_dir) : std::filesystem::path("out") / "dem_wall_sweep";
+  const std::vector<double> slopes = parse_slope_range(theta_range);
+  std::mutex lock;
+  const WallSweep sweep = run_wall_sweep(load, slopes, folder, input.command_line, [&](const WallSweepEvent& e) {
+    std::lock_guard<std::mutex> guard(lock);
+    std::cerr << fmt::format("dem wall-sweep: [{}/{}] theta = {:g} deg {} ({:.0f} s)\n", e.index + 1, e.total,
+                             e.theta_deg, e.what, e.wall_seconds);
+  });
+  const double gravity = scene.real("slope.gravity_m_s2");
+  const double theta_min = scene.real("wall_dem.theta_min_deg");
+  const Provenance provenance = make_provenance(input.command_line, scene.resolved_toml());
+  const std::filesystem::path file = write_wall_sweep(sweep.runs, gravity, theta_min, folder, provenance);
+  std::string warning;
+  const std::vector<std::filesystem::path> pngs = write_wall_sweep_plots(sweep.runs, gravity, theta_min, folder, warning);
+  if (pngs.empty()) std::cerr << "dem wall-sweep: no figures: " << warning << "\n";
+  if (json) {
+    std::cout << "{\"file\": \"" << file.string() << "\", \"slopes\": " << sweep.runs.size()
+              << ", \"ran\": " << sweep.ran << ", \"reused\": " << sweep.reused << ", \"failed\": " << sweep.failures.size()
+              << "}\n";
+  } else {
+    std::cout << file.string() << "\n";
+    for (const auto& p : pngs) std::cout << "  " << p.string() << "\n";
+  }
+  for (const auto& [theta, why] : sweep.failures) std::cerr << fmt::format("  theta = {:g} deg failed: {}\n", theta, why);
+  return sweep.failures.empty() ? 0 : 4;
+}
+
+}  // namespace wallforce::cli

@@ -1,0 +1,57 @@
+#pragma once
+// Files and summary of a DEM wall run: wall.h5 (schema "wallforce.dem_wall" version 1, docs/hdf5_schema.md)
+// with the summary as scalar attributes of /result (the same names as the JSON), the force series and
+// their moving averages (0.02 s, 0.1 s: Fig. 4a), f_max/Fn (Fig. 4b), the x-z fields, dead zone, free
+// surface and basal friction profile (Fig. 7a); a particle snapshot particles.h5/.xdmf for ParaView; and the
+// JSON of `wallforce dem wall --json`.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dem/wall_scene.hpp"
+#include "src/base/provenance.hpp"
+
+namespace wallforce {
+
+/// The summary of a wall run: exactly the fields of the --json object and of /result's attributes.
+/// Forces are per unit width (N/m): the sum of per-contact forces divided by the out-of-plane thickness of
+/// the monolayer (d for spheres moving in a plane, 1 m for disks); *_ci are half-widths of the 95 % CI.
+struct WallSummary {
+  double theta_deg = 0.0, H = 0.0, h1 = 0.0, u1 = 0.0, phi1 = 0.0, rho1 = 0.0, I = 0.0, Fr = 0.0;
+  double Fn = 0.0, Fn_ci = 0.0, Ft = 0.0, Ft_ci = 0.0;
+  double L = 0.0, alpha_zm_deg = 0.0, alpha_sl_deg = 0.0, alpha_deg = 0.0, h2 = 0.0, mu_zm = 0.0;
+  bool steady_reached = false;
+  double averaging_time_s = 0.0;
+  double grains = 0.0;
+  std::string domain = "minimal";
+  double wall_seconds = 0.0;
+};
+
+/// The numeric fields of WallSummary in JSON order with their units (steady_reached as 0/1; domain apart).
+struct WallSummaryField {
+  const char* name;
+  const char* unit;
+  double WallSummary::*member;
+};
+const std::vector<WallSummaryField>& wall_summary_fields();
+
+WallSummary wall_summary(const dem::WallConfig& config, const dem::WallResult& result, double wall_seconds);
+
+struct WallFiles {
+  std::filesystem::path results, particles, xdmf;
+};
+
+/// Writes wall.h5 and, when `particles`, the snapshot of the channel's grains.
+WallFiles write_wall_outputs(const dem::WallConfig& config, const dem::WallResult& result, const dem::Grains& grains,
+                             double time, double wall_seconds, const std::filesystem::path& folder, bool particles,
+                             const Provenance& provenance);
+
+/// The summary read back from a wall.h5 (InputError if the file is not one).
+WallSummary read_wall_summary(const std::filesystem::path& results_file);
+
+std::string wall_summary_json(const WallSummary& summary);
+
+/// Trailing moving average over `window` seconds of a series sampled at times t.
+std::vector<double> moving_average(const std::vector<double>& t, const std::vector<double>& y, double window);
+
+}  // namespace wallforce

@@ -1,0 +1,136 @@
+#include "src/runners/wall_runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "src/base/error.hpp"
+#include "src/base/hdf5_file.hpp"
+#include "src/checkpoint/chute_checkpoint_file.hpp"
+#include "src/checkpoint/wall_checkpoint_file.hpp"
+
+namespace wallforce {
+namespace {
+
+// Keys that may differ between a run and its resumption: they change neither the physics nor the result.
+std::string scene_for_resume(const std::string& toml) {
+  std::string out, line;
+  std::istringstream in(toml);
+  while (std::getline(in, line))
+    if (line.rfind("checkpoint_interval_s", 0) != 0 && line.rfind("threads", 0) != 0 &&
+        line.rfind("output_dir", 0) != 0 && line.rfind("workers", 0) != 0 && line.rfind("particles", 0) != 0)
+      out += line + "\n";
+  return out;
+}
+
+void require_same_scene(const std::filesystem::path& checkpoint, const std::string& stored, const Provenance& p) {
+  if (scene_for_resume(stored) != scene_for_resume(p.scene_toml))
+    throw InputError("--resume: checkpoint '" + checkpoint.string() +
+                     "' was made with another scene; resume with the same keys or start afresh without --resume");
+}
+
+// Wall-clock seconds spent by earlier calls on this run, kept beside the checkpoints.
+double earlier_seconds(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) return 0.0;
+  const Hdf5Reader h5(file);
+  return h5.read_double_attribute("/", "run_wall_seconds").value_or(0.0);
+}
+
+void write_seconds(const std::filesystem::path& file, double seconds, const Provenance& p) {
+  Hdf5Writer h5(file);
+  write_provenance(h5, p);
+  h5.set_attribute("/", "schema", "wallforce.dem_wall_clock");
+  h5.set_attribute("/", "schema_version", 1.0);
+  h5.set_attribute("/", "run_wall_seconds", seconds);
+  h5.commit();
+}
+
+}  // namespace
+
+WallRunOutcome run_wall_in_folder(const dem::WallConfig& config, const WallRunOptions& options) {
+  WallRunOutcome out;
+  std::filesystem::create_directories(options.folder);
+  const std::filesystem::path control_cp = options.folder / "control.checkpoint.h5";
+  out.checkpoint = options.folder / "wall.checkpoint.h5";
+  const std::filesystem::path clock_file = options.folder / "wall.clock.h5";
+  std::optional<dem::WallRunner> runner;
+  double before = 0.0;
+  try {
+    if (options.resume && std::filesystem::exists(out.checkpoint)) {
+      std::string stored;
+      dem::WallCheckpoint cp = read_wall_checkpoint(out.checkpoint, stored);
+      require_same_scene(out.checkpoint, stored, options.provenance);
+      cp.config = config;
+      runner.emplace(std::move(cp));
+      before = earlier_seconds(clock_file);
+    } else if (options.resume && std::filesystem::exists(control_cp)) {
+      std::string stored;
+      dem::ChuteCheckpoint cp = read_chute_checkpoint(control_cp, stored);
+      require_same_scene(control_cp, stored, options.provenance);
+      runner.emplace(config, std::move(cp));
+      before = earlier_seconds(clock_file);
+    } else {
+      runner.emplace(config);
+    }
+  } catch (const std::invalid_argument& e) {  // the time-step stability check names its limit
+    throw InputError(std::string("DEM wall scene: ") + e.what());
+  }
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto last_checkpoint = wall_start;
+  auto elapsed = [&] { return before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
+  auto save = [&] {
+    if (runner->phase() == dem::WallPhase::control)
+      write_chute_checkpoint(control_cp, runner->control_checkpoint(), options.provenance);
+    else
+      write_wall_checkpoint(out.checkpoint, runner->checkpoint(), options.provenance);
+    write_seconds(clock_file, elapsed(), options.provenance);
+  };
+  const auto chunk = static_cast<std::uint64_t>(std::max(1.0, std::round(config.sample_interval / config.control.time_step)));
+  dem::WallPhase phase = runner->phase();
+  try {
+    while (!runner->finished()) {
+      runner->run(chunk, options.progress ? dem::WallProgressCallback(options.progress) : dem::WallProgressCallback());
+      if (runner->phase() != phase) {
+        if (phase == dem::WallPhase::control && options.notice) {
+          const dem::WallGeometry& g = runner->geometry();
+          const double d = config.control.material.diameter;
+          const dem::WallResult r = runner->result();
+          options.notice(fmt::format(
+              "control flow done (steady: {}): h1 = {:.2f} d, u1 = {:.3g} m/s, I = {:.3g}; channel {:.0f} d upstream "
+              "of a wall H = {:.2f} d (estimate H/tan(theta - theta_min) = {:.0f} d), {} grains held",
+              r.incoming.steady_reached ? "yes" : "no", r.incoming.h1 / d, r.incoming.u1, r.incoming.inertial_number,
+              (g.x_wall - g.x_inlet) / d, g.wall_height / d, g.upstream_estimate / d, runner->grains_held()));
+        }
+        if (phase == dem::WallPhase::control) std::filesystem::remove(control_cp);
+        phase = runner->phase();
+      }
+      const auto now = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(now - last_checkpoint).count() > options.checkpoint_interval) {
+        save();
+        last_checkpoint = now;
+      }
+    }
+  } catch (const std::runtime_error& e) {
+    const bool kept = std::filesystem::exists(out.checkpoint) || std::filesystem::exists(control_cp);
+    throw RunFailure(std::string(e.what()) + (kept ? "; the last checkpoint is kept in '" + options.folder.string() + "'"
+                                                   : "; no checkpoint had been written yet"));
+  }
+  out.wall_seconds = elapsed();
+  save();
+  out.result = runner->result();
+  out.summary = wall_summary(config, out.result, out.wall_seconds);
+  if (out.result.influence_reached_inlet && options.notice)
+    options.notice(fmt::format("warning: the obstacle's influence zone reached the inlet (dead zone L = {:.0f} d in a "
+                               "channel of {:.0f} d): raise wall_dem.upstream_factor or upstream_max_over_d",
+                               out.result.dead_zone_length / config.control.material.diameter,
+                               out.result.channel_upstream / config.control.material.diameter));
+  out.files = write_wall_outputs(config, out.result, runner->channel()->state().grains, runner->channel()->time(),
+                                 out.wall_seconds, options.folder, options.particles, options.provenance);
+  return out;
+}
+
+}  // namespace wallforce

@@ -1,0 +1,38 @@
+#pragma once
+// A DEM wall run in a folder: resumed from the folder's checkpoint when asked (wall.checkpoint.h5 in the
+// wall phase, control.checkpoint.h5 while the control flow still runs), checkpointed every
+// `checkpoint_interval` seconds of wall-clock time and at the end, its results written there (wall.h5,
+// particles.h5/.xdmf). Used by `wallforce dem wall` and by each slope of `wallforce dem wall-sweep`.
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "dem/wall_scene.hpp"
+#include "src/base/provenance.hpp"
+#include "src/report/wall_output.hpp"
+
+namespace wallforce {
+
+struct WallRunOptions {
+  std::filesystem::path folder;
+  double checkpoint_interval = 60.0;  // s of wall-clock time
+  bool resume = false;
+  bool particles = true;              // write the final snapshot
+  Provenance provenance;              // its scene_toml must match a resumed checkpoint's
+  std::function<void(double fraction_done, double particle_steps_per_second)> progress;
+  std::function<void(const std::string& message)> notice;  // phase changes and warnings
+};
+
+struct WallRunOutcome {
+  dem::WallResult result;
+  WallSummary summary;
+  double wall_seconds = 0.0;  // this call's plus those of the runs it resumed
+  WallFiles files;
+  std::filesystem::path checkpoint;
+};
+
+/// InputError for bad parameters or a checkpoint of another scene; RunFailure, with the last checkpoint kept,
+/// when the run breaks an invariant (overlaps, mass balance).
+WallRunOutcome run_wall_in_folder(const dem::WallConfig& config, const WallRunOptions& options);
+
+}  // namespace wallforce

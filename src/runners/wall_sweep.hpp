@@ -1,0 +1,36 @@
+#pragma once
+// The DEM wall slope sweep: one wall run per slope, each in its own folder DIR/theta_<deg>/, run by a pool
+// of workers (independent slopes in parallel, one thread each). A slope whose wall.h5 exists is reused, one
+// with a checkpoint resumed, so a sweep interrupted or spread over sessions picks up where it stopped.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "src/base/scene_schema.hpp"
+#include "src/report/wall_output.hpp"
+
+namespace wallforce {
+
+struct WallSweepEvent {
+  std::size_t index = 0, total = 0;
+  double theta_deg = 0.0;
+  std::string what;  // "reused", "finished", "failed: ..."
+  double wall_seconds = 0.0;
+};
+
+struct WallSweep {
+  std::vector<WallSummary> runs;  // in slope order, those that produced a result
+  std::vector<std::pair<double, std::string>> failures;
+  std::size_t reused = 0, ran = 0;
+};
+
+std::filesystem::path wall_sweep_run_folder(const std::filesystem::path& folder, double theta_deg);
+
+/// `on_event` is called (from worker threads, serialised) as each slope is reused, finishes or fails.
+/// `load_scene(extra)` resolves the sweep's scene with `extra` overrides applied last (the slope, one thread).
+WallSweep run_wall_sweep(const std::function<Scene(const std::vector<std::string>&)>& load_scene,
+                         const std::vector<double>& slopes_deg, const std::filesystem::path& folder,
+                         const std::string& command_line, const std::function<void(const WallSweepEvent&)>& on_event);
+
+}  // namespace wallforce

@@ -1,0 +1,108 @@
+// The wall scene in a tiny domain: the segment-wall contact geometry, grain removal keeping the contact
+// history, and a short run (positive mean Fn, |Ft| small against Fn, mass balance to the grain, bitwise restart).
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "dem/grain_exchange.hpp"
+#include "dem/segment_wall.hpp"
+#include "dem/wall_scene.hpp"
+
+using namespace wallforce::dem;
+
+namespace {
+
+WallConfig tiny_wall() {
+  WallConfig w;
+  ChuteConfig& c = w.control;
+  c.length_over_d = 20.0;
+  c.depth_over_d = 6.0;
+  c.slope_deg = 24.0;
+  c.sample_interval = 0.005;
+  c.steady_window = 0.02;
+  c.max_transient = 0.1;
+  c.averaging_time = 0.05;
+  w.upstream_min_over_d = 20.0;
+  w.upstream_max_over_d = 25.0;
+  w.downstream_over_d = 5.0;
+  w.sample_interval = 0.002;
+  w.steady_window = 0.01;
+  w.max_transient = 0.15;
+  w.averaging_time = 0.1;
+  return w;
+}
+
+}  // namespace
+
+TEST(SegmentWall, FacesAndTopEnd) {
+  SegmentWall w;
+  w.bottom = Eigen::Vector2d(0.0, 0.0);
+  w.top = Eigen::Vector2d(0.0, 1.0);
+  const SegmentGeometry up = segment_contact(-0.4, 0.5, 0.5, w);
+  EXPECT_EQ(up.face, SegmentFace::upstream);
+  EXPECT_NEAR(up.overlap, 0.1, 1e-15);
+  EXPECT_NEAR(up.nx, -1.0, 1e-15);
+  const SegmentGeometry down = segment_contact(0.3, 0.5, 0.5, w);
+  EXPECT_EQ(down.face, SegmentFace::downstream);
+  EXPECT_NEAR(down.nx, 1.0, 1e-15);
+  const SegmentGeometry tip = segment_contact(0.3, 1.4, 0.6, w);
+  EXPECT_EQ(tip.face, SegmentFace::top);
+  EXPECT_NEAR(tip.overlap, 0.1, 1e-12);
+  EXPECT_NEAR(tip.nx, 0.6, 1e-12);
+  EXPECT_NEAR(tip.nz, 0.8, 1e-12);
+  EXPECT_LE(segment_contact(-0.6, 0.5, 0.5, w).overlap, 0.0);
+}
+
+TEST(GrainExchange, RemovalKeepsSurvivingSprings) {
+  WallConfig w = tiny_wall();
+  ChuteCheckpoint cp = chute_build(w.control);
+  DemEngine engine(chute_setup(w.control), cp.dem);
+  engine.advance(20000);
+  DemState s = engine.state();
+  // Remember each touching pair's spring by grain identity (positions are unique).
+  std::vector<std::uint8_t> keep(s.grains.size(), 1);
+  for (std::size_t i = cp.base_grains; i < s.grains.size(); i += 7) keep[i] = 0;
+  std::vector<std::tuple<double, double, double>> before;
+  const NeighborList& nl = s.neighbors;
+  for (std::size_t p = 0; p < nl.pair_count(); ++p)
+    if (keep[nl.first[p]] && keep[nl.second[p]] && nl.spring[p] != 0.0)
+      before.emplace_back(s.grains.x[nl.first[p]], s.grains.x[nl.second[p]], nl.spring[p]);
+  ASSERT_GT(before.size(), 10u);
+  const std::size_t removed = grains_remove(s, keep);
+  EXPECT_GT(removed, 0u);
+  DemEngine after(chute_setup(w.control), s);  // rebuilds the list, carrying springs
+  const NeighborList& n2 = after.state().neighbors;
+  std::size_t found = 0;
+  for (const auto& [xa, xb, spring] : before)
+    for (std::size_t p = 0; p < n2.pair_count(); ++p)
+      if (after.state().grains.x[n2.first[p]] == xa && after.state().grains.x[n2.second[p]] == xb) {
+        EXPECT_EQ(n2.spring[p], spring);
+        ++found;
+      }
+  EXPECT_EQ(found, before.size());
+}
+
+TEST(WallScene, TinyRunForceMassBalanceAndBitwiseRestart) {
+  const WallConfig w = tiny_wall();
+  WallRunner full(w);
+  while (full.phase() == WallPhase::control) full.run(1000);
+  // Split the wall phase: checkpoint after some steps, resume in a fresh runner, compare with the full run.
+  full.run(20000);
+  WallRunner resumed(full.checkpoint());
+  full.run(10000);
+  resumed.run(10000);
+  EXPECT_TRUE(full.checkpoint().channel == resumed.checkpoint().channel);
+  EXPECT_TRUE(full.checkpoint().inflow == resumed.checkpoint().inflow);
+  EXPECT_TRUE(full.checkpoint().progress == resumed.checkpoint().progress);
+  full.run();
+  ASSERT_TRUE(full.finished());
+  const WallResult r = full.result();
+  EXPECT_GT(r.grains_in, 0u);
+  EXPECT_GT(r.grains_out, 0u);
+  EXPECT_EQ(r.initial_grains + r.grains_in, r.grains_out + r.grains_held);
+  EXPECT_GT(r.normal_force.mean, 0.0);
+  // Ft ~ 0 in the paper; in this tiny, short run we ask only that it be small against Fn.
+  EXPECT_LT(std::abs(r.tangential_force.mean), 0.3 * r.normal_force.mean);
+  EXPECT_GT(r.incoming.h1, 3e-3);
+  EXPECT_GT(r.incoming.u1, 0.0);
+}
