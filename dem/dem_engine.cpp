@@ -400,15 +400,41 @@ void DemEngine::gather_forces() {
   });
 }
 
-void DemEngine::compute_wall_forces(double spring_dt) {
+Eigen::Vector2d DemEngine::wall_contact(std::size_t i, double overlap, double nx, double nz,
+                                        const Eigen::Vector2d& wall_velocity, double spring_dt, double& spring,
+                                        ContactForce& f) {
+  // The wall is grain a, of infinite mass; the grain is b; n points from the wall to the grain, t = (-n_z, n_x).
   Grains& g = state_.grains;
-  const ContactLaw law = setup_.law;
+  if (overlap > setup_.max_overlap_ratio * 2.0 * g.radius[i])
+    throw std::runtime_error(fmt::format(
+        "overlap exploded at step {}: grain {} overlaps a wall by {:.3g} of its diameter, above "
+        "max_overlap_ratio = {} (allowed range (0, 1)); reduce time_step (now {:.4g} s)",
+        state_.step, i, overlap / (2.0 * g.radius[i]), setup_.max_overlap_ratio, setup_.time_step));
+  const double tx = -nz, tz = nx;
+  // Contact point of the grain sits at -R n from its centre: its velocity is v - omega R t.
+  const double vrx = g.vx[i] - g.omega[i] * g.radius[i] * tx - wall_velocity.x();
+  const double vrz = g.vz[i] - g.omega[i] * g.radius[i] * tz - wall_velocity.y();
+  ContactKinematics k;
+  k.overlap = overlap;
+  k.overlap_rate = -(vrx * nx + vrz * nz);
+  k.tangential_velocity = vrx * tx + vrz * tz;
+  k.damping = normal_damping(setup_.law, g.mass[i]);
+  f = contact_force(k, spring, setup_.law, spring_dt);
+  spring = f.spring;
+  const double fx = f.normal * nx + f.tangential * tx;
+  const double fz = f.normal * nz + f.tangential * tz;
+  g.fx[i] += fx;
+  g.fz[i] += fz;
+  g.torque[i] += -g.radius[i] * f.tangential;
+  return Eigen::Vector2d(fx, fz);
+}
+
+void DemEngine::compute_wall_forces(double spring_dt) {
+  const Grains& g = state_.grains;
   for (PlaneWall& w : state_.walls) {
     w.contacts.clear();
     w.force.setZero();
-    // Grain a is the wall: n from the wall to the grain is w.normal; the pair normal (a -> b) is w.normal.
     const double nx = w.normal.x(), nz = w.normal.y();
-    const double tx = -nz, tz = nx;
     for (std::size_t i = 0; i < g.size(); ++i) {
       if (g.fixed[i]) continue;
       const double s = (g.x[i] - w.point.x()) * nx + (g.z[i] - w.point.y()) * nz;
@@ -417,35 +443,16 @@ void DemEngine::compute_wall_forces(double spring_dt) {
         w.spring[i] = 0.0;
         continue;
       }
-      // Contact point of the grain sits at -R n from its centre: its velocity is v - omega R t.
-      const double vrx = g.vx[i] - g.omega[i] * g.radius[i] * tx - w.velocity.x();
-      const double vrz = g.vz[i] - g.omega[i] * g.radius[i] * tz - w.velocity.y();
-      ContactKinematics k;
-      k.overlap = overlap;
-      k.overlap_rate = -(vrx * nx + vrz * nz);
-      k.tangential_velocity = vrx * tx + vrz * tz;
-      k.damping = normal_damping(law, g.mass[i]);
-      const ContactForce f = contact_force(k, w.spring[i], law, spring_dt);
-      if (overlap > setup_.max_overlap_ratio * 2.0 * g.radius[i])
-        throw std::runtime_error(fmt::format(
-            "overlap exploded at step {}: grain {} overlaps a wall by {:.3g} of its diameter, above "
-            "max_overlap_ratio = {} (allowed range (0, 1)); reduce time_step (now {:.4g} s)",
-            state_.step, i, overlap / (2.0 * g.radius[i]), setup_.max_overlap_ratio, setup_.time_step));
-      w.spring[i] = f.spring;
-      const double fx = f.normal * nx + f.tangential * tx;
-      const double fz = f.normal * nz + f.tangential * tz;
-      g.fx[i] += fx;
-      g.fz[i] += fz;
-      g.torque[i] += -g.radius[i] * f.tangential;
-      w.force -= Eigen::Vector2d(fx, fz);
+      ContactForce f;
+      const Eigen::Vector2d on_grain = wall_contact(i, overlap, nx, nz, w.velocity, spring_dt, w.spring[i], f);
+      w.force -= on_grain;
       w.contacts.push_back({static_cast<std::uint32_t>(i), overlap, f.normal, -f.tangential});
     }
   }
 }
 
 void DemEngine::compute_segment_forces(double spring_dt) {
-  Grains& g = state_.grains;
-  const ContactLaw law = setup_.law;
+  const Grains& g = state_.grains;
   for (SegmentWall& w : state_.segments) {
     w.contacts.clear();
     w.force.setZero();
@@ -463,30 +470,12 @@ void DemEngine::compute_segment_forces(double spring_dt) {
         w.spring[i] = 0.0;
         continue;
       }
-      if (c.overlap > setup_.max_overlap_ratio * 2.0 * r)
-        throw std::runtime_error(fmt::format(
-            "overlap exploded at step {}: grain {} overlaps a wall by {:.3g} of its diameter, above "
-            "max_overlap_ratio = {} (allowed range (0, 1)); reduce time_step (now {:.4g} s)",
-            state_.step, i, c.overlap / (2.0 * r), setup_.max_overlap_ratio, setup_.time_step));
-      // The wall is grain a (at rest), the grain is b: n from wall to grain, t = (-n_z, n_x); the grain's
-      // contact point sits at -R n from its centre, moving at v - omega R t.
-      const double tx = -c.nz, tz = c.nx;
-      const double vrx = g.vx[i] - g.omega[i] * r * tx;
-      const double vrz = g.vz[i] - g.omega[i] * r * tz;
-      ContactKinematics k;
-      k.overlap = c.overlap;
-      k.overlap_rate = -(vrx * c.nx + vrz * c.nz);
-      k.tangential_velocity = vrx * tx + vrz * tz;
-      k.damping = normal_damping(law, g.mass[i]);
-      const ContactForce f = contact_force(k, w.spring[i], law, spring_dt);
-      w.spring[i] = f.spring;
-      const double fx = f.normal * c.nx + f.tangential * tx;
-      const double fz = f.normal * c.nz + f.tangential * tz;
-      g.fx[i] += fx;
-      g.fz[i] += fz;
-      g.torque[i] += -r * f.tangential;
-      w.force -= Eigen::Vector2d(fx, fz);
-      w.contacts.push_back({static_cast<std::uint32_t>(i), c.overlap, -fx, -fz, f.normal, c.contact_z, c.face});
+      ContactForce f;
+      const Eigen::Vector2d on_grain =
+          wall_contact(i, c.overlap, c.nx, c.nz, Eigen::Vector2d::Zero(), spring_dt, w.spring[i], f);
+      w.force -= on_grain;
+      w.contacts.push_back({static_cast<std::uint32_t>(i), c.overlap, -on_grain.x(), -on_grain.y(), f.normal,
+                            c.contact_z, c.face});
     }
   }
 }

@@ -18,6 +18,7 @@
 
 #include <Eigen/Dense>
 
+#include "dem/contact_law.hpp"
 #include "dem/contact_parameters.hpp"
 #include "dem/grain_shape.hpp"
 #include "dem/grains.hpp"
@@ -92,6 +93,11 @@ class DemEngine {
   [[noreturn]] void report_overlap() const;
   void compute_wall_forces(double spring_dt);
   void compute_segment_forces(double spring_dt);
+  /// One grain against a wall (plane or segment): the one contact law with the wall as an infinitely heavy
+  /// grain a; adds the force and torque to grain i, updates its spring, returns the force on the grain.
+  Eigen::Vector2d wall_contact(std::size_t i, double overlap, double nx, double nz,
+                               const Eigen::Vector2d& wall_velocity, double spring_dt, double& spring,
+                               ContactForce& force);
 
   DemSetup setup_;
   DemState state_;
