@@ -124,6 +124,10 @@ WallRunner::WallRunner(WallCheckpoint cp)
   steps_per_exchange_ = steps_for(config_.exchange_interval, dt);
   steps_per_record_ = steps_for(config_.force_interval, dt);
   steps_per_sample_ = steps_for(config_.sample_interval, dt);
+  // A finished run resumed with a longer averaging_time goes on averaging (lengthening a data set).
+  if (progress_.phase == WallPhase::finished &&
+      channel_->time() < progress_.steady_time + config_.averaging_time - 0.5 * dt)
+    progress_.phase = WallPhase::averaging;
 }
 
 ChuteCheckpoint WallRunner::control_checkpoint() const {
@@ -380,8 +384,10 @@ void WallRunner::sample() {
     progress_.window_force_sum = progress_.window_held_sum = 0.0;
     progress_.window_records = progress_.window_samples = 0;
     const double tol = config_.steady_tolerance;
+    // The held grain count is far less noisy than Fn: a fifth of the tolerance keeps a slowly growing
+    // deposit from passing for steady.
     const bool steady = steady_verdict(progress_.window_force, tol, -1.0) == SteadyVerdict::steady &&
-                        steady_verdict(progress_.window_held, tol, -1.0) == SteadyVerdict::steady;
+                        steady_verdict(progress_.window_held, 0.2 * tol, -1.0) == SteadyVerdict::steady;
     if (steady || t >= config_.max_transient) {
       progress_.steady_reached = steady;
       progress_.steady_time = t;
@@ -510,24 +516,37 @@ WallResult WallRunner::result() const {
     std::vector<double> phi(f.nz);
     for (std::size_t iz = 0; iz < f.nz; ++iz) phi[iz] = out.phi_2d[iz * f.nx + ix];
     out.surface_height[ix] = flow_depth(phi, column_grid, g.z_base);
-    // Dead height: contiguous dead cells from the bed up (the lowest cell may be empty: centres sit above d/2).
-    std::size_t iz = 0;
-    if (iz < f.nz && out.phi_2d[iz * f.nx + ix] <= kOccupied) ++iz;
-    std::size_t top = iz;
-    while (top < f.nz && out.dead[top * f.nx + ix] > 0.0) ++top;
-    out.dead_height[ix] = top > iz ? std::max(0.0, static_cast<double>(top) * cell - g.z_base) : 0.0;
+    // Dead height: the highest dead cell with no moving material below it. Cells the time average leaves
+    // nearly empty (phi_2D <= 0.3: centre binning in a locally ordered packing) do not interrupt it.
+    std::size_t top = 0;
+    for (std::size_t iz = 0; iz < f.nz; ++iz) {
+      const std::size_t k = iz * f.nx + ix;
+      if (out.dead[k] > 0.0) top = iz + 1;
+      else if (out.phi_2d[k] > kOccupied) break;
+    }
+    out.dead_height[ix] = top > 0 ? std::max(0.0, static_cast<double>(top) * cell - g.z_base) : 0.0;
   }
-  // Dead zone: the columns upstream of the wall holding at least two dead cells above the bed, contiguous
-  // from the wall (one slow basal layer alone does not make a dead zone).
-  std::size_t dead_columns = 0;
+  // Dead zone: the columns upstream of the wall with a dead cell above the bed, contiguous from the wall
+  // up to gaps of two columns (its thin upstream tail flickers in the time average).
+  std::size_t dead_columns = 0, gap = 0;
   for (std::size_t ix = nx_up; ix-- > 0;) {
-    if (out.dead_height[ix] < 2.0 * cell - g.z_base) break;
-    ++dead_columns;
-    r.dead_zone_area += out.dead_height[ix] * cell;
+    if (out.dead_height[ix] <= 0.0) {
+      if (++gap > 2) break;
+      continue;
+    }
+    dead_columns = nx_up - ix;
+    gap = 0;
   }
+  for (std::size_t ix = nx_up - dead_columns; ix < nx_up; ++ix) r.dead_zone_area += out.dead_height[ix] * cell;
   const double L = static_cast<double>(dead_columns) * cell;
   r.dead_zone_length = L;
-  r.alpha_zm_deg = L > 0.0 ? std::atan(2.0 * r.dead_zone_area / (L * L)) / kDeg : 0.0;
+  // alpha_zm: the paper's triangle (Fig. 5) of length L and the dead height at the wall (largest of the three
+  // columns next to it), tan = h_dz / L;
+  // the triangle of the same length and area is kept beside it (the dead zone is not a triangle).
+  for (std::size_t ix = nx_up - std::min<std::size_t>(dead_columns, 3); ix < nx_up; ++ix)
+    r.dead_zone_height = std::max(r.dead_zone_height, out.dead_height[ix]);
+  r.alpha_zm_deg = L > 0.0 ? std::atan(r.dead_zone_height / L) / kDeg : 0.0;
+  r.alpha_zm_area_deg = L > 0.0 ? std::atan(2.0 * r.dead_zone_area / (L * L)) / kDeg : 0.0;
   // Free-surface angle: least-squares line of h(x) over the influence zone [-L, 0) (at least 3 columns).
   {
     const std::size_t n = std::min(nx_up, std::max<std::size_t>(dead_columns, 3));
@@ -563,13 +582,16 @@ WallResult WallRunner::result() const {
   }
   out.friction_fit = polynomial_fit(xi, mu, c.friction_fit_degree);
   r.mu_zm = out.friction_fit.empty() ? 0.0 : polynomial_value(out.friction_fit, -1.0 / 3.0);
-  // Did the obstacle's influence reach the inlet? The dead zone within 5 d of it, or the surface there
-  // raised more than 15 % above h1.
+  // Did the obstacle's influence reach the inlet? The inflow pins h1 at the inlet itself, so look 10-20 d
+  // downstream of it: a surface raised more than 5 % above h1 there, or the dead zone within 5 d of the inlet.
   double inlet_height = 0.0;
-  const std::size_t inlet_columns = std::min<std::size_t>(nx_up, static_cast<std::size_t>(std::ceil(5.0 * d / cell)));
-  for (std::size_t k = 0; k < inlet_columns; ++k) inlet_height += out.surface_height[k];
+  std::size_t inlet_columns = 0;
+  for (std::size_t k = 0; k < nx_up; ++k) {
+    const double from_inlet = (static_cast<double>(k) + 0.5) * cell - (r.channel_upstream - static_cast<double>(nx_up) * cell);
+    if (from_inlet >= 10.0 * d && from_inlet <= 20.0 * d) inlet_height += out.surface_height[k], ++inlet_columns;
+  }
   if (inlet_columns > 0) inlet_height /= static_cast<double>(inlet_columns);
-  r.influence_reached_inlet = L >= r.channel_upstream - 5.0 * d || inlet_height > 1.15 * progress_.incoming.h1;
+  r.influence_reached_inlet = L >= r.channel_upstream - 5.0 * d || inlet_height > 1.05 * progress_.incoming.h1;
   return r;
 }
 

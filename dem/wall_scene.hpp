@@ -20,11 +20,12 @@
 // Run: (1) control: the periodic cell runs as a ChuteRunner to its steady state and averages: u1, h1, phi1,
 // I, Fr of the incoming flow (section S1 without obstacle). (2) wall: the channel starts filled with tiled
 // copies of the cell (grains cut by the wall left out) and runs until the window means of Fn and of the
-// held grain count pass steady_state.hpp's test (both), or max_transient; then averages over averaging_time.
+// held grain count pass steady_state.hpp's test (both; the count with a fifth of the tolerance), or max_transient; then averages over averaging_time.
 // Measurements: Fn, Ft (force of the grains on the wall per unit width, the sum of per-contact forces,
 // Eq. 7) as interval means from the wall impulse; per-contact f_max / Fn(t); time-averaged fields on an x-z
 // grid (volume fraction, velocity) giving the dead zone (|<v>| < v_t = 0.05 u_bar), the free surface and
-// the flow over the wall; basal tau/sigma from the forces on the base grains binned along x.
+// the flow over the wall; basal tau/sigma from the forces on the base grains binned along x (definitions in
+// docs/dem_wall.md: L from the columns with a dead cell, tan alpha_zm = h_dz(wall) / L, mu_zm = P_mu(-L/3)).
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -168,6 +169,8 @@ struct WallResult {
   double max_ratio_mean = 0.0, max_ratio_std = 0.0, max_ratio_median = 0.0, max_ratio_p95 = 0.0;
   double dead_zone_length = 0.0;            // L [m]
   double dead_zone_area = 0.0;              // m^2
+  double dead_zone_height = 0.0;            // m, dead height in the column at the wall
+  double alpha_zm_area_deg = 0.0;           // angle of the triangle of length L and the dead zone's area
   double alpha_zm_deg = 0.0, alpha_sl_deg = 0.0, alpha_deg = 0.0;
   double h2 = 0.0;                          // m
   double mu_zm = 0.0;

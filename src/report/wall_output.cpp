@@ -110,6 +110,8 @@ WallFiles write_wall_outputs(const dem::WallConfig& config, const dem::WallResul
   h5.set_attribute("/result", "h1_se", r.incoming.h1_se);
   h5.set_attribute("/result", "I_se", r.incoming.inertial_number_se);
   h5.set_attribute("/result", "dead_zone_area_m2", r.dead_zone_area);
+  h5.set_attribute("/result", "dead_zone_height_m", r.dead_zone_height);
+  h5.set_attribute("/result", "alpha_zm_area_deg", r.alpha_zm_area_deg);
   h5.set_attribute("/result", "max_ratio_mean", r.max_ratio_mean);
   h5.set_attribute("/result", "max_ratio_std", r.max_ratio_std);
   h5.set_attribute("/result", "max_ratio_median", r.max_ratio_median);
