@@ -3,27 +3,12 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
-#include <sstream>
 
 #include "src/base/error.hpp"
 #include "src/checkpoint/chute_checkpoint_file.hpp"
+#include "src/runners/resume_scene.hpp"
 
 namespace wallforce {
-namespace {
-
-// Keys that may differ between a run and its resumption: they change neither the physics nor the
-// result (threads: results are identical for any thread count).
-std::string scene_for_resume(const std::string& toml) {
-  std::string out, line;
-  std::istringstream in(toml);
-  while (std::getline(in, line))
-    if (line.rfind("checkpoint_interval_s", 0) != 0 && line.rfind("threads", 0) != 0 && line.rfind("output_dir", 0) != 0 &&
-        line.rfind("workers", 0) != 0)
-      out += line + "\n";
-  return out;
-}
-
-}  // namespace
 
 ChuteRunOutcome run_chute_in_folder(const dem::ChuteConfig& config, const ChuteRunOptions& options) {
   ChuteRunOutcome out;

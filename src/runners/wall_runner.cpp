@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -11,23 +10,15 @@
 #include "src/base/hdf5_file.hpp"
 #include "src/checkpoint/chute_checkpoint_file.hpp"
 #include "src/checkpoint/wall_checkpoint_file.hpp"
+#include "src/runners/resume_scene.hpp"
 
 namespace wallforce {
 namespace {
 
-// Keys that may differ between a run and its resumption: they change neither the physics nor the result.
-std::string scene_for_resume(const std::string& toml) {
-  std::string out, line;
-  std::istringstream in(toml);
-  while (std::getline(in, line))
-    if (line.rfind("checkpoint_interval_s", 0) != 0 && line.rfind("threads", 0) != 0 &&
-        line.rfind("output_dir", 0) != 0 && line.rfind("workers", 0) != 0 && line.rfind("particles", 0) != 0)
-      out += line + "\n";
-  return out;
-}
-
 void require_same_scene(const std::filesystem::path& checkpoint, const std::string& stored, const Provenance& p) {
-  if (scene_for_resume(stored) != scene_for_resume(p.scene_toml))
+  // averaging_time_s may be raised on resume to lengthen a finished run's average (dem/wall_scene.hpp).
+  if (scene_for_resume(stored, {"particles", "averaging_time_s"}) !=
+      scene_for_resume(p.scene_toml, {"particles", "averaging_time_s"}))
     throw InputError("--resume: checkpoint '" + checkpoint.string() +
                      "' was made with another scene; resume with the same keys or start afresh without --resume");
 }
@@ -112,6 +103,17 @@ WallRunOutcome run_wall_in_folder(const dem::WallConfig& config, const WallRunOp
       if (std::chrono::duration<double>(now - last_checkpoint).count() > options.checkpoint_interval) {
         save();
         last_checkpoint = now;
+        if (options.notice && runner->phase() != dem::WallPhase::control) {
+          // A heartbeat for logs (the progress line is drawn only on a terminal).
+          const dem::WallCheckpoint cp = runner->checkpoint();
+          const dem::WallProgress& p = cp.progress;
+          options.notice(fmt::format("checkpoint at t = {:.3f} s ({}), {} grains held, in {} out {}, last window "
+                                     "Fn = {:.4g} N/m, {:.0f} s of wall-clock",
+                                     runner->channel()->time(),
+                                     p.phase == dem::WallPhase::transient ? "waiting for steady state" : "averaging",
+                                     runner->grains_held(), p.grains_in, p.grains_out,
+                                     p.window_force.empty() ? 0.0 : p.window_force.back(), elapsed()));
+        }
       }
     }
   } catch (const std::runtime_error& e) {

@@ -1,0 +1,23 @@
+#pragma once
+// Which scene keys may differ between a DEM run and its resumption: those that change neither the physics
+// nor the result (threads: results are identical for any thread count), plus any the caller names.
+// The resolved scene is compared line by line with those lines left out.
+#include <initializer_list>
+#include <sstream>
+#include <string>
+
+namespace wallforce {
+
+inline std::string scene_for_resume(const std::string& toml, std::initializer_list<const char*> also_free = {}) {
+  std::string out, line;
+  std::istringstream in(toml);
+  while (std::getline(in, line)) {
+    bool free = false;
+    for (const char* key : {"checkpoint_interval_s", "threads", "output_dir", "workers"}) free |= line.rfind(key, 0) == 0;
+    for (const char* key : also_free) free |= line.rfind(key, 0) == 0;
+    if (!free) out += line + "\n";
+  }
+  return out;
+}
+
+}  // namespace wallforce
