@@ -13,7 +13,7 @@ wallforce_unit_test(test_calib calib/test_rheology.cpp calib/test_rheology_fits.
 wallforce_unit_test(test_control_volume control_volume/test_geometry.cpp control_volume/test_closure.cpp
                     control_volume/test_wall_force_model.cpp)
 wallforce_unit_test(test_scene scene/test_wall_scene.cpp)
-wallforce_unit_test(test_checkpoint checkpoint/test_chute_checkpoint_file.cpp)
+wallforce_unit_test(test_checkpoint checkpoint/test_chute_checkpoint_file.cpp checkpoint/test_wall_checkpoint_file.cpp)
 
 add_executable(test_cli cli/test_cli.cpp cli/test_examples.cpp)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR})

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "src/base/hdf5_file.hpp"
+#include "src/report/wall_output.hpp"
 #include "tests/cli/run_tool.hpp"
 
 namespace wallforce {
@@ -191,6 +192,62 @@ TEST(Cli, DemChuteRunsResumesAndRefusesAnUnstableTimeStep) {
   const auto unstable = run_tool("dem chute " + scene + " --set dem.time_step_s=2e-5");
   EXPECT_EQ(unstable.exit_code, 2);
   EXPECT_NE(unstable.err.find("dem.time_step_s"), std::string::npos) << unstable.err;
+}
+
+TEST(Cli, DemWallPrintsTheAgreedJsonFieldsAndWritesTheSameSummary) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("wallforce_test_wall_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  const std::string scene = "examples/dem_wall_tiny.toml --out '" + out.string() + "'";
+  const auto run = run_tool("dem wall " + scene + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  // Exactly these names: the comparator and the closure calibration read them.
+  const std::vector<std::string> fields = {
+      "theta_deg", "H", "h1", "u1", "phi1", "rho1", "I", "Fr", "Fn", "Fn_ci", "Ft", "Ft_ci", "L", "alpha_zm_deg",
+      "alpha_sl_deg", "alpha_deg", "h2", "mu_zm", "steady_reached", "averaging_time_s", "grains", "domain",
+      "wall_seconds"};
+  std::vector<std::string> got;
+  for (auto it = j.begin(); it != j.end(); ++it) got.push_back(it.key());
+  EXPECT_EQ(got, fields);
+  EXPECT_EQ(j["domain"], "minimal");
+  EXPECT_GT(j["Fn"].get<double>(), 0.0);
+  EXPECT_EQ(j["H"].get<double>(), j["h1"].get<double>());  // default H = h1 (paper)
+  for (const char* file : {"wall.h5", "particles.h5", "particles.xdmf", "wall.checkpoint.h5"})
+    EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
+  const WallSummary s = read_wall_summary(out / "wall.h5");
+  EXPECT_EQ(s.Fn, j["Fn"].get<double>());
+  EXPECT_EQ(s.mu_zm, j["mu_zm"].get<double>());
+  // A finished run resumed reproduces its result; other physics is refused.
+  const auto again = run_tool("dem wall " + scene + " --resume --json");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(nlohmann::json::parse(again.out)["Fn"], j["Fn"]);
+  const auto other = run_tool("dem wall " + scene + " --resume --set slope.theta_deg=25");
+  EXPECT_EQ(other.exit_code, 2);
+  const auto below = run_tool("dem wall " + scene + " --set slope.theta_deg=12");
+  EXPECT_EQ(below.exit_code, 2);
+  EXPECT_NE(below.err.find("wall_dem.theta_min_deg"), std::string::npos) << below.err;
+  std::filesystem::remove_all(out);
+}
+
+TEST(Cli, DemWallSweepWritesOneValuePerSlopeAndReusesFinishedSlopes) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("wallforce_test_wall_sweep_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  const std::string args = "dem wall-sweep examples/dem_wall_tiny.toml --theta 23:24:1 --out '" + out.string() + "' --json";
+  const auto first = run_tool(args);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(nlohmann::json::parse(first.out)["ran"], 2);
+  const Hdf5Reader h5(out / "wall_sweep.h5");
+  EXPECT_EQ(h5.read_string_attribute("/", "schema").value_or(""), "wallforce.dem_wall_sweep");
+  for (const char* field : {"theta_deg", "Fn", "Fn_ci", "L", "mu_zm", "steady_reached", "wall_seconds"})
+    EXPECT_EQ(h5.read_dataset(std::string("/sweep/") + field).size(), 2u) << field;
+  EXPECT_EQ(h5.read_dataset("/sweep/theta_deg"), (std::vector<double>{23.0, 24.0}));
+  EXPECT_TRUE(std::filesystem::exists(out / "theta_23" / "wall.h5"));
+  const auto second = run_tool(args);
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_EQ(nlohmann::json::parse(second.out)["reused"], 2);
+  std::filesystem::remove_all(out);
 }
 
 TEST(Cli, CalibrateRunsATinySweepEndToEndAndReusesFinishedRuns) {
