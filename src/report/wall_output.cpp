@@ -123,7 +123,9 @@ WallFiles write_wall_outputs(const dem::WallConfig& config, const dem::WallResul
   h5.set_attribute("/result", "inflow_grains", static_cast<long long>(r.inflow_grains));
   h5.set_attribute("/result", "base_grains", static_cast<long long>(r.base_grains));
   h5.set_attribute("/result", "collision_time_over_dt", r.collision_time_over_dt);
-  h5.set_attribute("/result", "particle_steps_per_second", r.particle_steps_per_second);
+  // Only a call that stepped measures a speed (a finished run resumed only rewrites its files).
+  if (r.particle_steps_per_second > 0.0)
+    h5.set_attribute("/result", "particle_steps_per_second", r.particle_steps_per_second);
 
   const dem::WallSeries& ser = r.series;
   h5.write_dataset("/series/time", ser.time, "s", "end of each force interval (wall phase)");

@@ -201,8 +201,8 @@ TEST(Cli, DemWallPrintsTheAgreedJsonFieldsAndWritesTheSameSummary) {
   const std::string scene = "examples/dem_wall_tiny.toml --out '" + out.string() + "'";
   const auto run = run_tool("dem wall " + scene + " --json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const nlohmann::json j = nlohmann::json::parse(run.out);
-  // Exactly these names: the comparator and the closure calibration read them.
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(run.out);
+  // Exactly these names, in this order: the comparator and the closure calibration read them.
   const std::vector<std::string> fields = {
       "theta_deg", "H", "h1", "u1", "phi1", "rho1", "I", "Fr", "Fn", "Fn_ci", "Ft", "Ft_ci", "L", "alpha_zm_deg",
       "alpha_sl_deg", "alpha_deg", "h2", "mu_zm", "steady_reached", "averaging_time_s", "grains", "domain",
