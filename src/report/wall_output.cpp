@@ -8,6 +8,7 @@
 
 #include "src/base/error.hpp"
 #include "src/base/hdf5_file.hpp"
+#include "src/report/gnuplot_figure.hpp"
 #include "src/report/particle_snapshot.hpp"
 
 namespace wallforce {
@@ -164,6 +165,42 @@ WallFiles write_wall_outputs(const dem::WallConfig& config, const dem::WallResul
     files.xdmf = p.xdmf;
   }
   return files;
+}
+
+std::vector<std::filesystem::path> write_wall_run_plots(const dem::WallResult& r, const std::filesystem::path& folder,
+                                                        std::string& warning) {
+  const dem::WallSeries& s = r.series;
+  if (!r.finished || s.time.empty()) {
+    warning = "the run has not averaged yet";
+    return {};
+  }
+  const double t_end = s.time.back(), t_start = std::max(r.steady_time, t_end - 0.4);
+  const std::vector<double> fn_02 = moving_average(s.time, s.normal, 0.02), fn_10 = moving_average(s.time, s.normal, 0.1);
+  const std::vector<double> ft_02 = moving_average(s.time, s.tangential, 0.02);
+  std::vector<double> t, fn, ft, a, b, c, ratio;
+  for (std::size_t k = 0; k < s.time.size(); ++k) {
+    if (s.time[k] < t_start) continue;
+    t.push_back(s.time[k]);
+    fn.push_back(s.normal[k]);
+    ft.push_back(s.tangential[k]);
+    a.push_back(fn_02[k]);
+    b.push_back(fn_10[k]);
+    c.push_back(ft_02[k]);
+    ratio.push_back(s.max_ratio[k]);
+  }
+  const std::string theta = fmt::format("{:g}", r.theta_deg);
+  Figure force{folder / "force_series.png", "Force on the wall, theta = " + theta + " deg (cf. Fig. 4a)", "time (s)",
+               "force per unit width (N/m)", false, false, {}, {}, "outside right top"};
+  force.series.emplace_back("F_n, 2e-4 s means", t, fn, "lines lc rgb '#999999'");
+  force.series.emplace_back("F_t, 2e-4 s means", t, ft, "lines lc rgb '#cccccc'");
+  force.series.emplace_back("F_n, 0.02 s moving average", t, a, "lines lw 2");
+  force.series.emplace_back("F_n, 0.1 s moving average", t, b, "lines lw 3");
+  force.series.emplace_back("F_t, 0.02 s moving average", t, c, "lines lw 2 dashtype 2");
+  Figure share{folder / "max_ratio.png", "Largest contact's share of F_n, theta = " + theta + " deg (cf. Fig. 4b)",
+               "time (s)", "f_n^{max} / F_n(t)", false, false, {}, {}, "inside right top"};
+  share.series.emplace_back("at each record", t, ratio, "lines");
+  if (!render_figures({force, share}, warning)) return {};
+  return {force.png, share.png};
 }
 
 WallSummary read_wall_summary(const std::filesystem::path& path) {

@@ -46,6 +46,12 @@ WallFiles write_wall_outputs(const dem::WallConfig& config, const dem::WallResul
                              double time, double wall_seconds, const std::filesystem::path& folder, bool particles,
                              const Provenance& provenance);
 
+/// Figs. 4a and 4b of one run beside its wall.h5: force_series.png (interval means of Fn and Ft over the last
+/// 0.4 s of averaging with their 0.02 s and 0.1 s moving averages) and max_ratio.png (f_max / Fn(t)). Returns
+/// the PNGs drawn (none, with `warning` set, without gnuplot or before averaging).
+std::vector<std::filesystem::path> write_wall_run_plots(const dem::WallResult& result,
+                                                        const std::filesystem::path& folder, std::string& warning);
+
 /// The summary read back from a wall.h5 (InputError if the file is not one).
 WallSummary read_wall_summary(const std::filesystem::path& results_file);
 

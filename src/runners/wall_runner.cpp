@@ -132,6 +132,9 @@ WallRunOutcome run_wall_in_folder(const dem::WallConfig& config, const WallRunOp
                                out.result.channel_upstream / config.control.material.diameter));
   out.files = write_wall_outputs(config, out.result, runner->channel()->state().grains, runner->channel()->time(),
                                  out.wall_seconds, options.folder, options.particles, options.provenance);
+  std::string warning;
+  if (write_wall_run_plots(out.result, options.folder, warning).empty() && options.notice)
+    options.notice("no force figures: " + warning);
   return out;
 }
 
