@@ -33,6 +33,9 @@ int run_calibrate(const SceneInput& input, const std::string& out_file, const st
                   bool json);
 int run_dem_hstop(const SceneInput& input, const std::optional<std::string>& out_dir, bool json);
 int run_verify(const SceneInput& input, bool json);
+int run_dem_wall(const SceneInput& input, const std::optional<std::string>& out_dir, bool resume, bool json);
+int run_dem_wall_sweep(const SceneInput& input, const std::string& theta_range, const std::optional<std::string>& out_dir,
+                       bool json);
 int run_keys();
 
 /// `calibrate-closure`: a DEM wall sweep in, a closure file out (or the paper's closure with --paper).

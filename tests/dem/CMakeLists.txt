@@ -35,3 +35,5 @@ target_compile_definitions(test_dem_lammps_cross PRIVATE WALLFORCE_SOURCE_DIR="$
 gtest_discover_tests(test_dem_lammps_cross DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800 LABELS long
                      ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 wallforce_dem_test(test_dem_hstop)
+wallforce_dem_test(test_dem_wall)
+wallforce_dem_long_test(test_dem_wall_long)
