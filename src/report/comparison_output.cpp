@@ -63,7 +63,7 @@ std::string escaped(const std::string& s) {  // underscores are subscripts in gn
 std::vector<Figure> comparison_figures(const ComparisonSweep& sweep, const std::filesystem::path& folder,
                                        const std::string& title) {
   Figure ratio{folder / "fn_over_f0_vs_I.png", "F_n / F_0^{hydro} against I (cf. Fig. 8b) - " + escaped(title),
-               "inertial number I", "F_n / F_0^{hydro}", true, false, {}, {}, "inside right top"};
+               "inertial number I", "F_n / F_0^{hydro}", true, false, {}, {}, "inside left top"};
   Figure force{folder / "fn_vs_theta.png", "Normal force on the wall - " + escaped(title), "slope {/Symbol q} (deg)",
                "F_n (N/m)", false, false, {}, {}, "inside left top"};
   Figure speed{folder / "speed_vs_error.png", "Speed against error (reference: DEM) - " + escaped(title),

@@ -20,9 +20,13 @@ ContributionVerdict contribution_verdict(const ModelAnswer& a, const ModelAnswer
   ContributionVerdict v;
   const double allowed = a.Fn_band.value_or(0.0) + d.Fn_band.value_or(0.0);
   v.departs = std::abs(a.Fn - d.Fn) > allowed;
+  // Fn_model - Fn_dem = dF_dyn + dF_pressure + dF_weight-friction - R, R the DEM's own balance residual
+  // (measured Fn minus the balance with its measured geometry): the part no closure of Eqs. 12-16 can give.
+  const double residual = d.Fn - (d.F_dyn + d.F_pressure + d.F_weight_friction);
   const std::pair<const char*, double> terms[] = {{"F_dyn (Eq. 14)", a.F_dyn - d.F_dyn},
                                                   {"F_pressure (Eq. 15)", a.F_pressure - d.F_pressure},
-                                                  {"F_weight-friction (Eq. 16)", a.F_weight_friction - d.F_weight_friction}};
+                                                  {"F_weight-friction (Eq. 16)", a.F_weight_friction - d.F_weight_friction},
+                                                  {"the balance itself (DEM residual)", -residual}};
   const auto largest = std::max_element(std::begin(terms), std::end(terms), [](const auto& x, const auto& y) {
     return std::abs(x.second) < std::abs(y.second);
   });
@@ -100,6 +104,29 @@ std::string cross_validation_markdown(const ComparisonSweep& sweep, const std::s
                         v.departs ? "yes" : "no", v.departs ? v.responsible : "-", a.wall_seconds);
     }
   }
+  md += "\nSummary: ";
+  for (const std::string& m : models) {
+    int departures = 0, compared = 0;
+    std::vector<std::pair<std::string, int>> counts;
+    for (const ModelComparison& c : sweep.slopes) {
+      const ModelAnswer* d = dem_of(c);
+      if (!d) continue;
+      for (const ModelAnswer& a : c.answers) {
+        if (a.no_answer || a.model != m) continue;
+        ++compared;
+        const ContributionVerdict v = contribution_verdict(a, *d);
+        if (!v.departs) continue;
+        ++departures;
+        auto it = std::find_if(counts.begin(), counts.end(), [&](const auto& p) { return p.first == v.responsible; });
+        if (it == counts.end()) counts.emplace_back(v.responsible, 1); else ++it->second;
+      }
+    }
+    std::string why;
+    for (const auto& [name, n] : counts) why += fmt::format("{}{} ({})", why.empty() ? "" : ", ", name, n);
+    md += fmt::format("{} departs from the DEM beyond the combined uncertainty at {} of {} slopes{}. ", m, departures,
+                      compared, why.empty() ? "" : "; responsible: " + why);
+  }
+  md += "\n";
   md += "\n## DEM control-volume balance residual\n\n"
         "Measured Fn minus the balance with the DEM's own measured geometry: what the control-volume model cannot "
         "explain even with a perfect closure.\n\n| theta (deg) | Fn measured | balance | residual |\n|---|---|---|---|\n";

@@ -160,6 +160,34 @@ TEST(Cli, ShallowFiniteAvalancheGivesTheWallForceHistory) {
   std::filesystem::remove_all(out);
 }
 
+TEST(Cli, CompareReadsTheCommittedDemSweepAndChoosesByTolerance) {
+  // The default scene against the committed DEM wall sweep (data/dem_wall): the DEM answer is the record,
+  // bit for bit, it is the reference, and the continuum models see its control flow.
+  const auto run = run_tool("compare examples/calibrated_default.toml --set slope.theta_deg=20 --models analytic,dem --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["reference"], "dem");
+  const Hdf5Reader data(std::filesystem::path(WALLFORCE_SOURCE_DIR) / "data/dem_wall/wall_sweep.h5");
+  const std::vector<double> theta = data.read_dataset("/sweep/theta_deg"), Fn = data.read_dataset("/sweep/Fn");
+  std::size_t k = 0;
+  while (k < theta.size() && theta[k] != 20.0) ++k;
+  ASSERT_LT(k, theta.size());
+  EXPECT_EQ(j["models"][1]["Fn"].get<double>(), Fn[k]);
+  EXPECT_TRUE(j["models"][1]["recorded_cost"].get<bool>());
+  EXPECT_NE(j["inflow"].get<std::string>().find("DEM control flow"), std::string::npos);
+  // --tolerance: the validation set (data/validation_set.h5) knows the steady path within 1 % at 26 deg.
+  const auto chosen = run_tool("compare examples/calibrated_default.toml --set slope.theta_deg=26 --tolerance 0.05 --json");
+  ASSERT_EQ(chosen.exit_code, 0) << chosen.err;
+  const nlohmann::json c = nlohmann::json::parse(chosen.out);
+  ASSERT_EQ(c["models"].size(), 1u);
+  EXPECT_EQ(c["models"][0]["model"], "steady");
+  EXPECT_NE(c["selection"].get<std::string>().find("within the tolerance"), std::string::npos);
+  // Outside every validated slope: said, exit status 3, no guess.
+  const auto outside = run_tool("compare examples/calibrated_default.toml --set slope.theta_deg=34 --tolerance 0.3");
+  EXPECT_EQ(outside.exit_code, 3);
+  EXPECT_NE(outside.err.find("outside every model's validated range"), std::string::npos) << outside.err;
+}
+
 TEST(Cli, CompareMatchesEachModelsOwnOutputExactly) {
   const std::string scene = "examples/paper_default.toml --set shallow.cells=120 --set shallow.flow_throughs=4";
   const auto compare = run_tool("compare " + scene + " --models analytic,shallow --reference analytic --json");

@@ -282,6 +282,14 @@ TEST(CrossValidation, NamesTheContributionResponsibleForADeparture) {
   model.F_dyn += 0.5 * *dem.Fn_band;
   model.Fn = dem.Fn + 0.5 * *dem.Fn_band;
   EXPECT_FALSE(contribution_verdict(model, dem).departs);  // within the DEM's interval
+  // A DEM force the balance cannot explain (measured Fn far above its own balance) is named as such.
+  ModelAnswer measured_high = dem;
+  measured_high.Fn += 5.0 * *dem.Fn_band;
+  model = dem;
+  model.Fn_band = 0.0;
+  const ContributionVerdict high = contribution_verdict(model, measured_high);
+  EXPECT_TRUE(high.departs);
+  EXPECT_EQ(high.responsible, "the balance itself (DEM residual)");
 }
 
 }  // namespace
