@@ -33,32 +33,10 @@ DemWallData read_dem_wall_data(const std::filesystem::path& path) {
                        std::to_string(v.size()) + " values for " + std::to_string(theta.size()) + " slopes");
     return v;
   };
-  struct Field {
-    const char* name;
-    double DemWallRecord::*member;
-  };
-  const Field fields[] = {{"H", &DemWallRecord::H},
-                          {"h1", &DemWallRecord::h1},
-                          {"u1", &DemWallRecord::u1},
-                          {"phi1", &DemWallRecord::phi1},
-                          {"rho1", &DemWallRecord::rho1},
-                          {"I", &DemWallRecord::I},
-                          {"Fr", &DemWallRecord::Fr},
-                          {"Fn", &DemWallRecord::Fn},
-                          {"Fn_ci", &DemWallRecord::Fn_ci},
-                          {"Ft", &DemWallRecord::Ft},
-                          {"Ft_ci", &DemWallRecord::Ft_ci},
-                          {"L", &DemWallRecord::L},
-                          {"alpha_zm_deg", &DemWallRecord::alpha_zm_deg},
-                          {"alpha_sl_deg", &DemWallRecord::alpha_sl_deg},
-                          {"alpha_deg", &DemWallRecord::alpha_deg},
-                          {"h2", &DemWallRecord::h2},
-                          {"mu_zm", &DemWallRecord::mu_zm},
-                          {"averaging_time_s", &DemWallRecord::averaging_time_s},
-                          {"wall_seconds", &DemWallRecord::wall_seconds}};
   data.records.resize(theta.size());
   for (std::size_t i = 0; i < theta.size(); ++i) data.records[i].theta_deg = theta[i];
-  for (const Field& f : fields) {
+  for (const WallSummaryField& f : wall_summary_fields()) {
+    if (std::string(f.name) == "theta_deg") continue;
     const std::vector<double> v = column(f.name);
     for (std::size_t i = 0; i < v.size(); ++i) data.records[i].*f.member = v[i];
   }

@@ -13,6 +13,8 @@
 #include "src/compare/prediction_band.hpp"
 #include "src/compare/validation_set.hpp"
 #include "src/runners/shallow_runner.hpp"
+#include "src/runners/wall_runner.hpp"
+#include "src/scene/dem_scene.hpp"
 #include "src/scene/shallow_scene.hpp"
 #include "src/scene/wall_scene.hpp"
 
@@ -44,6 +46,20 @@ struct DemLookup {
   std::string missing;  // why there is no record
 };
 
+/// The DEM wall scene run here, in the scene's output folder (resumed when a run is already there).
+DemLookup run_dem_here(const Scene& scene, double theta_deg) {
+  DemLookup out;
+  WallRunOptions options;
+  options.folder = build_wall_scene(scene).output_dir / "dem_wall" / fmt::format("theta_{:g}", theta_deg);
+  options.checkpoint_interval = dem_checkpoint_interval(scene);
+  options.resume = true;
+  options.particles = false;
+  options.provenance = make_provenance("wallforce compare (compare.run_dem)", scene.resolved_toml());
+  out.record = run_wall_in_folder(build_wall_dem_config(scene), options).summary;
+  out.source = (options.folder / "wall.h5").string();
+  return out;
+}
+
 DemLookup look_up_dem(const CompareSettings& settings, double theta_deg) {
   DemLookup out;
   if (!settings.dem_data) {
@@ -56,7 +72,8 @@ DemLookup look_up_dem(const CompareSettings& settings, double theta_deg) {
   if (!out.record) {
     std::string slopes;
     for (const DemWallRecord& r : data.records) slopes += fmt::format("{}{:g}", slopes.empty() ? "" : ", ", r.theta_deg);
-    out.missing = fmt::format("no DEM result at {:g} deg in {} (slopes there: {}); run `wallforce dem wall` for it",
+    out.missing = fmt::format("no DEM result at {:g} deg in {} (slopes there: {}); run `wallforce dem wall` for it, or "
+                              "set compare.run_dem = true",
                               theta_deg, out.source, slopes.empty() ? "none" : slopes);
   }
   return out;
@@ -134,8 +151,13 @@ ModelComparison compare_models(const Scene& scene, const CompareRequest& request
 
   bool wants_dem = false;
   for (ModelKind k : request.models) wants_dem = wants_dem || k == ModelKind::dem;
-  const DemLookup dem = (wants_dem || settings.inflow == InflowSource::dem) ? look_up_dem(settings, out.theta_deg)
-                                                                             : DemLookup{};
+  DemLookup dem = (wants_dem || settings.inflow == InflowSource::dem) ? look_up_dem(settings, out.theta_deg)
+                                                                       : DemLookup{};
+  bool ran_dem = false;
+  if (wants_dem && !dem.record && settings.run_dem) {
+    dem = run_dem_here(scene, out.theta_deg);
+    ran_dem = true;
+  }
   WallSceneOverrides overrides;
   if (settings.inflow == InflowSource::dem && dem.record) {
     const DemWallRecord& r = *dem.record;
@@ -152,7 +174,9 @@ ModelComparison compare_models(const Scene& scene, const CompareRequest& request
       if (kind == ModelKind::dem) {
         if (!dem.record) throw ModelDomainError(dem.missing);
         const WallScene wall = build_wall_scene(scene, overrides);
-        out.answers.push_back(answer_from(*dem.record, wall.closure, wall.g, dem.source));
+        ModelAnswer a = answer_from(*dem.record, wall.closure, wall.g, dem.source);
+        a.recorded_cost = !ran_dem;
+        out.answers.push_back(a);
       } else {
         ModelAnswer a = run_continuum(kind, scene, overrides);
         add_band(a, kind, scene, overrides, build_wall_scene(scene, overrides), settings, policy);

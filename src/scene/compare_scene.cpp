@@ -17,7 +17,10 @@ void declare_compare_scene_keys(SceneSchema& s) {
             "less than compare.band_cost_limit_s, or all")
       .real("compare.band_cost_limit_s", "s", 2.0, Range::positive(), "cost limit of a 'cheap' band")
       .real("compare.dem_theta_tolerance_deg", "deg", 0.01, Range::positive(),
-            "a DEM record answers a scene whose slope is this close to its own");
+            "a DEM record answers a scene whose slope is this close to its own")
+      .boolean("compare.run_dem", false,
+               "where no DEM record answers, run the DEM wall scene ([wall_dem], minutes to hours) in "
+               "<scene.output_dir>/dem_wall/theta_<deg>/ (resumable) instead of reporting no answer");
 }
 
 CompareSettings build_compare_settings(const Scene& scene) {
@@ -34,6 +37,7 @@ CompareSettings build_compare_settings(const Scene& scene) {
   c.bands = bands == "none" ? BandPolicy::none : bands == "all" ? BandPolicy::all : BandPolicy::cheap;
   c.band_cost_limit = scene.real("compare.band_cost_limit_s");
   c.dem_theta_tolerance_deg = scene.real("compare.dem_theta_tolerance_deg");
+  c.run_dem = scene.boolean("compare.run_dem");
   return c;
 }
 

@@ -18,6 +18,7 @@ struct CompareSettings {
   BandPolicy bands = BandPolicy::cheap;
   double band_cost_limit = 2.0;  // s: a "cheap" band is one whose model runs cost less than this in all
   double dem_theta_tolerance_deg = 0.01;
+  bool run_dem = false;  // run the DEM wall scene where the data set has no record
 };
 
 void declare_compare_scene_keys(SceneSchema& schema);

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <unistd.h>
+
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -186,6 +188,26 @@ TEST(Cli, CompareReadsTheCommittedDemSweepAndChoosesByTolerance) {
   const auto outside = run_tool("compare examples/calibrated_default.toml --set slope.theta_deg=34 --tolerance 0.3");
   EXPECT_EQ(outside.exit_code, 3);
   EXPECT_NE(outside.err.find("outside every model's validated range"), std::string::npos) << outside.err;
+}
+
+TEST(Cli, CompareRunsTheDemWallSceneWhereNoRecordAnswers) {
+  // compare.run_dem: no data set names this slope, so the comparator runs the tiny wall scene in the scene's
+  // output folder; a second call finds the finished run there and gives the same answer.
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / ("wallforce_test_run_dem_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  const std::string args = "compare examples/dem_wall_tiny.toml --models analytic,dem --set compare.run_dem=true "
+                           "--set 'scene.output_dir=\"" + out.string() + "\"' --json";
+  const auto first = run_tool(args);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const nlohmann::json a = nlohmann::json::parse(first.out);
+  EXPECT_EQ(a["reference"], "dem");
+  EXPECT_FALSE(a["models"][1]["recorded_cost"].get<bool>());
+  EXPECT_GT(a["models"][1]["Fn"].get<double>(), 0.0);
+  EXPECT_TRUE(std::filesystem::exists(out / "dem_wall" / "theta_24" / "wall.h5"));
+  const auto second = run_tool(args);
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_EQ(nlohmann::json::parse(second.out)["models"][1]["Fn"], a["models"][1]["Fn"]);
+  std::filesystem::remove_all(out);
 }
 
 TEST(Cli, CompareMatchesEachModelsOwnOutputExactly) {

@@ -78,7 +78,7 @@ void write_dem_data(const std::filesystem::path& path, const std::vector<DemWall
   WALLFORCE_COLUMN(Fn); WALLFORCE_COLUMN(Fn_ci); WALLFORCE_COLUMN(Ft); WALLFORCE_COLUMN(Ft_ci);
   WALLFORCE_COLUMN(L); WALLFORCE_COLUMN(alpha_zm_deg); WALLFORCE_COLUMN(alpha_sl_deg); WALLFORCE_COLUMN(alpha_deg);
   WALLFORCE_COLUMN(h2); WALLFORCE_COLUMN(mu_zm); WALLFORCE_COLUMN(steady_reached);
-  WALLFORCE_COLUMN(averaging_time_s); WALLFORCE_COLUMN(wall_seconds);
+  WALLFORCE_COLUMN(averaging_time_s); WALLFORCE_COLUMN(grains); WALLFORCE_COLUMN(wall_seconds);
 #undef WALLFORCE_COLUMN
   file.commit();
 }
