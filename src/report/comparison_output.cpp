@@ -67,7 +67,7 @@ std::vector<Figure> comparison_figures(const ComparisonSweep& sweep, const std::
   Figure force{folder / "fn_vs_theta.png", "Normal force on the wall - " + escaped(title), "slope {/Symbol q} (deg)",
                "F_n (N/m)", false, false, {}, {}, "inside left top"};
   Figure speed{folder / "speed_vs_error.png", "Speed against error (reference: DEM) - " + escaped(title),
-               "wall time of one answer (s)", "|F_n - F_n^{DEM}| / F_n^{DEM}", true, true, {}, {}, "inside right top"};
+               "wall time of one answer (s)", "|F_n - F_n^{DEM}| / F_n^{DEM}", true, true, {}, {}, "inside left bottom"};
   int point_type = 4;
   const char* colors[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e"};
   std::size_t color_index = 0;

@@ -40,8 +40,8 @@ std::string gnuplot_script(const std::vector<Figure>& figures) {
     s += "set output " + quoted(temporary_path_for(fig.png).string()) + "\n";
     s += "set title " + quoted(fig.title) + "\nset xlabel " + quoted(fig.x_label) + "\nset ylabel " +
          quoted(fig.y_label) + "\n";
-    s += fig.log_x ? "set logscale x\n" : "unset logscale x\n";
-    s += fig.log_y ? "set logscale y\n" : "unset logscale y\n";
+    s += fig.log_x ? "set logscale x\nset format x '10^{%L}'\n" : "unset logscale x\n";
+    s += fig.log_y ? "set logscale y\nset format y '10^{%L}'\n" : "unset logscale y\n";
     int arrow = 1;
     for (double x : fig.vertical_lines)
       s += fmt::format("set arrow {} from first {:.10g}, graph 0 to first {:.10g}, graph 1 nohead dashtype 2 lc rgb 'gray40'\n",
