@@ -5,6 +5,7 @@ include(GoogleTest)
 function(wallforce_unit_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE wallforce_src GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE WALLFORCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -111,3 +111,31 @@ TEST(HstopCalibration, RecoversBAndTheAnglesOfSyntheticBrackets) {
 
 }  // namespace
 }  // namespace wallforce::calib
+
+namespace wallforce::calib {
+namespace {
+
+TEST(CommittedCalibration, FitsAreConsistentWithTheirOwnPoints) {
+  // data/rheology_paper_material.h5: the law is the best fit's parameters, the table samples that law, and the
+  // points scatter about the fit as its reduced chi^2 says (rms of the normalised residuals = sqrt(chi2/n)).
+  const std::filesystem::path file = std::filesystem::path(WALLFORCE_SOURCE_DIR) / "data/rheology_paper_material.h5";
+  const Hdf5Reader h5(file);
+  const Rheology r = read_rheology_file(file);
+  ASSERT_EQ(*h5.read_string_attribute("/law", "friction_law"), "eq3");
+  const std::vector<double> p = h5.read_dataset("/fits/eq3/parameters");
+  EXPECT_NEAR(std::tan(r.law().theta_min), p[0], 1e-12);
+  EXPECT_NEAR(std::tan(r.law().theta_max), p[1], 1e-12);
+  EXPECT_EQ(r.law().I0, p[2]);
+  for (double I : {0.0, 0.2, 0.5}) EXPECT_NEAR(r.mu(I), model_friction_eq3(I, p), 1e-7);  // Steffen between 201 samples
+  const std::vector<double> I = h5.read_dataset("/points/I"), mu = h5.read_dataset("/points/mu");
+  double sum2 = 0.0;
+  for (std::size_t i = 0; i < I.size(); ++i) sum2 += std::pow(mu[i] - model_friction_eq3(I[i], p), 2);
+  const double rms = std::sqrt(sum2 / static_cast<double>(I.size()));
+  EXPECT_LT(rms, 0.02);  // mu* residuals of the two depth branches (docs/calibration.md)
+  for (std::size_t i = 0; i < I.size(); ++i) EXPECT_LT(std::abs(mu[i] - model_friction_eq3(I[i], p)), 3.5 * rms) << i;
+  const std::vector<double> q = h5.read_dataset("/fits/eq6/parameters"), phi = h5.read_dataset("/points/phi");
+  for (std::size_t i = 0; i < I.size(); ++i) EXPECT_NEAR(phi[i], model_volume_fraction_eq6(I[i], q), 0.02) << i;
+}
+
+}  // namespace
+}  // namespace wallforce::calib
