@@ -1,5 +1,7 @@
 #include "src/compare/model_answer.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "src/control_volume/control_volume_geometry.hpp"
@@ -27,7 +29,13 @@ ModelAnswer answer_from(const ShallowCase& c, const ShallowWallRun& run) {
 }
 
 ModelAnswer answer_from(const ShallowCase& c, const SteadyWallRun& run) {
-  return answer_from(c, "steady", run.prediction.force, run.wall_seconds);
+  ModelAnswer a = answer_from(c, "steady", run.prediction.force, run.wall_seconds);
+  const shallow::ControlledProfile& p = run.prediction.profile;
+  a.note = std::string("regime ") + shallow::profile_regime_name(p.regime);
+  if (std::isfinite(p.x_jump))
+    a.note += fmt::format(": standing jump {:.4g} m upstream of the wall, depth {:.3g} -> {:.3g} m", c.obstacle().x_wall - p.x_jump,
+                          p.h_jump_upstream, p.h_jump_downstream);
+  return a;
 }
 
 ModelAnswer answer_from(const ShallowCase& c, const std::string& model, const shallow::WallForce& f, double wall_seconds) {

@@ -26,6 +26,7 @@ struct ModelAnswer {
   double wall_seconds = 0.0;
   bool recorded_cost = false;           // wall_seconds is what the recorded run cost (DEM read from disk)
   std::string source;                   // where a recorded answer was read from
+  std::string note;                     // what the model found on the way (the steady path's regime and jump)
   std::optional<std::string> no_answer;  // why the model has no answer for this scene (then no figures)
 };
 

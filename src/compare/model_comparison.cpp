@@ -255,6 +255,7 @@ std::string comparison_json(const ModelComparison& c) {
         c.reference ? nlohmann::json(relative_difference(a, c.answers[*c.reference])) : nlohmann::json(nullptr);
     m["wall_seconds"] = a.wall_seconds;
     m["recorded_cost"] = a.recorded_cost;
+    if (!a.note.empty()) m["note"] = a.note;
     if (!a.source.empty()) m["source"] = a.source;
     j["models"].push_back(m);
   }
@@ -279,6 +280,7 @@ std::string comparison_table(const ModelComparison& c) {
                      a.alpha_zm_deg, a.Fn / a.F0_hydro,
                      c.reference ? fmt::format("{:+.1f} %", 100 * relative_difference(a, c.answers[*c.reference])) : "-",
                      fmt::format("{:.3g}{}", a.wall_seconds, a.recorded_cost ? "*" : ""));
+    if (!a.note.empty()) notes += fmt::format("  {}: {}\n", a.model, a.note);
     if (!a.band_note.empty()) notes += fmt::format("  {}: {}\n", a.model, a.band_note);
     if (a.recorded_cost)
       notes += fmt::format("  {}: read from {}; * = wall time the recorded run cost; contributions from the control-volume "
