@@ -7,6 +7,7 @@ add_library(wallforce_dem
   depth_profiles.cpp
   chute_scene.cpp
   lammps_deck.cpp
+  lammps_dump.cpp
   hstop_scene.cpp
   grain_exchange.cpp
   wall_scene.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -114,6 +115,120 @@ ChuteCheckpoint chute_build(const ChuteConfig& c) {
   return cp;
 }
 
+ChuteFrameMeasures chute_measure_frame(const ChuteConfig& c, const ProfileGrid& grid, const Grains& g,
+                                       std::uint64_t flowing) {
+  double mass = 0.0, momentum = 0.0;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    if (g.fixed[i]) continue;
+    mass += g.mass[i];
+    momentum += g.mass[i] * g.vx[i];
+  }
+  const std::vector<double> phi = phi_2d_instant(grid, g);
+  const double h = flow_depth(phi, grid, z_base(c));
+  double phi_sum = 0.0;
+  int phi_bins = 0;
+  for (std::size_t b = 0; b < grid.bins; ++b) {
+    const double zc = grid.z_min + (b + 0.5) * grid.bin_width - z_base(c);
+    if (zc >= 0.25 * h && zc <= 0.75 * h) phi_sum += phi[b], ++phi_bins;
+  }
+  const double phi3 = c.material.shape == GrainShape::sphere ? 2.0 / 3.0 : 1.0;
+  ChuteFrameMeasures m;
+  m.mean_velocity = mass > 0.0 ? momentum / mass : 0.0;
+  m.kinetic_energy = kinetic_energy(g) / static_cast<double>(flowing);
+  m.flow_depth = h;
+  m.phi_3d_bulk = phi_bins > 0 ? phi3 * phi_sum / phi_bins : 0.0;
+  return m;
+}
+
+void chute_watch_transient(const ChuteConfig& c, ChuteProgress& p) {
+  const ChuteTimeSeries& s = p.series;
+  const double t = s.time.back();
+  p.window_sum += s.kinetic_energy.back();
+  ++p.window_samples;
+  const auto per_window = static_cast<std::uint64_t>(std::llround(c.steady_window / c.sample_interval));
+  if (p.window_samples < per_window) return;
+  p.window_means.push_back(p.window_sum / static_cast<double>(p.window_samples));
+  p.window_sum = 0.0;
+  p.window_samples = 0;
+  // Arrest: a per-grain kinetic energy below that of a speed 1e-3 sqrt(g d).
+  const double m_mean = grain_mass(c.material.diameter, c.material.density, c.material.shape);
+  const double arrest = 0.5 * m_mean * 1e-6 * c.gravity * c.material.diameter;
+  const SteadyVerdict v = steady_verdict(p.window_means, c.steady_tolerance, arrest);
+  const bool give_up = t >= c.max_transient;
+  if (v == SteadyVerdict::not_yet && !give_up) return;
+  double h_sum = 0.0;
+  for (std::uint64_t k = s.flow_depth.size() - per_window; k < s.flow_depth.size(); ++k) h_sum += s.flow_depth[k];
+  p.bulk_band_depth = h_sum / static_cast<double>(per_window);
+  p.steady_reached = v != SteadyVerdict::not_yet;
+  p.arrested = v == SteadyVerdict::arrested;
+  p.steady_time = t;
+  p.phase = ChutePhase::averaging;
+  p.averaging_first_sample = s.time.size();
+}
+
+void chute_block_results(const ChuteConfig& c, const ChuteProgress& p, ChuteResult& r) {
+  const ChuteTimeSeries& s = p.series;
+  const std::size_t first = p.averaging_first_sample;
+  if (s.time.size() > first) r.averaging_time = s.time.back() - p.steady_time;
+  const std::size_t blocks = c.blocks;
+  auto one = [&](const std::vector<double>& v) { return block_function({&v}, first, blocks, [](auto& b) { return b[0]; }); };
+  r.flow_depth = one(s.flow_depth);
+  r.mean_velocity = one(s.mean_velocity);
+  r.basal_shear = one(s.basal_shear);
+  r.basal_normal = one(s.basal_normal);
+  r.phi_3d_bulk = one(s.phi_3d_bulk);
+  r.kinetic_energy = one(s.kinetic_energy);
+  r.contact_count = one(s.contact_count);
+  r.basal_friction = block_function({&s.basal_shear, &s.basal_normal}, first, blocks,
+                                    [](auto& b) { return b[1] != 0.0 ? b[0] / b[1] : 0.0; });
+  const double d = c.material.diameter;
+  const double g_cos = c.gravity * std::cos(slope_rad(c));
+  const calib::InertialNumberDefinition eq1{};
+  r.inertial_number = block_function({&s.mean_velocity, &s.flow_depth}, first, blocks, [&](auto& b) {
+    return b[1] > 0.0 ? calib::inertial_number(b[0], b[1], d, g_cos, eq1) : 0.0;
+  });
+}
+
+ChuteResult chute_result_from_frames(const ChuteCheckpoint& built, const std::vector<LammpsDumpFrame>& frames) {
+  const ChuteConfig& c = built.config;
+  ChuteProgress p;
+  ChuteTimeSeries& s = p.series;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const LammpsDumpFrame& f : frames) {
+    if (f.timestep == 0) continue;  // the exported start, not a sample
+    if (f.grains.size() != built.flowing_grains)
+      throw std::invalid_argument(fmt::format("frame of step {} holds {} flowing grains, the chute {}", f.timestep,
+                                              f.grains.size(), built.flowing_grains));
+    const double t = static_cast<double>(f.timestep) * c.time_step;
+    if (!s.time.empty() && t <= s.time.back())
+      throw std::invalid_argument(fmt::format("frame of step {} is not after the previous one", f.timestep));
+    const ChuteFrameMeasures m = chute_measure_frame(c, built.grid, f.grains, built.flowing_grains);
+    s.time.push_back(t);
+    s.kinetic_energy.push_back(m.kinetic_energy);
+    s.mean_velocity.push_back(m.mean_velocity);
+    s.flow_depth.push_back(m.flow_depth);
+    s.phi_3d_bulk.push_back(m.phi_3d_bulk);
+    for (std::vector<double>* unmeasured : {&s.basal_shear, &s.basal_normal, &s.contact_count}) unmeasured->push_back(nan);
+    if (p.phase == ChutePhase::transient) {
+      chute_watch_transient(c, p);
+    } else if (t >= p.steady_time + c.averaging_time - 0.5 * c.time_step) {
+      p.phase = ChutePhase::finished;
+      break;
+    }
+  }
+  ChuteResult r;
+  r.finished = p.phase == ChutePhase::finished;
+  r.steady_reached = p.steady_reached;
+  r.arrested = p.arrested;
+  r.steady_time = p.steady_time;
+  r.flowing_grains = built.flowing_grains;
+  r.base_grains = built.base_grains;
+  if (p.phase != ChutePhase::transient) chute_block_results(c, p, r);
+  r.bulk_stress_ratio = {nan, nan};
+  r.series = s;
+  return r;
+}
+
 ChuteRunner::ChuteRunner(ChuteCheckpoint cp)
     : config_(cp.config),
       engine_(chute_setup(cp.config), std::move(cp.dem)),
@@ -161,55 +276,18 @@ void ChuteRunner::sample() {
   const Eigen::Vector2d impulse = engine_.state().fixed_impulse - progress_.impulse_at_last_sample;
   progress_.impulse_at_last_sample = engine_.state().fixed_impulse;
 
-  double mass = 0.0, momentum = 0.0;
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    if (g.fixed[i]) continue;
-    mass += g.mass[i];
-    momentum += g.mass[i] * g.vx[i];
-  }
-  const std::vector<double> phi = phi_2d_instant(grid_, g);
-  const double h = flow_depth(phi, grid_, z_base(config_));
-  double phi_sum = 0.0;
-  int phi_bins = 0;
-  for (std::size_t b = 0; b < grid_.bins; ++b) {
-    const double zc = grid_.z_min + (b + 0.5) * grid_.bin_width - z_base(config_);
-    if (zc >= 0.25 * h && zc <= 0.75 * h) phi_sum += phi[b], ++phi_bins;
-  }
-  const double phi3 = config_.material.shape == GrainShape::sphere ? 2.0 / 3.0 : 1.0;
-  const double ke = kinetic_energy(g) / static_cast<double>(flowing_);
+  const ChuteFrameMeasures m = chute_measure_frame(config_, grid_, g, flowing_);
   s.time.push_back(t);
-  s.kinetic_energy.push_back(ke);
-  s.mean_velocity.push_back(mass > 0.0 ? momentum / mass : 0.0);
-  s.flow_depth.push_back(h);
-  s.phi_3d_bulk.push_back(phi_bins > 0 ? phi3 * phi_sum / phi_bins : 0.0);
+  s.kinetic_energy.push_back(m.kinetic_energy);
+  s.mean_velocity.push_back(m.mean_velocity);
+  s.flow_depth.push_back(m.flow_depth);
+  s.phi_3d_bulk.push_back(m.phi_3d_bulk);
   s.basal_shear.push_back(interval > 0.0 ? impulse.x() / interval / area_norm : 0.0);
   s.basal_normal.push_back(interval > 0.0 ? -impulse.y() / interval / area_norm : 0.0);
   s.contact_count.push_back(static_cast<double>(contact_count(engine_)));
 
   if (progress_.phase == ChutePhase::transient) {
-    progress_.window_sum += ke;
-    ++progress_.window_samples;
-    const auto per_window = static_cast<std::uint64_t>(std::llround(config_.steady_window / config_.sample_interval));
-    if (progress_.window_samples >= per_window) {
-      progress_.window_means.push_back(progress_.window_sum / static_cast<double>(progress_.window_samples));
-      progress_.window_sum = 0.0;
-      progress_.window_samples = 0;
-      // Arrest: a per-grain kinetic energy below that of a speed 1e-3 sqrt(g d).
-      const double m_mean = grain_mass(config_.material.diameter, config_.material.density, config_.material.shape);
-      const double arrest = 0.5 * m_mean * 1e-6 * config_.gravity * config_.material.diameter;
-      const SteadyVerdict v = steady_verdict(progress_.window_means, config_.steady_tolerance, arrest);
-      const bool give_up = t >= config_.max_transient;
-      if (v != SteadyVerdict::not_yet || give_up) {
-        double h_sum = 0.0;
-        for (std::uint64_t k = s.flow_depth.size() - per_window; k < s.flow_depth.size(); ++k) h_sum += s.flow_depth[k];
-        progress_.bulk_band_depth = h_sum / static_cast<double>(per_window);
-        progress_.steady_reached = v != SteadyVerdict::not_yet;
-        progress_.arrested = v == SteadyVerdict::arrested;
-        progress_.steady_time = t;
-        progress_.phase = ChutePhase::averaging;
-        progress_.averaging_first_sample = s.time.size();
-      }
-    }
+    chute_watch_transient(config_, progress_);
     return;
   }
   if (progress_.phase == ChutePhase::averaging) {
@@ -265,28 +343,10 @@ ChuteResult ChuteRunner::result() const {
   r.particle_steps_per_second = speed_;
   if (progress_.phase == ChutePhase::transient) return r;
 
-  const ChuteTimeSeries& s = progress_.series;
-  const std::size_t first = progress_.averaging_first_sample;
-  if (s.time.size() > first) r.averaging_time = s.time.back() - progress_.steady_time;
-  const std::size_t blocks = c.blocks;
-  auto one = [&](const std::vector<double>& v) { return block_function({&v}, first, blocks, [](auto& b) { return b[0]; }); };
-  r.flow_depth = one(s.flow_depth);
-  r.mean_velocity = one(s.mean_velocity);
-  r.basal_shear = one(s.basal_shear);
-  r.basal_normal = one(s.basal_normal);
-  r.phi_3d_bulk = one(s.phi_3d_bulk);
-  r.kinetic_energy = one(s.kinetic_energy);
-  r.contact_count = one(s.contact_count);
-  r.basal_friction = block_function({&s.basal_shear, &s.basal_normal}, first, blocks,
-                                    [](auto& b) { return b[1] != 0.0 ? b[0] / b[1] : 0.0; });
-  const double g_cos = c.gravity * std::cos(slope_rad(c));
-  const calib::InertialNumberDefinition eq1{};
-  r.inertial_number = block_function({&s.mean_velocity, &s.flow_depth}, first, blocks, [&](auto& b) {
-    return b[1] > 0.0 ? calib::inertial_number(b[0], b[1], d, g_cos, eq1) : 0.0;
-  });
-
+  chute_block_results(c, progress_, r);
   r.profiles = profile_finish(progress_.profile_sums, grid_, c.material.shape);
-  r.bulk_stress_ratio = block_function({&s.bulk_shear, &s.bulk_normal}, 0, blocks,
+  const ChuteTimeSeries& s = progress_.series;
+  r.bulk_stress_ratio = block_function({&s.bulk_shear, &s.bulk_normal}, 0, c.blocks,
                                        [](auto& b) { return b[1] != 0.0 ? b[0] / b[1] : 0.0; });
   return r;
 }

@@ -23,6 +23,7 @@
 #include "dem/dem_engine.hpp"
 #include "dem/depth_profiles.hpp"
 #include "dem/grain_sizes.hpp"
+#include "dem/lammps_dump.hpp"
 #include "dem/rough_base.hpp"
 #include "dem/steady_state.hpp"
 
@@ -129,6 +130,31 @@ ChuteCheckpoint chute_build(const ChuteConfig& config);
 
 /// Dynamic setup of a config (contact law, gravity, periodic length...).
 DemSetup chute_setup(const ChuteConfig& config);
+
+/// The per-sample measures of one configuration (docs/dem.md definitions); base grains are skipped.
+struct ChuteFrameMeasures {
+  double mean_velocity = 0.0;   // u_bar [m/s]
+  double kinetic_energy = 0.0;  // J per flowing grain (translation + rotation)
+  double flow_depth = 0.0;      // h [m]
+  double phi_3d_bulk = 0.0;     // between 0.25 h and 0.75 h
+};
+ChuteFrameMeasures chute_measure_frame(const ChuteConfig& config, const ProfileGrid& grid, const Grains& grains,
+                                       std::uint64_t flowing_grains);
+
+/// The steady-state watch, after a transient sample has been appended to progress.series: closes a window
+/// when it is full and ends the transient (steady, arrested, or max_transient reached).
+void chute_watch_transient(const ChuteConfig& config, ChuteProgress& progress);
+
+/// Block averages over the samples after progress.averaging_first_sample (every MeanWithError of
+/// ChuteResult but bulk_stress_ratio), I per block from Eq. 1.
+void chute_block_results(const ChuteConfig& config, const ChuteProgress& progress, ChuteResult& result);
+
+/// A chute result from configurations recorded by another code (a LAMMPS dump of the deck exported from
+/// `built`): the same measures per frame, steady-state watch and block averages as ChuteRunner; frames after
+/// steady_time + averaging_time are ignored, so finished = false when the frames end before that. Basal
+/// stresses, contact counts and the bulk stress ratio are not in a dump: NaN. Throws std::invalid_argument
+/// for frames that do not belong to `built` (grain count) or are out of order.
+ChuteResult chute_result_from_frames(const ChuteCheckpoint& built, const std::vector<LammpsDumpFrame>& frames);
 
 class ChuteRunner {
  public:

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "dem/lammps_dump.hpp"
+
 namespace wallforce::dem {
 
 LammpsDeck lammps_deck(const DemSetup& setup, const DemState& state, std::uint64_t steps, double mean_mass,
@@ -56,6 +58,24 @@ LammpsDeck lammps_deck(const DemSetup& setup, const DemState& state, std::uint64
                       setup.gravity.x() / g_norm, setup.gravity.y() / g_norm);
   in += "thermo 1000\n";
   in += fmt::format("run {}\n", steps);
+  return deck;
+}
+
+std::string lammps_input_with_dump(const std::string& input, std::uint64_t every, std::uint64_t steps) {
+  std::string out = input.substr(0, input.rfind("run "));
+  out += fmt::format("dump frames mobile custom {} dump.txt {}\ndump_modify frames sort id format float %.17g\n", every,
+                     kLammpsDumpColumns);
+  out += fmt::format("run {}\n", steps);
+  return out;
+}
+
+LammpsDeck lammps_chute_deck(const ChuteCheckpoint& built) {
+  const ChuteConfig& c = built.config;
+  const auto every = static_cast<std::uint64_t>(std::max(1LL, std::llround(c.sample_interval / c.time_step)));
+  const auto steps = static_cast<std::uint64_t>(std::ceil((c.max_transient + c.averaging_time) / c.sample_interval - 1e-9)) * every;
+  const double m_mean = grain_mass(c.material.diameter, c.material.density, c.material.shape);
+  LammpsDeck deck = lammps_deck(chute_setup(c), built.dem, steps, m_mean, "chute.data");
+  deck.input = lammps_input_with_dump(deck.input, every, steps);
   return deck;
 }
 

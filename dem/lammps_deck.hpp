@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <string>
 
+#include "dem/chute_scene.hpp"
 #include "dem/dem_engine.hpp"
 
 namespace wallforce::dem {
@@ -26,6 +27,15 @@ struct LammpsDeck {
 /// mean_mass: the grain mass whose pair sets LAMMPS's global gamma_n.
 LammpsDeck lammps_deck(const DemSetup& setup, const DemState& state, std::uint64_t steps, double mean_mass,
                        const std::string& data_file_name);
+
+/// The deck's last lines replaced by a dump of the mobile grains every `every` steps in the columns that
+/// lammps_dump_read needs (to dump.txt, sorted by id), then `run steps`.
+std::string lammps_input_with_dump(const std::string& input, std::uint64_t every, std::uint64_t steps);
+
+/// The deck of a periodic chute as built by chute_build (its initial state), running max_transient +
+/// averaging_time and dumping every sample_interval: what `wallforce calibrate` exports with
+/// calibrate.engine = "lammps". Reads the data file "chute.data".
+LammpsDeck lammps_chute_deck(const ChuteCheckpoint& built);
 
 /// Parses "Loop time of T on P procs for S steps with N atoms" from LAMMPS output; returns T or -1.
 double lammps_loop_time(const std::string& log);

@@ -24,6 +24,14 @@ target_compile_definitions(test_cli PRIVATE WALLFORCE_EXE="$<TARGET_FILE:wallfor
                            WALLFORCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli wallforce)
 gtest_discover_tests(test_cli PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+# The LAMMPS path of `calibrate` with a live lmp (skipped without it): minutes, so label long.
+add_executable(test_calibrate_lammps_long cli/test_calibrate_lammps_long.cpp)
+target_include_directories(test_calibrate_lammps_long PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_calibrate_lammps_long PRIVATE wallforce_src nlohmann_json::nlohmann_json fmt::fmt GTest::gtest_main)
+target_compile_definitions(test_calibrate_lammps_long PRIVATE WALLFORCE_EXE="$<TARGET_FILE:wallforce>"
+                           WALLFORCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_calibrate_lammps_long wallforce)
+gtest_discover_tests(test_calibrate_lammps_long PROPERTIES LABELS long TIMEOUT 1800 DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(dem)
 add_subdirectory(shallow)

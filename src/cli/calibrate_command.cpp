@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <mutex>
 
 #include "calib/rheology_file.hpp"
@@ -20,8 +21,25 @@ int run_calibrate(const SceneInput& input, const std::string& out_file, const st
   const CalibrationSweep sweep = run_calibration_sweep(scene, runs, input.command_line, [](const CalibrationSweepEvent& e) {
     std::cerr << fmt::format("calibrate: run {}/{} (theta = {:g} deg, {}) {}{}\n", e.index + 1, e.total, e.theta_deg,
                              e.depth_over_d > 0.0 ? fmt::format("h/d = {:g}", e.depth_over_d) : std::string("h_stop"), e.what,
-                             e.what == "finished" ? fmt::format(" in {:.1f} s", e.wall_seconds) : "");
+                             e.what == "finished" || e.what == "imported" ? fmt::format(" in {:.1f} s", e.wall_seconds) : "");
   });
+  if (!sweep.awaiting_lammps.empty()) {  // calibrate.engine = "lammps": nothing to fit until every deck has run
+    if (json) {
+      nlohmann::json j;
+      j["awaiting_lammps"] = nlohmann::json::array();
+      for (const auto& folder : sweep.awaiting_lammps) j["awaiting_lammps"].push_back(folder.string());
+      j["imported"] = sweep.imported;
+      j["reused"] = sweep.reused;
+      std::cout << j.dump() << "\n";
+    } else {
+      std::cout << fmt::format("{} of {} chute runs await LAMMPS; run `lmp -in in.chute` (or mpirun -np N lmp -in "
+                               "in.chute) in each folder below, then rerun this command:\n",
+                               sweep.awaiting_lammps.size(), sweep.awaiting_lammps.size() + sweep.runs.size() +
+                                                                 sweep.failures.size());
+      for (const auto& folder : sweep.awaiting_lammps) std::cout << "  " << folder.string() << "\n";
+    }
+    return 0;
+  }
   calib::RheologyCalibration calibration = calib::calibrate_rheology(sweep.runs, sweep.hstop);
   calibration.rejected.insert(calibration.rejected.end(), sweep.failures.begin(), sweep.failures.end());
   calib::write_calibrated_rheology_file(out, calibration, make_provenance(input.command_line, scene.resolved_toml()));

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <fstream>
 #include <mutex>
 
+#include "dem/lammps_deck.hpp"
 #include "src/base/error.hpp"
 #include "src/report/hstop_output.hpp"
 #include "src/runners/chute_runner.hpp"
@@ -35,6 +37,41 @@ calib::ChutePointInput point_from(const ChuteSummary& s, double depth_over_d) {
   return p;
 }
 
+void write_text_file(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path partial = path.string() + ".partial";
+  {
+    std::ofstream out(partial);
+    out << text;
+    if (!out) throw RunFailure("cannot write '" + partial.string() + "'");
+  }
+  std::filesystem::rename(partial, path);
+}
+
+/// The LAMMPS dump of a run folder imported into its chute.h5 (the same file our engine writes).
+std::filesystem::path import_lammps_run(const dem::ChuteConfig& config, const std::filesystem::path& folder,
+                                        const Provenance& provenance) {
+  const std::filesystem::path dump_file = folder / "dump.txt";
+  const dem::ChuteCheckpoint built = dem::chute_build(config);
+  std::ifstream in(dump_file);
+  if (!in) throw InputError("cannot read '" + dump_file.string() + "'");
+  try {
+    const std::vector<dem::LammpsDumpFrame> frames = dem::lammps_dump_read(in, dump_file.string(), config.material.shape);
+    const dem::ChuteResult result = dem::chute_result_from_frames(built, frames);
+    if (!result.finished)
+      throw InputError(fmt::format("LAMMPS dump '{}' ends at t = {:g} s, before the averaging window ends "
+                                   "(steady at {:g} s + {:g} s): was lmp interrupted?",
+                                   dump_file.string(), result.series.time.empty() ? 0.0 : result.series.time.back(),
+                                   result.steady_time, config.averaging_time));
+    return write_chute_outputs(config, result, frames.back().grains,
+                               static_cast<double>(frames.back().timestep) * config.time_step, 0.0, folder, provenance)
+        .results;
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string(e.what()).find(dump_file.string()) == std::string::npos
+                         ? "LAMMPS dump '" + dump_file.string() + "': " + e.what()
+                         : std::string(e.what()));
+  }
+}
+
 }  // namespace
 
 CalibrationSweep run_calibration_sweep(const Scene& scene, const std::filesystem::path& runs_folder,
@@ -53,6 +90,7 @@ CalibrationSweep run_calibration_sweep(const Scene& scene, const std::filesystem
       plan.push_back({theta, 0.0, runs_folder / fmt::format("hstop_theta_{:g}", theta)});
     }
   const dem::ChuteConfig base = build_chute_config(scene);  // checks every shared key once, up front
+  const bool lammps = scene.text("calibrate.engine") == "lammps";
 
   CalibrationSweep out;
   std::vector<std::optional<calib::ChutePointInput>> results(plan.size());
@@ -94,17 +132,31 @@ CalibrationSweep run_calibration_sweep(const Scene& scene, const std::filesystem
           config.depth_over_d = r.depth_over_d;
           config.grain_count = 0;
           config.threads = 1;  // parallelism is across runs
-          ChuteRunOptions options;
-          options.folder = r.folder;
-          options.checkpoint_interval = dem_checkpoint_interval(scene);
-          options.resume = true;
-          options.provenance = make_provenance(
+          const Provenance provenance = make_provenance(
               command_line, scene.resolved_toml() + fmt::format("\n# calibration run: theta_deg = {:g}, depth_over_d = {:g}\n",
                                                                 r.theta_deg, r.depth_over_d));
-          const ChuteRunOutcome run = run_chute_in_folder(config, options);
-          results[k] = point_from(read_chute_summary(run.files.results), r.depth_over_d);
-          event.what = "finished";
-          event.wall_seconds = run.wall_seconds;
+          if (!lammps) {
+            ChuteRunOptions options;
+            options.folder = r.folder;
+            options.checkpoint_interval = dem_checkpoint_interval(scene);
+            options.resume = true;
+            options.provenance = provenance;
+            const ChuteRunOutcome run = run_chute_in_folder(config, options);
+            results[k] = point_from(read_chute_summary(run.files.results), r.depth_over_d);
+            event.what = "finished";
+            event.wall_seconds = run.wall_seconds;
+          } else if (std::filesystem::exists(r.folder / "dump.txt")) {
+            results[k] = point_from(read_chute_summary(import_lammps_run(config, r.folder, provenance)), r.depth_over_d);
+            event.what = "imported";
+          } else {
+            std::filesystem::create_directories(r.folder);
+            if (!std::filesystem::exists(r.folder / "in.chute")) {
+              const dem::LammpsDeck deck = dem::lammps_chute_deck(dem::chute_build(config));
+              write_text_file(r.folder / "chute.data", deck.data);
+              write_text_file(r.folder / "in.chute", deck.input);
+            }
+            event.what = "awaiting LAMMPS: cd '" + r.folder.string() + "' && lmp -in in.chute";
+          }
         }
       } catch (const std::exception& e) {
         event.what = std::string("failed: ") + e.what();
@@ -114,6 +166,8 @@ CalibrationSweep run_calibration_sweep(const Scene& scene, const std::filesystem
       std::lock_guard<std::mutex> guard(lock);
       if (event.what == "reused") ++out.reused;
       if (event.what == "finished") ++out.ran;
+      if (event.what == "imported") ++out.imported;
+      if (event.what.rfind("awaiting LAMMPS", 0) == 0) out.awaiting_lammps.push_back(r.folder);
       if (on_event) on_event(event);
     }
   };

@@ -65,6 +65,9 @@ void declare_dem_scene_keys(SceneSchema& s) {
                        "slopes of the calibration's chute flows (wallforce calibrate)")
       .optional_real_list("calibrate.depths_over_d", "1", Range::positive(),
                           "target depths h/d of the calibration's chute flows; default [chute.depth_over_d]")
+      .text("calibrate.engine", "ours", {"ours", "lammps"},
+            "DEM of the chute runs: ours, or LAMMPS (decks exported per run folder, their dump.txt imported; "
+            "docs/calibration.md)")
       .integer("calibrate.workers", 0, Range::closed(0, 256), "chute runs at once; 0: one per core")
       .boolean("calibrate.hstop", false,
                "also measure h_stop at hstop.slopes_deg and fit h_stop/d = B (theta_max - theta)/(theta - theta_min)");

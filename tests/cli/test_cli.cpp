@@ -349,6 +349,32 @@ TEST(Cli, CalibrateRunsATinySweepEndToEndAndReusesFinishedRuns) {
   EXPECT_NE(both.err.find("the rheology comes from rheology.file"), std::string::npos) << both.err;
 }
 
+TEST(Cli, CalibrateWithLammpsExportsDecksAndReportsThemAsAwaitingLammps) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("wallforce_test_lammps_calibration_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  const std::string args = "calibrate examples/calibration_tiny.toml --set calibrate.engine=lammps --out '" +
+                           (out / "rheology.h5").string() + "'";
+  const auto first = run_tool(args + " --json");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const nlohmann::json a = nlohmann::json::parse(first.out);
+  ASSERT_EQ(a["awaiting_lammps"].size(), 4u) << first.out;
+  for (const char* file : {"in.chute", "chute.data"})
+    EXPECT_TRUE(std::filesystem::exists(out / "rheology_runs" / "theta_20_h_6" / file)) << file;
+  EXPECT_FALSE(std::filesystem::exists(out / "rheology.h5"));  // nothing to fit yet
+  const auto table = run_tool(args);
+  EXPECT_EQ(table.exit_code, 0);
+  EXPECT_NE(table.out.find("4 of 4 chute runs await LAMMPS"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("theta_24.5_h_6"), std::string::npos) << table.out;
+  // A broken dump is a rejected run whose reason names the file and the line; the others still wait.
+  std::ofstream(out / "rheology_runs" / "theta_20_h_6" / "dump.txt") << "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n";
+  const auto broken = run_tool(args);
+  EXPECT_EQ(broken.exit_code, 0);
+  EXPECT_NE(broken.out.find("3 of 4 chute runs await LAMMPS"), std::string::npos) << broken.out;
+  EXPECT_NE(broken.err.find("theta_20_h_6/dump.txt', line 3: the file ends inside a frame"), std::string::npos) << broken.err;
+  std::filesystem::remove_all(out);
+}
+
 TEST(Cli, SteadyPathAgreesWithTheFiniteVolumeSteadyState) {
   // Faster than the FV run by orders of magnitude, and the same steady state. At 24 deg both integrate
   // Eq. 4 over the dead-zone bed (supercritical throughout); 1 % is the FV solver's discretisation error

@@ -8,25 +8,18 @@
 #include <sstream>
 
 #include "dem/lammps_deck.hpp"
+#include "dem/lammps_dump.hpp"
 #include "src/base/hdf5_file.hpp"
 
 namespace wallforce::dem {
 namespace {
 
-void measure(const Grains& g, const ProfileGrid& grid, double z_base, CrossSamples& out) {
-  double m = 0.0, p = 0.0;
-  for (std::size_t i = 0; i < g.size(); ++i)
-    if (!g.fixed[i]) m += g.mass[i], p += g.mass[i] * g.vx[i];
-  out.u_bar.push_back(p / m);
-  const std::vector<double> phi = phi_2d_instant(grid, g);
-  const double h = flow_depth(phi, grid, z_base);
-  double sum = 0.0;
-  int bins = 0;
-  for (std::size_t b = 0; b < grid.bins; ++b) {
-    const double zc = grid.z_min + (b + 0.5) * grid.bin_width - z_base;
-    if (zc >= 0.25 * h && zc <= 0.75 * h) sum += phi[b], ++bins;
-  }
-  out.phi_3d.push_back(2.0 / 3.0 * sum / bins);
+void measure(const ChuteConfig& config, const Grains& g, const ProfileGrid& grid, CrossSamples& out) {
+  std::uint64_t flowing = 0;
+  for (std::uint8_t f : g.fixed) flowing += f ? 0 : 1;
+  const ChuteFrameMeasures m = chute_measure_frame(config, grid, g, flowing);
+  out.u_bar.push_back(m.mean_velocity);
+  out.phi_3d.push_back(m.phi_3d_bulk);
 }
 
 }  // namespace
@@ -55,7 +48,7 @@ CrossSamples run_ours(const CrossCase& c) {
   DemEngine engine(chute_setup(c.config), c.start);
   for (std::uint64_t k = 0; k < c.samples; ++k) {
     engine.advance(c.per_sample);
-    measure(engine.state().grains, c.grid, c.z_base, ours);
+    measure(c.config, engine.state().grains, c.grid, ours);
   }
   return ours;
 }
@@ -71,10 +64,7 @@ std::optional<CrossSamples> run_lammps(const CrossCase& c, std::string& why_not)
   const DemSetup setup = chute_setup(c.config);
   const double m_mean = grain_mass(c.config.material.diameter, c.config.material.density, c.config.material.shape);
   const LammpsDeck deck = lammps_deck(setup, c.start, c.per_sample * c.samples, m_mean, "chute.data");
-  std::string input = deck.input.substr(0, deck.input.rfind("run "));
-  input += fmt::format("dump samples mobile custom {} dump.txt id x y radius mass vx\ndump_modify samples sort id\n",
-                       c.per_sample);
-  input += fmt::format("run {}\n", c.per_sample * c.samples);
+  const std::string input = lammps_input_with_dump(deck.input, c.per_sample, c.per_sample * c.samples);
   std::ofstream(dir / "chute.data") << deck.data;
   std::ofstream(dir / "in.chute") << input;
   const std::string command = "cd '" + dir.string() + "' && lmp -in in.chute -log log.lammps > lmp.out 2>&1";
@@ -82,24 +72,10 @@ std::optional<CrossSamples> run_lammps(const CrossCase& c, std::string& why_not)
     why_not = "lmp failed; see " + dir.string();
     return std::nullopt;
   }
-  std::size_t mobile = 0;
-  for (std::uint8_t f : c.start.grains.fixed) mobile += f ? 0 : 1;
   CrossSamples lammps;
   std::ifstream dump(dir / "dump.txt");
-  std::string line;
-  int frame = 0;
-  while (std::getline(dump, line)) {
-    if (line.rfind("ITEM: ATOMS", 0) != 0) continue;
-    Grains g;
-    for (std::size_t k = 0; k < mobile && std::getline(dump, line); ++k) {
-      std::istringstream in(line);
-      double id, x, y, r, m, vx;
-      in >> id >> x >> y >> r >> m >> vx;
-      const std::size_t i = g.add(x, y, r, m, 1.0, false);
-      g.vx[i] = vx;
-    }
-    if (frame++ > 0) measure(g, c.grid, c.z_base, lammps);  // frame 0 is the shared start
-  }
+  for (const LammpsDumpFrame& frame : lammps_dump_read(dump, (dir / "dump.txt").string(), c.config.material.shape))
+    if (frame.timestep > 0) measure(c.config, frame.grains, c.grid, lammps);  // step 0 is the shared start
   std::filesystem::remove_all(dir);
   return lammps;
 }
