@@ -16,6 +16,7 @@
 #include "src/compare/validation_set.hpp"
 #include "src/report/comparison_output.hpp"
 #include "src/report/cross_validation_report.hpp"
+#include "src/report/wall_sweep_output.hpp"
 #include "src/scene/scene_keys.hpp"
 #include "src/scene/wall_scene.hpp"
 
@@ -63,24 +64,10 @@ DemWallRecord record_from_closure(double theta_deg, double h1, double u1, double
   return r;
 }
 
+/// The data set through the sweep's own writer (report/wall_sweep_output.hpp), into `path`'s folder.
 void write_dem_data(const std::filesystem::path& path, const std::vector<DemWallRecord>& records) {
-  Hdf5Writer file(path);
-  file.set_attribute("/", "schema", "wallforce.dem_wall_sweep");
-  file.set_attribute("/", "schema_version", 1.0);
-  const auto column = [&](const char* name, auto get) {
-    std::vector<double> v;
-    for (const DemWallRecord& r : records) v.push_back(get(r));
-    file.write_dataset(std::string("/sweep/") + name, v, "1");
-  };
-#define WALLFORCE_COLUMN(field) column(#field, [](const DemWallRecord& r) { return static_cast<double>(r.field); })
-  WALLFORCE_COLUMN(theta_deg); WALLFORCE_COLUMN(H); WALLFORCE_COLUMN(h1); WALLFORCE_COLUMN(u1);
-  WALLFORCE_COLUMN(phi1); WALLFORCE_COLUMN(rho1); WALLFORCE_COLUMN(I); WALLFORCE_COLUMN(Fr);
-  WALLFORCE_COLUMN(Fn); WALLFORCE_COLUMN(Fn_ci); WALLFORCE_COLUMN(Ft); WALLFORCE_COLUMN(Ft_ci);
-  WALLFORCE_COLUMN(L); WALLFORCE_COLUMN(alpha_zm_deg); WALLFORCE_COLUMN(alpha_sl_deg); WALLFORCE_COLUMN(alpha_deg);
-  WALLFORCE_COLUMN(h2); WALLFORCE_COLUMN(mu_zm); WALLFORCE_COLUMN(steady_reached);
-  WALLFORCE_COLUMN(averaging_time_s); WALLFORCE_COLUMN(grains); WALLFORCE_COLUMN(wall_seconds);
-#undef WALLFORCE_COLUMN
-  file.commit();
+  std::filesystem::create_directories(path);
+  write_wall_sweep(records, 9.81, 14.0, path, Provenance{});
 }
 
 TEST(DemAnswer, ContributionsOfClosureGeometryEqualTheControlVolumeModel) {
@@ -103,7 +90,7 @@ TEST(DemAnswer, ContributionsOfClosureGeometryEqualTheControlVolumeModel) {
 }
 
 TEST(DemData, ReadsRecordsAndRefusesOtherFiles) {
-  const std::filesystem::path file = temp_path("dem.h5");
+  const std::filesystem::path file = temp_path("dem_set");
   write_dem_data(file, {record_from_closure(24, 0.01, 0.3, 0.5, 0), record_from_closure(20, 0.01, 0.2, 0.52, 0)});
   const DemWallData data = read_dem_wall_data(file);
   ASSERT_EQ(data.records.size(), 2u);
@@ -117,7 +104,7 @@ TEST(DemData, ReadsRecordsAndRefusesOtherFiles) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("wallforce dem wall-sweep"), std::string::npos) << e.what();
   }
-  std::filesystem::remove(file);
+  std::filesystem::remove_all(file);
 }
 
 Scene comparison_scene(const std::filesystem::path& dem, double theta_deg, const std::vector<std::string>& more = {}) {
@@ -128,7 +115,7 @@ Scene comparison_scene(const std::filesystem::path& dem, double theta_deg, const
 }
 
 TEST(Comparator, DemIsTheReferenceAndFeedsTheIncomingFlow) {
-  const std::filesystem::path file = temp_path("dem_ref.h5");
+  const std::filesystem::path file = temp_path("dem_ref");
   const DemWallRecord r = record_from_closure(24, 0.012, 0.35, 0.52, 0.5);
   write_dem_data(file, {r});
   CompareRequest request;
@@ -148,7 +135,7 @@ TEST(Comparator, DemIsTheReferenceAndFeedsTheIncomingFlow) {
   EXPECT_NE(other.answers[1].no_answer->find("no DEM result at 22 deg"), std::string::npos) << *other.answers[1].no_answer;
   EXPECT_FALSE(other.reference.has_value());
   EXPECT_NE(other.inflow.find("scene's inflow rule"), std::string::npos);
-  std::filesystem::remove(file);
+  std::filesystem::remove_all(file);
 }
 
 TEST(Comparator, NoModelAnswersBelowThetaMin) {
@@ -244,7 +231,7 @@ TEST(ModelSelection, CheapestWithinToleranceInsideTheValidatedRange) {
 }
 
 TEST(ModelSelection, ValidationSetRoundTripsAndDrivesTheComparator) {
-  const std::filesystem::path set_file = temp_path("validation.h5"), dem_file = temp_path("dem_sel.h5");
+  const std::filesystem::path set_file = temp_path("validation.h5"), dem_file = temp_path("dem_sel");
   write_validation_set(set_file, synthetic_validation(), Provenance{});
   const ValidationSet back = read_validation_set(set_file);
   ASSERT_EQ(back.models.size(), 3u);
@@ -262,7 +249,7 @@ TEST(ModelSelection, ValidationSetRoundTripsAndDrivesTheComparator) {
                                         0.3, BandPolicy::none),
                ModelDomainError);
   std::filesystem::remove(set_file);
-  std::filesystem::remove(dem_file);
+  std::filesystem::remove_all(dem_file);
 }
 
 TEST(CrossValidation, NamesTheContributionResponsibleForADeparture) {
@@ -299,7 +286,7 @@ namespace wallforce {
 namespace {
 
 TEST(ComparisonSweep, ReportAndValidationSetFromASyntheticDemDataSet) {
-  const std::filesystem::path dem_file = temp_path("dem_sweep.h5"), out = temp_path("sweep_out");
+  const std::filesystem::path dem_file = temp_path("dem_sweep"), out = temp_path("sweep_out");
   std::vector<DemWallRecord> records;
   for (double t : {20.0, 24.0, 28.0}) records.push_back(record_from_closure(t, 0.012, 0.1 * (t - 16), 0.52, 0.3));
   write_dem_data(dem_file, records);
@@ -325,7 +312,7 @@ TEST(ComparisonSweep, ReportAndValidationSetFromASyntheticDemDataSet) {
   const Hdf5Reader h5(files.h5);
   EXPECT_EQ(h5.read_dataset("/models/analytic/Fn").size(), 4u);
   EXPECT_EQ(h5.read_dataset("/models/dem/Fn").size(), 3u);
-  std::filesystem::remove(dem_file);
+  std::filesystem::remove_all(dem_file);
   std::filesystem::remove_all(out);
 }
 
