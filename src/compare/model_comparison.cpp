@@ -169,17 +169,18 @@ ModelComparison compare_models(const Scene& scene, const CompareRequest& request
                  (settings.inflow == InflowSource::dem && settings.dem_data ? "; " + dem.missing : std::string());
   }
 
+  std::optional<WallScene> nominal;  // built once (it reads the rheology file), inside the try: it may refuse the slope
   for (ModelKind kind : request.models) {
     try {
+      if (!nominal) nominal.emplace(build_wall_scene(scene, overrides));
       if (kind == ModelKind::dem) {
         if (!dem.record) throw ModelDomainError(dem.missing);
-        const WallScene wall = build_wall_scene(scene, overrides);
-        ModelAnswer a = answer_from(*dem.record, wall.closure, wall.g, dem.source);
+        ModelAnswer a = answer_from(*dem.record, nominal->closure, nominal->g, dem.source);
         a.recorded_cost = !ran_dem;
         out.answers.push_back(a);
       } else {
         ModelAnswer a = run_continuum(kind, scene, overrides);
-        add_band(a, kind, scene, overrides, build_wall_scene(scene, overrides), settings, policy);
+        add_band(a, kind, scene, overrides, *nominal, settings, policy);
         out.answers.push_back(a);
       }
     } catch (const ModelDomainError& e) {  // one model without an answer does not stop the others
