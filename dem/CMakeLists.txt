@@ -11,6 +11,7 @@ add_library(wallforce_dem
   hstop_scene.cpp
   grain_exchange.cpp
   wall_scene.cpp
+  wall_reservoir_feed.cpp
 )
 target_include_directories(wallforce_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wallforce_dem PUBLIC Eigen3::Eigen wallforce_calib PRIVATE fmt::fmt)

@@ -95,22 +95,42 @@ void wall_validate(const WallConfig& c) {
   require(c.basal_bin_over_d > 0.0, "wall_dem.basal_bin_over_d", c.basal_bin_over_d, "(0, inf)");
   require(c.friction_fit_degree >= 0 && c.friction_fit_degree <= 6, "wall_dem.friction_fit_degree", c.friction_fit_degree,
           "[0, 6]");
+  if (c.feed != WallFeed::reservoir) return;
+  const ReservoirFeedConfig& r = c.reservoir;
+  require(r.length_over_d >= 10.0, "wall_reservoir.length_over_d", r.length_over_d, "[10, inf)");
+  require(r.aperture_over_d >= 2.0, "wall_reservoir.aperture_over_d", r.aperture_over_d, "[2, inf)");
+  require(r.fill_over_d > r.aperture_over_d, "wall_reservoir.fill_over_d", r.fill_over_d, "(aperture_over_d, inf)");
+  require(r.wall_at_over_d >= 50.0, "wall_reservoir.wall_at_over_d", r.wall_at_over_d, "[50, inf)");
+  require(r.channel_over_d > r.wall_at_over_d + c.downstream_over_d, "wall_reservoir.channel_over_d", r.channel_over_d,
+          "(wall_at_over_d + wall_dem.downstream_over_d, inf)");
+  require(r.section_width_over_d >= 4.0 && r.section_width_over_d < r.wall_at_over_d, "wall_reservoir.section_width_over_d",
+          r.section_width_over_d, "[4, wall_at_over_d)");
+  require(r.control_max_transient >= 0.0, "wall_reservoir.control_max_transient_s", r.control_max_transient, "[0, inf)");
+  require(r.control_averaging_time >= c.sample_interval, "wall_reservoir.control_averaging_time_s",
+          r.control_averaging_time, "[wall_dem.sample_interval_s, inf)");
+  require(r.control_averaging_time >= static_cast<double>(c.control.blocks) * c.sample_interval,
+          "wall_reservoir.control_averaging_time_s", r.control_averaging_time, "[chute.blocks * wall_dem.sample_interval_s, inf)");
 }
 
 DemSetup wall_channel_setup(const WallConfig& c, const WallGeometry& g) {
   DemSetup s = chute_setup(c.control);
-  // Never wraps: every grain lies in [0, x_outlet + pad] and the period is twice that.
-  s.length_x = 2.0 * (g.x_outlet + g.x0);
+  // Never wraps: every grain lies in [0, x_end + pad] and the period is twice that.
+  s.length_x = 2.0 * (std::max(g.x_outlet, g.x_end) + g.x0);
   return s;
 }
 
 WallRunner::WallRunner(const WallConfig& config) : config_(config) {
   wall_validate(config_);
-  control_.emplace(chute_build(config_.control));
+  if (config_.feed == WallFeed::reservoir)
+    build_reservoir();
+  else
+    control_.emplace(chute_build(config_.control));
 }
 
 WallRunner::WallRunner(const WallConfig& config, ChuteCheckpoint control) : config_(config) {
   wall_validate(config_);
+  if (config_.feed != WallFeed::periodic_cell)
+    throw std::invalid_argument("wall: a chute checkpoint resumes only the periodic-cell feed");
   control.config = config_.control;
   control_.emplace(std::move(control));
 }
@@ -118,16 +138,21 @@ WallRunner::WallRunner(const WallConfig& config, ChuteCheckpoint control) : conf
 WallRunner::WallRunner(WallCheckpoint cp)
     : config_(cp.config), geometry_(cp.geometry), progress_(std::move(cp.progress)) {
   wall_validate(config_);
-  inflow_.emplace(chute_setup(config_.control), std::move(cp.inflow));
+  if (config_.feed == WallFeed::periodic_cell) inflow_.emplace(chute_setup(config_.control), std::move(cp.inflow));
   channel_.emplace(wall_channel_setup(config_, geometry_), std::move(cp.channel));
   const double dt = config_.control.time_step;
-  steps_per_exchange_ = steps_for(config_.exchange_interval, dt);
-  steps_per_record_ = steps_for(config_.force_interval, dt);
-  steps_per_sample_ = steps_for(config_.sample_interval, dt);
+  set_step_counts();
   // A finished run resumed with a longer averaging_time goes on averaging (lengthening a data set).
   if (progress_.phase == WallPhase::finished &&
       channel_->time() < progress_.steady_time + config_.averaging_time - 0.5 * dt)
     progress_.phase = WallPhase::averaging;
+}
+
+void WallRunner::set_step_counts() {
+  const double dt = config_.control.time_step;
+  steps_per_exchange_ = steps_for(config_.exchange_interval, dt);
+  steps_per_record_ = steps_for(config_.force_interval, dt);
+  steps_per_sample_ = steps_for(config_.sample_interval, dt);
 }
 
 ChuteCheckpoint WallRunner::control_checkpoint() const {
@@ -137,7 +162,7 @@ ChuteCheckpoint WallRunner::control_checkpoint() const {
 
 WallCheckpoint WallRunner::checkpoint() const {
   if (!channel_) throw std::logic_error("wall: checkpoint() during the control phase");
-  return {config_, geometry_, inflow_->state(), channel_->state(), progress_};
+  return {config_, geometry_, inflow_ ? inflow_->state() : DemState{}, channel_->state(), progress_};
 }
 
 std::size_t WallRunner::grains_held() const {
@@ -151,7 +176,7 @@ void WallRunner::run(std::uint64_t max_steps, const WallProgressCallback& callba
   std::uint64_t done = 0, particle_steps = 0;
   const double dt = config_.control.time_step;
   while (!finished() && (max_steps == 0 || done < max_steps)) {
-    if (progress_.phase == WallPhase::control) {
+    if (progress_.phase == WallPhase::control && control_) {
       const std::uint64_t before = control_->engine().state().step;
       const std::uint64_t chunk = steps_for(config_.control.sample_interval, dt);
       control_->run(max_steps == 0 ? chunk : std::min(chunk, max_steps - done));
@@ -162,21 +187,28 @@ void WallRunner::run(std::uint64_t max_steps, const WallProgressCallback& callba
     } else {
       step_wall();
       ++done;
-      particle_steps += channel_->state().grains.size() + inflow_->state().grains.size();
+      particle_steps += channel_->state().grains.size() + (inflow_ ? inflow_->state().grains.size() : 0);
     }
-    const std::uint64_t step = progress_.phase == WallPhase::control ? control_->engine().state().step
-                                                                     : channel_->state().step;
+    const std::uint64_t step = control_ ? control_->engine().state().step : channel_->state().step;
     if (callback && step % steps_for(config_.control.sample_interval, dt) == 0) {
       const double seconds = std::chrono::duration<double>(clock::now() - t0).count();
       speed_ = seconds > 0.0 ? static_cast<double>(particle_steps) / seconds : 0.0;
       double fraction = 1.0;
-      if (progress_.phase == WallPhase::control) {
+      if (progress_.phase == WallPhase::control && control_) {
         fraction = 0.2 * control_->engine().time() / (config_.control.max_transient + config_.control.averaging_time);
+      } else if (progress_.phase == WallPhase::control) {
+        const ReservoirFeedConfig& rc = config_.reservoir;
+        const double end = progress_.section.phase == ChutePhase::transient
+                               ? rc.control_max_transient + rc.control_averaging_time
+                               : progress_.section.steady_time + rc.control_averaging_time;
+        fraction = 0.4 * channel_->time() / end;
       } else if (progress_.phase != WallPhase::finished) {
-        const double t = channel_->time();
-        const double end = progress_.phase == WallPhase::transient ? config_.max_transient + config_.averaging_time
-                                                                   : progress_.steady_time + config_.averaging_time;
-        fraction = 0.2 + 0.8 * t / end;
+        const double t = channel_->time() - progress_.wall_start_time;
+        const double end = progress_.phase == WallPhase::transient
+                               ? config_.max_transient + config_.averaging_time
+                               : progress_.steady_time - progress_.wall_start_time + config_.averaging_time;
+        const double control_share = control_ || inflow_ ? 0.2 : 0.4;
+        fraction = control_share + (1.0 - control_share) * t / end;
       }
       callback(std::min(1.0, fraction), speed_);
     }
@@ -212,6 +244,7 @@ void WallRunner::start_wall_phase() {
   g.x_inlet = g.x0 + g.cell_length;
   g.x_wall = g.x_inlet + upstream;
   g.x_outlet = g.x_wall + config_.downstream_over_d * d;
+  g.x_end = g.x_outlet;
   g.z_base = 0.5 * d;
   g.thickness = out_of_plane_thickness(d, mat.shape);
   g.inflow_base_grains = cp.base_grains;
@@ -255,16 +288,24 @@ void WallRunner::start_wall_phase() {
   progress_.initial_grains = cg.size() - g.base_grains - g.ghost_grains;
   progress_.crossed.assign(flowing, 0);
   progress_.phase = WallPhase::transient;
-
-  const double dt = config_.control.time_step;
-  steps_per_exchange_ = steps_for(config_.exchange_interval, dt);
-  steps_per_record_ = steps_for(config_.force_interval, dt);
-  steps_per_sample_ = steps_for(config_.sample_interval, dt);
+  set_step_counts();
   inflow_.emplace(chute_setup(config_.control), std::move(cp.dem));
   channel_.emplace(wall_channel_setup(config_, geometry_), std::move(channel));
 }
 
 void WallRunner::step_wall() {
+  if (!inflow_) {
+    channel_->advance(1);
+    const std::uint64_t step = channel_->state().step;
+    if (progress_.phase == WallPhase::control) {
+      if (step % steps_per_sample_ == 0) sample_section();
+    } else {
+      if (step % steps_per_record_ == 0) record_force();
+      if (step % steps_per_sample_ == 0) sample();
+    }
+    if (step % steps_per_exchange_ == 0) exchange();
+    return;
+  }
   const double dt = config_.control.time_step;
   const WallGeometry& g = geometry_;
   inflow_->advance(1);
@@ -298,12 +339,12 @@ void WallRunner::step_wall() {
 
 void WallRunner::exchange() {
   const WallGeometry& g = geometry_;
-  const Grains& pg = inflow_->state().grains;
   DemState state = channel_->state();
   Grains& cg = state.grains;
   const std::size_t nb = g.inflow_base_grains, cb = g.base_grains, first_free = cb + g.ghost_grains;
   bool changed = false;
   for (std::size_t j = 0; j < g.ghost_grains; ++j) {
+    const Grains& pg = inflow_->state().grains;
     if (progress_.crossed[j] <= 0) continue;
     const std::size_t i = nb + j, c = cb + j;
     const std::size_t k = cg.add(cg.x[c], cg.z[c], cg.radius[c], cg.mass[c], 1.0 / pg.inv_inertia[i], false);
@@ -319,13 +360,14 @@ void WallRunner::exchange() {
   std::vector<std::uint8_t> keep(cg.size(), 1);
   std::uint64_t removed = 0;
   for (std::size_t i = first_free; i < cg.size(); ++i) {
-    if (cg.x[i] > g.x_outlet || cg.x[i] < g.x0 || cg.z[i] < -5.0 * d) keep[i] = 0, ++removed;
+    if (cg.x[i] > g.x_end || cg.x[i] < g.x0 || cg.z[i] < -5.0 * d) keep[i] = 0, ++removed;
   }
   if (removed > 0) {
     grains_remove(state, keep);
     progress_.grains_out += removed;
     changed = true;
   }
+  if (config_.feed == WallFeed::reservoir) refill_reservoir(state, changed);
   if (changed) {
     state.forces_current = false;  // grains were added: a fresh force evaluation on the new list
     channel_.emplace(wall_channel_setup(config_, geometry_), std::move(state));
@@ -341,7 +383,7 @@ void WallRunner::record_force() {
   const SegmentWall& w = channel_->state().segments.front();
   WallSeries& s = progress_.series;
   const double t = channel_->time();
-  const double interval = t - (s.time.empty() ? 0.0 : s.time.back());
+  const double interval = t - (s.time.empty() ? progress_.wall_start_time : s.time.back());
   const Eigen::Vector2d impulse = w.impulse - progress_.impulse_at_last_record;
   progress_.impulse_at_last_record = w.impulse;
   double sum = 0.0, largest = 0.0;
@@ -388,7 +430,7 @@ void WallRunner::sample() {
     // deposit from passing for steady.
     const bool steady = steady_verdict(progress_.window_force, tol, -1.0) == SteadyVerdict::steady &&
                         steady_verdict(progress_.window_held, 0.2 * tol, -1.0) == SteadyVerdict::steady;
-    if (steady || t >= config_.max_transient) {
+    if (steady || t - progress_.wall_start_time >= config_.max_transient) {
       progress_.steady_reached = steady;
       progress_.steady_time = t;
       progress_.averaging_first_record = progress_.series.time.size();
@@ -591,7 +633,11 @@ WallResult WallRunner::result() const {
     if (from_inlet >= 10.0 * d && from_inlet <= 20.0 * d) inlet_height += out.surface_height[k], ++inlet_columns;
   }
   if (inlet_columns > 0) inlet_height /= static_cast<double>(inlet_columns);
-  r.influence_reached_inlet = L >= r.channel_upstream - 5.0 * d || inlet_height > 1.05 * progress_.incoming.h1;
+  // The reservoir's outflow thins from H_r to h1 over the first hundreds of d, so there only the dead zone's
+  // reach counts (within 50 d of the gate).
+  r.influence_reached_inlet = c.feed == WallFeed::reservoir
+                                  ? L >= r.channel_upstream - 50.0 * d
+                                  : L >= r.channel_upstream - 5.0 * d || inlet_height > 1.05 * progress_.incoming.h1;
   return r;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 // The wall scene: a dense flow down a rough incline overflowing a wall of height H normal to the bed
-// (Faug, Beguin, Chanut, PRE 80, 021305 (2009), Sec. II B 2, Figs. 3, 4, 6, 7), in a minimal domain.
+// (Faug, Beguin, Chanut, PRE 80, 021305 (2009), Sec. II B 2, Figs. 3, 4, 6, 7), fed one of two ways
+// (WallFeed): a minimal domain fed by a periodic control-flow cell (default, below), or the paper's own
+// geometry, a reservoir feeding a long channel (further below, "Reservoir feed").
 //
 // Domain (x along the bed, z normal to it; engine coordinates, docs/dem_wall.md has the sketch):
 //   [X0, X_in)      the inflow cell: ghosts of a periodic steady chute cell (the control flow itself) of
@@ -21,6 +23,21 @@
 // I, Fr of the incoming flow (section S1 without obstacle). (2) wall: the channel starts filled with tiled
 // copies of the cell (grains cut by the wall left out) and runs until the window means of Fn and of the
 // held grain count pass steady_state.hpp's test (both; the count with a fifth of the tolerance), or max_transient; then averages over averaging_time.
+//
+// Reservoir feed (the paper's geometry (a), Sec. II B): x from the reservoir's back wall (a plane wall):
+//   [X0, X_gate)    the reservoir, L_r = 150 d long, kept filled to fill_over_d by rows of fresh grains
+//                   dropped in at its top whenever its grain count falls a row below the initial fill ("the
+//                   channel was constantly fed by releasing grains into the reservoir"); a gate (segment wall)
+//                   at X_gate from z_base + H_r (aperture H_r = 35 d) upwards.
+//   [X_gate, X_end] the channel, L_c = 1700 d, bed of fixed grains throughout; grains beyond X_end removed.
+//   X_wall          the wall at 900 d from the gate. S1 is the section there.
+// Run: (1) control: no wall yet; the flow fills the channel and, once the flux h u through S1 and the held
+// grain count pass the steady test in windows of chute.steady_window (or after control_max_transient), S1's u1, h1, phi1, I are block averaged
+// over control_averaging_time from a window section_width_over_d wide (the chute's own frame measures):
+// the incoming flow "without obstacle" of the paper, measured where the wall will stand. (2) wall: the wall
+// (H = h1 by default) is inserted, grains it cuts are removed (counted out), and the run goes on exactly as
+// the minimal domain's wall phase. Fields span [X_gate, X_wall + downstream_over_d d].
+//
 // Measurements: Fn, Ft (force of the grains on the wall per unit width, the sum of per-contact forces,
 // Eq. 7) as interval means from the wall impulse; per-contact f_max / Fn(t); time-averaged fields on an x-z
 // grid (volume fraction, velocity) giving the dead zone (|<v>| < v_t = 0.05 u_bar), the free surface and
@@ -38,8 +55,26 @@
 
 namespace wallforce::dem {
 
+enum class WallFeed { periodic_cell, reservoir };
+
+/// The paper's geometry (a): defaults are the paper's (Sec. II B).
+struct ReservoirFeedConfig {
+  double length_over_d = 150.0;            // L_r / d, >= 10
+  double aperture_over_d = 35.0;           // H_r / d, >= 2
+  double fill_over_d = 70.0;               // reservoir fill height / d, > aperture_over_d
+  double channel_over_d = 1700.0;          // L_c / d from the gate, > wall_at_over_d + downstream_over_d
+  double wall_at_over_d = 900.0;           // wall position from the gate / d, >= 50
+  double section_width_over_d = 20.0;      // S1 measuring window / d, >= 4
+  double control_max_transient = 10.0;     // s, >= 0: control phase gives up waiting for steady state
+  double control_averaging_time = 0.5;     // s, >= sample_interval: S1 averages
+};
+
 /// Every key of the wall scene beyond the control flow's (ChuteConfig), with unit, default and range.
+/// With the reservoir feed, `control` gives the material, contact law, dt, slope, seed, skin, threads and
+/// blocks; its cell length, depth and windows are not used.
 struct WallConfig {
+  WallFeed feed = WallFeed::periodic_cell;
+  ReservoirFeedConfig reservoir;
   ChuteConfig control;                  // the periodic inflow cell: material, contact, dt, slope, L_p, depth
   double wall_height_over_d = 0.0;      // H/d, >= 0; 0: H = h1 of the control flow (paper)
   double theta_min_deg = 14.0;          // deg, (0, slope): angle of the dead zone with the horizontal
@@ -67,11 +102,14 @@ enum class WallPhase { control, transient, averaging, finished };
 /// Lengths of the domain, in engine coordinates (m).
 struct WallGeometry {
   double x0 = 0.0, x_inlet = 0.0, x_wall = 0.0, x_outlet = 0.0;
+  double x_end = 0.0;             // grains beyond are removed (x_outlet for the periodic cell feed)
+  double x_gate = 0.0;            // reservoir feed: the gate (= x_inlet); 0 otherwise
   double cell_length = 0.0;       // L_p
   double wall_height = 0.0;       // H
   double z_base = 0.0;            // bed level (tops of base grains)
   double upstream_estimate = 0.0; // H / tan(theta - theta_min)
   double thickness = 0.0;         // out-of-plane thickness (d for spheres)
+  std::uint64_t reservoir_target = 0;  // reservoir feed: grains kept in the reservoir (the initial fill)
   std::uint64_t base_grains = 0, ghost_grains = 0;  // channel indices [0, base) base, [base, base+ghost) ghosts
   std::uint64_t inflow_base_grains = 0;              // periodic cell: base grains first
   bool operator==(const WallGeometry&) const = default;
@@ -125,11 +163,15 @@ struct WallProgress {
   double window_force_sum = 0.0, window_held_sum = 0.0;
   std::uint64_t window_records = 0, window_samples = 0;
   bool steady_reached = false;
-  double steady_time = 0.0;                // s, wall-phase time at the end of the transient
+  double wall_start_time = 0.0;            // s, channel time when the wall phase began (reservoir: its insertion)
+  double steady_time = 0.0;                // s, channel time at the end of the transient
   std::uint64_t averaging_first_record = 0;
   WallSeries series;
   WallSamples samples;
   WallFieldSums fields;
+  // Reservoir feed, control phase: S1 frame measures (time, kinetic energy, u, h, phi, basal stresses).
+  ChuteProgress section;
+  std::uint64_t rng_state = 0;             // sizes of the grains dropped into the reservoir
   bool operator==(const WallProgress&) const = default;
 };
 
@@ -137,7 +179,7 @@ struct WallProgress {
 struct WallCheckpoint {
   WallConfig config;
   WallGeometry geometry;
-  DemState inflow;   // the periodic cell
+  DemState inflow;   // the periodic cell (empty with the reservoir feed)
   DemState channel;
   WallProgress progress;
 };
@@ -210,17 +252,24 @@ class WallRunner {
   void run(std::uint64_t max_steps = 0, const WallProgressCallback& callback = {});
   /// Valid in the control phase.
   ChuteCheckpoint control_checkpoint() const;
-  /// Valid after the control phase.
+  /// Valid after the control phase, and throughout with the reservoir feed.
   WallCheckpoint checkpoint() const;
+  /// Whether the control phase runs in a periodic cell (checkpointed as a chute: control_checkpoint()).
+  bool control_in_cell() const { return control_.has_value(); }
   WallResult result() const;
   const DemEngine* channel() const { return channel_ ? &*channel_ : nullptr; }
   const WallGeometry& geometry() const { return geometry_; }
   std::size_t grains_held() const;
 
  private:
+  void set_step_counts();
   void start_wall_phase();
+  void build_reservoir();
+  void insert_wall();
   void step_wall();
   void exchange();
+  void refill_reservoir(DemState& state, bool& changed);
+  void sample_section();
   void record_force();
   void sample();
   WallConfig config_;

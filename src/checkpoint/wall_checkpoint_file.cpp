@@ -17,6 +17,9 @@ void visit(Archive& a, dem::WallGeometry& g) {
   a.field("/geometry/x_inlet", g.x_inlet);
   a.field("/geometry/x_wall", g.x_wall);
   a.field("/geometry/x_outlet", g.x_outlet);
+  a.field("/geometry/x_end", g.x_end);
+  a.field("/geometry/x_gate", g.x_gate);
+  a.field("/geometry/reservoir_target", g.reservoir_target);
   a.field("/geometry/cell_length", g.cell_length);
   a.field("/geometry/wall_height", g.wall_height);
   a.field("/geometry/z_base", g.z_base);
@@ -43,6 +46,8 @@ void visit(Archive& a, dem::IncomingFlow& f) {
 
 template <typename Archive>
 void visit(Archive& a, dem::WallProgress& p) {
+  // The generator state is 64 bits; the archive stores doubles (exact below 2^53), hence two halves.
+  std::uint64_t rng_hi = p.rng_state >> 32, rng_lo = p.rng_state & 0xffffffffULL;
   a.choice("/progress/phase", p.phase);
   visit(a, p.incoming);
   a.field("/progress/crossed", p.crossed);
@@ -58,6 +63,24 @@ void visit(Archive& a, dem::WallProgress& p) {
   a.field("/progress/window_samples", p.window_samples);
   a.field("/progress/steady_reached", p.steady_reached);
   a.field("/progress/steady_time", p.steady_time);
+  a.field("/progress/wall_start_time", p.wall_start_time);
+  a.field("/progress/rng_state_hi", rng_hi);
+  a.field("/progress/rng_state_lo", rng_lo);
+  p.rng_state = (rng_hi << 32) | rng_lo;
+  // Reservoir feed: the S1 measures of the control phase.
+  dem::ChuteProgress& sec = p.section;
+  a.choice("/progress/section/phase", sec.phase);
+  a.field("/progress/section/steady_reached", sec.steady_reached);
+  a.field("/progress/section/steady_time", sec.steady_time);
+  a.field("/progress/section/averaging_first_sample", sec.averaging_first_sample);
+  a.field("/progress/section/time", sec.series.time);
+  a.field("/progress/section/kinetic_energy", sec.series.kinetic_energy);
+  a.field("/progress/section/mean_velocity", sec.series.mean_velocity);
+  a.field("/progress/section/flow_depth", sec.series.flow_depth);
+  a.field("/progress/section/phi_3d_bulk", sec.series.phi_3d_bulk);
+  a.field("/progress/section/basal_shear", sec.series.basal_shear);
+  a.field("/progress/section/basal_normal", sec.series.basal_normal);
+  a.field("/progress/section/contact_count", sec.series.contact_count);
   a.field("/progress/averaging_first_record", p.averaging_first_record);
   a.field("/progress/series/time", p.series.time);
   a.field("/progress/series/normal", p.series.normal);

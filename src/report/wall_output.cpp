@@ -64,7 +64,7 @@ WallSummary wall_summary(const dem::WallConfig& config, const dem::WallResult& r
   s.steady_reached = r.steady_reached;
   s.averaging_time_s = r.averaging_time;
   s.grains = static_cast<double>(r.grains_held + r.inflow_grains);
-  s.domain = "minimal";
+  s.domain = config.feed == dem::WallFeed::reservoir ? "paper_reservoir" : "minimal";
   s.wall_seconds = wall_seconds;
   return s;
 }

@@ -23,7 +23,7 @@ struct WallSummary {
   bool steady_reached = false;
   double averaging_time_s = 0.0;
   double grains = 0.0;
-  std::string domain = "minimal";
+  std::string domain = "minimal";  // or "paper_reservoir" (wall_dem.feed = "reservoir")
   double wall_seconds = 0.0;
 };
 

@@ -74,7 +74,7 @@ WallRunOutcome run_wall_in_folder(const dem::WallConfig& config, const WallRunOp
   auto last_checkpoint = wall_start;
   auto elapsed = [&] { return before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
   auto save = [&] {
-    if (runner->phase() == dem::WallPhase::control)
+    if (runner->control_in_cell())
       write_chute_checkpoint(control_cp, runner->control_checkpoint(), options.provenance);
     else
       write_wall_checkpoint(out.checkpoint, runner->checkpoint(), options.provenance);
@@ -103,14 +103,16 @@ WallRunOutcome run_wall_in_folder(const dem::WallConfig& config, const WallRunOp
       if (std::chrono::duration<double>(now - last_checkpoint).count() > options.checkpoint_interval) {
         save();
         last_checkpoint = now;
-        if (options.notice && runner->phase() != dem::WallPhase::control) {
+        if (options.notice && !runner->control_in_cell()) {
           // A heartbeat for logs (the progress line is drawn only on a terminal).
           const dem::WallCheckpoint cp = runner->checkpoint();
           const dem::WallProgress& p = cp.progress;
           options.notice(fmt::format("checkpoint at t = {:.3f} s ({}), {} grains held, in {} out {}, last window "
                                      "Fn = {:.4g} N/m, {:.0f} s of wall-clock",
                                      runner->channel()->time(),
-                                     p.phase == dem::WallPhase::transient ? "waiting for steady state" : "averaging",
+                                     p.phase == dem::WallPhase::control     ? "control flow, no wall yet"
+                                     : p.phase == dem::WallPhase::transient ? "waiting for steady state"
+                                                                            : "averaging",
                                      runner->grains_held(), p.grains_in, p.grains_out,
                                      p.window_force.empty() ? 0.0 : p.window_force.back(), elapsed()));
         }

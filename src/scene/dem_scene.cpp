@@ -60,7 +60,23 @@ void declare_dem_scene_keys(SceneSchema& s) {
       .real("wall_dem.basal_bin_over_d", "1", 2.0, Range::positive(), "bin of the basal friction profile, in d")
       .integer("wall_dem.friction_fit_degree", 3, Range::closed(0, 6), "degree of the polynomial P_mu(x) (Fig. 7a)")
       .integer("wall_dem.workers", 0, Range::closed(0, 256), "slopes run at once by wall-sweep; 0: one per core")
-      .boolean("wall_dem.particles", true, "write the final particle snapshot (particles.h5 + .xdmf)");
+      .boolean("wall_dem.particles", true, "write the final particle snapshot (particles.h5 + .xdmf)")
+      .text("wall_dem.feed", "periodic_cell", {"periodic_cell", "reservoir"},
+            "how the flow is fed: a minimal domain fed by a periodic control-flow cell, or the paper's geometry "
+            "(a reservoir emptying into a long channel, [wall_reservoir]; docs/dem_wall.md)");
+  s.real("wall_reservoir.length_over_d", "1", 150.0, Range::at_least(10.0), "reservoir length L_r/d (paper: 150)")
+      .real("wall_reservoir.aperture_over_d", "1", 35.0, Range::at_least(2.0), "gate aperture H_r/d (paper: 35)")
+      .real("wall_reservoir.fill_over_d", "1", 70.0, Range::positive(),
+            "height of the dense fill kept in the reservoir, in d (above the aperture)")
+      .real("wall_reservoir.channel_over_d", "1", 1700.0, Range::positive(),
+            "channel length L_c/d from the gate (paper: 1700); grains past its end are removed")
+      .real("wall_reservoir.wall_at_over_d", "1", 900.0, Range::at_least(50.0),
+            "wall position from the gate, in d (paper: 900); S1 is measured there before the wall is put in")
+      .real("wall_reservoir.section_width_over_d", "1", 20.0, Range::at_least(4.0), "width of the S1 measuring window, in d")
+      .real("wall_reservoir.control_max_transient_s", "s", 10.0, Range::at_least(0.0),
+            "control phase (no wall): give up waiting for a steady flow at S1 after this simulated time")
+      .real("wall_reservoir.control_averaging_time_s", "s", 0.5, Range::positive(),
+            "control phase: simulated time over which u1, h1, phi1, I are averaged at S1");
   s.optional_real_list("calibrate.slopes_deg", "deg", Range::open(0.0, 90.0),
                        "slopes of the calibration's chute flows (wallforce calibrate)")
       .optional_real_list("calibrate.depths_over_d", "1", Range::positive(),
@@ -173,6 +189,16 @@ dem::WallConfig build_wall_dem_config(const Scene& scene) {
   w.cell_over_d = scene.real("wall_dem.cell_over_d");
   w.basal_bin_over_d = scene.real("wall_dem.basal_bin_over_d");
   w.friction_fit_degree = static_cast<int>(scene.integer("wall_dem.friction_fit_degree"));
+  w.feed = scene.text("wall_dem.feed") == "reservoir" ? dem::WallFeed::reservoir : dem::WallFeed::periodic_cell;
+  dem::ReservoirFeedConfig& r = w.reservoir;
+  r.length_over_d = scene.real("wall_reservoir.length_over_d");
+  r.aperture_over_d = scene.real("wall_reservoir.aperture_over_d");
+  r.fill_over_d = scene.real("wall_reservoir.fill_over_d");
+  r.channel_over_d = scene.real("wall_reservoir.channel_over_d");
+  r.wall_at_over_d = scene.real("wall_reservoir.wall_at_over_d");
+  r.section_width_over_d = scene.real("wall_reservoir.section_width_over_d");
+  r.control_max_transient = scene.real("wall_reservoir.control_max_transient_s");
+  r.control_averaging_time = scene.real("wall_reservoir.control_averaging_time_s");
   if (!(w.theta_min_deg < w.control.slope_deg))
     scene.fail("wall_dem.theta_min_deg", fmt::format("= {:g} deg must be below slope.theta_deg = {:g} deg: the "
                                                      "estimate L = H / tan(theta - theta_min) needs theta > theta_min",
@@ -180,7 +206,8 @@ dem::WallConfig build_wall_dem_config(const Scene& scene) {
   try {
     dem::wall_validate(w);
   } catch (const std::invalid_argument& e) {
-    throw InputError(scene.source() + ": DEM wall parameters ([wall_dem] table, s = seconds): " + e.what());
+    throw InputError(scene.source() + ": DEM wall parameters ([wall_dem], [wall_reservoir] tables, s = seconds): " +
+                     e.what());
   }
   return w;
 }

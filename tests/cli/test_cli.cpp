@@ -311,6 +311,29 @@ TEST(Cli, DemWallPrintsTheAgreedJsonFieldsAndWritesTheSameSummary) {
   std::filesystem::remove_all(out);
 }
 
+TEST(Cli, DemWallInThePaperGeometryRunsFromItsReservoirAndResumes) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("wallforce_test_reservoir_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  const std::string scene = "examples/dem_wall_reservoir_tiny.toml --out '" + out.string() + "'";
+  const auto run = run_tool("dem wall " + scene + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["domain"], "paper_reservoir");
+  EXPECT_GT(j["Fn"].get<double>(), 0.0);
+  EXPECT_GT(j["h1"].get<double>(), 0.0);
+  EXPECT_NE(run.err.find("control flow done"), std::string::npos) << run.err;
+  EXPECT_TRUE(std::filesystem::exists(out / "wall.checkpoint.h5"));
+  EXPECT_FALSE(std::filesystem::exists(out / "control.checkpoint.h5"));
+  const auto again = run_tool("dem wall " + scene + " --resume --json");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(nlohmann::json::parse(again.out)["Fn"], j["Fn"]);
+  const auto closed = run_tool("dem wall " + scene + " --set wall_reservoir.aperture_over_d=15");
+  EXPECT_EQ(closed.exit_code, 2);
+  EXPECT_NE(closed.err.find("wall_reservoir.fill_over_d"), std::string::npos) << closed.err;
+  std::filesystem::remove_all(out);
+}
+
 TEST(Cli, DemWallSweepWritesOneValuePerSlopeAndReusesFinishedSlopes) {
   const std::filesystem::path out =
       std::filesystem::temp_directory_path() / ("wallforce_test_wall_sweep_" + std::to_string(::getpid()));

@@ -106,3 +106,99 @@ TEST(WallScene, TinyRunForceMassBalanceAndBitwiseRestart) {
   EXPECT_GT(r.incoming.h1, 3e-3);
   EXPECT_GT(r.incoming.u1, 0.0);
 }
+
+namespace {
+
+// The paper's geometry (a) scaled down: reservoir 20 d x 14 d fill, aperture 6 d, channel 160 d, wall at 100 d.
+WallConfig tiny_reservoir() {
+  WallConfig w = tiny_wall();
+  w.feed = WallFeed::reservoir;
+  ReservoirFeedConfig& r = w.reservoir;
+  r.length_over_d = 20.0;
+  r.aperture_over_d = 6.0;
+  r.fill_over_d = 14.0;
+  r.channel_over_d = 160.0;
+  r.wall_at_over_d = 100.0;
+  r.section_width_over_d = 10.0;
+  r.control_max_transient = 1.0;
+  r.control_averaging_time = 0.1;
+  return w;
+}
+
+std::size_t reservoir_count(const WallRunner& run) {
+  const Grains& g = run.channel()->state().grains;
+  std::size_t n = 0;
+  for (std::size_t i = run.geometry().base_grains; i < g.size(); ++i) n += g.x[i] < run.geometry().x_gate ? 1 : 0;
+  return n;
+}
+
+}  // namespace
+
+TEST(WallScene, ReservoirFeedKeepsItsFillMeasuresS1ThenRunsTheWall) {
+  const WallConfig w = tiny_reservoir();
+  WallRunner full(w);
+  const WallGeometry& g = full.geometry();
+  const double d = w.control.material.diameter;
+  EXPECT_NEAR(g.x_gate - g.x0, 20.0 * d, 1e-12);
+  EXPECT_NEAR(g.x_wall - g.x_gate, 100.0 * d, 1e-12);
+  EXPECT_NEAR(g.x_end - g.x_gate, 160.0 * d, 1e-12);
+  EXPECT_EQ(g.ghost_grains, 0u);
+  const std::size_t target = g.reservoir_target;
+  const std::size_t row = static_cast<std::size_t>(20.0 / 1.155);  // columns of a dropped row
+  // Once the initial loose lattice has drained to the target, refills keep the reservoir within a row of it.
+  std::size_t lowest = target, highest = 0;
+  full.run(50000);  // 0.2 s
+  while (full.phase() == WallPhase::control) {
+    full.run(2500);
+    lowest = std::min(lowest, reservoir_count(full));
+    highest = std::max(highest, reservoir_count(full));
+  }
+  std::printf("reservoir: target %zu, kept in [%zu, %zu]\n", target, lowest, highest);
+  EXPECT_GE(lowest + row, target);
+  EXPECT_LE(highest, target + row);
+  const WallResult c = full.result();
+  std::printf("S1 after %.2f s: h1 = %.2f d, u1 = %.3f m/s, phi1 = %.3f, I = %.2f; in %llu out %llu\n",
+              full.channel()->time(), c.incoming.h1 / d, c.incoming.u1, c.incoming.phi1, c.incoming.inertial_number,
+              static_cast<unsigned long long>(c.grains_in), static_cast<unsigned long long>(c.grains_out));
+  EXPECT_GT(c.incoming.h1, 1.0 * d);
+  EXPECT_GT(c.incoming.u1, 0.0);
+  EXPECT_NEAR(c.wall_height, c.incoming.h1, 1e-15);  // H = h1 by default
+  EXPECT_GT(c.grains_in, 0u);
+  // Bitwise restart in the wall phase (the generator of the dropped grains is part of the state).
+  full.run(5000);
+  WallRunner resumed(full.checkpoint());
+  full.run(5000);
+  resumed.run(5000);
+  EXPECT_TRUE(full.checkpoint().channel == resumed.checkpoint().channel);
+  EXPECT_TRUE(full.checkpoint().progress == resumed.checkpoint().progress);
+  full.run();
+  ASSERT_TRUE(full.finished());
+  const WallResult r = full.result();
+  EXPECT_EQ(r.initial_grains + r.grains_in, r.grains_out + r.grains_held);
+  EXPECT_GT(r.normal_force.mean, 0.0);
+  EXPECT_NEAR(r.channel_upstream, 100.0 * d, 1e-12);
+}
+
+TEST(WallScene, ReservoirFeedResumesBitwiseInItsControlPhase) {
+  const WallConfig w = tiny_reservoir();
+  WallRunner full(w);
+  full.run(30000);
+  ASSERT_EQ(full.phase(), WallPhase::control);
+  ASSERT_FALSE(full.control_in_cell());
+  WallRunner resumed(full.checkpoint());
+  full.run(20000);
+  resumed.run(20000);
+  EXPECT_TRUE(full.checkpoint().channel == resumed.checkpoint().channel);
+  EXPECT_TRUE(full.checkpoint().progress == resumed.checkpoint().progress);
+}
+
+TEST(WallScene, ReservoirFeedRejectsAnApertureAboveItsFill) {
+  WallConfig w = tiny_reservoir();
+  w.reservoir.aperture_over_d = 20.0;
+  try {
+    wall_validate(w);
+    FAIL() << "accepted an aperture above the fill";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("wall_reservoir.fill_over_d"), std::string::npos) << e.what();
+  }
+}

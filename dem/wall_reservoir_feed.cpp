@@ -1,0 +1,241 @@
+// The wall scene's reservoir feed: the paper's geometry (a) (Faug et al., PRE 80, 021305 (2009), Sec. II B),
+// a reservoir of length L_r emptying through an aperture H_r into a channel of length L_c, the wall at 900 d.
+// Layout, phases and definitions: dem/wall_scene.hpp ("Reservoir feed") and docs/dem_wall.md.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "dem/grain_exchange.hpp"
+#include "dem/rough_base.hpp"
+#include "dem/wall_scene.hpp"
+
+namespace wallforce::dem {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// The fill lattice and the refill rows share one pitch: grains of the largest size never overlap on it.
+double lattice_pitch(const GrainMaterial& m) { return 1.05 * m.diameter * (1.0 + m.polydispersity); }
+
+std::uint64_t reservoir_columns(const WallGeometry& g, const GrainMaterial& m) {
+  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>((g.x_gate - g.x0) / lattice_pitch(m)));
+}
+
+// Top of the gate: above the initial lattice (a loose packing about 1.4 times as tall as the settled fill).
+double gate_top(const WallConfig& c, const WallGeometry& g) {
+  return g.z_base + 1.5 * c.reservoir.fill_over_d * c.control.material.diameter + 10.0 * c.control.material.diameter;
+}
+
+std::size_t add_grain(Grains& grains, double x, double z, SplitMix64& rng, const GrainMaterial& mat) {
+  const double di = draw_diameter(rng, mat.diameter, mat.polydispersity);
+  const double m = grain_mass(di, mat.density, mat.shape);
+  return grains.add(x, z, 0.5 * di, m, grain_inertia(m, di, mat.shape), false);
+}
+
+}  // namespace
+
+void WallRunner::build_reservoir() {
+  const ChuteConfig& cc = config_.control;
+  const ReservoirFeedConfig& rc = config_.reservoir;
+  const GrainMaterial& mat = cc.material;
+  const double d = mat.diameter, p = mat.polydispersity;
+  WallGeometry& g = geometry_;
+  g.x0 = 5.0 * d;
+  g.x_gate = g.x0 + rc.length_over_d * d;
+  g.x_inlet = g.x_gate;
+  g.x_wall = g.x_gate + rc.wall_at_over_d * d;
+  g.x_outlet = g.x_wall + config_.downstream_over_d * d;
+  g.x_end = g.x_gate + rc.channel_over_d * d;
+  g.z_base = 0.5 * d;
+  g.thickness = out_of_plane_thickness(d, mat.shape);
+
+  SplitMix64 rng{cc.seed};
+  DemState state;
+  Grains& gr = state.grains;
+  // One bed for reservoir and channel: the base row of the chute, laid from x = 0 past the channel's end.
+  g.base_grains = rough_base_build(gr, g.x_end + 2.0 * d, mat, rng);
+  // The kept fill: as many grains as a dense layer (phi_2D = 0.8, the chute's estimate) of height
+  // fill_over_d, first placed on a loose lattice and left to settle with the gate open, as the paper's
+  // constantly fed reservoir.
+  g.reservoir_target = static_cast<std::uint64_t>(std::llround(rc.fill_over_d * rc.length_over_d * 0.8 /
+                                                               (0.25 * M_PI * (1.0 + p * p / 3.0))));
+  const std::uint64_t columns = reservoir_columns(g, mat);
+  const double pitch = lattice_pitch(mat);
+  const double dx = (g.x_gate - g.x0) / static_cast<double>(columns);
+  const double kick = 0.1 * std::sqrt(cc.gravity * d);
+  for (std::uint64_t k = 0; k < g.reservoir_target; ++k) {
+    const std::size_t i = add_grain(gr, g.x0 + (static_cast<double>(k % columns) + 0.5) * dx,
+                                    1.2 * d + static_cast<double>(k / columns) * pitch, rng, mat);
+    gr.vx[i] = kick * (2.0 * rng.uniform() - 1.0);
+    gr.vz[i] = kick * (2.0 * rng.uniform() - 1.0);
+  }
+  PlaneWall back;
+  back.point = Eigen::Vector2d(g.x0, 0.0);
+  back.normal = Eigen::Vector2d(1.0, 0.0);
+  state.walls.push_back(back);
+  SegmentWall gate;
+  gate.bottom = Eigen::Vector2d(g.x_gate, g.z_base + rc.aperture_over_d * d);
+  gate.top = Eigen::Vector2d(g.x_gate, gate_top(config_, g));
+  state.segments.push_back(gate);
+
+  progress_.initial_grains = gr.size() - g.base_grains;
+  progress_.rng_state = rng.state;
+  progress_.phase = WallPhase::control;
+  set_step_counts();
+  channel_.emplace(wall_channel_setup(config_, geometry_), std::move(state));
+}
+
+void WallRunner::refill_reservoir(DemState& state, bool& changed) {
+  const WallGeometry& g = geometry_;
+  const GrainMaterial& mat = config_.control.material;
+  Grains& gr = state.grains;
+  const double r_max = 0.5 * mat.diameter * (1.0 + mat.polydispersity);
+  std::uint64_t count = 0;
+  double top = g.z_base;
+  for (std::size_t i = g.base_grains; i < gr.size(); ++i) {
+    if (gr.x[i] >= g.x_gate + 2.0 * r_max) continue;
+    if (gr.x[i] < g.x_gate) ++count;
+    top = std::max(top, gr.z[i]);
+  }
+  const std::uint64_t columns = reservoir_columns(g, mat);
+  if (count + columns / 2 >= g.reservoir_target) return;
+  // A row dropped just above the highest grain overlaps nothing; it falls about one diameter.
+  const double z_row = top + 2.2 * r_max;
+  if (z_row > gate_top(config_, g) - r_max) return;
+  SplitMix64 rng{progress_.rng_state};
+  const double dx = (g.x_gate - g.x0) / static_cast<double>(columns);
+  for (std::uint64_t k = 0; k < columns; ++k) add_grain(gr, g.x0 + (static_cast<double>(k) + 0.5) * dx, z_row, rng, mat);
+  progress_.rng_state = rng.state;
+  progress_.grains_in += columns;
+  changed = true;
+}
+
+void WallRunner::sample_section() {
+  const ChuteConfig& cc = config_.control;
+  const ReservoirFeedConfig& rc = config_.reservoir;
+  const WallGeometry& g = geometry_;
+  const Grains& gr = channel_->state().grains;
+  const double d = cc.material.diameter;
+  const double width = rc.section_width_over_d * d, x_lo = g.x_wall - 0.5 * width;
+  Grains window;
+  double base_fx = 0.0, base_fz = 0.0;
+  for (std::size_t i = 0; i < gr.size(); ++i) {
+    if (gr.x[i] < x_lo || gr.x[i] >= x_lo + width) continue;
+    if (i < g.base_grains) {
+      base_fx += gr.fx[i];
+      base_fz += gr.fz[i];
+      continue;
+    }
+    const std::size_t k = window.add(gr.x[i] - x_lo, gr.z[i], gr.radius[i], gr.mass[i], 1.0 / gr.inv_inertia[i], false);
+    window.vx[k] = gr.vx[i];
+    window.vz[k] = gr.vz[i];
+    window.omega[k] = gr.omega[i];
+  }
+  ProfileGrid grid;
+  grid.z_min = -d;
+  grid.bin_width = cc.bin_width_over_d * d;
+  grid.bins = static_cast<std::size_t>(std::ceil((gate_top(config_, g) + d) / grid.bin_width));
+  grid.length_x = width;
+  grid.thickness = g.thickness;
+  const ChuteFrameMeasures m = chute_measure_frame(cc, grid, window, std::max<std::size_t>(window.size(), 1));
+  ChuteProgress& sec = progress_.section;
+  ChuteTimeSeries& s = sec.series;
+  const double t = channel_->time();
+  const double area = width * g.thickness;
+  s.time.push_back(t);
+  s.kinetic_energy.push_back(m.kinetic_energy);
+  s.mean_velocity.push_back(m.mean_velocity);
+  s.flow_depth.push_back(m.flow_depth);
+  s.phi_3d_bulk.push_back(m.phi_3d_bulk);
+  s.basal_shear.push_back(base_fx / area);
+  s.basal_normal.push_back(-base_fz / area);
+  s.contact_count.push_back(0.0);
+
+  if (sec.phase == ChutePhase::transient) {
+    // Steady inflow at S1: the flux h u through it and the held grain count, tested as the wall phase tests
+    // Fn and the count (steady_state.hpp, wall_dem.steady_tolerance); windows before the front reached S1
+    // (zero flux) never count as steady.
+    progress_.window_force_sum += m.flow_depth * m.mean_velocity;
+    ++progress_.window_records;
+    progress_.window_held_sum += static_cast<double>(grains_held());
+    ++progress_.window_samples;
+    // The chute's window (default 0.5 s): the inflow settles on the scale of the channel's filling, slower
+    // than the wall's force.
+    const auto per_window = static_cast<std::uint64_t>(
+        std::max(1LL, std::llround(cc.steady_window / config_.sample_interval)));
+    if (progress_.window_samples < per_window) return;
+    progress_.window_force.push_back(progress_.window_force_sum / static_cast<double>(progress_.window_records));
+    progress_.window_held.push_back(progress_.window_held_sum / static_cast<double>(progress_.window_samples));
+    progress_.window_force_sum = progress_.window_held_sum = 0.0;
+    progress_.window_records = progress_.window_samples = 0;
+    const std::vector<double>& flux = progress_.window_force;
+    const bool arrived = flux.size() >= 6 && *std::min_element(flux.end() - 6, flux.end()) > 0.0;
+    const double tol = config_.steady_tolerance;
+    const bool steady = arrived && steady_verdict(flux, tol, -1.0) == SteadyVerdict::steady &&
+                        steady_verdict(progress_.window_held, 0.2 * tol, -1.0) == SteadyVerdict::steady;
+    if (steady || t >= rc.control_max_transient) {
+      sec.steady_reached = steady;
+      sec.steady_time = t;
+      sec.averaging_first_sample = s.time.size();
+      sec.phase = ChutePhase::averaging;
+    }
+    return;
+  }
+  if (t >= sec.steady_time + rc.control_averaging_time - 0.5 * cc.time_step) {
+    sec.phase = ChutePhase::finished;
+    insert_wall();
+  }
+}
+
+void WallRunner::insert_wall() {
+  const ChuteConfig& cc = config_.control;
+  const double d = cc.material.diameter;
+  ChuteResult cr;
+  chute_block_results(cc, progress_.section, cr);
+  IncomingFlow& in = progress_.incoming;
+  in.steady_reached = progress_.section.steady_reached;
+  in.u1 = cr.mean_velocity.mean, in.u1_se = cr.mean_velocity.standard_error;
+  in.h1 = cr.flow_depth.mean, in.h1_se = cr.flow_depth.standard_error;
+  in.phi1 = cr.phi_3d_bulk.mean, in.phi1_se = cr.phi_3d_bulk.standard_error;
+  in.inertial_number = cr.inertial_number.mean, in.inertial_number_se = cr.inertial_number.standard_error;
+  in.averaging_time = cr.averaging_time;
+
+  WallGeometry& g = geometry_;
+  g.wall_height = config_.wall_height_over_d > 0.0 ? config_.wall_height_over_d * d : in.h1;
+  if (!(g.wall_height > 0.0))
+    throw std::runtime_error(fmt::format(
+        "wall: no flow reached S1 at {:.0f} d from the gate within wall_reservoir.control_max_transient_s = {} s "
+        "(h1 = 0), so H = h1 is undefined; raise it, or set wall_dem.height_over_d",
+        config_.reservoir.wall_at_over_d, config_.reservoir.control_max_transient));
+  g.upstream_estimate = g.wall_height / std::tan((cc.slope_deg - config_.theta_min_deg) * kDeg);
+
+  DemState state = channel_->state();
+  SegmentWall wall;
+  wall.bottom = Eigen::Vector2d(g.x_wall, 0.0);
+  wall.top = Eigen::Vector2d(g.x_wall, g.z_base + g.wall_height);
+  // Grains the wall would cut are taken out (counted out), as the minimal domain leaves them out.
+  Grains& gr = state.grains;
+  std::vector<std::uint8_t> keep(gr.size(), 1);
+  std::uint64_t removed = 0;
+  for (std::size_t i = g.base_grains; i < gr.size(); ++i)
+    if (segment_contact(gr.x[i], gr.z[i], gr.radius[i], wall).overlap > -0.05 * d) keep[i] = 0, ++removed;
+  grains_remove(state, keep);
+  progress_.grains_out += removed;
+  // The wall's record is segments.front(), the gate follows.
+  state.segments.insert(state.segments.begin(), wall);
+  state.forces_current = false;
+
+  progress_.phase = WallPhase::transient;
+  progress_.wall_start_time = channel_->time();
+  progress_.impulse_at_last_record.setZero();
+  progress_.window_force.clear();
+  progress_.window_held.clear();
+  progress_.window_force_sum = progress_.window_held_sum = 0.0;
+  progress_.window_records = progress_.window_samples = 0;
+  channel_.emplace(wall_channel_setup(config_, geometry_), std::move(state));
+}
+
+}  // namespace wallforce::dem
