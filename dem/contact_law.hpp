@@ -5,7 +5,8 @@
 //   N   = max(0, kn delta + Cn delta'),      Cn = 2 zeta sqrt(kn m_eff)
 //         i.e. the viscous part is limited to -kn delta: the force never pulls; the contact then separates
 //         with zero force, which is what sets the no-tension restitution (contact_parameters.hpp).
-//   N_e = kn delta                            (elastic part, the only one entering Coulomb, as in the paper)
+//   N_e = kn delta                            (elastic part, the only one entering Coulomb, as in the paper;
+//                                              with law.coulomb_on_total, N_c = N enters instead, as in LAMMPS)
 //   u  += v_t dt                              (accumulated tangential spring; a scalar along the current
 //                                              tangent t, so it turns with the contact line while it rolls)
 //   T   = -kt u                  if kt |u| <= mu N_e
@@ -51,7 +52,7 @@ inline ContactForce contact_force(const ContactKinematics& k, double spring, con
   f.normal_elastic = law.kn * k.overlap;
   f.normal = std::max(0.0, f.normal_elastic + k.damping * k.overlap_rate);
   const double u = spring + k.tangential_velocity * dt;
-  const double cap = law.mu * f.normal_elastic;
+  const double cap = law.mu * (law.coulomb_on_total ? f.normal : f.normal_elastic);
   const double trial = law.kt * u;
   // Written as selects rather than a branch: whether a contact slides is unpredictable in a dense flow.
   f.sliding = std::abs(trial) > cap;

@@ -76,6 +76,7 @@ ContactLaw make_contact_law(const ContactTargets& t) {
   law.mu = t.friction;
   law.zeta = t.damping == DampingCalibration::exact_no_tension ? damping_ratio_no_tension(t.restitution)
                                                                 : damping_ratio_tensile(t.restitution);
+  law.coulomb_on_total = t.coulomb_normal == CoulombNormal::total;
   return law;
 }
 

@@ -28,6 +28,12 @@ enum class DampingCalibration {
   tensile_formula,   // classic zeta = -ln e / sqrt(pi^2 + ln^2 e) (exact only if the force could pull)
 };
 
+/// Which normal force caps the tangential force at mu N.
+enum class CoulombNormal {
+  elastic,  // mu N_e = mu kn delta, the elastic part only (the paper; default)
+  total,    // mu N, N = max(0, kn delta + Cn delta') with the dashpot (LAMMPS's pair gran and granular styles)
+};
+
 /// Contact targets as a physicist states them. Units SI.
 struct ContactTargets {
   double normal_stiffness = 1e4;      // kn [N/m], > 0 (disks: N/m per metre of thickness)
@@ -35,14 +41,16 @@ struct ContactTargets {
   double restitution = 0.5;           // e [-], in (0, 1] (exact_no_tension: in (exp(-2), 1])
   double friction = 0.5;              // mu [-], >= 0
   DampingCalibration damping = DampingCalibration::exact_no_tension;
+  CoulombNormal coulomb_normal = CoulombNormal::elastic;
 };
 
 /// The derived law constants used in the hot loop.
 struct ContactLaw {
   double kn = 0.0;    // N/m
   double kt = 0.0;    // N/m
-  double mu = 0.0;    // Coulomb coefficient on the elastic normal force
+  double mu = 0.0;    // Coulomb coefficient on the elastic normal force (on the total one with coulomb_on_total)
   double zeta = 0.0;  // damping ratio; Cn = 2 zeta sqrt(kn m_eff) per pair
+  bool coulomb_on_total = false;  // CoulombNormal::total
 };
 
 /// Binary-collision figures of one pair.

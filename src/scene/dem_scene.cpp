@@ -15,6 +15,9 @@ void declare_dem_scene_keys(SceneSchema& s) {
             "grains are spheres moving in a plane (the paper) or disks per unit thickness")
       .text("dem.damping", "exact_no_tension", {"exact_no_tension", "tensile_formula"},
             "how the dashpot is set from e: exact for the no-tension law, or the classic tensile formula")
+      .text("dem.coulomb_normal", "elastic", {"elastic", "total"},
+            "normal force of the Coulomb cap mu N: its elastic part kn delta (the paper), or the total one with "
+            "the dashpot (as LAMMPS)")
       .integer("dem.threads", 1, Range::closed(1, 256), "OpenMP threads (results identical for any count)")
       .integer("dem.seed", 1, Range::at_least(0), "random seed of grain sizes, positions and initial velocities")
       .real("dem.skin_over_d", "1", 0.3, Range::positive(), "Verlet skin of the neighbour list, in d")
@@ -114,6 +117,8 @@ dem::ChuteConfig build_chute_config(const Scene& scene) {
   c.contact.friction = scene.real("material.friction_coefficient");
   c.contact.damping = scene.text("dem.damping") == "exact_no_tension" ? dem::DampingCalibration::exact_no_tension
                                                                      : dem::DampingCalibration::tensile_formula;
+  c.contact.coulomb_normal =
+      scene.text("dem.coulomb_normal") == "total" ? dem::CoulombNormal::total : dem::CoulombNormal::elastic;
   c.time_step = scene.real("dem.time_step_s");
   c.slope_deg = scene.real("slope.theta_deg");
   c.gravity = scene.real("slope.gravity_m_s2");

@@ -1,5 +1,5 @@
-// The contact-law kernel alone: no tension, Coulomb cap on the elastic part, sliding direction and
-// spring set-back, history carried while the contact rolls.
+// The contact-law kernel alone: no tension, Coulomb cap on the elastic part (or, as an option, on the total
+// normal force), sliding direction and spring set-back, history carried while the contact rolls.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -33,6 +33,36 @@ TEST(ContactLaw, CoulombCapUsesElasticPartOnly) {
   EXPECT_GT(f.normal, f.normal_elastic);
   EXPECT_DOUBLE_EQ(f.tangential, -law.mu * f.normal_elastic);  // opposes v_t > 0
   EXPECT_DOUBLE_EQ(f.spring, law.mu * f.normal_elastic / law.kt);
+}
+
+TEST(ContactLaw, CoulombCapOnTotalNormalForceWhenAsked) {
+  ContactTargets targets;
+  targets.coulomb_normal = CoulombNormal::total;
+  const ContactLaw law = make_contact_law(targets);
+  ASSERT_TRUE(law.coulomb_on_total);
+  EXPECT_FALSE(paper_law().coulomb_on_total);  // the default stays the paper's
+  // Approaching: N = N_e + Cn delta' > N_e; the cap is mu N (as LAMMPS's pair gran styles).
+  ContactKinematics k{1e-6, 0.5, 1.0, normal_damping(law, 6e-7)};
+  ContactForce f = contact_force(k, 0.0, law, 1e-5);
+  ASSERT_TRUE(f.sliding);
+  ASSERT_GT(f.normal, f.normal_elastic);
+  EXPECT_DOUBLE_EQ(f.tangential, -law.mu * f.normal);
+  EXPECT_DOUBLE_EQ(f.spring, law.mu * f.normal / law.kt);
+  // Separating: N < N_e, so the cap is lower than the paper's; a spring between the two caps slides here.
+  k.overlap_rate = -0.05;
+  k.tangential_velocity = 0.0;
+  f = contact_force(k, 0.0, law, 1e-5);
+  ASSERT_LT(f.normal, f.normal_elastic);
+  ASSERT_GT(f.normal, 0.0);
+  const double between = 0.5 * law.mu * (f.normal + f.normal_elastic) / law.kt;
+  EXPECT_TRUE(contact_force(k, between, law, 1e-5).sliding);
+  EXPECT_DOUBLE_EQ(contact_force(k, between, law, 1e-5).tangential, -law.mu * f.normal);
+  EXPECT_FALSE(contact_force(k, between, paper_law(), 1e-5).sliding);
+  // Fully separating (N = 0 by the no-tension limit): no tangential force at all.
+  k.overlap_rate = -10.0;
+  f = contact_force(k, between, law, 1e-5);
+  EXPECT_EQ(f.normal, 0.0);
+  EXPECT_EQ(f.tangential, 0.0);
 }
 
 TEST(ContactLaw, StickingSpringAccumulates) {
