@@ -10,8 +10,28 @@
 
 namespace wallforce::dem {
 
+double lammps_tsuji_alpha(double e) {
+  return 1.2728 - 4.2783 * e + 11.087 * e * e - 22.348 * std::pow(e, 3) + 27.467 * std::pow(e, 4) -
+         18.022 * std::pow(e, 5) + 4.8218 * std::pow(e, 6);
+}
+
+double lammps_tsuji_restitution(double alpha) {
+  const double lo_alpha = lammps_tsuji_alpha(1.0), hi_alpha = lammps_tsuji_alpha(0.0);
+  if (!(alpha >= lo_alpha && alpha <= hi_alpha))
+    throw std::invalid_argument(fmt::format(
+        "lammps_deck: the damping 2 zeta = {:.4g} is outside what pair granular's tsuji damping can express "
+        "([{:.4g}, {:.4g}], i.e. contact.restitution in about [0.24, 1)); use LammpsContactStyle::hooke_history",
+        alpha, lo_alpha, hi_alpha));
+  double lo = 0.0, hi = 1.0;  // alpha decreases monotonically on [0, 1]
+  for (int k = 0; k < 200 && hi - lo > 1e-16; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (lammps_tsuji_alpha(mid) > alpha ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 LammpsDeck lammps_deck(const DemSetup& setup, const DemState& state, std::uint64_t steps, double mean_mass,
-                       const std::string& data_file_name) {
+                       const std::string& data_file_name, LammpsContactStyle style) {
   if (!state.walls.empty()) throw std::invalid_argument("lammps_deck: plane walls are not exported yet");
   const Grains& g = state.grains;
   const std::size_t n = g.size();
@@ -37,7 +57,6 @@ LammpsDeck lammps_deck(const DemSetup& setup, const DemState& state, std::uint64
     d += fmt::format("{} {:.17g} {:.17g} 0 0 0 {:.17g}\n", i + 1, g.vx[i], g.vz[i], g.omega[i]);
 
   const ContactLaw& law = setup.law;
-  const double gamma_n = 2.0 * law.zeta * std::sqrt(law.kn / (0.5 * mean_mass));
   const double g_norm = setup.gravity.norm();
   std::string& in = deck.input;
   in += "# wallforce dem: periodic chute exported for LAMMPS (see dem/lammps_deck.hpp)\n";
@@ -45,12 +64,26 @@ LammpsDeck lammps_deck(const DemSetup& setup, const DemState& state, std::uint64
   in += "comm_modify vel yes\n";
   in += fmt::format("read_data {}\n", data_file_name);
   in += "group mobile type 1\ngroup base type 2\n";
-  in += fmt::format("pair_style gran/hooke/history {:.17g} {:.17g} {:.17g} 0 {:.17g} 0 limit_damping\n", law.kn,
-                    law.kt, gamma_n, law.mu);
-  in += "pair_coeff * *\n";
+  if (style == LammpsContactStyle::granular_tsuji) {
+    // eta_n = alpha(e') sqrt(m_eff kn) per pair = our Cn = 2 zeta sqrt(kn m_eff); fix freeze makes LAMMPS use
+    // m_eff = the mobile grain's mass against a base grain, as ours (fixed grains of infinite mass).
+    const std::string damping =
+        law.zeta > 0.0 ? fmt::format("{:.17g} tangential linear_history {:.17g} 0 {:.17g} damping tsuji",
+                                     lammps_tsuji_restitution(2.0 * law.zeta), law.kt, law.mu)
+                       : fmt::format("0 tangential linear_history {:.17g} 0 {:.17g} damping mass_velocity", law.kt,
+                                     law.mu);
+    in += "pair_style granular\n";
+    in += fmt::format("pair_coeff * * hooke {:.17g} {} limit_damping\n", law.kn, damping);
+  } else {
+    const double gamma_n = 2.0 * law.zeta * std::sqrt(law.kn / (0.5 * mean_mass));
+    in += fmt::format("pair_style gran/hooke/history {:.17g} {:.17g} {:.17g} 0 {:.17g} 0 limit_damping\n", law.kn,
+                      law.kt, gamma_n, law.mu);
+    in += "pair_coeff * *\n";
+  }
   in += fmt::format("neighbor {:.17g} bin\n", setup.skin);
   in += "neigh_modify delay 0 every 1 check yes exclude type 2 2\n";
   in += fmt::format("timestep {:.17g}\n", setup.time_step);
+  if (style == LammpsContactStyle::granular_tsuji) in += "fix base_frozen base freeze\n";
   in += fmt::format("fix integrate mobile nve/sphere{}\n", setup.shape == GrainShape::disk ? " disc" : "");
   in += "fix plane all enforce2d\n";
   if (g_norm > 0.0)

@@ -4,11 +4,19 @@
 // `dimension 2` and `fix enforce2d`; our omega is LAMMPS's omega_z; base grains are type 2, excluded from
 // time integration (nve/sphere on type 1 only) and from type 2-2 neighbour pairs.
 //
-// Contact law: pair_style gran/hooke/history kn kt gamma_n 0 mu 0 limit_damping, i.e. the same linear
-// spring-dashpot, no tension (limit_damping), tangential spring with Coulomb cap, no tangential damping.
-// Known differences, documented in docs/dem.md: LAMMPS's damping is m_eff gamma_n with one global gamma_n,
-// set here for two mean grains (ours scales with sqrt(m_eff) per pair so that every pair has the same e);
-// LAMMPS caps the tangential force with the total normal force (ours: the elastic part, as the paper).
+// Contact law (default LammpsContactStyle::granular_tsuji): `pair_style granular` with
+// `hooke kn e' tangential linear_history kt 0 mu damping tsuji limit_damping` and `fix freeze` on the base:
+// the same linear spring-dashpot, no tension (limit_damping), tangential spring with Coulomb cap, no
+// tangential damping. Tsuji damping is eta_n = alpha(e') sqrt(m_eff kn) per pair; e' is chosen so that
+// alpha(e') = 2 zeta, which is exactly our Cn = 2 zeta sqrt(kn m_eff) for every pair, whatever its masses;
+// fix freeze makes LAMMPS take m_eff = the mobile grain's mass against a base grain, as ours (base grains
+// of infinite mass). Frozen base grains are still not integrated and are still excluded from 2-2 pairs.
+// LammpsContactStyle::hooke_history (the deck before 2026-12-15; the benchmark's throughput reference):
+// pair_style gran/hooke/history kn kt gamma_n 0 mu 0 limit_damping with one global gamma_n, set for two
+// mean grains, and a finite base-grain mass: LAMMPS's m_eff against the base is then m m_b / (m + m_b), and
+// the base contacts are under-damped (e = 0.60 instead of 0.50 for mean grains, measured; docs/dem.md).
+// Difference left in both styles: LAMMPS caps the tangential force with the total normal force (ours: the
+// elastic part, as the paper, unless dem.coulomb_normal = "total", ContactTargets::coulomb_normal).
 // Masses: LAMMPS sets m = density (4/3) pi r^3 for atom_style sphere in 2D as well; the density written
 // per atom reproduces our mass exactly; disks add the `disc` option of nve/sphere (I = m r^2 / 2).
 #include <cstdint>
@@ -24,9 +32,22 @@ struct LammpsDeck {
   std::string input;  // input script, reads `data_file_name`
 };
 
-/// mean_mass: the grain mass whose pair sets LAMMPS's global gamma_n.
+enum class LammpsContactStyle {
+  granular_tsuji,  // pair_style granular, tsuji damping, base frozen: our normal damping for every pair
+  hooke_history,   // pair_style gran/hooke/history, one global gamma_n: faster, base contacts under-damped
+};
+
+/// mean_mass: the grain mass whose pair sets LAMMPS's global gamma_n (hooke_history only).
 LammpsDeck lammps_deck(const DemSetup& setup, const DemState& state, std::uint64_t steps, double mean_mass,
-                       const std::string& data_file_name);
+                       const std::string& data_file_name,
+                       LammpsContactStyle style = LammpsContactStyle::granular_tsuji);
+
+/// The Tsuji et al. (1992) fit that pair granular's `damping tsuji` applies to its restitution argument e:
+/// eta_n = alpha(e) sqrt(m_eff kn). Decreasing on [0, 1] from 1.2728 to 3e-4.
+double lammps_tsuji_alpha(double e);
+/// Its inverse on [0, 1]: the e' to write for a wanted alpha = 2 zeta; std::invalid_argument outside
+/// [alpha(1), alpha(0)].
+double lammps_tsuji_restitution(double alpha);
 
 /// The deck's last lines replaced by a dump of the mobile grains every `every` steps in the columns that
 /// lammps_dump_read needs (to dump.txt, sorted by id), then `run steps`.

@@ -76,7 +76,9 @@ ThroughputRow throughput(double length_over_d, std::uint64_t warmup, std::uint64
   if (with_lammps) {
     dir = work / fmt::format("lammps_{}", row.grains);
     std::filesystem::create_directories(dir);
-    const LammpsDeck deck = lammps_deck(setup, start, steps, m, "chute.data");
+    // The throughput reference stays pair gran/hooke/history (the published figures): pair granular, which
+    // the cross-code decks use for our exact damping, runs ~1.6x slower (measured 2026-12-15, 112 grains).
+    const LammpsDeck deck = lammps_deck(setup, start, steps, m, "chute.data", LammpsContactStyle::hooke_history);
     std::ofstream(dir / "chute.data") << deck.data;
     std::ofstream(dir / "in.chute") << deck.input;
   }

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "dem/chute_scene.hpp"
 #include "dem/lammps_deck.hpp"
 #include "dem/lammps_dump.hpp"
@@ -62,6 +64,36 @@ TEST(LammpsImport, TheExportedDeckDumpsWhatTheReaderNeeds) {
   EXPECT_NE(deck.input.find(std::string("custom 1250 dump.txt ") + kLammpsDumpColumns), std::string::npos) << deck.input;
   EXPECT_NE(deck.input.find("run 300000\n"), std::string::npos) << deck.input;  // (1 + 0.2) s / 4e-6 s
   EXPECT_NE(deck.input.find("read_data chute.data"), std::string::npos);
+}
+
+TEST(LammpsImport, TheDeckGivesEveryPairOurNormalDampingAndFreezesTheBase) {
+  const ChuteConfig config = tiny_chute();
+  const ChuteCheckpoint built = chute_build(config);
+  const LammpsDeck deck = lammps_chute_deck(built);
+  const ContactLaw law = make_contact_law(config.contact);
+  // Tsuji damping eta_n = alpha(e') sqrt(m_eff kn) with alpha(e') = 2 zeta: our Cn = 2 zeta sqrt(kn m_eff).
+  const double e_prime = lammps_tsuji_restitution(2.0 * law.zeta);
+  EXPECT_NEAR(lammps_tsuji_alpha(e_prime), 2.0 * law.zeta, 1e-12);
+  EXPECT_NE(deck.input.find("pair_style granular\n"), std::string::npos) << deck.input;
+  EXPECT_NE(deck.input.find(fmt::format("pair_coeff * * hooke {:.17g} {:.17g} tangential linear_history {:.17g} 0 "
+                                        "{:.17g} damping tsuji limit_damping\n",
+                                        law.kn, e_prime, law.kt, law.mu)),
+            std::string::npos)
+      << deck.input;
+  // m_eff against a base grain = the mobile grain's mass (ours: base grains of infinite mass); base-base
+  // pairs stay excluded and the base is still not integrated.
+  EXPECT_NE(deck.input.find("fix base_frozen base freeze\n"), std::string::npos);
+  EXPECT_NE(deck.input.find("exclude type 2 2"), std::string::npos);
+  EXPECT_NE(deck.input.find("fix integrate mobile nve/sphere"), std::string::npos);
+  // The alpha fit decreases on [0, 1]; a damping it cannot express is refused.
+  EXPECT_DOUBLE_EQ(lammps_tsuji_alpha(0.0), 1.2728);
+  EXPECT_GT(lammps_tsuji_alpha(0.3), lammps_tsuji_alpha(0.6));
+  EXPECT_THROW(lammps_tsuji_restitution(1.5), std::invalid_argument);
+  // The former deck stays available (the benchmark's throughput reference).
+  const LammpsDeck old = lammps_deck(chute_setup(config), built.dem, 10, 1e-6, "chute.data",
+                                     LammpsContactStyle::hooke_history);
+  EXPECT_NE(old.input.find("pair_style gran/hooke/history"), std::string::npos);
+  EXPECT_EQ(old.input.find("freeze"), std::string::npos);
 }
 
 std::string refusal(const std::string& text) {
