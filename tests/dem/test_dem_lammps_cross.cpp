@@ -3,8 +3,8 @@
 // code's samples, agree within three combined standard errors (block averages of 10 blocks: 99.7 % for
 // Gaussian block means). LAMMPS runs when `lmp` is installed; otherwise the stored reference
 // data/lammps_reference/small_chute_21deg.h5 (made by make_lammps_reference with LAMMPS) stands in for it.
-// Known contact-law differences (docs/dem.md): LAMMPS uses one global gamma_n (set for two mean grains) and
-// caps the tangential force with the total normal force.
+// The deck gives every pair our normal damping (dem/lammps_deck.hpp); the difference left is LAMMPS's Coulomb
+// cap on the total normal force (ours here: the paper's, on the elastic part; docs/dem.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
