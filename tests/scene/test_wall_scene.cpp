@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "src/base/error.hpp"
+#include "src/scene/dem_scene.hpp"
 #include "src/scene/scene_keys.hpp"
 #include "src/scene/wall_scene.hpp"
 
@@ -25,6 +26,16 @@ std::string error_of(const std::vector<std::string>& overrides) {
     return e.what();
   }
   return "no error";
+}
+
+TEST(DemScene, CoulombNormalKeyChoosesTheCapOfTheContactLaw) {
+  const auto chute = [](std::vector<std::string> overrides) {
+    overrides.push_back("slope.theta_deg=22");
+    return build_chute_config(Scene::load(scene_keys(), std::nullopt, overrides));
+  };
+  EXPECT_EQ(chute({}).contact.coulomb_normal, dem::CoulombNormal::elastic);  // the paper
+  EXPECT_EQ(chute({"dem.coulomb_normal=total"}).contact.coulomb_normal, dem::CoulombNormal::total);
+  EXPECT_THROW(chute({"dem.coulomb_normal=viscous"}), InputError);
 }
 
 TEST(WallScene, PaperDefaults) {
