@@ -38,6 +38,9 @@ std::optional<CrossCase> make_cross_case() {
   while (runner.progress().phase == ChutePhase::transient) runner.run(2500);
   if (!runner.progress().steady_reached) return std::nullopt;
   c.start = runner.engine().state();
+  // From this shared start both codes run the same law: LAMMPS caps the tangential force with the total
+  // normal force, so ours does too here (dem.coulomb_normal = "total"; docs/dem.md).
+  cfg.contact.coulomb_normal = CoulombNormal::total;
   c.grid = runner.profile_grid();
   c.z_base = 0.5 * cfg.material.diameter;
   return c;

@@ -3,8 +3,9 @@
 // code's samples, agree within three combined standard errors (block averages of 10 blocks: 99.7 % for
 // Gaussian block means). LAMMPS runs when `lmp` is installed; otherwise the stored reference
 // data/lammps_reference/small_chute_21deg.h5 (made by make_lammps_reference with LAMMPS) stands in for it.
-// The deck gives every pair our normal damping (dem/lammps_deck.hpp); the difference left is LAMMPS's Coulomb
-// cap on the total normal force (ours here: the paper's, on the elastic part; docs/dem.md).
+// The deck gives every pair our normal damping (dem/lammps_deck.hpp), and from the shared start our engine
+// caps the tangential force with the total normal force as LAMMPS does (dem.coulomb_normal = "total"), so the
+// two codes run the same law.
 #include <gtest/gtest.h>
 
 #include <cmath>
