@@ -5,6 +5,8 @@
 // accepted within three binomial standard errors for N = 400 seeds (2.3 % at 68 %, 1.1 % at 95 %).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <random>
 
@@ -53,6 +55,8 @@ void expect_calibrated(const Coverage& c, const char* law, double rate_one = kGa
   for (std::size_t k = 0; k < c.within_one.size(); ++k) {
     const double one = static_cast<double>(c.within_one[k]) / c.trials;
     const double two = static_cast<double>(c.within_two[k]) / c.trials;
+    std::printf("%s parameter %zu: %.3f within 1 SE (expected %.3f), %.3f within 2 SE (expected %.3f), %d data sets\n",
+                law, k, one, rate_one, two, rate_two, c.trials);
     EXPECT_NEAR(one, rate_one, band(rate_one)) << law << " parameter " << k;
     EXPECT_NEAR(two, rate_two, band(rate_two)) << law << " parameter " << k;
   }
