@@ -12,20 +12,6 @@ using checkpoint_archive::CheckpointWriter;
 using checkpoint_archive::visit;
 
 template <typename Archive>
-void visit(Archive& a, dem::ChuteTimeSeries& s) {
-  a.field("/progress/series/time", s.time);
-  a.field("/progress/series/kinetic_energy", s.kinetic_energy);
-  a.field("/progress/series/mean_velocity", s.mean_velocity);
-  a.field("/progress/series/flow_depth", s.flow_depth);
-  a.field("/progress/series/phi_3d_bulk", s.phi_3d_bulk);
-  a.field("/progress/series/basal_shear", s.basal_shear);
-  a.field("/progress/series/basal_normal", s.basal_normal);
-  a.field("/progress/series/contact_count", s.contact_count);
-  a.field("/progress/series/bulk_shear", s.bulk_shear);
-  a.field("/progress/series/bulk_normal", s.bulk_normal);
-}
-
-template <typename Archive>
 void visit(Archive& a, dem::ProfileSums& p) {
   a.field("/progress/profile_sums/samples", p.samples);
   a.field("/progress/profile_sums/area", p.area);
@@ -52,7 +38,7 @@ void visit(Archive& a, dem::ChuteProgress& p) {
   a.field("/progress/bulk_band_depth", p.bulk_band_depth);
   a.field("/progress/averaging_first_sample", p.averaging_first_sample);
   a.field("/progress/impulse_at_last_sample", p.impulse_at_last_sample);
-  visit(a, p.series);
+  visit(a, p.series, "/progress/series");
   visit(a, p.profile_sums);
 }
 

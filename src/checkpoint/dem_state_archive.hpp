@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 
+#include "dem/chute_scene.hpp"
 #include "dem/dem_engine.hpp"
 #include "src/base/error.hpp"
 #include "src/base/hdf5_file.hpp"
@@ -117,6 +118,21 @@ void visit(Archive& a, dem::SegmentWall& w, const std::string& at) {
   a.field(at + "/spring", w.spring);
   a.field(at + "/force", w.force);
   a.field(at + "/impulse", w.impulse);
+}
+
+/// A chute's per-sample series under `at` (the chute's own, and the S1 section of the wall scene's reservoir feed).
+template <typename Archive>
+void visit(Archive& a, dem::ChuteTimeSeries& s, const std::string& at) {
+  a.field(at + "/time", s.time);
+  a.field(at + "/kinetic_energy", s.kinetic_energy);
+  a.field(at + "/mean_velocity", s.mean_velocity);
+  a.field(at + "/flow_depth", s.flow_depth);
+  a.field(at + "/phi_3d_bulk", s.phi_3d_bulk);
+  a.field(at + "/basal_shear", s.basal_shear);
+  a.field(at + "/basal_normal", s.basal_normal);
+  a.field(at + "/contact_count", s.contact_count);
+  a.field(at + "/bulk_shear", s.bulk_shear);
+  a.field(at + "/bulk_normal", s.bulk_normal);
 }
 
 /// A whole DemState under `at`; plane and segment walls are counted so that reading sizes them.

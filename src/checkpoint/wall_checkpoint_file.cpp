@@ -73,14 +73,7 @@ void visit(Archive& a, dem::WallProgress& p) {
   a.field("/progress/section/steady_reached", sec.steady_reached);
   a.field("/progress/section/steady_time", sec.steady_time);
   a.field("/progress/section/averaging_first_sample", sec.averaging_first_sample);
-  a.field("/progress/section/time", sec.series.time);
-  a.field("/progress/section/kinetic_energy", sec.series.kinetic_energy);
-  a.field("/progress/section/mean_velocity", sec.series.mean_velocity);
-  a.field("/progress/section/flow_depth", sec.series.flow_depth);
-  a.field("/progress/section/phi_3d_bulk", sec.series.phi_3d_bulk);
-  a.field("/progress/section/basal_shear", sec.series.basal_shear);
-  a.field("/progress/section/basal_normal", sec.series.basal_normal);
-  a.field("/progress/section/contact_count", sec.series.contact_count);
+  visit(a, sec.series, "/progress/section/series");
   a.field("/progress/averaging_first_record", p.averaging_first_record);
   a.field("/progress/series/time", p.series.time);
   a.field("/progress/series/normal", p.series.normal);
