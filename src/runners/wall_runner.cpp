@@ -96,6 +96,12 @@ WallRunOutcome run_wall_in_folder(const dem::WallConfig& config, const WallRunOp
               r.incoming.steady_reached ? "yes" : "no", r.incoming.h1 / d, r.incoming.u1, r.incoming.inertial_number,
               (g.x_wall - g.x_inlet) / d, g.wall_height / d, g.upstream_estimate / d, runner->grains_held()));
         }
+        if (phase == dem::WallPhase::control && options.notice && !runner->result().incoming.steady_reached)
+          options.notice(
+              "warning: the control flow did not reach a steady state (its cap: chute.max_transient_s, or "
+              "wall_reservoir.control_max_transient_s); its u1, h1 are those of its averaging window, and a periodic "
+              "cell that still accelerates keeps feeding a faster flow during the wall phase (docs/dem_wall.md, "
+              "paper geometry at 28 deg)");
         if (phase == dem::WallPhase::control) std::filesystem::remove(control_cp);
         phase = runner->phase();
       }
