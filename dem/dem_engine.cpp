@@ -19,25 +19,21 @@ double wrap_periodic(double x, double length_x) {
 
 // One grain's kinematics as the pair kernel reads it.
 struct GrainView {
-  double x, z, vx, vz, omega, radius, inv_mass;
+  double x, z, vx, vz, omega, radius;
 };
 
 struct PairResult {
-  double fx, fz, torque_a, torque_b, overlap_ratio;
+  double fx, fz, torque_a, torque_b;
   bool touching;
+  bool too_deep;  // overlap > max_overlap_ratio (r_a + r_b): the run must stop
 };
 
-// Geometry and contact law of one listed pair; `spring` is updated in place.
-inline PairResult pair_interaction(const GrainView& a, const GrainView& b, double& spring, double damping,
-                                   const ContactLaw& law, double length_x, double spring_dt, double& dx, double& dz) {
-  dx = periodic_difference(b.x - a.x, length_x);
-  dz = b.z - a.z;
+// Contact law of one pair known to touch (r2 < (r_a + r_b)^2), given its branch (dx, dz) and r2 = dx^2 + dz^2;
+// `spring` is updated in place.
+inline PairResult contact_interaction(const GrainView& a, const GrainView& b, double dx, double dz, double r2,
+                                      double& spring, double damping, const ContactLaw& law, double max_overlap_ratio,
+                                      double spring_dt) {
   const double r_sum = a.radius + b.radius;
-  const double r2 = dx * dx + dz * dz;
-  if (r2 >= r_sum * r_sum) {
-    spring = 0.0;
-    return {0.0, 0.0, 0.0, 0.0, 0.0, false};
-  }
   const double r = std::sqrt(r2);
   const double inv_r = 1.0 / r;
   const double nx = dx * inv_r, nz = dz * inv_r;
@@ -52,8 +48,9 @@ inline PairResult pair_interaction(const GrainView& a, const GrainView& b, doubl
   k.damping = damping;
   const ContactForce f = contact_force(k, spring, law, spring_dt);
   spring = f.spring;
+  // Multiplication instead of the ratio's division: the check only decides whether the run stops.
   return {f.normal * nx + f.tangential * tx, f.normal * nz + f.tangential * tz, -a.radius * f.tangential,
-          -b.radius * f.tangential, k.overlap / r_sum, true};
+          -b.radius * f.tangential, true, k.overlap > max_overlap_ratio * r_sum};
 }
 
 // Serial kick-drift over contiguous arrays with the staleness flag of the neighbour list, and the serial
@@ -205,9 +202,11 @@ std::size_t DemEngine::memory_bytes() const {
   for (const std::vector<double>* v : {&g.x, &g.z, &g.vx, &g.vz, &g.omega, &g.fx, &g.fz, &g.torque, &g.radius, &g.mass,
                                        &g.inv_mass, &g.inv_inertia, &nl.spring, &nl.x_at_build, &nl.z_at_build,
                                        &pairs_.fx, &pairs_.fz, &pairs_.branch_x, &pairs_.branch_z,
-                                       &pair_torque_first_, &pair_torque_second_, &pair_damping_})
+                                       &pair_torque_first_, &pair_torque_second_, &pair_damping_, &contact_dx_,
+                                       &contact_dz_, &contact_r2_, &contact_spring_})
     b += bytes_of(*v);
-  for (const std::vector<std::uint32_t>* v : {&nl.row_start, &nl.first, &nl.second, &nl.column_start, &nl.column_pair})
+  for (const std::vector<std::uint32_t>* v :
+       {&nl.row_start, &nl.first, &nl.second, &nl.column_start, &nl.column_pair, &contact_pair_, &contact_row_start_})
     b += bytes_of(*v);
   b += bytes_of(g.fixed) + bytes_of(pairs_.touching) + bytes_of(fixed_grains_);
   for (const PlaneWall& w : state_.walls) b += bytes_of(w.spring) + bytes_of(w.contacts);
@@ -228,16 +227,16 @@ Eigen::Vector2d DemEngine::fixed_force() const {
 void DemEngine::compute_forces(double spring_dt, bool rebuild, bool record) {
   if (rebuild) neighbor_list_build(state_.neighbors, state_.grains, setup_.length_x, setup_.skin);
   if (rebuild || pair_damping_.size() != state_.neighbors.pair_count()) update_pair_damping();
-  double worst = 0.0;
+  bool too_deep = false;
   if (setup_.threads > 1) {
-    worst = pair_loop<false, true>(spring_dt);
+    too_deep = pair_loop<false, true>(spring_dt);
     gather_forces();
   } else if (record) {
-    worst = pair_loop<true, true>(spring_dt);
+    too_deep = pair_loop<true, true>(spring_dt);
   } else {
-    worst = pair_loop<true, false>(spring_dt);
+    too_deep = pair_loop<true, false>(spring_dt);
   }
-  if (worst > setup_.max_overlap_ratio) report_overlap();
+  if (too_deep) report_overlap();
   compute_wall_forces(spring_dt);
   compute_segment_forces(spring_dt);
 }
@@ -260,7 +259,7 @@ void DemEngine::record_pair_forces() {
 }
 
 template <bool Scatter, bool Record>
-double DemEngine::pair_loop(double spring_dt) {
+bool DemEngine::pair_loop(double spring_dt) {
   Grains& g = state_.grains;
   NeighborList& nl = state_.neighbors;
   const std::size_t np = nl.pair_count(), n = g.size();
@@ -278,17 +277,17 @@ double DemEngine::pair_loop(double spring_dt) {
   }
   const ContactLaw law = setup_.law;
   const double length_x = setup_.length_x;
+  const double max_ratio = setup_.max_overlap_ratio;
   const double* __restrict x = g.x.data();
   const double* __restrict z = g.z.data();
   const double* __restrict vx = g.vx.data();
   const double* __restrict vz = g.vz.data();
   const double* __restrict omega = g.omega.data();
   const double* __restrict radius = g.radius.data();
-  const double* __restrict inv_mass = g.inv_mass.data();
   const std::uint32_t* __restrict second = nl.second.data();
   double* __restrict spring = nl.spring.data();
   const double* __restrict cn = pair_damping_.data();
-  auto view = [&](std::uint32_t i) { return GrainView{x[i], z[i], vx[i], vz[i], omega[i], radius[i], inv_mass[i]}; };
+  auto view = [&](std::uint32_t i) { return GrainView{x[i], z[i], vx[i], vz[i], omega[i], radius[i]}; };
   auto store_pair = [&](std::size_t p, const PairResult& r, double dx, double dz) {
     if (store) {
       pairs_.fx[p] = r.fx;
@@ -306,14 +305,69 @@ double DemEngine::pair_loop(double spring_dt) {
   if (!Scatter) {
     const std::uint32_t* first = nl.first.data();
     return max_over_indices(np, setup_.threads, [&](std::size_t p) -> double {
-      double dx, dz;
-      const PairResult r = pair_interaction(view(first[p]), view(second[p]), spring[p], cn[p], law, length_x, spring_dt, dx, dz);
+      const GrainView va = view(first[p]), vb = view(second[p]);
+      const double dx = periodic_difference(vb.x - va.x, length_x), dz = vb.z - va.z;
+      const double r2 = dx * dx + dz * dz, r_sum = va.radius + vb.radius;
+      PairResult r{0.0, 0.0, 0.0, 0.0, false, false};
+      if (r2 < r_sum * r_sum)
+        r = contact_interaction(va, vb, dx, dz, r2, spring[p], cn[p], law, max_ratio, spring_dt);
+      else
+        spring[p] = 0.0;
       store_pair(p, r, dx, dz);
-      return r.overlap_ratio;
-    });
+      return r.too_deep ? 1.0 : 0.0;
+    }) > 0.0;
   }
 
-  // Serial scatter. Rows run in increasing a, so each grain receives first its pairs as b (increasing a),
+  // Serial, in two passes. Whether a listed pair touches is unpredictable in a dense flow (about a third do),
+  // and a mispredicted branch per pair cost more than the contact law: pass 1 only tests the distance and
+  // appends the touching pairs to a compact list without branching; pass 2 runs the contact law on that list.
+  contact_pair_.resize(np);
+  contact_dx_.resize(np);
+  contact_dz_.resize(np);
+  contact_r2_.resize(np);
+  contact_spring_.resize(np);
+  contact_row_start_.resize(n + 1);
+  std::uint32_t* __restrict contact_pair = contact_pair_.data();
+  double* __restrict contact_dx = contact_dx_.data();
+  double* __restrict contact_dz = contact_dz_.data();
+  double* __restrict contact_r2 = contact_r2_.data();
+  double* __restrict contact_spring = contact_spring_.data();
+  std::uint32_t* __restrict contact_row_start = contact_row_start_.data();
+  std::uint32_t k = 0;
+  for (std::size_t a = 0; a < n; ++a) {
+    contact_row_start[a] = k;
+    const double xa = x[a], za = z[a], ra = radius[a];
+    const std::uint32_t p1 = nl.row_start[a + 1];
+    for (std::uint32_t p = nl.row_start[a]; p < p1; ++p) {
+      const std::uint32_t b = second[p];
+      const double dx = periodic_difference(x[b] - xa, length_x), dz = z[b] - za;
+      const double r2 = dx * dx + dz * dz, r_sum = ra + radius[b];
+      const bool touching = r2 < r_sum * r_sum;
+      contact_pair[k] = p;
+      contact_dx[k] = dx;
+      contact_dz[k] = dz;
+      contact_r2[k] = r2;
+      contact_spring[k] = spring[p];
+      k += touching ? 1 : 0;
+      if (Record) {
+        pairs_.branch_x[p] = dx;
+        pairs_.branch_z[p] = dz;
+      }
+    }
+  }
+  contact_row_start[n] = k;
+  // Springs of pairs that no longer touch reset to zero; pass 2 writes back those of the touching ones. (A
+  // conditional store here compiled to a branch.)
+  std::fill(nl.spring.begin(), nl.spring.end(), 0.0);
+  if (Record) {
+    std::fill(pairs_.fx.begin(), pairs_.fx.end(), 0.0);
+    std::fill(pairs_.fz.begin(), pairs_.fz.end(), 0.0);
+    std::fill(pair_torque_first_.begin(), pair_torque_first_.end(), 0.0);
+    std::fill(pair_torque_second_.begin(), pair_torque_second_.end(), 0.0);
+    std::fill(pairs_.touching.begin(), pairs_.touching.end(), std::uint8_t{0});
+  }
+
+  // Pass 2, scatter. Rows run in increasing a, so each grain receives first its pairs as b (increasing a),
   // then its own row (increasing b): the order gather_forces() uses, hence identical sums on any thread count.
   double* __restrict fx = g.fx.data();
   double* __restrict fz = g.fz.data();
@@ -325,31 +379,33 @@ double DemEngine::pair_loop(double spring_dt) {
     fz[i] = m * gz;
     torque[i] = 0.0;
   }
-  double worst = 0.0;
+  bool too_deep = false;
   for (std::size_t a = 0; a < n; ++a) {
-    const std::uint32_t p0 = nl.row_start[a], p1 = nl.row_start[a + 1];
-    if (p0 == p1) continue;
+    const std::uint32_t k0 = contact_row_start[a], k1 = contact_row_start[a + 1];
+    if (k0 == k1) continue;
     const GrainView va = view(static_cast<std::uint32_t>(a));
     double fax = fx[a], faz = fz[a], ta = torque[a];
-    for (std::uint32_t p = p0; p < p1; ++p) {
+    for (std::uint32_t c = k0; c < k1; ++c) {
+      const std::uint32_t p = contact_pair[c];
       const std::uint32_t b = second[p];
-      double dx, dz;
-      const PairResult r = pair_interaction(va, view(b), spring[p], cn[p], law, length_x, spring_dt, dx, dz);
-      store_pair(p, r, dx, dz);
-      if (!r.touching) continue;
+      double u = contact_spring[c];
+      const PairResult r = contact_interaction(va, view(b), contact_dx[c], contact_dz[c], contact_r2[c], u, cn[p], law,
+                                               max_ratio, spring_dt);
+      spring[p] = u;
+      if (Record) store_pair(p, r, contact_dx[c], contact_dz[c]);
       fx[b] += r.fx;
       fz[b] += r.fz;
       torque[b] += r.torque_b;
       fax -= r.fx;
       faz -= r.fz;
       ta += r.torque_a;
-      worst = std::max(worst, r.overlap_ratio);
+      too_deep |= r.too_deep;
     }
     fx[a] = fax;
     fz[a] = faz;
     torque[a] = ta;
   }
-  return worst;
+  return too_deep;
 }
 
 void DemEngine::report_overlap() const {

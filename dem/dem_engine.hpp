@@ -85,8 +85,9 @@ class DemEngine {
 
  private:
   void compute_forces(double spring_dt, bool rebuild, bool record);
+  /// True when some touching pair overlaps by more than max_overlap_ratio (r_a + r_b).
   template <bool Scatter, bool Record>
-  double pair_loop(double spring_dt);
+  bool pair_loop(double spring_dt);
   void gather_forces();
   void record_pair_forces();
   void update_pair_damping();
@@ -105,6 +106,10 @@ class DemEngine {
   std::vector<double> pair_torque_first_, pair_torque_second_;
   std::vector<std::uint32_t> fixed_grains_;
   std::vector<double> pair_damping_;  // Cn per listed pair, set at each list build
+  // Serial force pass: the listed pairs that touch this step, with their branch and squared distance, and where
+  // each grain's row starts among them (scratch).
+  std::vector<std::uint32_t> contact_pair_, contact_row_start_;
+  std::vector<double> contact_dx_, contact_dz_, contact_r2_, contact_spring_;
 };
 
 /// Translational plus rotational kinetic energy of the mobile grains, J.
