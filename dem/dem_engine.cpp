@@ -206,7 +206,7 @@ std::size_t DemEngine::memory_bytes() const {
                                        &contact_dz_, &contact_r2_, &contact_spring_})
     b += bytes_of(*v);
   for (const std::vector<std::uint32_t>* v :
-       {&nl.row_start, &nl.first, &nl.second, &nl.column_start, &nl.column_pair, &contact_pair_, &contact_row_start_})
+       {&nl.row_start, &nl.first, &nl.second, &nl.column_start, &nl.column_pair, &contact_pair_})
     b += bytes_of(*v);
   b += bytes_of(g.fixed) + bytes_of(pairs_.touching) + bytes_of(fixed_grains_);
   for (const PlaneWall& w : state_.walls) b += bytes_of(w.spring) + bytes_of(w.contacts);
@@ -302,8 +302,8 @@ bool DemEngine::pair_loop(double spring_dt) {
     }
   };
 
+  const std::uint32_t* __restrict first = nl.first.data();
   if (!Scatter) {
-    const std::uint32_t* first = nl.first.data();
     return max_over_indices(np, setup_.threads, [&](std::size_t p) -> double {
       const GrainView va = view(first[p]), vb = view(second[p]);
       const double dx = periodic_difference(vb.x - va.x, length_x), dz = vb.z - va.z;
@@ -318,46 +318,39 @@ bool DemEngine::pair_loop(double spring_dt) {
     }) > 0.0;
   }
 
-  // Serial, in two passes. Whether a listed pair touches is unpredictable in a dense flow (about a third do),
-  // and a mispredicted branch per pair cost more than the contact law: pass 1 only tests the distance and
-  // appends the touching pairs to a compact list without branching; pass 2 runs the contact law on that list.
+  // Serial, in two passes over flat lists. Whether a listed pair touches is unpredictable in a dense flow (about
+  // a third do), and so are the row lengths: a mispredicted branch per pair or per row cost more than the contact
+  // law. Pass 1 only tests the distance and appends the touching pairs to a compact list without branching;
+  // pass 2 runs the contact law on that list, again in one loop with no data-dependent branch.
   contact_pair_.resize(np);
   contact_dx_.resize(np);
   contact_dz_.resize(np);
   contact_r2_.resize(np);
   contact_spring_.resize(np);
-  contact_row_start_.resize(n + 1);
   std::uint32_t* __restrict contact_pair = contact_pair_.data();
   double* __restrict contact_dx = contact_dx_.data();
   double* __restrict contact_dz = contact_dz_.data();
   double* __restrict contact_r2 = contact_r2_.data();
   double* __restrict contact_spring = contact_spring_.data();
-  std::uint32_t* __restrict contact_row_start = contact_row_start_.data();
-  std::uint32_t k = 0;
-  for (std::size_t a = 0; a < n; ++a) {
-    contact_row_start[a] = k;
-    const double xa = x[a], za = z[a], ra = radius[a];
-    const std::uint32_t p1 = nl.row_start[a + 1];
-    for (std::uint32_t p = nl.row_start[a]; p < p1; ++p) {
-      const std::uint32_t b = second[p];
-      const double dx = periodic_difference(x[b] - xa, length_x), dz = z[b] - za;
-      const double r2 = dx * dx + dz * dz, r_sum = ra + radius[b];
-      const bool touching = r2 < r_sum * r_sum;
-      contact_pair[k] = p;
-      contact_dx[k] = dx;
-      contact_dz[k] = dz;
-      contact_r2[k] = r2;
-      contact_spring[k] = spring[p];
-      k += touching ? 1 : 0;
-      if (Record) {
-        pairs_.branch_x[p] = dx;
-        pairs_.branch_z[p] = dz;
-      }
+  std::uint32_t contacts = 0;
+  for (std::uint32_t p = 0; p < np; ++p) {
+    const std::uint32_t a = first[p], b = second[p];
+    const double dx = periodic_difference(x[b] - x[a], length_x), dz = z[b] - z[a];
+    const double r2 = dx * dx + dz * dz, r_sum = radius[a] + radius[b];
+    const bool touching = r2 < r_sum * r_sum;
+    contact_pair[contacts] = p;
+    contact_dx[contacts] = dx;
+    contact_dz[contacts] = dz;
+    contact_r2[contacts] = r2;
+    contact_spring[contacts] = spring[p];
+    contacts += touching ? 1 : 0;
+    if (Record) {
+      pairs_.branch_x[p] = dx;
+      pairs_.branch_z[p] = dz;
     }
   }
-  contact_row_start[n] = k;
   // Springs of pairs that no longer touch reset to zero; pass 2 writes back those of the touching ones. (A
-  // conditional store here compiled to a branch.)
+  // conditional store in pass 1 compiled to a branch.)
   std::fill(nl.spring.begin(), nl.spring.end(), 0.0);
   if (Record) {
     std::fill(pairs_.fx.begin(), pairs_.fx.end(), 0.0);
@@ -367,8 +360,8 @@ bool DemEngine::pair_loop(double spring_dt) {
     std::fill(pairs_.touching.begin(), pairs_.touching.end(), std::uint8_t{0});
   }
 
-  // Pass 2, scatter. Rows run in increasing a, so each grain receives first its pairs as b (increasing a),
-  // then its own row (increasing b): the order gather_forces() uses, hence identical sums on any thread count.
+  // Pass 2, scatter. Pairs run in increasing a, then b, so each grain receives first its pairs as b (increasing
+  // a), then its own row (increasing b): the order gather_forces() uses, hence identical sums on any thread count.
   double* __restrict fx = g.fx.data();
   double* __restrict fz = g.fz.data();
   double* __restrict torque = g.torque.data();
@@ -380,30 +373,21 @@ bool DemEngine::pair_loop(double spring_dt) {
     torque[i] = 0.0;
   }
   bool too_deep = false;
-  for (std::size_t a = 0; a < n; ++a) {
-    const std::uint32_t k0 = contact_row_start[a], k1 = contact_row_start[a + 1];
-    if (k0 == k1) continue;
-    const GrainView va = view(static_cast<std::uint32_t>(a));
-    double fax = fx[a], faz = fz[a], ta = torque[a];
-    for (std::uint32_t c = k0; c < k1; ++c) {
-      const std::uint32_t p = contact_pair[c];
-      const std::uint32_t b = second[p];
-      double u = contact_spring[c];
-      const PairResult r = contact_interaction(va, view(b), contact_dx[c], contact_dz[c], contact_r2[c], u, cn[p], law,
-                                               max_ratio, spring_dt);
-      spring[p] = u;
-      if (Record) store_pair(p, r, contact_dx[c], contact_dz[c]);
-      fx[b] += r.fx;
-      fz[b] += r.fz;
-      torque[b] += r.torque_b;
-      fax -= r.fx;
-      faz -= r.fz;
-      ta += r.torque_a;
-      too_deep |= r.too_deep;
-    }
-    fx[a] = fax;
-    fz[a] = faz;
-    torque[a] = ta;
+  for (std::uint32_t c = 0; c < contacts; ++c) {
+    const std::uint32_t p = contact_pair[c];
+    const std::uint32_t a = first[p], b = second[p];
+    double u = contact_spring[c];
+    const PairResult r = contact_interaction(view(a), view(b), contact_dx[c], contact_dz[c], contact_r2[c], u, cn[p],
+                                             law, max_ratio, spring_dt);
+    spring[p] = u;
+    if (Record) store_pair(p, r, contact_dx[c], contact_dz[c]);
+    fx[b] += r.fx;
+    fz[b] += r.fz;
+    torque[b] += r.torque_b;
+    fx[a] -= r.fx;
+    fz[a] -= r.fz;
+    torque[a] += r.torque_a;
+    too_deep |= r.too_deep;
   }
   return too_deep;
 }

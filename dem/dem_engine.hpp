@@ -106,9 +106,9 @@ class DemEngine {
   std::vector<double> pair_torque_first_, pair_torque_second_;
   std::vector<std::uint32_t> fixed_grains_;
   std::vector<double> pair_damping_;  // Cn per listed pair, set at each list build
-  // Serial force pass: the listed pairs that touch this step, with their branch and squared distance, and where
-  // each grain's row starts among them (scratch).
-  std::vector<std::uint32_t> contact_pair_, contact_row_start_;
+  // Serial force pass: the listed pairs that touch this step, with their branch, squared distance and spring
+  // (scratch).
+  std::vector<std::uint32_t> contact_pair_;
   std::vector<double> contact_dx_, contact_dz_, contact_r2_, contact_spring_;
 };
 
