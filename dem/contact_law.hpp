@@ -17,8 +17,9 @@
 //
 // Sign convention: the pair is (a, b), n points from a to b, t = (-n_z, n_x); v_t is the tangential velocity of
 // b's contact point relative to a's. N and T are the components of the force on b; a receives the opposite.
-#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "dem/contact_parameters.hpp"
 
@@ -28,6 +29,13 @@ namespace wallforce::dem {
 /// grain or a wall. A constant of the pair: the engine evaluates it when the pair enters the list.
 inline double normal_damping(const ContactLaw& law, double effective_mass) {
   return 2.0 * law.zeta * std::sqrt(law.kn * effective_mass);
+}
+
+/// c ? a : b by bit masks. The no-tension and sliding tests are unpredictable in a dense flow, and GCC 12
+/// compiles the plain conditionals of contact_force() to branches (mispredicted on a large share of contacts).
+inline double select(bool c, double a, double b) {
+  const std::uint64_t m = -static_cast<std::uint64_t>(c);
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) | (std::bit_cast<std::uint64_t>(b) & ~m));
 }
 
 struct ContactKinematics {
@@ -49,15 +57,15 @@ inline ContactForce contact_force(const ContactKinematics& k, double spring, con
                                   double dt) {
   ContactForce f;
   f.normal_elastic = law.kn * k.overlap;
-  f.normal = std::max(0.0, f.normal_elastic + k.damping * k.overlap_rate);
+  const double normal = f.normal_elastic + k.damping * k.overlap_rate;
+  f.normal = select(0.0 < normal, normal, 0.0);  // = std::max(0.0, normal)
   const double u = spring + k.tangential_velocity * dt;
   const double cap = law.mu * f.normal_elastic;
   const double trial = law.kt * u;
-  // Written as selects rather than a branch: whether a contact slides is unpredictable in a dense flow.
   f.sliding = std::abs(trial) > cap;
   const double capped_spring = law.kt > 0.0 ? std::copysign(cap, u) / law.kt : 0.0;
-  f.tangential = f.sliding ? -std::copysign(cap, u) : -trial;
-  f.spring = f.sliding ? capped_spring : u;
+  f.tangential = select(f.sliding, -std::copysign(cap, u), -trial);
+  f.spring = select(f.sliding, capped_spring, u);
   return f;
 }
 
