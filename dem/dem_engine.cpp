@@ -202,8 +202,7 @@ std::size_t DemEngine::memory_bytes() const {
   for (const std::vector<double>* v : {&g.x, &g.z, &g.vx, &g.vz, &g.omega, &g.fx, &g.fz, &g.torque, &g.radius, &g.mass,
                                        &g.inv_mass, &g.inv_inertia, &nl.spring, &nl.x_at_build, &nl.z_at_build,
                                        &pairs_.fx, &pairs_.fz, &pairs_.branch_x, &pairs_.branch_z,
-                                       &pair_torque_first_, &pair_torque_second_, &pair_damping_, &contact_dx_,
-                                       &contact_dz_, &contact_r2_, &contact_spring_})
+                                       &pair_torque_first_, &pair_torque_second_, &pair_damping_})
     b += bytes_of(*v);
   for (const std::vector<std::uint32_t>* v :
        {&nl.row_start, &nl.first, &nl.second, &nl.column_start, &nl.column_pair, &contact_pair_})
@@ -323,15 +322,7 @@ bool DemEngine::pair_loop(double spring_dt) {
   // law. Pass 1 only tests the distance and appends the touching pairs to a compact list without branching;
   // pass 2 runs the contact law on that list, again in one loop with no data-dependent branch.
   contact_pair_.resize(np);
-  contact_dx_.resize(np);
-  contact_dz_.resize(np);
-  contact_r2_.resize(np);
-  contact_spring_.resize(np);
   std::uint32_t* __restrict contact_pair = contact_pair_.data();
-  double* __restrict contact_dx = contact_dx_.data();
-  double* __restrict contact_dz = contact_dz_.data();
-  double* __restrict contact_r2 = contact_r2_.data();
-  double* __restrict contact_spring = contact_spring_.data();
   std::uint32_t contacts = 0;
   for (std::uint32_t p = 0; p < np; ++p) {
     const std::uint32_t a = first[p], b = second[p];
@@ -339,19 +330,13 @@ bool DemEngine::pair_loop(double spring_dt) {
     const double r2 = dx * dx + dz * dz, r_sum = radius[a] + radius[b];
     const bool touching = r2 < r_sum * r_sum;
     contact_pair[contacts] = p;
-    contact_dx[contacts] = dx;
-    contact_dz[contacts] = dz;
-    contact_r2[contacts] = r2;
-    contact_spring[contacts] = spring[p];
     contacts += touching ? 1 : 0;
+    spring[p] = select(touching, spring[p], 0.0);
     if (Record) {
       pairs_.branch_x[p] = dx;
       pairs_.branch_z[p] = dz;
     }
   }
-  // Springs of pairs that no longer touch reset to zero; pass 2 writes back those of the touching ones. (A
-  // conditional store in pass 1 compiled to a branch.)
-  std::fill(nl.spring.begin(), nl.spring.end(), 0.0);
   if (Record) {
     std::fill(pairs_.fx.begin(), pairs_.fx.end(), 0.0);
     std::fill(pairs_.fz.begin(), pairs_.fz.end(), 0.0);
@@ -376,11 +361,11 @@ bool DemEngine::pair_loop(double spring_dt) {
   for (std::uint32_t c = 0; c < contacts; ++c) {
     const std::uint32_t p = contact_pair[c];
     const std::uint32_t a = first[p], b = second[p];
-    double u = contact_spring[c];
-    const PairResult r = contact_interaction(view(a), view(b), contact_dx[c], contact_dz[c], contact_r2[c], u, cn[p],
-                                             law, max_ratio, spring_dt);
-    spring[p] = u;
-    if (Record) store_pair(p, r, contact_dx[c], contact_dz[c]);
+    // Recomputing the branch costs less than storing it in pass 1 for every listed pair.
+    const double dx = periodic_difference(x[b] - x[a], length_x), dz = z[b] - z[a];
+    const PairResult r = contact_interaction(view(a), view(b), dx, dz, dx * dx + dz * dz, spring[p], cn[p], law,
+                                             max_ratio, spring_dt);
+    if (Record) store_pair(p, r, dx, dz);
     fx[b] += r.fx;
     fz[b] += r.fz;
     torque[b] += r.torque_b;

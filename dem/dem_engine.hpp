@@ -106,10 +106,7 @@ class DemEngine {
   std::vector<double> pair_torque_first_, pair_torque_second_;
   std::vector<std::uint32_t> fixed_grains_;
   std::vector<double> pair_damping_;  // Cn per listed pair, set at each list build
-  // Serial force pass: the listed pairs that touch this step, with their branch, squared distance and spring
-  // (scratch).
-  std::vector<std::uint32_t> contact_pair_;
-  std::vector<double> contact_dx_, contact_dz_, contact_r2_, contact_spring_;
+  std::vector<std::uint32_t> contact_pair_;  // serial force pass: the listed pairs that touch (scratch)
 };
 
 /// Translational plus rotational kinetic energy of the mobile grains, J.
