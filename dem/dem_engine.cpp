@@ -55,7 +55,9 @@ inline PairResult contact_interaction(const GrainView& a, const GrainView& b, do
 
 // Serial kick-drift over contiguous arrays with the staleness flag of the neighbour list, and the serial
 // kick. Restrict-qualified parameters let GCC 12 vectorize the kick (SSE2); the drift loop's periodic wrap
-// still keeps it scalar.
+// still keeps it scalar. Kicks = 2 applies the closing half kick of the previous step first, in the same
+// operations as kick_serial(), which saves a pass over the grains per step.
+template <int Kicks>
 bool kick_drift_serial(std::size_t n, double h, double dt, double length_x, double limit2, double* __restrict x,
                        double* __restrict z, double* __restrict vx, double* __restrict vz, double* __restrict omega,
                        const double* __restrict fx, const double* __restrict fz, const double* __restrict torque,
@@ -63,11 +65,15 @@ bool kick_drift_serial(std::size_t n, double h, double dt, double length_x, doub
                        const double* __restrict x0, const double* __restrict z0) {
   int moved = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double vxi = vx[i] + h * fx[i] * inv_mass[i];
-    const double vzi = vz[i] + h * fz[i] * inv_mass[i];
+    double vxi = vx[i], vzi = vz[i], omegai = omega[i];
+    for (int k = 0; k < Kicks; ++k) {
+      vxi += h * fx[i] * inv_mass[i];
+      vzi += h * fz[i] * inv_mass[i];
+      omegai += h * torque[i] * inv_inertia[i];
+    }
     vx[i] = vxi;
     vz[i] = vzi;
-    omega[i] += h * torque[i] * inv_inertia[i];
+    omega[i] = omegai;
     double xi = x[i] + dt * vxi;
     xi -= xi >= length_x ? length_x : 0.0;
     xi += xi < 0.0 ? length_x : 0.0;
@@ -146,12 +152,16 @@ void DemEngine::advance(std::uint64_t steps) {
     const NeighborList& nl = state_.neighbors;
     const double* __restrict x0 = nl.x_at_build.data();
     const double* __restrict z0 = nl.z_at_build.data();
-    // Kick, drift, and whether some grain moved more than skin/2 since the last list build (fused in).
+    // Kick (after the first step, also the previous step's closing kick), drift, and whether some grain moved
+    // more than skin/2 since the last list build (fused in).
     const double limit2 = 0.25 * nl.skin * nl.skin;
+    const int kicks = s == 0 ? 1 : 2;
     auto kick_drift = [&](std::size_t i) -> int {
-      vx[i] += h * fx[i] * inv_mass[i];
-      vz[i] += h * fz[i] * inv_mass[i];
-      omega[i] += h * torque[i] * inv_inertia[i];
+      for (int k = 0; k < kicks; ++k) {
+        vx[i] += h * fx[i] * inv_mass[i];
+        vz[i] += h * fz[i] * inv_mass[i];
+        omega[i] += h * torque[i] * inv_inertia[i];
+      }
       x[i] = wrap_periodic(x[i] + dt * vx[i], length_x);
       z[i] += dt * vz[i];
       const double ddx = periodic_difference(x[i] - x0[i], length_x);
@@ -161,9 +171,12 @@ void DemEngine::advance(std::uint64_t steps) {
     bool stale = false;
     if (setup_.threads > 1) {
       stale = max_over_indices(n, setup_.threads, [&](std::size_t i) { return kick_drift(i) ? 1.0 : 0.0; }) > 0.0;
+    } else if (kicks == 1) {
+      stale = kick_drift_serial<1>(n, h, dt, length_x, limit2, x, z, vx, vz, omega, fx, fz, torque, inv_mass,
+                                   inv_inertia, x0, z0);
     } else {
-      stale = kick_drift_serial(n, h, dt, length_x, limit2, x, z, vx, vz, omega, fx, fz, torque, inv_mass, inv_inertia,
-                                x0, z0);
+      stale = kick_drift_serial<2>(n, h, dt, length_x, limit2, x, z, vx, vz, omega, fx, fz, torque, inv_mass,
+                                   inv_inertia, x0, z0);
     }
     for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
     // Impulses by the trapezoid rule, the same quadrature the two half kicks apply to the grains, so that
@@ -175,6 +188,10 @@ void DemEngine::advance(std::uint64_t steps) {
     state_.fixed_impulse += h * (fixed_before + fixed_force());
     for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
     for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
+    ++state_.step;
+  }
+  if (steps > 0) {
+    // The closing half kick of the last step (the others went into the next step's kick_drift).
     if (setup_.threads > 1) {
       for_each_index(n, setup_.threads, [&](std::size_t i) {
         vx[i] += h * fx[i] * inv_mass[i];
@@ -184,7 +201,6 @@ void DemEngine::advance(std::uint64_t steps) {
     } else {
       kick_serial(n, h, vx, vz, omega, fx, fz, torque, inv_mass, inv_inertia);
     }
-    ++state_.step;
   }
 }
 
