@@ -13,9 +13,6 @@ add_library(wallforce_dem
   wall_scene.cpp
 )
 target_include_directories(wallforce_dem PUBLIC ${PROJECT_SOURCE_DIR})
-# No errno from std::sqrt: GCC otherwise guards every sqrt in the pair loop with a compare and a library call
-# for negative arguments. Results are unchanged bit for bit (no code here reads errno).
-target_compile_options(wallforce_dem PRIVATE -fno-math-errno)
 target_link_libraries(wallforce_dem PUBLIC Eigen3::Eigen wallforce_calib PRIVATE fmt::fmt)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(wallforce_dem PUBLIC OpenMP::OpenMP_CXX)
