@@ -33,7 +33,7 @@ inline double normal_damping(const ContactLaw& law, double effective_mass) {
 
 /// c ? a : b by bit masks. The no-tension and sliding tests are unpredictable in a dense flow, and GCC 12
 /// compiles the plain conditionals of contact_force() to branches (mispredicted on a large share of contacts).
-inline double select(bool c, double a, double b) {
+inline double branchless_select(bool c, double a, double b) {
   const std::uint64_t m = -static_cast<std::uint64_t>(c);
   return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) | (std::bit_cast<std::uint64_t>(b) & ~m));
 }
@@ -58,14 +58,14 @@ inline ContactForce contact_force(const ContactKinematics& k, double spring, con
   ContactForce f;
   f.normal_elastic = law.kn * k.overlap;
   const double normal = f.normal_elastic + k.damping * k.overlap_rate;
-  f.normal = select(0.0 < normal, normal, 0.0);  // = std::max(0.0, normal)
+  f.normal = branchless_select(0.0 < normal, normal, 0.0);  // = std::max(0.0, normal)
   const double u = spring + k.tangential_velocity * dt;
   const double cap = law.mu * f.normal_elastic;
   const double trial = law.kt * u;
   f.sliding = std::abs(trial) > cap;
   const double capped_spring = law.kt > 0.0 ? std::copysign(cap, u) / law.kt : 0.0;
-  f.tangential = select(f.sliding, -std::copysign(cap, u), -trial);
-  f.spring = select(f.sliding, capped_spring, u);
+  f.tangential = branchless_select(f.sliding, -std::copysign(cap, u), -trial);
+  f.spring = branchless_select(f.sliding, capped_spring, u);
   return f;
 }
 

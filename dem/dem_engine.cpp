@@ -347,7 +347,7 @@ bool DemEngine::pair_loop(double spring_dt) {
     const bool touching = r2 < r_sum * r_sum;
     contact_pair[contacts] = p;
     contacts += touching ? 1 : 0;
-    spring[p] = select(touching, spring[p], 0.0);
+    spring[p] = branchless_select(touching, spring[p], 0.0);
     if (Record) {
       pairs_.branch_x[p] = dx;
       pairs_.branch_z[p] = dz;

@@ -9,7 +9,9 @@
 //
 // Parallelism without races and with reproducible sums: each pair's force is computed independently into
 // per-pair arrays (OpenMP over pairs); each grain then gathers its pairs in the fixed order of the neighbour
-// list (OpenMP over grains). Results are bitwise identical for any thread count.
+// list (OpenMP over grains). On one thread the forces are scattered directly, in the same order per grain
+// (pass 1 lists the touching pairs, pass 2 applies the contact law to them). Results are bitwise identical for
+// any thread count.
 //
 // In-run invariant: any overlap above max_overlap_ratio (r_a + r_b) stops the run with the offending pair,
 // overlap and step (std::runtime_error), since it means dt or kn no longer resolve the contacts.
