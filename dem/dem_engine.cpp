@@ -333,10 +333,11 @@ bool DemEngine::pair_loop(double spring_dt) {
     }) > 0.0;
   }
 
-  // Serial, in two passes over flat lists. Whether a listed pair touches is unpredictable in a dense flow (about
-  // a third do), and so are the row lengths: a mispredicted branch per pair or per row cost more than the contact
-  // law. Pass 1 only tests the distance and appends the touching pairs to a compact list without branching;
-  // pass 2 runs the contact law on that list, again in one loop with no data-dependent branch.
+  // Serial, in two passes over flat lists. Whether a listed pair touches is unpredictable in a dense flow (a
+  // quarter to a third do), and so are the row lengths: a mispredicted branch per pair or per row cost more
+  // than the contact law. Pass 1 only tests the distance and appends the touching pairs to a compact list
+  // without branching; pass 2 runs the contact law on that list, again in one loop with no data-dependent
+  // branch.
   contact_pair_.resize(np);
   std::uint32_t* __restrict contact_pair = contact_pair_.data();
   std::uint32_t contacts = 0;
