@@ -19,25 +19,21 @@ double wrap_periodic(double x, double length_x) {
 
 // One grain's kinematics as the pair kernel reads it.
 struct GrainView {
-  double x, z, vx, vz, omega, radius, inv_mass;
+  double x, z, vx, vz, omega, radius;
 };
 
 struct PairResult {
-  double fx, fz, torque_a, torque_b, overlap_ratio;
+  double fx, fz, torque_a, torque_b;
   bool touching;
+  bool too_deep;  // overlap > max_overlap_ratio (r_a + r_b): the run must stop
 };
 
-// Geometry and contact law of one listed pair; `spring` is updated in place.
-inline PairResult pair_interaction(const GrainView& a, const GrainView& b, double& spring, double damping,
-                                   const ContactLaw& law, double length_x, double spring_dt, double& dx, double& dz) {
-  dx = periodic_difference(b.x - a.x, length_x);
-  dz = b.z - a.z;
+// Contact law of one pair known to touch (r2 < (r_a + r_b)^2), given its branch (dx, dz) and r2 = dx^2 + dz^2;
+// `spring` is updated in place.
+inline PairResult contact_interaction(const GrainView& a, const GrainView& b, double dx, double dz, double r2,
+                                      double& spring, double damping, const ContactLaw& law, double max_overlap_ratio,
+                                      double spring_dt) {
   const double r_sum = a.radius + b.radius;
-  const double r2 = dx * dx + dz * dz;
-  if (r2 >= r_sum * r_sum) {
-    spring = 0.0;
-    return {0.0, 0.0, 0.0, 0.0, 0.0, false};
-  }
   const double r = std::sqrt(r2);
   const double inv_r = 1.0 / r;
   const double nx = dx * inv_r, nz = dz * inv_r;
@@ -52,13 +48,16 @@ inline PairResult pair_interaction(const GrainView& a, const GrainView& b, doubl
   k.damping = damping;
   const ContactForce f = contact_force(k, spring, law, spring_dt);
   spring = f.spring;
+  // Multiplication instead of the ratio's division: the check only decides whether the run stops.
   return {f.normal * nx + f.tangential * tx, f.normal * nz + f.tangential * tz, -a.radius * f.tangential,
-          -b.radius * f.tangential, k.overlap / r_sum, true};
+          -b.radius * f.tangential, true, k.overlap > max_overlap_ratio * r_sum};
 }
 
 // Serial kick-drift over contiguous arrays with the staleness flag of the neighbour list, and the serial
 // kick. Restrict-qualified parameters let GCC 12 vectorize the kick (SSE2); the drift loop's periodic wrap
-// still keeps it scalar.
+// still keeps it scalar. Kicks = 2 applies the closing half kick of the previous step first, in the same
+// operations as kick_serial(), which saves a pass over the grains per step.
+template <int Kicks>
 bool kick_drift_serial(std::size_t n, double h, double dt, double length_x, double limit2, double* __restrict x,
                        double* __restrict z, double* __restrict vx, double* __restrict vz, double* __restrict omega,
                        const double* __restrict fx, const double* __restrict fz, const double* __restrict torque,
@@ -66,11 +65,15 @@ bool kick_drift_serial(std::size_t n, double h, double dt, double length_x, doub
                        const double* __restrict x0, const double* __restrict z0) {
   int moved = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double vxi = vx[i] + h * fx[i] * inv_mass[i];
-    const double vzi = vz[i] + h * fz[i] * inv_mass[i];
+    double vxi = vx[i], vzi = vz[i], omegai = omega[i];
+    for (int k = 0; k < Kicks; ++k) {
+      vxi += h * fx[i] * inv_mass[i];
+      vzi += h * fz[i] * inv_mass[i];
+      omegai += h * torque[i] * inv_inertia[i];
+    }
     vx[i] = vxi;
     vz[i] = vzi;
-    omega[i] += h * torque[i] * inv_inertia[i];
+    omega[i] = omegai;
     double xi = x[i] + dt * vxi;
     xi -= xi >= length_x ? length_x : 0.0;
     xi += xi < 0.0 ? length_x : 0.0;
@@ -149,12 +152,16 @@ void DemEngine::advance(std::uint64_t steps) {
     const NeighborList& nl = state_.neighbors;
     const double* __restrict x0 = nl.x_at_build.data();
     const double* __restrict z0 = nl.z_at_build.data();
-    // Kick, drift, and whether some grain moved more than skin/2 since the last list build (fused in).
+    // Kick (after the first step, also the previous step's closing kick), drift, and whether some grain moved
+    // more than skin/2 since the last list build (fused in).
     const double limit2 = 0.25 * nl.skin * nl.skin;
+    const int kicks = s == 0 ? 1 : 2;
     auto kick_drift = [&](std::size_t i) -> int {
-      vx[i] += h * fx[i] * inv_mass[i];
-      vz[i] += h * fz[i] * inv_mass[i];
-      omega[i] += h * torque[i] * inv_inertia[i];
+      for (int k = 0; k < kicks; ++k) {
+        vx[i] += h * fx[i] * inv_mass[i];
+        vz[i] += h * fz[i] * inv_mass[i];
+        omega[i] += h * torque[i] * inv_inertia[i];
+      }
       x[i] = wrap_periodic(x[i] + dt * vx[i], length_x);
       z[i] += dt * vz[i];
       const double ddx = periodic_difference(x[i] - x0[i], length_x);
@@ -164,9 +171,12 @@ void DemEngine::advance(std::uint64_t steps) {
     bool stale = false;
     if (setup_.threads > 1) {
       stale = max_over_indices(n, setup_.threads, [&](std::size_t i) { return kick_drift(i) ? 1.0 : 0.0; }) > 0.0;
+    } else if (kicks == 1) {
+      stale = kick_drift_serial<1>(n, h, dt, length_x, limit2, x, z, vx, vz, omega, fx, fz, torque, inv_mass,
+                                   inv_inertia, x0, z0);
     } else {
-      stale = kick_drift_serial(n, h, dt, length_x, limit2, x, z, vx, vz, omega, fx, fz, torque, inv_mass, inv_inertia,
-                                x0, z0);
+      stale = kick_drift_serial<2>(n, h, dt, length_x, limit2, x, z, vx, vz, omega, fx, fz, torque, inv_mass,
+                                   inv_inertia, x0, z0);
     }
     for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
     // Impulses by the trapezoid rule, the same quadrature the two half kicks apply to the grains, so that
@@ -178,6 +188,10 @@ void DemEngine::advance(std::uint64_t steps) {
     state_.fixed_impulse += h * (fixed_before + fixed_force());
     for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
     for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
+    ++state_.step;
+  }
+  if (steps > 0) {
+    // The closing half kick of the last step (the others went into the next step's kick_drift).
     if (setup_.threads > 1) {
       for_each_index(n, setup_.threads, [&](std::size_t i) {
         vx[i] += h * fx[i] * inv_mass[i];
@@ -187,7 +201,6 @@ void DemEngine::advance(std::uint64_t steps) {
     } else {
       kick_serial(n, h, vx, vz, omega, fx, fz, torque, inv_mass, inv_inertia);
     }
-    ++state_.step;
   }
 }
 
@@ -207,7 +220,8 @@ std::size_t DemEngine::memory_bytes() const {
                                        &pairs_.fx, &pairs_.fz, &pairs_.branch_x, &pairs_.branch_z,
                                        &pair_torque_first_, &pair_torque_second_, &pair_damping_})
     b += bytes_of(*v);
-  for (const std::vector<std::uint32_t>* v : {&nl.row_start, &nl.first, &nl.second, &nl.column_start, &nl.column_pair})
+  for (const std::vector<std::uint32_t>* v :
+       {&nl.row_start, &nl.first, &nl.second, &nl.column_start, &nl.column_pair, &contact_pair_})
     b += bytes_of(*v);
   b += bytes_of(g.fixed) + bytes_of(pairs_.touching) + bytes_of(fixed_grains_);
   for (const PlaneWall& w : state_.walls) b += bytes_of(w.spring) + bytes_of(w.contacts);
@@ -228,16 +242,16 @@ Eigen::Vector2d DemEngine::fixed_force() const {
 void DemEngine::compute_forces(double spring_dt, bool rebuild, bool record) {
   if (rebuild) neighbor_list_build(state_.neighbors, state_.grains, setup_.length_x, setup_.skin);
   if (rebuild || pair_damping_.size() != state_.neighbors.pair_count()) update_pair_damping();
-  double worst = 0.0;
+  bool too_deep = false;
   if (setup_.threads > 1) {
-    worst = pair_loop<false, true>(spring_dt);
+    too_deep = pair_loop<false, true>(spring_dt);
     gather_forces();
   } else if (record) {
-    worst = pair_loop<true, true>(spring_dt);
+    too_deep = pair_loop<true, true>(spring_dt);
   } else {
-    worst = pair_loop<true, false>(spring_dt);
+    too_deep = pair_loop<true, false>(spring_dt);
   }
-  if (worst > setup_.max_overlap_ratio) report_overlap();
+  if (too_deep) report_overlap();
   compute_wall_forces(spring_dt);
   compute_segment_forces(spring_dt);
 }
@@ -260,7 +274,7 @@ void DemEngine::record_pair_forces() {
 }
 
 template <bool Scatter, bool Record>
-double DemEngine::pair_loop(double spring_dt) {
+bool DemEngine::pair_loop(double spring_dt) {
   Grains& g = state_.grains;
   NeighborList& nl = state_.neighbors;
   const std::size_t np = nl.pair_count(), n = g.size();
@@ -278,17 +292,17 @@ double DemEngine::pair_loop(double spring_dt) {
   }
   const ContactLaw law = setup_.law;
   const double length_x = setup_.length_x;
+  const double max_ratio = setup_.max_overlap_ratio;
   const double* __restrict x = g.x.data();
   const double* __restrict z = g.z.data();
   const double* __restrict vx = g.vx.data();
   const double* __restrict vz = g.vz.data();
   const double* __restrict omega = g.omega.data();
   const double* __restrict radius = g.radius.data();
-  const double* __restrict inv_mass = g.inv_mass.data();
   const std::uint32_t* __restrict second = nl.second.data();
   double* __restrict spring = nl.spring.data();
   const double* __restrict cn = pair_damping_.data();
-  auto view = [&](std::uint32_t i) { return GrainView{x[i], z[i], vx[i], vz[i], omega[i], radius[i], inv_mass[i]}; };
+  auto view = [&](std::uint32_t i) { return GrainView{x[i], z[i], vx[i], vz[i], omega[i], radius[i]}; };
   auto store_pair = [&](std::size_t p, const PairResult& r, double dx, double dz) {
     if (store) {
       pairs_.fx[p] = r.fx;
@@ -303,18 +317,53 @@ double DemEngine::pair_loop(double spring_dt) {
     }
   };
 
+  const std::uint32_t* __restrict first = nl.first.data();
   if (!Scatter) {
-    const std::uint32_t* first = nl.first.data();
     return max_over_indices(np, setup_.threads, [&](std::size_t p) -> double {
-      double dx, dz;
-      const PairResult r = pair_interaction(view(first[p]), view(second[p]), spring[p], cn[p], law, length_x, spring_dt, dx, dz);
+      const GrainView va = view(first[p]), vb = view(second[p]);
+      const double dx = periodic_difference(vb.x - va.x, length_x), dz = vb.z - va.z;
+      const double r2 = dx * dx + dz * dz, r_sum = va.radius + vb.radius;
+      PairResult r{0.0, 0.0, 0.0, 0.0, false, false};
+      if (r2 < r_sum * r_sum)
+        r = contact_interaction(va, vb, dx, dz, r2, spring[p], cn[p], law, max_ratio, spring_dt);
+      else
+        spring[p] = 0.0;
       store_pair(p, r, dx, dz);
-      return r.overlap_ratio;
-    });
+      return r.too_deep ? 1.0 : 0.0;
+    }) > 0.0;
   }
 
-  // Serial scatter. Rows run in increasing a, so each grain receives first its pairs as b (increasing a),
-  // then its own row (increasing b): the order gather_forces() uses, hence identical sums on any thread count.
+  // Serial, in two passes over flat lists. Whether a listed pair touches is unpredictable in a dense flow (a
+  // quarter to a third do), and so are the row lengths: a mispredicted branch per pair or per row cost more
+  // than the contact law. Pass 1 only tests the distance and appends the touching pairs to a compact list
+  // without branching; pass 2 runs the contact law on that list, again in one loop with no data-dependent
+  // branch.
+  contact_pair_.resize(np);
+  std::uint32_t* __restrict contact_pair = contact_pair_.data();
+  std::uint32_t contacts = 0;
+  for (std::uint32_t p = 0; p < np; ++p) {
+    const std::uint32_t a = first[p], b = second[p];
+    const double dx = periodic_difference(x[b] - x[a], length_x), dz = z[b] - z[a];
+    const double r2 = dx * dx + dz * dz, r_sum = radius[a] + radius[b];
+    const bool touching = r2 < r_sum * r_sum;
+    contact_pair[contacts] = p;
+    contacts += touching ? 1 : 0;
+    spring[p] = branchless_select(touching, spring[p], 0.0);
+    if (Record) {
+      pairs_.branch_x[p] = dx;
+      pairs_.branch_z[p] = dz;
+    }
+  }
+  if (Record) {
+    std::fill(pairs_.fx.begin(), pairs_.fx.end(), 0.0);
+    std::fill(pairs_.fz.begin(), pairs_.fz.end(), 0.0);
+    std::fill(pair_torque_first_.begin(), pair_torque_first_.end(), 0.0);
+    std::fill(pair_torque_second_.begin(), pair_torque_second_.end(), 0.0);
+    std::fill(pairs_.touching.begin(), pairs_.touching.end(), std::uint8_t{0});
+  }
+
+  // Pass 2, scatter. Pairs run in increasing a, then b, so each grain receives first its pairs as b (increasing
+  // a), then its own row (increasing b): the order gather_forces() uses, hence identical sums on any thread count.
   double* __restrict fx = g.fx.data();
   double* __restrict fz = g.fz.data();
   double* __restrict torque = g.torque.data();
@@ -325,31 +374,24 @@ double DemEngine::pair_loop(double spring_dt) {
     fz[i] = m * gz;
     torque[i] = 0.0;
   }
-  double worst = 0.0;
-  for (std::size_t a = 0; a < n; ++a) {
-    const std::uint32_t p0 = nl.row_start[a], p1 = nl.row_start[a + 1];
-    if (p0 == p1) continue;
-    const GrainView va = view(static_cast<std::uint32_t>(a));
-    double fax = fx[a], faz = fz[a], ta = torque[a];
-    for (std::uint32_t p = p0; p < p1; ++p) {
-      const std::uint32_t b = second[p];
-      double dx, dz;
-      const PairResult r = pair_interaction(va, view(b), spring[p], cn[p], law, length_x, spring_dt, dx, dz);
-      store_pair(p, r, dx, dz);
-      if (!r.touching) continue;
-      fx[b] += r.fx;
-      fz[b] += r.fz;
-      torque[b] += r.torque_b;
-      fax -= r.fx;
-      faz -= r.fz;
-      ta += r.torque_a;
-      worst = std::max(worst, r.overlap_ratio);
-    }
-    fx[a] = fax;
-    fz[a] = faz;
-    torque[a] = ta;
+  bool too_deep = false;
+  for (std::uint32_t c = 0; c < contacts; ++c) {
+    const std::uint32_t p = contact_pair[c];
+    const std::uint32_t a = first[p], b = second[p];
+    // Recomputing the branch costs less than storing it in pass 1 for every listed pair.
+    const double dx = periodic_difference(x[b] - x[a], length_x), dz = z[b] - z[a];
+    const PairResult r = contact_interaction(view(a), view(b), dx, dz, dx * dx + dz * dz, spring[p], cn[p], law,
+                                             max_ratio, spring_dt);
+    if (Record) store_pair(p, r, dx, dz);
+    fx[b] += r.fx;
+    fz[b] += r.fz;
+    torque[b] += r.torque_b;
+    fx[a] -= r.fx;
+    fz[a] -= r.fz;
+    torque[a] += r.torque_a;
+    too_deep |= r.too_deep;
   }
-  return worst;
+  return too_deep;
 }
 
 void DemEngine::report_overlap() const {

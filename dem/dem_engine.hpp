@@ -9,7 +9,9 @@
 //
 // Parallelism without races and with reproducible sums: each pair's force is computed independently into
 // per-pair arrays (OpenMP over pairs); each grain then gathers its pairs in the fixed order of the neighbour
-// list (OpenMP over grains). Results are bitwise identical for any thread count.
+// list (OpenMP over grains). On one thread the forces are scattered directly, in the same order per grain
+// (pass 1 lists the touching pairs, pass 2 applies the contact law to them). Results are bitwise identical for
+// any thread count.
 //
 // In-run invariant: any overlap above max_overlap_ratio (r_a + r_b) stops the run with the offending pair,
 // overlap and step (std::runtime_error), since it means dt or kn no longer resolve the contacts.
@@ -85,8 +87,9 @@ class DemEngine {
 
  private:
   void compute_forces(double spring_dt, bool rebuild, bool record);
+  /// True when some touching pair overlaps by more than max_overlap_ratio (r_a + r_b).
   template <bool Scatter, bool Record>
-  double pair_loop(double spring_dt);
+  bool pair_loop(double spring_dt);
   void gather_forces();
   void record_pair_forces();
   void update_pair_damping();
@@ -105,6 +108,7 @@ class DemEngine {
   std::vector<double> pair_torque_first_, pair_torque_second_;
   std::vector<std::uint32_t> fixed_grains_;
   std::vector<double> pair_damping_;  // Cn per listed pair, set at each list build
+  std::vector<std::uint32_t> contact_pair_;  // serial force pass: the listed pairs that touch (scratch)
 };
 
 /// Translational plus rotational kinetic energy of the mobile grains, J.
