@@ -2,12 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "dem/contact_law.hpp"
 #include "dem/parallel_loop.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace wallforce::dem {
 
@@ -133,6 +138,10 @@ DemEngine::DemEngine(DemSetup setup, DemState state) : setup_(std::move(setup)),
 }
 
 void DemEngine::advance(std::uint64_t steps) {
+  if (setup_.threads > 1) {
+    advance_parallel(steps);
+    return;
+  }
   Grains& g = state_.grains;
   const double dt = setup_.time_step;
   const double h = 0.5 * dt;
@@ -415,6 +424,213 @@ void DemEngine::report_overlap() const {
       setup_.law.kn, g.x[nl.first[bad]], g.x[nl.second[bad]], g.z[nl.first[bad]], g.z[nl.second[bad]],
       g.vx[nl.first[bad]], g.vz[nl.first[bad]], g.vx[nl.second[bad]], g.vz[nl.second[bad]], g.fixed[nl.first[bad]],
       g.fixed[nl.second[bad]]));
+}
+
+// Several threads, one parallel region per call, so that a step costs four barriers and no thread start-up
+// (entering a region wakes the team; at 2000 grains a step takes some 40 us). Per step:
+//   kick-drift (omp for) | list rebuild, wall motion, impulses (single) | phase A: pair forces of the rows of
+//   the thread's own block of grains, the serial path's two passes | phase B: the thread's grains summed in
+//   the serial scatter's order | walls, impulses, step count (single).
+// The arithmetic and the order of every sum are the serial path's, so the state is bitwise the same for any
+// thread count. Exceptions (a deep overlap, a bad list) cannot leave an OpenMP region: the single blocks catch
+// them, every thread stops at the next barrier, and the call rethrows after the region.
+void DemEngine::advance_parallel(std::uint64_t steps) {
+  Grains& g = state_.grains;
+  NeighborList& nl = state_.neighbors;
+  const double dt = setup_.time_step, h = 0.5 * dt, length_x = setup_.length_x;
+  const double max_ratio = setup_.max_overlap_ratio;
+  const ContactLaw law = setup_.law;
+  const std::size_t n = g.size();
+  const int threads = setup_.threads;
+  constexpr std::size_t kPad = 64;  // one flag per cache line
+  std::vector<std::uint8_t> moved(static_cast<std::size_t>(threads) * kPad, 0), deep(moved.size(), 0);
+  thread_contacts_.resize(static_cast<std::size_t>(threads));
+  bool failed = false;
+  std::exception_ptr error;
+  Eigen::Vector2d fixed_before = Eigen::Vector2d::Zero();
+  double* x = g.x.data();
+  double* z = g.z.data();
+  double* vx = g.vx.data();
+  double* vz = g.vz.data();
+  double* omega = g.omega.data();
+  double* fx = g.fx.data();
+  double* fz = g.fz.data();
+  double* torque = g.torque.data();
+  const double* inv_mass = g.inv_mass.data();
+  const double* inv_inertia = g.inv_inertia.data();
+  const double* radius = g.radius.data();
+  const double gx = setup_.gravity.x(), gz = setup_.gravity.y();
+#pragma omp parallel num_threads(threads)
+  {
+#ifdef _OPENMP
+    const int tid = omp_get_thread_num(), team = omp_get_num_threads();
+#else
+    const int tid = 0, team = 1;
+#endif
+    for (std::uint64_t s = 0; s < steps; ++s) {
+      const int kicks = s == 0 ? 1 : 2;
+      const double* x0 = nl.x_at_build.data();
+      const double* z0 = nl.z_at_build.data();
+      const double limit2 = 0.25 * nl.skin * nl.skin;
+      std::uint8_t my_moved = 0;
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        for (int k = 0; k < kicks; ++k) {
+          vx[i] += h * fx[i] * inv_mass[i];
+          vz[i] += h * fz[i] * inv_mass[i];
+          omega[i] += h * torque[i] * inv_inertia[i];
+        }
+        x[i] = wrap_periodic(x[i] + dt * vx[i], length_x);
+        z[i] += dt * vz[i];
+        const double ddx = periodic_difference(x[i] - x0[i], length_x);
+        const double ddz = z[i] - z0[i];
+        my_moved |= ddx * ddx + ddz * ddz > limit2 ? 1 : 0;
+      }
+      moved[static_cast<std::size_t>(tid) * kPad] = my_moved;
+#pragma omp barrier
+      const bool record = s + 1 == steps;
+#pragma omp single
+      {
+        try {
+          bool stale = false;
+          for (int t = 0; t < threads; ++t) stale |= moved[static_cast<std::size_t>(t) * kPad] != 0;
+          for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
+          fixed_before = fixed_force();
+          for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
+          for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
+          if (stale) neighbor_list_build(nl, g, length_x, setup_.skin);
+          if (stale || pair_damping_.size() != nl.pair_count()) update_pair_damping();
+          if (record) {
+            const std::size_t np = nl.pair_count();
+            for (std::vector<double>* v : {&pairs_.fx, &pairs_.fz, &pair_torque_first_, &pair_torque_second_,
+                                           &pairs_.branch_x, &pairs_.branch_z})
+              v->resize(np);
+            pairs_.touching.resize(np);
+          }
+        } catch (...) {
+          error = std::current_exception();
+          failed = true;
+        }
+      }
+      if (failed) break;  // read after the single's barrier: the same for every thread
+      // Thread t owns the grains [g0, g1) and so the rows of the list [row_start[g0], row_start[g1]). Phase A: the
+      // serial two passes on its rows, the touching pairs' forces kept in its compact list. Phase B: each grain's
+      // sum in the serial scatter's order, which is increasing pair index: first the pairs of lower threads whose
+      // b it owns (their rows come first), then its own rows in order (pairs whose b a higher thread owns are
+      // left to that thread).
+      const std::size_t g0 = n * static_cast<std::size_t>(tid) / static_cast<std::size_t>(team);
+      const std::size_t g1 = n * static_cast<std::size_t>(tid + 1) / static_cast<std::size_t>(team);
+      const std::uint32_t* first = nl.first.data();
+      const std::uint32_t* second = nl.second.data();
+      ThreadContacts& mine = thread_contacts_[static_cast<std::size_t>(tid)];
+      {
+        const std::size_t p0 = nl.row_start[g0], p1 = nl.row_start[g1];
+        double* spring = nl.spring.data();
+        const double* cn = pair_damping_.data();
+        mine.pair.resize(p1 - p0);
+        std::uint32_t count = 0;
+        for (std::size_t p = p0; p < p1; ++p) {
+          const std::uint32_t a = first[p], b = second[p];
+          const double dx = periodic_difference(x[b] - x[a], length_x), dz = z[b] - z[a];
+          const double r2 = dx * dx + dz * dz, r_sum = radius[a] + radius[b];
+          const bool touching = r2 < r_sum * r_sum;
+          mine.pair[count] = static_cast<std::uint32_t>(p);
+          count += touching ? 1 : 0;
+          spring[p] = branchless_select(touching, spring[p], 0.0);
+          if (record) {
+            pairs_.branch_x[p] = dx;
+            pairs_.branch_z[p] = dz;
+            pairs_.touching[p] = touching ? 1 : 0;
+            pairs_.fx[p] = pairs_.fz[p] = pair_torque_first_[p] = pair_torque_second_[p] = 0.0;
+          }
+        }
+        mine.count = count;
+        mine.fx.resize(count);
+        mine.fz.resize(count);
+        mine.torque_a.resize(count);
+        mine.torque_b.resize(count);
+        std::uint8_t my_deep = 0;
+        for (std::uint32_t c = 0; c < count; ++c) {
+          const std::uint32_t p = mine.pair[c];
+          const std::uint32_t a = first[p], b = second[p];
+          const double dx = periodic_difference(x[b] - x[a], length_x), dz = z[b] - z[a];
+          const GrainView va{x[a], z[a], vx[a], vz[a], omega[a], radius[a]};
+          const GrainView vb{x[b], z[b], vx[b], vz[b], omega[b], radius[b]};
+          const PairResult r =
+              contact_interaction(va, vb, dx, dz, dx * dx + dz * dz, spring[p], cn[p], law, max_ratio, dt);
+          mine.fx[c] = r.fx;
+          mine.fz[c] = r.fz;
+          mine.torque_a[c] = r.torque_a;
+          mine.torque_b[c] = r.torque_b;
+          if (record) {
+            pairs_.fx[p] = r.fx;
+            pairs_.fz[p] = r.fz;
+            pair_torque_first_[p] = r.torque_a;
+            pair_torque_second_[p] = r.torque_b;
+          }
+          my_deep |= r.too_deep ? 1 : 0;
+        }
+        deep[static_cast<std::size_t>(tid) * kPad] = my_deep;
+      }
+#pragma omp barrier
+      for (std::size_t i = g0; i < g1; ++i) {
+        const double m = g.fixed[i] ? 0.0 : g.mass[i];
+        fx[i] = m * gx;
+        fz[i] = m * gz;
+        torque[i] = 0.0;
+      }
+      for (int u = 0; u < tid; ++u) {
+        const ThreadContacts& lower = thread_contacts_[static_cast<std::size_t>(u)];
+        for (std::uint32_t c = 0; c < lower.count; ++c) {
+          const std::uint32_t b = second[lower.pair[c]];
+          if (b < g0 || b >= g1) continue;
+          fx[b] += lower.fx[c];
+          fz[b] += lower.fz[c];
+          torque[b] += lower.torque_b[c];
+        }
+      }
+      for (std::uint32_t c = 0; c < mine.count; ++c) {
+        const std::uint32_t p = mine.pair[c];
+        const std::uint32_t a = first[p], b = second[p];
+        if (b < g1) {
+          fx[b] += mine.fx[c];
+          fz[b] += mine.fz[c];
+          torque[b] += mine.torque_b[c];
+        }
+        fx[a] -= mine.fx[c];
+        fz[a] -= mine.fz[c];
+        torque[a] += mine.torque_a[c];
+      }
+#pragma omp barrier
+#pragma omp single
+      {
+        try {
+          for (int t = 0; t < threads; ++t)
+            if (deep[static_cast<std::size_t>(t) * kPad]) report_overlap();
+          compute_wall_forces(dt);
+          compute_segment_forces(dt);
+          state_.fixed_impulse += h * (fixed_before + fixed_force());
+          for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
+          for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
+          ++state_.step;
+        } catch (...) {
+          error = std::current_exception();
+          failed = true;
+        }
+      }
+      if (failed) break;
+    }
+    if (!failed && steps > 0) {
+      // The closing half kick of the last step.
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        vx[i] += h * fx[i] * inv_mass[i];
+        vz[i] += h * fz[i] * inv_mass[i];
+        omega[i] += h * torque[i] * inv_inertia[i];
+      }
+    }
+  }
+  if (error) std::rethrow_exception(error);
 }
 
 void DemEngine::gather_forces() {

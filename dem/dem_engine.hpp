@@ -91,6 +91,8 @@ class DemEngine {
   template <bool Scatter, bool Record>
   bool pair_loop(double spring_dt);
   void gather_forces();
+  /// advance() on several threads: one OpenMP region for all the steps (dem_engine.cpp explains the order).
+  void advance_parallel(std::uint64_t steps);
   void record_pair_forces();
   void update_pair_damping();
   [[noreturn]] void report_overlap() const;
@@ -109,6 +111,12 @@ class DemEngine {
   std::vector<std::uint32_t> fixed_grains_;
   std::vector<double> pair_damping_;  // Cn per listed pair, set at each list build
   std::vector<std::uint32_t> contact_pair_;  // serial force pass: the listed pairs that touch (scratch)
+  struct ThreadContacts {  // one thread's touching pairs in advance_parallel() and their forces (scratch)
+    std::vector<std::uint32_t> pair;
+    std::uint32_t count = 0;
+    std::vector<double> fx, fz, torque_a, torque_b;
+  };
+  std::vector<ThreadContacts> thread_contacts_;
 };
 
 /// Translational plus rotational kinetic energy of the mobile grains, J.

@@ -142,9 +142,10 @@ std::string mwe(const MeanWithError& v) { return fmt::format("{{\"mean\": {:.6g}
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Before any OpenMP region: spinning barriers lose whole time slices on a machine shared with other jobs.
-  // An explicit OMP_WAIT_POLICY in the environment wins.
-  setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
+  // The 2-thread engine synchronises four times per step inside one OpenMP region: with the runtime's
+  // default wait policy (spin, then sleep) a barrier costs about a microsecond on free cores; PASSIVE would
+  // make every barrier a futex round trip. On a machine whose cores are busy with other jobs, set
+  // OMP_WAIT_POLICY=PASSIVE in the environment.
   CLI::App app{"wallforce DEM benchmark: our engine against LAMMPS, and work-precision"};
   bool json = false, work_precision = false, no_lammps = false, no_two_threads = false;
   int repeat = 3;
