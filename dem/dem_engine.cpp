@@ -164,29 +164,10 @@ void DemEngine::advance(std::uint64_t steps) {
     // Kick (after the first step, also the previous step's closing kick), drift, and whether some grain moved
     // more than skin/2 since the last list build (fused in).
     const double limit2 = 0.25 * nl.skin * nl.skin;
-    const int kicks = s == 0 ? 1 : 2;
-    auto kick_drift = [&](std::size_t i) -> int {
-      for (int k = 0; k < kicks; ++k) {
-        vx[i] += h * fx[i] * inv_mass[i];
-        vz[i] += h * fz[i] * inv_mass[i];
-        omega[i] += h * torque[i] * inv_inertia[i];
-      }
-      x[i] = wrap_periodic(x[i] + dt * vx[i], length_x);
-      z[i] += dt * vz[i];
-      const double ddx = periodic_difference(x[i] - x0[i], length_x);
-      const double ddz = z[i] - z0[i];
-      return ddx * ddx + ddz * ddz > limit2 ? 1 : 0;
-    };
-    bool stale = false;
-    if (setup_.threads > 1) {
-      stale = max_over_indices(n, setup_.threads, [&](std::size_t i) { return kick_drift(i) ? 1.0 : 0.0; }) > 0.0;
-    } else if (kicks == 1) {
-      stale = kick_drift_serial<1>(n, h, dt, length_x, limit2, x, z, vx, vz, omega, fx, fz, torque, inv_mass,
-                                   inv_inertia, x0, z0);
-    } else {
-      stale = kick_drift_serial<2>(n, h, dt, length_x, limit2, x, z, vx, vz, omega, fx, fz, torque, inv_mass,
-                                   inv_inertia, x0, z0);
-    }
+    const bool stale = s == 0 ? kick_drift_serial<1>(n, h, dt, length_x, limit2, x, z, vx, vz, omega, fx, fz, torque,
+                                                     inv_mass, inv_inertia, x0, z0)
+                              : kick_drift_serial<2>(n, h, dt, length_x, limit2, x, z, vx, vz, omega, fx, fz, torque,
+                                                     inv_mass, inv_inertia, x0, z0);
     for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
     // Impulses by the trapezoid rule, the same quadrature the two half kicks apply to the grains, so that
     // momentum balances close to round-off.
@@ -199,18 +180,8 @@ void DemEngine::advance(std::uint64_t steps) {
     for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
     ++state_.step;
   }
-  if (steps > 0) {
-    // The closing half kick of the last step (the others went into the next step's kick_drift).
-    if (setup_.threads > 1) {
-      for_each_index(n, setup_.threads, [&](std::size_t i) {
-        vx[i] += h * fx[i] * inv_mass[i];
-        vz[i] += h * fz[i] * inv_mass[i];
-        omega[i] += h * torque[i] * inv_inertia[i];
-      });
-    } else {
-      kick_serial(n, h, vx, vz, omega, fx, fz, torque, inv_mass, inv_inertia);
-    }
-  }
+  // The closing half kick of the last step (the others went into the next step's kick_drift).
+  if (steps > 0) kick_serial(n, h, vx, vz, omega, fx, fz, torque, inv_mass, inv_inertia);
 }
 
 namespace {
