@@ -1,6 +1,7 @@
 #include "dem/dem_engine.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <stdexcept>
@@ -8,7 +9,6 @@
 #include <fmt/format.h>
 
 #include "dem/contact_law.hpp"
-#include "dem/parallel_loop.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -16,10 +16,20 @@
 
 namespace wallforce::dem {
 
+struct PairRecord {  // PairForces and the pair torques as the kernels write them
+  double *fx, *fz, *torque_a, *torque_b, *branch_x, *branch_z;
+  std::uint8_t* touching;
+};
+
 namespace {
 
-double wrap_periodic(double x, double length_x) {
-  return x >= length_x ? x - length_x : (x < 0.0 ? x + length_x : x);
+// Wall clock for the load balance of advance_parallel().
+double clock_seconds() {
+#ifdef _OPENMP
+  return omp_get_wtime();
+#else
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+#endif
 }
 
 // One grain's kinematics as the pair kernel reads it.
@@ -56,6 +66,82 @@ inline PairResult contact_interaction(const GrainView& a, const GrainView& b, do
   // Multiplication instead of the ratio's division: the check only decides whether the run stops.
   return {f.normal * nx + f.tangential * tx, f.normal * nz + f.tangential * tz, -a.radius * f.tangential,
           -b.radius * f.tangential, true, k.overlap > max_overlap_ratio * r_sum};
+}
+
+// The grain arrays the pair kernels read.
+struct GrainArrays {
+  const double *x, *z, *vx, *vz, *omega, *radius;
+};
+
+// The force computation is two passes over flat lists. Whether a listed pair touches is unpredictable in a
+// dense flow (a quarter to a third do), and so are the row lengths: a mispredicted branch per pair or per row
+// cost more than the contact law. Pass 1 only tests the distance and appends the touching pairs to a compact
+// list without branching; pass 2 runs the contact law on that list, again in one loop with no data-dependent
+// branch. Both serve one thread (all pairs) and each thread of a team (the rows of its block).
+
+// Pass 1 over the listed pairs [p0, p1): the touching ones go to `touching_pair`, the others' springs are
+// reset; returns how many touch. Record: also each pair's branch and flag, its force zeroed for pass 2.
+template <bool Record>
+std::uint32_t list_touching_pairs(std::uint32_t p0, std::uint32_t p1, const std::uint32_t* __restrict first,
+                                  const std::uint32_t* __restrict second, const GrainArrays& grains,
+                                  double length_x, double* __restrict spring,
+                                  std::uint32_t* __restrict touching_pair, const PairRecord& record) {
+  const double* __restrict x = grains.x;
+  const double* __restrict z = grains.z;
+  const double* __restrict radius = grains.radius;
+  std::uint32_t count = 0;
+  for (std::uint32_t p = p0; p < p1; ++p) {
+    const std::uint32_t a = first[p], b = second[p];
+    const double dx = periodic_difference(x[b] - x[a], length_x), dz = z[b] - z[a];
+    const double r2 = dx * dx + dz * dz, r_sum = radius[a] + radius[b];
+    const bool touching = r2 < r_sum * r_sum;
+    touching_pair[count] = p;
+    count += touching ? 1 : 0;
+    spring[p] = branchless_select(touching, spring[p], 0.0);
+    if (Record) {
+      record.branch_x[p] = dx;
+      record.branch_z[p] = dz;
+      record.touching[p] = touching ? 1 : 0;
+      record.fx[p] = record.fz[p] = record.torque_a[p] = record.torque_b[p] = 0.0;
+    }
+  }
+  return count;
+}
+
+// Pass 2: the contact law on the `count` touching pairs, in list order; each result goes to sink(c, a, b, r).
+// Returns whether some pair overlaps beyond max_overlap_ratio.
+template <bool Record, class Sink>
+bool touching_pair_forces(const std::uint32_t* __restrict touching_pair, std::uint32_t count,
+                          const std::uint32_t* __restrict first, const std::uint32_t* __restrict second,
+                          const GrainArrays& grains, double length_x, double* __restrict spring,
+                          const double* __restrict damping, const ContactLaw& law, double max_overlap_ratio,
+                          double spring_dt, const PairRecord& record, Sink&& sink) {
+  const double* __restrict x = grains.x;
+  const double* __restrict z = grains.z;
+  const double* __restrict vx = grains.vx;
+  const double* __restrict vz = grains.vz;
+  const double* __restrict omega = grains.omega;
+  const double* __restrict radius = grains.radius;
+  bool too_deep = false;
+  for (std::uint32_t c = 0; c < count; ++c) {
+    const std::uint32_t p = touching_pair[c];
+    const std::uint32_t a = first[p], b = second[p];
+    // Recomputing the branch costs less than storing it in pass 1 for every listed pair.
+    const double dx = periodic_difference(x[b] - x[a], length_x), dz = z[b] - z[a];
+    const GrainView va{x[a], z[a], vx[a], vz[a], omega[a], radius[a]};
+    const GrainView vb{x[b], z[b], vx[b], vz[b], omega[b], radius[b]};
+    const PairResult r = contact_interaction(va, vb, dx, dz, dx * dx + dz * dz, spring[p], damping[p], law,
+                                             max_overlap_ratio, spring_dt);
+    if (Record) {
+      record.fx[p] = r.fx;
+      record.fz[p] = r.fz;
+      record.torque_a[p] = r.torque_a;
+      record.torque_b[p] = r.torque_b;
+    }
+    sink(c, a, b, r);
+    too_deep |= r.too_deep;
+  }
+  return too_deep;
 }
 
 // Serial kick-drift over contiguous arrays with the staleness flag of the neighbour list, and the serial
@@ -201,7 +287,7 @@ std::size_t DemEngine::memory_bytes() const {
                                        &pair_torque_first_, &pair_torque_second_, &pair_damping_})
     b += bytes_of(*v);
   for (const std::vector<std::uint32_t>* v :
-       {&nl.row_start, &nl.first, &nl.second, &nl.column_start, &nl.column_pair, &contact_pair_})
+       {&nl.row_start, &nl.first, &nl.second, &contact_pair_})
     b += bytes_of(*v);
   b += bytes_of(g.fixed) + bytes_of(pairs_.touching) + bytes_of(fixed_grains_);
   for (const PlaneWall& w : state_.walls) b += bytes_of(w.spring) + bytes_of(w.contacts);
@@ -220,17 +306,10 @@ Eigen::Vector2d DemEngine::fixed_force() const {
 }
 
 void DemEngine::compute_forces(double spring_dt, bool rebuild, bool record) {
-  if (rebuild) neighbor_list_build(state_.neighbors, state_.grains, setup_.length_x, setup_.skin);
+  if (rebuild) neighbor_list_build_team(state_.neighbors, state_.grains, setup_.length_x, setup_.skin, build_scratch_);
   if (rebuild || pair_damping_.size() != state_.neighbors.pair_count()) update_pair_damping();
-  bool too_deep = false;
-  if (setup_.threads > 1) {
-    too_deep = pair_loop<false, true>(spring_dt);
-    gather_forces();
-  } else if (record) {
-    too_deep = pair_loop<true, true>(spring_dt);
-  } else {
-    too_deep = pair_loop<true, false>(spring_dt);
-  }
+  // Also with several threads: advance_parallel() takes every step, so this runs once, at construction.
+  const bool too_deep = record ? pair_loop<true>(spring_dt, true) : pair_loop<false>(spring_dt, true);
   if (too_deep) report_overlap();
   compute_wall_forces(spring_dt);
   compute_segment_forces(spring_dt);
@@ -249,101 +328,38 @@ void DemEngine::record_pair_forces() {
   // an engine is made from a checkpoint (the recorded per-pair forces are scratch, not state).
   const std::vector<double> springs = state_.neighbors.spring;
   update_pair_damping();
-  pair_loop<false, true>(0.0);
+  pair_loop<true>(0.0, false);
   state_.neighbors.spring = springs;
 }
 
-template <bool Scatter, bool Record>
-bool DemEngine::pair_loop(double spring_dt) {
+PairRecord DemEngine::pair_record() {
+  const std::size_t np = state_.neighbors.pair_count();
+  for (std::vector<double>* v :
+       {&pairs_.fx, &pairs_.fz, &pair_torque_first_, &pair_torque_second_, &pairs_.branch_x, &pairs_.branch_z})
+    v->resize(np);
+  pairs_.touching.resize(np);
+  return {pairs_.fx.data(),       pairs_.fz.data(),       pair_torque_first_.data(), pair_torque_second_.data(),
+          pairs_.branch_x.data(), pairs_.branch_z.data(), pairs_.touching.data()};
+}
+
+template <bool Record>
+bool DemEngine::pair_loop(double spring_dt, bool scatter) {
   Grains& g = state_.grains;
   NeighborList& nl = state_.neighbors;
-  const std::size_t np = nl.pair_count(), n = g.size();
-  constexpr bool store = !Scatter || Record;
-  if (store) {
-    pairs_.fx.resize(np);
-    pairs_.fz.resize(np);
-    pairs_.touching.resize(np);
-    pair_torque_first_.resize(np);
-    pair_torque_second_.resize(np);
-  }
-  if (Record) {
-    pairs_.branch_x.resize(np);
-    pairs_.branch_z.resize(np);
-  }
-  const ContactLaw law = setup_.law;
-  const double length_x = setup_.length_x;
-  const double max_ratio = setup_.max_overlap_ratio;
-  const double* __restrict x = g.x.data();
-  const double* __restrict z = g.z.data();
-  const double* __restrict vx = g.vx.data();
-  const double* __restrict vz = g.vz.data();
-  const double* __restrict omega = g.omega.data();
-  const double* __restrict radius = g.radius.data();
-  const std::uint32_t* __restrict second = nl.second.data();
-  double* __restrict spring = nl.spring.data();
-  const double* __restrict cn = pair_damping_.data();
-  auto view = [&](std::uint32_t i) { return GrainView{x[i], z[i], vx[i], vz[i], omega[i], radius[i]}; };
-  auto store_pair = [&](std::size_t p, const PairResult& r, double dx, double dz) {
-    if (store) {
-      pairs_.fx[p] = r.fx;
-      pairs_.fz[p] = r.fz;
-      pair_torque_first_[p] = r.torque_a;
-      pair_torque_second_[p] = r.torque_b;
-      pairs_.touching[p] = r.touching ? 1 : 0;
-    }
-    if (Record) {
-      pairs_.branch_x[p] = dx;
-      pairs_.branch_z[p] = dz;
-    }
-  };
-
-  const std::uint32_t* __restrict first = nl.first.data();
-  if (!Scatter) {
-    return max_over_indices(np, setup_.threads, [&](std::size_t p) -> double {
-      const GrainView va = view(first[p]), vb = view(second[p]);
-      const double dx = periodic_difference(vb.x - va.x, length_x), dz = vb.z - va.z;
-      const double r2 = dx * dx + dz * dz, r_sum = va.radius + vb.radius;
-      PairResult r{0.0, 0.0, 0.0, 0.0, false, false};
-      if (r2 < r_sum * r_sum)
-        r = contact_interaction(va, vb, dx, dz, r2, spring[p], cn[p], law, max_ratio, spring_dt);
-      else
-        spring[p] = 0.0;
-      store_pair(p, r, dx, dz);
-      return r.too_deep ? 1.0 : 0.0;
-    }) > 0.0;
-  }
-
-  // Serial, in two passes over flat lists. Whether a listed pair touches is unpredictable in a dense flow (a
-  // quarter to a third do), and so are the row lengths: a mispredicted branch per pair or per row cost more
-  // than the contact law. Pass 1 only tests the distance and appends the touching pairs to a compact list
-  // without branching; pass 2 runs the contact law on that list, again in one loop with no data-dependent
-  // branch.
+  const std::uint32_t np = static_cast<std::uint32_t>(nl.pair_count());
+  const std::size_t n = g.size();
+  const PairRecord record = Record ? pair_record() : PairRecord{};
+  const GrainArrays grains{g.x.data(), g.z.data(), g.vx.data(), g.vz.data(), g.omega.data(), g.radius.data()};
   contact_pair_.resize(np);
-  std::uint32_t* __restrict contact_pair = contact_pair_.data();
-  std::uint32_t contacts = 0;
-  for (std::uint32_t p = 0; p < np; ++p) {
-    const std::uint32_t a = first[p], b = second[p];
-    const double dx = periodic_difference(x[b] - x[a], length_x), dz = z[b] - z[a];
-    const double r2 = dx * dx + dz * dz, r_sum = radius[a] + radius[b];
-    const bool touching = r2 < r_sum * r_sum;
-    contact_pair[contacts] = p;
-    contacts += touching ? 1 : 0;
-    spring[p] = branchless_select(touching, spring[p], 0.0);
-    if (Record) {
-      pairs_.branch_x[p] = dx;
-      pairs_.branch_z[p] = dz;
-    }
-  }
-  if (Record) {
-    std::fill(pairs_.fx.begin(), pairs_.fx.end(), 0.0);
-    std::fill(pairs_.fz.begin(), pairs_.fz.end(), 0.0);
-    std::fill(pair_torque_first_.begin(), pair_torque_first_.end(), 0.0);
-    std::fill(pair_torque_second_.begin(), pair_torque_second_.end(), 0.0);
-    std::fill(pairs_.touching.begin(), pairs_.touching.end(), std::uint8_t{0});
-  }
-
-  // Pass 2, scatter. Pairs run in increasing a, then b, so each grain receives first its pairs as b (increasing
-  // a), then its own row (increasing b): the order gather_forces() uses, hence identical sums on any thread count.
+  const std::uint32_t contacts = list_touching_pairs<Record>(0, np, nl.first.data(), nl.second.data(), grains,
+                                                             setup_.length_x, nl.spring.data(),
+                                                             contact_pair_.data(), record);
+  auto pass_2 = [&](auto&& sink) {
+    return touching_pair_forces<Record>(contact_pair_.data(), contacts, nl.first.data(), nl.second.data(), grains,
+                                        setup_.length_x, nl.spring.data(), pair_damping_.data(), setup_.law,
+                                        setup_.max_overlap_ratio, spring_dt, record, sink);
+  };
+  if (!scatter) return pass_2([](std::uint32_t, std::uint32_t, std::uint32_t, const PairResult&) {});
   double* __restrict fx = g.fx.data();
   double* __restrict fz = g.fz.data();
   double* __restrict torque = g.torque.data();
@@ -354,24 +370,16 @@ bool DemEngine::pair_loop(double spring_dt) {
     fz[i] = m * gz;
     torque[i] = 0.0;
   }
-  bool too_deep = false;
-  for (std::uint32_t c = 0; c < contacts; ++c) {
-    const std::uint32_t p = contact_pair[c];
-    const std::uint32_t a = first[p], b = second[p];
-    // Recomputing the branch costs less than storing it in pass 1 for every listed pair.
-    const double dx = periodic_difference(x[b] - x[a], length_x), dz = z[b] - z[a];
-    const PairResult r = contact_interaction(view(a), view(b), dx, dz, dx * dx + dz * dz, spring[p], cn[p], law,
-                                             max_ratio, spring_dt);
-    if (Record) store_pair(p, r, dx, dz);
+  // Pairs run in increasing a, then b, so each grain receives first its pairs as b (increasing a), then its
+  // own row (increasing b): the order advance_parallel() sums in, hence identical sums on any thread count.
+  return pass_2([fx, fz, torque](std::uint32_t, std::uint32_t a, std::uint32_t b, const PairResult& r) {
     fx[b] += r.fx;
     fz[b] += r.fz;
     torque[b] += r.torque_b;
     fx[a] -= r.fx;
     fz[a] -= r.fz;
     torque[a] += r.torque_a;
-    too_deep |= r.too_deep;
-  }
-  return too_deep;
+  });
 }
 
 void DemEngine::report_overlap() const {
@@ -397,28 +405,141 @@ void DemEngine::report_overlap() const {
       g.fixed[nl.second[bad]]));
 }
 
+void DemEngine::balance_blocks(int team) {
+  // A grain's work is modelled as its kick-drift, a distance test per listed pair and the contact law per
+  // touching pair (about kContactCost tests); each thread's measured seconds since the last balance then
+  // correct the model over the grains it held, so that the blocks converge to equal times whatever the
+  // model misses (cache misses differ between the dense bottom and the free surface). Moving halfway to the
+  // new split each time damps the timing noise. Any split gives the same numbers.
+  constexpr double kKickDriftCost = 2.0, kContactCost = 6.0;
+  constexpr std::size_t kPadDoubles = 8;
+  const Grains& g = state_.grains;
+  const NeighborList& nl = state_.neighbors;
+  const std::size_t n = g.size(), threads = static_cast<std::size_t>(team);
+  const bool measured = block_start_.size() == threads + 1 && block_work_.size() == threads &&
+                        thread_busy_.size() >= threads * kPadDoubles;
+  std::vector<double> seconds_per_work(threads, 1.0);
+  if (measured) {
+    for (std::size_t t = 0; t < threads; ++t) {
+      const double busy = thread_busy_[t * kPadDoubles];
+      if (!(busy > 0.0 && block_work_[t] > 0.0)) {
+        std::fill(seconds_per_work.begin(), seconds_per_work.end(), 1.0);
+        break;
+      }
+      seconds_per_work[t] = busy / block_work_[t];
+    }
+  }
+  std::vector<double>& cost = block_cost_;  // prefix sums
+  cost.assign(n + 1, 0.0);
+  std::vector<double> work(n);
+  std::size_t owner = 0;
+  // The touching pairs per row: counted by the list build, or here when the list came from a checkpoint.
+  const bool counted = build_scratch_.touching_of_build == nl.builds && build_scratch_.row_touching.size() == n;
+  auto touching_in_row = [&](std::size_t a) -> std::uint32_t {
+    if (counted) return build_scratch_.row_touching[a];
+    std::uint32_t touching = 0;
+    for (std::uint32_t p = nl.row_start[a]; p < nl.row_start[a + 1]; ++p) {
+      const std::uint32_t b = nl.second[p];
+      const double dx = periodic_difference(g.x[b] - g.x[a], setup_.length_x), dz = g.z[b] - g.z[a];
+      const double r_sum = g.radius[a] + g.radius[b];
+      touching += dx * dx + dz * dz < r_sum * r_sum ? 1 : 0;
+    }
+    return touching;
+  };
+  for (std::size_t a = 0; a < n; ++a) {
+    work[a] = kKickDriftCost + static_cast<double>(nl.row_start[a + 1] - nl.row_start[a]) +
+              kContactCost * static_cast<double>(touching_in_row(a));
+    if (measured)
+      while (a >= block_start_[owner + 1]) ++owner;
+    cost[a + 1] = cost[a] + work[a] * seconds_per_work[owner];
+  }
+  std::vector<std::size_t> split(threads + 1, n);
+  split[0] = 0;
+  for (std::size_t t = 1; t < threads; ++t) {
+    const double target = cost[n] * static_cast<double>(t) / static_cast<double>(threads);
+    std::size_t at = static_cast<std::size_t>(std::lower_bound(cost.begin(), cost.end(), target) - cost.begin());
+    if (measured) at = (at + block_start_[t]) / 2;
+    split[t] = std::clamp(at, split[t - 1], n);
+  }
+  block_start_ = split;
+  block_work_.assign(threads, 0.0);
+  for (std::size_t t = 0; t < threads; ++t)
+    for (std::size_t a = split[t]; a < split[t + 1]; ++a) block_work_[t] += work[a];
+  thread_busy_.assign(threads * kPadDoubles, 0.0);
+  blocks_at_build_ = nl.builds;
+}
+
+template <bool Record>
+bool DemEngine::thread_pair_forces(ThreadContacts& mine, std::size_t g0, std::size_t g1, const PairRecord& record) {
+  const Grains& g = state_.grains;
+  NeighborList& nl = state_.neighbors;
+  const GrainArrays grains{g.x.data(), g.z.data(), g.vx.data(), g.vz.data(), g.omega.data(), g.radius.data()};
+  const std::uint32_t p0 = nl.row_start[g0], p1 = nl.row_start[g1];
+  mine.pair.resize(p1 - p0);
+  const std::uint32_t count = list_touching_pairs<Record>(p0, p1, nl.first.data(), nl.second.data(), grains,
+                                                          setup_.length_x, nl.spring.data(), mine.pair.data(), record);
+  mine.count = count;
+  for (std::vector<double>* v :
+       {&mine.fx, &mine.fz, &mine.torque_a, &mine.torque_b, &mine.out_fx, &mine.out_fz, &mine.out_torque})
+    v->resize(count);
+  mine.out_grain.resize(count);
+  double* __restrict fx = mine.fx.data();
+  double* __restrict fz = mine.fz.data();
+  double* __restrict torque_a = mine.torque_a.data();
+  double* __restrict torque_b = mine.torque_b.data();
+  std::uint32_t* __restrict out_grain = mine.out_grain.data();
+  double* __restrict out_fx = mine.out_fx.data();
+  double* __restrict out_fz = mine.out_fz.data();
+  double* __restrict out_torque = mine.out_torque.data();
+  std::uint32_t out = 0;
+  const std::uint32_t block_end = static_cast<std::uint32_t>(g1);
+  const bool too_deep = touching_pair_forces<Record>(
+      mine.pair.data(), count, nl.first.data(), nl.second.data(), grains, setup_.length_x, nl.spring.data(),
+      pair_damping_.data(), setup_.law, setup_.max_overlap_ratio, setup_.time_step, record,
+      [&](std::uint32_t c, std::uint32_t, std::uint32_t b, const PairResult& r) {
+        fx[c] = r.fx;
+        fz[c] = r.fz;
+        torque_a[c] = r.torque_a;
+        torque_b[c] = r.torque_b;
+        // Appended without a branch: whether b lies beyond the block is as unpredictable as a contact.
+        out_grain[out] = b;
+        out_fx[out] = r.fx;
+        out_fz[out] = r.fz;
+        out_torque[out] = r.torque_b;
+        out += b >= block_end ? 1 : 0;
+      });
+  mine.out_count = out;
+  return too_deep;
+}
+
 // Several threads, one parallel region per call, so that a step costs four barriers and no thread start-up
 // (entering a region wakes the team; at 2000 grains a step takes some 40 us). Per step:
-//   kick-drift (omp for) | list rebuild, wall motion, impulses (single) | phase A: pair forces of the rows of
-//   the thread's own block of grains, the serial path's two passes | phase B: the thread's grains summed in
-//   the serial scatter's order | walls, impulses, step count (single).
-// The arithmetic and the order of every sum are the serial path's, so the state is bitwise the same for any
-// thread count. Exceptions (a deep overlap, a bad list) cannot leave an OpenMP region: the single blocks catch
-// them, every thread stops at the next barrier, and the call rethrows after the region.
+//   kick-drift of the thread's share of the grains | list rebuild by the whole team when some grain moved
+//   more than skin/2 | phase A: pair forces of the rows of the thread's block of grains, the serial path's
+//   two passes | phase B: the thread's grains summed in the serial scatter's order | walls, impulses, step
+//   count (single).
+// Blocks for phases A and B hold equal shares of the pair work (balance_blocks()) rather than of grains or of
+// listed pairs: rows differ in length and in contacts (the dense bottom of a chute against its loose free
+// surface), and an even split by grains, or by listed pairs, left one thread a third more work (measured).
+// Any split gives the same numbers: it only decides which thread computes what. The arithmetic and the order of every sum are the serial path's, so
+// the state is bitwise the same for any thread count. Exceptions (a deep overlap, a bad list) cannot leave an
+// OpenMP region: the single blocks catch them, every thread stops at the next barrier, and the call rethrows
+// after the region.
 void DemEngine::advance_parallel(std::uint64_t steps) {
   Grains& g = state_.grains;
   NeighborList& nl = state_.neighbors;
   const double dt = setup_.time_step, h = 0.5 * dt, length_x = setup_.length_x;
-  const double max_ratio = setup_.max_overlap_ratio;
   const ContactLaw law = setup_.law;
-  const std::size_t n = g.size();
   const int threads = setup_.threads;
   constexpr std::size_t kPad = 64;  // one flag per cache line
   std::vector<std::uint8_t> moved(static_cast<std::size_t>(threads) * kPad, 0), deep(moved.size(), 0);
   thread_contacts_.resize(static_cast<std::size_t>(threads));
+  if (pair_damping_.size() != nl.pair_count()) update_pair_damping();
   bool failed = false;
   std::exception_ptr error;
-  Eigen::Vector2d fixed_before = Eigen::Vector2d::Zero();
+  // Total force on the fixed grains at the previous evaluation, for the trapezoid rule of their impulse.
+  Eigen::Vector2d fixed_before = fixed_force();
+  PairRecord record_arrays{};
   double* x = g.x.data();
   double* z = g.z.data();
   double* vx = g.vx.data();
@@ -429,7 +550,6 @@ void DemEngine::advance_parallel(std::uint64_t steps) {
   double* torque = g.torque.data();
   const double* inv_mass = g.inv_mass.data();
   const double* inv_inertia = g.inv_inertia.data();
-  const double* radius = g.radius.data();
   const double gx = setup_.gravity.x(), gz = setup_.gravity.y();
 #pragma omp parallel num_threads(threads)
   {
@@ -438,112 +558,72 @@ void DemEngine::advance_parallel(std::uint64_t steps) {
 #else
     const int tid = 0, team = 1;
 #endif
-    for (std::uint64_t s = 0; s < steps; ++s) {
-      const int kicks = s == 0 ? 1 : 2;
-      const double* x0 = nl.x_at_build.data();
-      const double* z0 = nl.z_at_build.data();
-      const double limit2 = 0.25 * nl.skin * nl.skin;
-      std::uint8_t my_moved = 0;
-#pragma omp for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {
-        for (int k = 0; k < kicks; ++k) {
-          vx[i] += h * fx[i] * inv_mass[i];
-          vz[i] += h * fz[i] * inv_mass[i];
-          omega[i] += h * torque[i] * inv_inertia[i];
-        }
-        x[i] = wrap_periodic(x[i] + dt * vx[i], length_x);
-        z[i] += dt * vz[i];
-        const double ddx = periodic_difference(x[i] - x0[i], length_x);
-        const double ddz = z[i] - z0[i];
-        my_moved |= ddx * ddx + ddz * ddz > limit2 ? 1 : 0;
-      }
-      moved[static_cast<std::size_t>(tid) * kPad] = my_moved;
-#pragma omp barrier
-      const bool record = s + 1 == steps;
+    ThreadContacts& mine = thread_contacts_[static_cast<std::size_t>(tid)];
+    // The team may be smaller than asked (OMP_THREAD_LIMIT); the blocks are the team's.
 #pragma omp single
+    if (block_start_.size() != static_cast<std::size_t>(team) + 1 || blocks_at_build_ != nl.builds)
+      balance_blocks(team);
+    double busy = 0.0;  // seconds of this thread's own work since the last balance
+    double* busy_slot = &thread_busy_[static_cast<std::size_t>(tid) * 8];
+    for (std::uint64_t s = 0; s < steps; ++s) {
+      double started = clock_seconds();
       {
-        try {
-          bool stale = false;
-          for (int t = 0; t < threads; ++t) stale |= moved[static_cast<std::size_t>(t) * kPad] != 0;
-          for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
-          fixed_before = fixed_force();
-          for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
-          for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
-          if (stale) neighbor_list_build(nl, g, length_x, setup_.skin);
-          if (stale || pair_damping_.size() != nl.pair_count()) update_pair_damping();
-          if (record) {
-            const std::size_t np = nl.pair_count();
-            for (std::vector<double>* v : {&pairs_.fx, &pairs_.fz, &pair_torque_first_, &pair_torque_second_,
-                                           &pairs_.branch_x, &pairs_.branch_z})
-              v->resize(np);
-            pairs_.touching.resize(np);
-          }
-        } catch (...) {
-          error = std::current_exception();
-          failed = true;
-        }
+        // The kick-drift runs on the same blocks as the forces, although its cost is even per grain: a grain
+        // moved by one core and read by the other in the next phase costs a transfer between their caches.
+        const std::size_t k0 = block_start_[static_cast<std::size_t>(tid)];
+        const std::size_t k1 = block_start_[static_cast<std::size_t>(tid) + 1];
+        const double* x0 = nl.x_at_build.data() + k0;
+        const double* z0 = nl.z_at_build.data() + k0;
+        const double limit2 = 0.25 * nl.skin * nl.skin;
+        const std::size_t m = k1 - k0;
+        const bool my_moved =
+            s == 0 ? kick_drift_serial<1>(m, h, dt, length_x, limit2, x + k0, z + k0, vx + k0, vz + k0, omega + k0,
+                                          fx + k0, fz + k0, torque + k0, inv_mass + k0, inv_inertia + k0, x0, z0)
+                   : kick_drift_serial<2>(m, h, dt, length_x, limit2, x + k0, z + k0, vx + k0, vz + k0, omega + k0,
+                                          fx + k0, fz + k0, torque + k0, inv_mass + k0, inv_inertia + k0, x0, z0);
+        moved[static_cast<std::size_t>(tid) * kPad] = my_moved ? 1 : 0;
       }
-      if (failed) break;  // read after the single's barrier: the same for every thread
+      busy += clock_seconds() - started;
+#pragma omp barrier
+      // Every thread reads the same flags (they are rewritten only after two more barriers).
+      bool stale = false;
+      for (int t = 0; t < team; ++t) stale |= moved[static_cast<std::size_t>(t) * kPad] != 0;
+      const bool record = s + 1 == steps;
+      if (stale) {
+        *busy_slot += busy;
+        busy = 0.0;
+        neighbor_list_build_team(nl, g, length_x, setup_.skin, build_scratch_);
+#pragma omp single
+        {
+          pair_damping_.resize(nl.pair_count());
+          balance_blocks(team);
+        }
+        busy_slot = &thread_busy_[static_cast<std::size_t>(tid) * 8];
+#pragma omp for schedule(static)
+        for (std::size_t p = 0; p < nl.pair_count(); ++p)
+          pair_damping_[p] =
+              normal_damping(law, 1.0 / (g.inv_mass[nl.first[p]] + g.inv_mass[nl.second[p]]));
+      }
+      if (record) {
+#pragma omp single
+        record_arrays = pair_record();
+      }
       // Thread t owns the grains [g0, g1) and so the rows of the list [row_start[g0], row_start[g1]). Phase A: the
-      // serial two passes on its rows, the touching pairs' forces kept in its compact list. Phase B: each grain's
-      // sum in the serial scatter's order, which is increasing pair index: first the pairs of lower threads whose
-      // b it owns (their rows come first), then its own rows in order (pairs whose b a higher thread owns are
-      // left to that thread).
-      const std::size_t g0 = n * static_cast<std::size_t>(tid) / static_cast<std::size_t>(team);
-      const std::size_t g1 = n * static_cast<std::size_t>(tid + 1) / static_cast<std::size_t>(team);
+      // serial two passes on its rows, the touching pairs' forces kept in its compact list, and those whose b a
+      // higher thread owns also in its outgoing list. Phase B: each grain's sum in the serial scatter's order,
+      // which is increasing pair index: first the outgoing pairs of lower threads whose b it owns (their rows
+      // come first), then its own rows in order.
+      const std::size_t g0 = block_start_[static_cast<std::size_t>(tid)];
+      const std::size_t g1 = block_start_[static_cast<std::size_t>(tid) + 1];
       const std::uint32_t* first = nl.first.data();
       const std::uint32_t* second = nl.second.data();
-      ThreadContacts& mine = thread_contacts_[static_cast<std::size_t>(tid)];
-      {
-        const std::size_t p0 = nl.row_start[g0], p1 = nl.row_start[g1];
-        double* spring = nl.spring.data();
-        const double* cn = pair_damping_.data();
-        mine.pair.resize(p1 - p0);
-        std::uint32_t count = 0;
-        for (std::size_t p = p0; p < p1; ++p) {
-          const std::uint32_t a = first[p], b = second[p];
-          const double dx = periodic_difference(x[b] - x[a], length_x), dz = z[b] - z[a];
-          const double r2 = dx * dx + dz * dz, r_sum = radius[a] + radius[b];
-          const bool touching = r2 < r_sum * r_sum;
-          mine.pair[count] = static_cast<std::uint32_t>(p);
-          count += touching ? 1 : 0;
-          spring[p] = branchless_select(touching, spring[p], 0.0);
-          if (record) {
-            pairs_.branch_x[p] = dx;
-            pairs_.branch_z[p] = dz;
-            pairs_.touching[p] = touching ? 1 : 0;
-            pairs_.fx[p] = pairs_.fz[p] = pair_torque_first_[p] = pair_torque_second_[p] = 0.0;
-          }
-        }
-        mine.count = count;
-        mine.fx.resize(count);
-        mine.fz.resize(count);
-        mine.torque_a.resize(count);
-        mine.torque_b.resize(count);
-        std::uint8_t my_deep = 0;
-        for (std::uint32_t c = 0; c < count; ++c) {
-          const std::uint32_t p = mine.pair[c];
-          const std::uint32_t a = first[p], b = second[p];
-          const double dx = periodic_difference(x[b] - x[a], length_x), dz = z[b] - z[a];
-          const GrainView va{x[a], z[a], vx[a], vz[a], omega[a], radius[a]};
-          const GrainView vb{x[b], z[b], vx[b], vz[b], omega[b], radius[b]};
-          const PairResult r =
-              contact_interaction(va, vb, dx, dz, dx * dx + dz * dz, spring[p], cn[p], law, max_ratio, dt);
-          mine.fx[c] = r.fx;
-          mine.fz[c] = r.fz;
-          mine.torque_a[c] = r.torque_a;
-          mine.torque_b[c] = r.torque_b;
-          if (record) {
-            pairs_.fx[p] = r.fx;
-            pairs_.fz[p] = r.fz;
-            pair_torque_first_[p] = r.torque_a;
-            pair_torque_second_[p] = r.torque_b;
-          }
-          my_deep |= r.too_deep ? 1 : 0;
-        }
-        deep[static_cast<std::size_t>(tid) * kPad] = my_deep;
-      }
+      started = clock_seconds();
+      const bool my_deep = record ? thread_pair_forces<true>(mine, g0, g1, record_arrays)
+                                  : thread_pair_forces<false>(mine, g0, g1, record_arrays);
+      deep[static_cast<std::size_t>(tid) * kPad] = my_deep ? 1 : 0;
+      busy += clock_seconds() - started;
 #pragma omp barrier
+      started = clock_seconds();
       for (std::size_t i = g0; i < g1; ++i) {
         const double m = g.fixed[i] ? 0.0 : g.mass[i];
         fx[i] = m * gx;
@@ -552,12 +632,12 @@ void DemEngine::advance_parallel(std::uint64_t steps) {
       }
       for (int u = 0; u < tid; ++u) {
         const ThreadContacts& lower = thread_contacts_[static_cast<std::size_t>(u)];
-        for (std::uint32_t c = 0; c < lower.count; ++c) {
-          const std::uint32_t b = second[lower.pair[c]];
+        for (std::uint32_t c = 0; c < lower.out_count; ++c) {
+          const std::uint32_t b = lower.out_grain[c];
           if (b < g0 || b >= g1) continue;
-          fx[b] += lower.fx[c];
-          fz[b] += lower.fz[c];
-          torque[b] += lower.torque_b[c];
+          fx[b] += lower.out_fx[c];
+          fz[b] += lower.out_fz[c];
+          torque[b] += lower.out_torque[c];
         }
       }
       for (std::uint32_t c = 0; c < mine.count; ++c) {
@@ -572,15 +652,23 @@ void DemEngine::advance_parallel(std::uint64_t steps) {
         fz[a] -= mine.fz[c];
         torque[a] += mine.torque_a[c];
       }
+      busy += clock_seconds() - started;
 #pragma omp barrier
 #pragma omp single
       {
         try {
-          for (int t = 0; t < threads; ++t)
+          for (int t = 0; t < team; ++t)
             if (deep[static_cast<std::size_t>(t) * kPad]) report_overlap();
+          // Walls move and their impulses take the old force first, as in advance(); the pair forces do not
+          // depend on the walls, so doing it here rather than before phase A changes no number.
+          for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
+          for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
+          for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
           compute_wall_forces(dt);
           compute_segment_forces(dt);
-          state_.fixed_impulse += h * (fixed_before + fixed_force());
+          const Eigen::Vector2d fixed_now = fixed_force();
+          state_.fixed_impulse += h * (fixed_before + fixed_now);
+          fixed_before = fixed_now;
           for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
           for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
           ++state_.step;
@@ -589,44 +677,16 @@ void DemEngine::advance_parallel(std::uint64_t steps) {
           failed = true;
         }
       }
-      if (failed) break;
+      if (failed) break;  // read after the single's barrier: the same for every thread
     }
-    if (!failed && steps > 0) {
-      // The closing half kick of the last step.
-#pragma omp for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {
-        vx[i] += h * fx[i] * inv_mass[i];
-        vz[i] += h * fz[i] * inv_mass[i];
-        omega[i] += h * torque[i] * inv_inertia[i];
-      }
-    }
+    const std::size_t k0 = block_start_[static_cast<std::size_t>(tid)];
+    const std::size_t k1 = block_start_[static_cast<std::size_t>(tid) + 1];
+    *busy_slot += busy;
+    if (!failed && steps > 0)  // the closing half kick of the last step
+      kick_serial(k1 - k0, h, vx + k0, vz + k0, omega + k0, fx + k0, fz + k0, torque + k0, inv_mass + k0,
+                  inv_inertia + k0);
   }
   if (error) std::rethrow_exception(error);
-}
-
-void DemEngine::gather_forces() {
-  Grains& g = state_.grains;
-  const NeighborList& nl = state_.neighbors;
-  const std::size_t n = g.size();
-  const double gx = setup_.gravity.x(), gz = setup_.gravity.y();
-  for_each_index(n, setup_.threads, [&](std::size_t i) {
-    const double m = g.fixed[i] ? 0.0 : g.mass[i];
-    double fx = m * gx, fz = m * gz, tq = 0.0;
-    for (std::uint32_t k = nl.column_start[i]; k < nl.column_start[i + 1]; ++k) {
-      const std::uint32_t p = nl.column_pair[k];
-      fx += pairs_.fx[p];
-      fz += pairs_.fz[p];
-      tq += pair_torque_second_[p];
-    }
-    for (std::uint32_t p = nl.row_start[i]; p < nl.row_start[i + 1]; ++p) {
-      fx -= pairs_.fx[p];
-      fz -= pairs_.fz[p];
-      tq += pair_torque_first_[p];
-    }
-    g.fx[i] = fx;
-    g.fz[i] = fz;
-    g.torque[i] = tq;
-  });
 }
 
 Eigen::Vector2d DemEngine::wall_contact(std::size_t i, double overlap, double nx, double nz,

@@ -7,11 +7,10 @@
 // tangential spring increment u += v_t dt see the mid-step velocity v(t + dt/2), as LAMMPS fix nve/sphere does.
 // At coarse resolution this lag lowers the effective restitution (docs/dem.md, work-precision).
 //
-// Parallelism without races and with reproducible sums: each pair's force is computed independently into
-// per-pair arrays (OpenMP over pairs); each grain then gathers its pairs in the fixed order of the neighbour
-// list (OpenMP over grains). On one thread the forces are scattered directly, in the same order per grain
-// (pass 1 lists the touching pairs, pass 2 applies the contact law to them). Results are bitwise identical for
-// any thread count.
+// Parallelism without races and with reproducible sums: each thread computes the pair forces of the rows of
+// its block of grains, then sums each of its grains' forces in the fixed order of the neighbour list, the
+// order in which one thread scatters them (pass 1 lists the touching pairs, pass 2 applies the contact law).
+// Results are bitwise identical for any thread count (dem_engine.cpp, advance_parallel()).
 //
 // In-run invariant: any overlap above max_overlap_ratio (r_a + r_b) stops the run with the offending pair,
 // overlap and step (std::runtime_error), since it means dt or kn no longer resolve the contacts.
@@ -29,6 +28,8 @@
 #include "dem/segment_wall.hpp"
 
 namespace wallforce::dem {
+
+struct PairRecord;  // dem_engine.cpp
 
 /// What is fixed for a run.
 struct DemSetup {
@@ -56,8 +57,8 @@ struct DemState {
   bool operator==(const DemState&) const = default;
 };
 
-/// Per-pair results of a force evaluation (scratch). On one thread they are recorded only on the last step of
-/// each advance() call (and at construction); on several threads every step.
+/// Per-pair results of a force evaluation (scratch), recorded only on the last step of each advance() call
+/// (and at construction).
 struct PairForces {
   std::vector<double> fx, fz;           // force on the pair's second grain, N
   std::vector<double> branch_x, branch_z;  // centre of second minus centre of first (minimum image), m
@@ -87,10 +88,12 @@ class DemEngine {
 
  private:
   void compute_forces(double spring_dt, bool rebuild, bool record);
-  /// True when some touching pair overlaps by more than max_overlap_ratio (r_a + r_b).
-  template <bool Scatter, bool Record>
-  bool pair_loop(double spring_dt);
-  void gather_forces();
+  /// The pair forces on one thread, added to the grains' forces when `scatter`; true when some touching pair
+  /// overlaps by more than max_overlap_ratio (r_a + r_b).
+  template <bool Record>
+  bool pair_loop(double spring_dt, bool scatter);
+  /// pairs_ and the pair torques sized to the list, as the kernels' record.
+  PairRecord pair_record();
   /// advance() on several threads: one OpenMP region for all the steps (dem_engine.cpp explains the order).
   void advance_parallel(std::uint64_t steps);
   void record_pair_forces();
@@ -115,8 +118,23 @@ class DemEngine {
     std::vector<std::uint32_t> pair;
     std::uint32_t count = 0;
     std::vector<double> fx, fz, torque_a, torque_b;
+    // The touching pairs whose b a higher thread owns, in the same order: b and the force and torque on b.
+    std::vector<std::uint32_t> out_grain;
+    std::uint32_t out_count = 0;
+    std::vector<double> out_fx, out_fz, out_torque;
   };
   std::vector<ThreadContacts> thread_contacts_;
+  /// Splits the grains into `team` blocks of equal pair work for advance_parallel(), into block_start_.
+  void balance_blocks(int team);
+  /// Phase A of advance_parallel() for the block of grains [g0, g1): the pair forces of its rows into `mine`.
+  template <bool Record>
+  bool thread_pair_forces(ThreadContacts& mine, std::size_t g0, std::size_t g1, const PairRecord& record);
+  std::vector<std::size_t> block_start_;  // team + 1 grain indices
+  std::uint64_t blocks_at_build_ = 0;     // the list build block_start_ was balanced for
+  std::vector<double> block_work_;   // modelled work of each block at the last balance
+  std::vector<double> thread_busy_;  // seconds each thread worked since then, one cache line apart
+  std::vector<double> block_cost_;   // prefix sums of the grains' corrected work (scratch)
+  NeighborBuildScratch build_scratch_;
 };
 
 /// Translational plus rotational kinetic energy of the mobile grains, J.

@@ -4,22 +4,18 @@
 #include <cmath>
 #include <stdexcept>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace wallforce::dem {
+
+int CellGrid::index_x(double x) const { return std::clamp(static_cast<int>(x / cell_x), 0, nx - 1); }
+int CellGrid::index_z(double z) const { return std::clamp(static_cast<int>((z - z_min) / cell_z), 0, nz - 1); }
 
 namespace {
 
-struct CellGrid {
-  int nx = 1, nz = 1;
-  double cell_x = 0.0, cell_z = 0.0, z_min = 0.0;
-  std::vector<std::uint32_t> start;  // size nx*nz + 1
-  std::vector<std::uint32_t> items;
-
-  int index_x(double x) const { return std::clamp(static_cast<int>(x / cell_x), 0, nx - 1); }
-  int index_z(double z) const { return std::clamp(static_cast<int>((z - z_min) / cell_z), 0, nz - 1); }
-};
-
-CellGrid bin_grains(const Grains& g, double length_x, double cell) {
-  CellGrid grid;
+void bin_grains(CellGrid& grid, const Grains& g, double length_x, double cell) {
   const std::size_t n = g.size();
   double z_min = g.z[0], z_max = g.z[0];
   for (std::size_t i = 1; i < n; ++i) {
@@ -35,80 +31,119 @@ CellGrid bin_grains(const Grains& g, double length_x, double cell) {
   grid.cell_z = cell;
   const std::size_t cells = static_cast<std::size_t>(grid.nx) * grid.nz;
   grid.start.assign(cells + 1, 0);
-  std::vector<std::uint32_t> cell_of(n);
+  grid.cell_of.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    cell_of[i] = static_cast<std::uint32_t>(grid.index_z(g.z[i]) * grid.nx + grid.index_x(g.x[i]));
-    ++grid.start[cell_of[i] + 1];
+    grid.cell_of[i] = static_cast<std::uint32_t>(grid.index_z(g.z[i]) * grid.nx + grid.index_x(g.x[i]));
+    ++grid.start[grid.cell_of[i] + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) grid.start[c + 1] += grid.start[c];
   grid.items.resize(n);
   std::vector<std::uint32_t> fill(grid.start.begin(), grid.start.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) grid.items[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
-  return grid;
+  for (std::size_t i = 0; i < n; ++i) grid.items[fill[grid.cell_of[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+// Appends grain a's row (partners b > a within reach, increasing) to `out`, carrying each persisting pair's
+// spring from the previous list; returns how many of its partners touch a.
+std::uint32_t build_row(std::size_t a, const Grains& g, const CellGrid& grid, double length_x, double skin,
+               const NeighborBuildScratch& s, NeighborBuildScratch::Rows& out) {
+  std::vector<std::uint32_t>& row = out.row;
+  row.clear();
+  const int dx_lo = grid.nx == 1 ? 0 : -1, dx_hi = grid.nx == 1 ? 0 : 1;
+  const int cx = grid.index_x(g.x[a]), cz = grid.index_z(g.z[a]);
+  std::uint32_t touching = 0;
+  for (int oz = -1; oz <= 1; ++oz) {
+    const int jz = cz + oz;
+    if (jz < 0 || jz >= grid.nz) continue;
+    for (int ox = dx_lo; ox <= dx_hi; ++ox) {
+      const int jx = (cx + ox + grid.nx) % grid.nx;
+      const std::size_t c = static_cast<std::size_t>(jz) * grid.nx + jx;
+      for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
+        const std::uint32_t b = grid.items[k];
+        if (b <= a || (g.fixed[a] && g.fixed[b])) continue;
+        const double dx = periodic_difference(g.x[b] - g.x[a], length_x);
+        const double dz = g.z[b] - g.z[a];
+        const double r_sum = g.radius[a] + g.radius[b], reach = r_sum + skin, r2 = dx * dx + dz * dz;
+        if (r2 < reach * reach) row.push_back(b);
+        touching += r2 < r_sum * r_sum ? 1 : 0;
+      }
+    }
+  }
+  std::sort(row.begin(), row.end());
+  // Carry springs: the old and new rows of a are both sorted by partner.
+  const std::size_t old_n = s.old_row_start.empty() ? 0 : s.old_row_start.size() - 1;
+  std::uint32_t o = a < old_n ? s.old_row_start[a] : 0;
+  const std::uint32_t o_end = a < old_n ? s.old_row_start[a + 1] : 0;
+  for (std::uint32_t b : row) {
+    while (o < o_end && s.old_second[o] < b) ++o;
+    out.second.push_back(b);
+    out.spring.push_back(o < o_end && s.old_second[o] == b ? s.old_spring[o] : 0.0);
+  }
+  return touching;
 }
 
 }  // namespace
 
 void neighbor_list_build(NeighborList& list, const Grains& g, double length_x, double skin) {
-  const std::size_t n = g.size();
   if (!(skin > 0.0)) throw std::invalid_argument("neighbor skin must be in (0, inf) m");
-  NeighborList old;
-  std::swap(old.row_start, list.row_start);
-  std::swap(old.second, list.second);
-  std::swap(old.spring, list.spring);
-  list.first.clear();
-  list.skin = skin;
-  list.row_start.assign(n + 1, 0);
-  if (n == 0) return;
+  NeighborBuildScratch scratch;
+  neighbor_list_build_team(list, g, length_x, skin, scratch);
+}
 
-  const double r_max = *std::max_element(g.radius.begin(), g.radius.end());
-  const CellGrid grid = bin_grains(g, length_x, 2.0 * r_max + skin);
-  const int dx_lo = grid.nx == 1 ? 0 : -1, dx_hi = grid.nx == 1 ? 0 : 1;
-
-  const std::size_t old_n = old.row_start.empty() ? 0 : old.row_start.size() - 1;
-  std::vector<std::uint32_t> row;
-  for (std::size_t a = 0; a < n; ++a) {
-    row.clear();
-    const int cx = grid.index_x(g.x[a]), cz = grid.index_z(g.z[a]);
-    for (int oz = -1; oz <= 1; ++oz) {
-      const int jz = cz + oz;
-      if (jz < 0 || jz >= grid.nz) continue;
-      for (int ox = dx_lo; ox <= dx_hi; ++ox) {
-        const int jx = (cx + ox + grid.nx) % grid.nx;
-        const std::size_t c = static_cast<std::size_t>(jz) * grid.nx + jx;
-        for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
-          const std::uint32_t b = grid.items[k];
-          if (b <= a || (g.fixed[a] && g.fixed[b])) continue;
-          const double dx = periodic_difference(g.x[b] - g.x[a], length_x);
-          const double dz = g.z[b] - g.z[a];
-          const double reach = g.radius[a] + g.radius[b] + skin;
-          if (dx * dx + dz * dz < reach * reach) row.push_back(b);
-        }
-      }
+// Phases, each thread on its block of grains [n t / T, n (t + 1) / T): rows into the thread's own buffer |
+// row offsets (single) | rows copied into place. Orphaned constructs bind to the caller's team, or to none.
+void neighbor_list_build_team(NeighborList& list, const Grains& g, double length_x, double skin,
+                              NeighborBuildScratch& s) {
+  const std::size_t n = g.size();
+#ifdef _OPENMP
+  const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
+  const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
+#else
+  const std::size_t tid = 0, team = 1;
+#endif
+#pragma omp single
+  {
+    std::swap(s.old_row_start, list.row_start);
+    std::swap(s.old_second, list.second);
+    std::swap(s.old_spring, list.spring);
+    list.skin = skin;
+    list.row_start.assign(n + 1, 0);
+    if (s.rows.size() < team) s.rows.resize(team);
+    if (n > 0) {
+      const double r_max = *std::max_element(g.radius.begin(), g.radius.end());
+      bin_grains(s.grid, g, length_x, 2.0 * r_max + skin);
     }
-    std::sort(row.begin(), row.end());
-    // Carry springs: the old and new rows of a are both sorted by partner.
-    std::uint32_t o = a < old_n ? old.row_start[a] : 0;
-    const std::uint32_t o_end = a < old_n ? old.row_start[a + 1] : 0;
-    for (std::uint32_t b : row) {
-      while (o < o_end && old.second[o] < b) ++o;
-      list.first.push_back(static_cast<std::uint32_t>(a));
-      list.second.push_back(b);
-      list.spring.push_back(o < o_end && old.second[o] == b ? old.spring[o] : 0.0);
-    }
-    list.row_start[a + 1] = static_cast<std::uint32_t>(list.first.size());
+    list.x_at_build.resize(n);
+    list.z_at_build.resize(n);
+    s.row_touching.resize(n);
   }
-
-  list.column_start.assign(n + 1, 0);
-  for (std::uint32_t b : list.second) ++list.column_start[b + 1];
-  for (std::size_t i = 0; i < n; ++i) list.column_start[i + 1] += list.column_start[i];
-  list.column_pair.resize(list.second.size());
-  std::vector<std::uint32_t> fill(list.column_start.begin(), list.column_start.end() - 1);
-  for (std::uint32_t p = 0; p < list.second.size(); ++p) list.column_pair[fill[list.second[p]]++] = p;
-
-  list.x_at_build = g.x;
-  list.z_at_build = g.z;
-  ++list.builds;
+  const std::size_t a0 = n * tid / team, a1 = n * (tid + 1) / team;
+  NeighborBuildScratch::Rows& mine = s.rows[tid];
+  mine.second.clear();
+  mine.spring.clear();
+  for (std::size_t a = a0; a < a1; ++a) {
+    const std::size_t before = mine.second.size();
+    s.row_touching[a] = build_row(a, g, s.grid, length_x, skin, s, mine);
+    list.row_start[a + 1] = static_cast<std::uint32_t>(mine.second.size() - before);
+  }
+#pragma omp barrier
+#pragma omp single
+  {
+    for (std::size_t a = 0; a < n; ++a) list.row_start[a + 1] += list.row_start[a];
+    const std::size_t pairs = list.row_start[n];
+    list.first.resize(pairs);
+    list.second.resize(pairs);
+    list.spring.resize(pairs);
+    ++list.builds;
+    s.touching_of_build = list.builds;
+  }
+  std::copy(mine.second.begin(), mine.second.end(), list.second.begin() + list.row_start[a0]);
+  std::copy(mine.spring.begin(), mine.spring.end(), list.spring.begin() + list.row_start[a0]);
+  for (std::size_t a = a0; a < a1; ++a)
+    std::fill(list.first.begin() + list.row_start[a], list.first.begin() + list.row_start[a + 1],
+              static_cast<std::uint32_t>(a));
+  std::copy(g.x.begin() + a0, g.x.begin() + a1, list.x_at_build.begin() + a0);
+  std::copy(g.z.begin() + a0, g.z.begin() + a1, list.z_at_build.begin() + a0);
+#pragma omp barrier
 }
 
 bool neighbor_list_stale(const NeighborList& list, const Grains& g, double length_x) {

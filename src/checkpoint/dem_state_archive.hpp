@@ -93,8 +93,6 @@ void visit(Archive& a, dem::NeighborList& n, const std::string& at) {
   a.field(at + "/neighbors/first", n.first);
   a.field(at + "/neighbors/second", n.second);
   a.field(at + "/neighbors/spring", n.spring);
-  a.field(at + "/neighbors/column_start", n.column_start);
-  a.field(at + "/neighbors/column_pair", n.column_pair);
   a.field(at + "/neighbors/x_at_build", n.x_at_build);
   a.field(at + "/neighbors/z_at_build", n.z_at_build);
   a.field(at + "/neighbors/skin", n.skin);

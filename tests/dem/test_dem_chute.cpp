@@ -1,8 +1,10 @@
 // The periodic chute: exact momentum accounting, bitwise restart, configuration errors, and the pieces the
 // scene is made of (steady-state criterion, block averages, coarse graining, flow depth).
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -100,12 +102,25 @@ TEST(Threads, ResultsIdenticalForAnyThreadCount) {
   settle.advance(20000);  // the lattice collapses onto the base
   DemSetup setup = chute_setup(c);
   DemEngine one(setup, settle.state());
-  setup.threads = 2;
-  DemEngine two(setup, settle.state());
-  one.advance(60);
-  two.advance(60);
-  EXPECT_GT(contact_count(one), 20u);
-  EXPECT_TRUE(one.state() == two.state());
+  const std::uint64_t builds_before = one.state().neighbors.builds;
+  // Calls of several lengths (one step, odd counts, long runs) and enough steps for list rebuilds inside
+  // the parallel region; 3 threads give blocks of unequal size and a thread with two lower neighbours.
+  const std::vector<std::uint64_t> calls{1, 7, 60, 1, 1500, 433};
+  for (const int threads : {2, 3}) {
+    setup.threads = threads;
+    DemEngine many(setup, settle.state());
+    DemEngine serial(chute_setup(c), settle.state());
+    for (const std::uint64_t steps : calls) {
+      serial.advance(steps);
+      many.advance(steps);
+      ASSERT_TRUE(serial.state() == many.state()) << threads << " threads, after a call of " << steps;
+    }
+    EXPECT_EQ(serial.pair_forces().fx, many.pair_forces().fx);
+    EXPECT_EQ(serial.pair_forces().branch_z, many.pair_forces().branch_z);
+    EXPECT_EQ(serial.pair_forces().touching, many.pair_forces().touching);
+    EXPECT_GT(contact_count(many), 20u);
+    EXPECT_GE(many.state().neighbors.builds, builds_before + 3) << "the run must rebuild the list on the team";
+  }
 }
 
 TEST(ChuteConfigCheck, BadKeysNamedWithRange) {
