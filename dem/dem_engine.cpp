@@ -406,12 +406,11 @@ void DemEngine::report_overlap() const {
 }
 
 void DemEngine::balance_blocks(int team) {
-  // A grain's work is modelled as its kick-drift, a distance test per listed pair and the contact law per
-  // touching pair (about kContactCost tests); each thread's measured seconds since the last balance then
+  // A grain's force work is modelled as a distance test per listed pair and the contact law per touching pair (about kContactCost tests); each thread's measured seconds since the last balance then
   // correct the model over the grains it held, so that the blocks converge to equal times whatever the
   // model misses (cache misses differ between the dense bottom and the free surface). Moving halfway to the
   // new split each time damps the timing noise. Any split gives the same numbers.
-  constexpr double kKickDriftCost = 2.0, kContactCost = 6.0;
+  constexpr double kContactCost = 6.0;
   constexpr std::size_t kPadDoubles = 8;
   const Grains& g = state_.grains;
   const NeighborList& nl = state_.neighbors;
@@ -447,7 +446,7 @@ void DemEngine::balance_blocks(int team) {
     return touching;
   };
   for (std::size_t a = 0; a < n; ++a) {
-    work[a] = kKickDriftCost + static_cast<double>(nl.row_start[a + 1] - nl.row_start[a]) +
+    work[a] = static_cast<double>(nl.row_start[a + 1] - nl.row_start[a]) +
               kContactCost * static_cast<double>(touching_in_row(a));
     if (measured)
       while (a >= block_start_[owner + 1]) ++owner;
@@ -565,13 +564,13 @@ void DemEngine::advance_parallel(std::uint64_t steps) {
       balance_blocks(team);
     double busy = 0.0;  // seconds of this thread's own work since the last balance
     double* busy_slot = &thread_busy_[static_cast<std::size_t>(tid) * 8];
+    // The kick-drift costs the same per grain, so it is split evenly rather than on the force blocks: every
+    // phase ends at a barrier, and one balanced on the sum of the phases still waits at each.
+    const std::size_t k0 = g.size() * static_cast<std::size_t>(tid) / static_cast<std::size_t>(team);
+    const std::size_t k1 = g.size() * static_cast<std::size_t>(tid + 1) / static_cast<std::size_t>(team);
     for (std::uint64_t s = 0; s < steps; ++s) {
-      double started = clock_seconds();
+      double started = 0.0;
       {
-        // The kick-drift runs on the same blocks as the forces, although its cost is even per grain: a grain
-        // moved by one core and read by the other in the next phase costs a transfer between their caches.
-        const std::size_t k0 = block_start_[static_cast<std::size_t>(tid)];
-        const std::size_t k1 = block_start_[static_cast<std::size_t>(tid) + 1];
         const double* x0 = nl.x_at_build.data() + k0;
         const double* z0 = nl.z_at_build.data() + k0;
         const double limit2 = 0.25 * nl.skin * nl.skin;
@@ -583,7 +582,6 @@ void DemEngine::advance_parallel(std::uint64_t steps) {
                                           fx + k0, fz + k0, torque + k0, inv_mass + k0, inv_inertia + k0, x0, z0);
         moved[static_cast<std::size_t>(tid) * kPad] = my_moved ? 1 : 0;
       }
-      busy += clock_seconds() - started;
 #pragma omp barrier
       // Every thread reads the same flags (they are rewritten only after two more barriers).
       bool stale = false;
@@ -679,8 +677,6 @@ void DemEngine::advance_parallel(std::uint64_t steps) {
       }
       if (failed) break;  // read after the single's barrier: the same for every thread
     }
-    const std::size_t k0 = block_start_[static_cast<std::size_t>(tid)];
-    const std::size_t k1 = block_start_[static_cast<std::size_t>(tid) + 1];
     *busy_slot += busy;
     if (!failed && steps > 0)  // the closing half kick of the last step
       kick_serial(k1 - k0, h, vx + k0, vz + k0, omega + k0, fx + k0, fz + k0, torque + k0, inv_mass + k0,
