@@ -18,6 +18,7 @@ endfunction()
 
 wallforce_dem_test(test_dem_contact_parameters)
 wallforce_dem_test(test_dem_contact_law)
+wallforce_dem_test(test_dem_neighbor_list)
 wallforce_dem_test(test_dem_binary_collision)
 wallforce_dem_test(test_dem_incline)
 wallforce_dem_test(test_dem_energy)
