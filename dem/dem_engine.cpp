@@ -223,9 +223,9 @@ DemEngine::DemEngine(DemSetup setup, DemState state) : setup_(std::move(setup)),
   }
 }
 
-void DemEngine::advance(std::uint64_t steps) {
+void DemEngine::advance(std::uint64_t steps, bool record_pairs) {
   if (setup_.threads > 1) {
-    advance_parallel(steps);
+    advance_parallel(steps, record_pairs);
     return;
   }
   Grains& g = state_.grains;
@@ -260,7 +260,7 @@ void DemEngine::advance(std::uint64_t steps) {
     const Eigen::Vector2d fixed_before = fixed_force();
     for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
     for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
-    compute_forces(dt, stale, s + 1 == steps);
+    compute_forces(dt, stale, record_pairs && s + 1 == steps);
     state_.fixed_impulse += h * (fixed_before + fixed_force());
     for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
     for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
@@ -524,7 +524,7 @@ bool DemEngine::thread_pair_forces(ThreadContacts& mine, std::size_t g0, std::si
 // the state is bitwise the same for any thread count. Exceptions (a deep overlap, a bad list) cannot leave an
 // OpenMP region: the single blocks catch them, every thread stops at the next barrier, and the call rethrows
 // after the region.
-void DemEngine::advance_parallel(std::uint64_t steps) {
+void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs) {
   Grains& g = state_.grains;
   NeighborList& nl = state_.neighbors;
   const double dt = setup_.time_step, h = 0.5 * dt, length_x = setup_.length_x;
@@ -586,7 +586,7 @@ void DemEngine::advance_parallel(std::uint64_t steps) {
       // Every thread reads the same flags (they are rewritten only after two more barriers).
       bool stale = false;
       for (int t = 0; t < team; ++t) stale |= moved[static_cast<std::size_t>(t) * kPad] != 0;
-      const bool record = s + 1 == steps;
+      const bool record = record_pairs && s + 1 == steps;
       if (stale) {
         *busy_slot += busy;
         busy = 0.0;

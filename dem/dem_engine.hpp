@@ -58,7 +58,7 @@ struct DemState {
 };
 
 /// Per-pair results of a force evaluation (scratch), recorded only on the last step of each advance() call
-/// (and at construction).
+/// that asks for them (and at construction).
 struct PairForces {
   std::vector<double> fx, fz;           // force on the pair's second grain, N
   std::vector<double> branch_x, branch_z;  // centre of second minus centre of first (minimum image), m
@@ -70,8 +70,9 @@ class DemEngine {
   /// Validates dt against the stability limit and evaluates the initial forces if needed.
   DemEngine(DemSetup setup, DemState state);
 
-  /// Takes `steps` velocity-Verlet steps; pair_forces() then holds the forces of the last one.
-  void advance(std::uint64_t steps);
+  /// Takes `steps` velocity-Verlet steps; pair_forces() then holds the forces of the last one, unless
+  /// `record_pairs` is false (it then keeps what it held: a scene that never reads it saves the stores).
+  void advance(std::uint64_t steps, bool record_pairs = true);
 
   const DemSetup& setup() const { return setup_; }
   const DemState& state() const { return state_; }
@@ -95,7 +96,7 @@ class DemEngine {
   /// pairs_ and the pair torques sized to the list, as the kernels' record.
   PairRecord pair_record();
   /// advance() on several threads: one OpenMP region for all the steps (dem_engine.cpp explains the order).
-  void advance_parallel(std::uint64_t steps);
+  void advance_parallel(std::uint64_t steps, bool record_pairs);
   void record_pair_forces();
   void update_pair_damping();
   [[noreturn]] void report_overlap() const;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -185,9 +186,10 @@ void WallRunner::run(std::uint64_t max_steps, const WallProgressCallback& callba
       particle_steps += n * control_->engine().state().grains.size();
       if (control_->finished()) start_wall_phase();
     } else {
-      step_wall();
-      ++done;
-      particle_steps += channel_->state().grains.size() + (inflow_ ? inflow_->state().grains.size() : 0);
+      const std::size_t grains = channel_->state().grains.size() + (inflow_ ? inflow_->state().grains.size() : 0);
+      const std::uint64_t n = step_wall(max_steps == 0 ? std::numeric_limits<std::uint64_t>::max() : max_steps - done);
+      done += n;
+      particle_steps += n * grains;
     }
     const std::uint64_t step = control_ ? control_->engine().state().step : channel_->state().step;
     if (callback && step % steps_for(config_.control.sample_interval, dt) == 0) {
@@ -293,9 +295,17 @@ void WallRunner::start_wall_phase() {
   channel_.emplace(wall_channel_setup(config_, geometry_), std::move(channel));
 }
 
-void WallRunner::step_wall() {
+std::uint64_t WallRunner::step_wall(std::uint64_t at_most) {
   if (!inflow_) {
-    channel_->advance(1);
+    // Without a periodic inflow nothing happens between the sample, force-record and exchange steps, so the
+    // channel takes the steps up to the next of them in one call: the same numbers as one step at a time
+    // (the engine fuses each step's closing half kick into the next step's, in the same operations), with one
+    // pass over the grains less per step. No scene reads the per-pair forces, so none are recorded.
+    const std::uint64_t now = channel_->state().step;
+    auto to_next = [now](std::uint64_t every) { return every - now % every; };
+    const std::uint64_t n =
+        std::min({to_next(steps_per_sample_), to_next(steps_per_record_), to_next(steps_per_exchange_), at_most});
+    channel_->advance(n, false);
     const std::uint64_t step = channel_->state().step;
     if (progress_.phase == WallPhase::control) {
       if (step % steps_per_sample_ == 0) sample_section();
@@ -304,11 +314,11 @@ void WallRunner::step_wall() {
       if (step % steps_per_sample_ == 0) sample();
     }
     if (step % steps_per_exchange_ == 0) exchange();
-    return;
+    return n;
   }
   const double dt = config_.control.time_step;
   const WallGeometry& g = geometry_;
-  inflow_->advance(1);
+  inflow_->advance(1, false);
   const Grains& pg = inflow_->state().grains;
   Grains& cg = channel_->prescribed_state().grains;
   const std::size_t nb = g.inflow_base_grains, cb = g.base_grains;
@@ -324,7 +334,7 @@ void WallRunner::step_wall() {
     cg.vz[c] = (pg.z[i] - cg.z[c]) / dt;
     cg.omega[c] = pg.omega[i];
   }
-  channel_->advance(1);
+  channel_->advance(1, false);
   Grains& cg2 = channel_->prescribed_state().grains;
   for (std::size_t j = 0; j < g.ghost_grains; ++j) {
     const std::size_t i = nb + j, c = cb + j;
@@ -335,6 +345,7 @@ void WallRunner::step_wall() {
   if (step % steps_per_record_ == 0) record_force();
   if (step % steps_per_sample_ == 0) sample();
   if (step % steps_per_exchange_ == 0) exchange();
+  return 1;
 }
 
 void WallRunner::exchange() {

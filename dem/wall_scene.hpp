@@ -266,7 +266,8 @@ class WallRunner {
   void start_wall_phase();
   void build_reservoir();
   void insert_wall();
-  void step_wall();
+  /// One wall-phase step, or without a periodic inflow up to `at_most` steps to the next event; returns how many.
+  std::uint64_t step_wall(std::uint64_t at_most);
   void exchange();
   void refill_reservoir(DemState& state, bool& changed);
   void sample_section();

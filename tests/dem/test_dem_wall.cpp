@@ -192,6 +192,27 @@ TEST(WallScene, ReservoirFeedResumesBitwiseInItsControlPhase) {
   EXPECT_TRUE(full.checkpoint().progress == resumed.checkpoint().progress);
 }
 
+TEST(WallScene, ReservoirFeedTakesStepsUpToTheNextEventAsOneAtATime) {
+  // Without a periodic inflow the channel advances to the next sample, force or exchange step in one call;
+  // one step per call (run(1)) must give the same state, bitwise, in the control phase and in the wall phase.
+  const WallConfig w = tiny_reservoir();
+  WallRunner batched(w), one_by_one(w);
+  auto compare = [&](std::uint64_t steps, const char* phase) {
+    batched.run(steps);
+    for (std::uint64_t k = 0; k < steps; ++k) one_by_one.run(1);
+    EXPECT_TRUE(batched.checkpoint().channel == one_by_one.checkpoint().channel) << phase;
+    EXPECT_TRUE(batched.checkpoint().progress == one_by_one.checkpoint().progress) << phase;
+  };
+  batched.run(30000);
+  one_by_one.run(30000);
+  compare(7000, "control phase");
+  while (batched.phase() == WallPhase::control) {
+    batched.run(2500);
+    one_by_one.run(2500);
+  }
+  compare(3000, "wall phase");
+}
+
 TEST(WallScene, ReservoirFeedRejectsAnApertureAboveItsFill) {
   WallConfig w = tiny_reservoir();
   w.reservoir.aperture_over_d = 20.0;
