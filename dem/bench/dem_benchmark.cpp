@@ -45,11 +45,12 @@ std::string run_capture(const std::string& command) {
 }
 
 bool lammps_available() { return std::system("command -v lmp > /dev/null 2>&1") == 0; }
+bool mpirun_available() { return std::system("command -v mpirun > /dev/null 2>&1") == 0; }
 
 struct ThroughputRow {
   std::size_t grains = 0;
   std::uint64_t steps = 0;
-  double ours_1 = 0.0, ours_2 = 0.0, lammps_1 = -1.0;  // particle-steps per second
+  double ours_1 = 0.0, ours_2 = 0.0, lammps_1 = -1.0, lammps_2 = -1.0;  // particle-steps per second
   double bytes_per_grain = 0.0;
   double collision_time_over_dt = 0.0;
 };
@@ -99,6 +100,16 @@ ThroughputRow throughput(double length_over_d, std::uint64_t warmup, std::uint64
           fmt::format("cd '{}' && OMP_NUM_THREADS=1 lmp -in in.chute -log log.lammps 2>&1", dir.string()));
       const double t = lammps_loop_time(log);
       if (t > 0.0) row.lammps_1 = std::max(row.lammps_1, ps / t);
+      // The peer's own use of the second core: LAMMPS on 2 MPI ranks (domain decomposition), the
+      // counterpart of our 2-thread figure. The variables let OpenMPI run as root (CI containers).
+      if (two_threads && mpirun_available()) {
+        const std::string log2 = run_capture(fmt::format(
+            "cd '{}' && OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+            "mpirun -np 2 lmp -in in.chute -log log2.lammps 2>&1",
+            dir.string()));
+        const double t2 = lammps_loop_time(log2);
+        if (t2 > 0.0) row.lammps_2 = std::max(row.lammps_2, ps / t2);
+      }
     }
   }
   return row;
@@ -242,20 +253,28 @@ int main(int argc, char** argv) {
     std::printf("{\"lammps\": %s, \"throughput\": [\n", with_lammps ? "true" : "false");
     for (std::size_t k = 0; k < rows.size(); ++k) {
       const ThroughputRow& r = rows[k];
+      auto figure = [](double v, const char* format) { return v > 0 ? fmt::format(fmt::runtime(format), v) : "null"; };
+      const bool both = r.lammps_1 > 0 && r.lammps_2 > 0;
       std::printf("  {\"grains\": %zu, \"steps\": %llu, \"tc_over_dt\": %.3f, \"ours_1_thread\": %.4g, "
-                  "\"ours_2_threads\": %.4g, \"lammps_1_core\": %s, \"ratio_1_thread\": %s, \"bytes_per_grain\": %.1f}%s\n",
+                  "\"ours_2_threads\": %.4g, \"lammps_1_core\": %s, \"lammps_2_ranks\": %s, \"ratio_1_thread\": %s, "
+                  "\"ratio_2_threads_to_2_ranks\": %s, \"scaling_ours\": %s, \"scaling_lammps\": %s, "
+                  "\"bytes_per_grain\": %.1f}%s\n",
                   r.grains, static_cast<unsigned long long>(r.steps), r.collision_time_over_dt, r.ours_1, r.ours_2,
-                  r.lammps_1 > 0 ? fmt::format("{:.4g}", r.lammps_1).c_str() : "null",
-                  r.lammps_1 > 0 ? fmt::format("{:.3f}", r.ours_1 / r.lammps_1).c_str() : "null", r.bytes_per_grain,
+                  figure(r.lammps_1, "{:.4g}").c_str(), figure(r.lammps_2, "{:.4g}").c_str(),
+                  figure(r.lammps_1 > 0 ? r.ours_1 / r.lammps_1 : -1.0, "{:.3f}").c_str(),
+                  figure(r.lammps_2 > 0 && r.ours_2 > 0 ? r.ours_2 / r.lammps_2 : -1.0, "{:.3f}").c_str(),
+                  figure(r.ours_2 > 0 ? r.ours_2 / r.ours_1 : -1.0, "{:.3f}").c_str(),
+                  figure(both ? r.lammps_2 / r.lammps_1 : -1.0, "{:.3f}").c_str(), r.bytes_per_grain,
                   k + 1 < rows.size() ? "," : "");
     }
     std::printf("]}\n");
   } else {
-    std::printf("%8s %7s %14s %14s %14s %8s %10s\n", "grains", "steps", "ours 1 thr", "ours 2 thr", "LAMMPS 1 core",
-                "ratio", "bytes/grain");
+    std::printf("%8s %7s %14s %14s %14s %14s %8s %10s\n", "grains", "steps", "ours 1 thr", "ours 2 thr", "LAMMPS 1 core",
+                "LAMMPS 2 ranks", "ratio", "bytes/grain");
     for (const ThroughputRow& r : rows)
-      std::printf("%8zu %7llu %14.4g %14.4g %14.4g %8.3f %10.1f\n", r.grains, static_cast<unsigned long long>(r.steps),
-                  r.ours_1, r.ours_2, r.lammps_1, r.lammps_1 > 0 ? r.ours_1 / r.lammps_1 : 0.0, r.bytes_per_grain);
+      std::printf("%8zu %7llu %14.4g %14.4g %14.4g %14.4g %8.3f %10.1f\n", r.grains,
+                  static_cast<unsigned long long>(r.steps), r.ours_1, r.ours_2, r.lammps_1, r.lammps_2,
+                  r.lammps_1 > 0 ? r.ours_1 / r.lammps_1 : 0.0, r.bytes_per_grain);
   }
   return 0;
 }
