@@ -213,6 +213,20 @@ TEST(WallScene, ReservoirFeedTakesStepsUpToTheNextEventAsOneAtATime) {
   compare(3000, "wall phase");
 }
 
+TEST(WallScene, ReservoirFeedOnTwoThreadsGivesTheOneThreadState) {
+  // The reservoir's back wall and gate are segment walls: the threaded engine's wall path (its forces after
+  // every block's pair sums, in the serial order) must keep the one-thread state bitwise.
+  WallConfig w = tiny_reservoir();
+  WallRunner one(w);
+  w.control.threads = 2;
+  WallRunner two(w);
+  one.run(20000);
+  two.run(20000);
+  ASSERT_EQ(one.phase(), WallPhase::control);
+  EXPECT_TRUE(one.checkpoint().channel == two.checkpoint().channel);
+  EXPECT_TRUE(one.checkpoint().progress == two.checkpoint().progress);
+}
+
 TEST(WallScene, ReservoirFeedRejectsAnApertureAboveItsFill) {
   WallConfig w = tiny_reservoir();
   w.reservoir.aperture_over_d = 20.0;
