@@ -406,21 +406,21 @@ void DemEngine::report_overlap() const {
 }
 
 void DemEngine::balance_blocks(int team) {
-  // A grain's force work is modelled as a distance test per listed pair and the contact law per touching pair (about kContactCost tests); each thread's measured seconds since the last balance then
-  // correct the model over the grains it held, so that the blocks converge to equal times whatever the
-  // model misses (cache misses differ between the dense bottom and the free surface). Moving halfway to the
-  // new split each time damps the timing noise. Any split gives the same numbers.
+  // A grain's force work is modelled as a distance test per listed pair and the contact law per touching
+  // pair (about kContactCost tests); each thread's measured seconds since the last balance then correct the
+  // model over the grains it held, so that the blocks converge to equal times whatever the model misses
+  // (cache misses differ between the dense bottom and the free surface). Moving halfway to the new split
+  // each time damps the timing noise. Any split gives the same numbers.
   constexpr double kContactCost = 6.0;
-  constexpr std::size_t kPadDoubles = 8;
   const Grains& g = state_.grains;
   const NeighborList& nl = state_.neighbors;
   const std::size_t n = g.size(), threads = static_cast<std::size_t>(team);
   const bool measured = block_start_.size() == threads + 1 && block_work_.size() == threads &&
-                        thread_busy_.size() >= threads * kPadDoubles;
+                        thread_busy_.size() >= threads * kBusyStride;
   std::vector<double> seconds_per_work(threads, 1.0);
   if (measured) {
     for (std::size_t t = 0; t < threads; ++t) {
-      const double busy = thread_busy_[t * kPadDoubles];
+      const double busy = thread_busy_[t * kBusyStride];
       if (!(busy > 0.0 && block_work_[t] > 0.0)) {
         std::fill(seconds_per_work.begin(), seconds_per_work.end(), 1.0);
         break;
@@ -464,7 +464,7 @@ void DemEngine::balance_blocks(int team) {
   block_work_.assign(threads, 0.0);
   for (std::size_t t = 0; t < threads; ++t)
     for (std::size_t a = split[t]; a < split[t + 1]; ++a) block_work_[t] += work[a];
-  thread_busy_.assign(threads * kPadDoubles, 0.0);
+  thread_busy_.assign(threads * kBusyStride, 0.0);
   blocks_at_build_ = nl.builds;
 }
 
@@ -478,18 +478,15 @@ bool DemEngine::thread_pair_forces(ThreadContacts& mine, std::size_t g0, std::si
   const std::uint32_t count = list_touching_pairs<Record>(p0, p1, nl.first.data(), nl.second.data(), grains,
                                                           setup_.length_x, nl.spring.data(), mine.pair.data(), record);
   mine.count = count;
-  for (std::vector<double>* v :
-       {&mine.fx, &mine.fz, &mine.torque_a, &mine.torque_b, &mine.out_fx, &mine.out_fz, &mine.out_torque})
-    v->resize(count);
+  for (std::vector<double>* v : {&mine.fx, &mine.fz, &mine.torque_a, &mine.torque_b}) v->resize(count);
   mine.out_grain.resize(count);
+  mine.out_contact.resize(count);
   double* __restrict fx = mine.fx.data();
   double* __restrict fz = mine.fz.data();
   double* __restrict torque_a = mine.torque_a.data();
   double* __restrict torque_b = mine.torque_b.data();
   std::uint32_t* __restrict out_grain = mine.out_grain.data();
-  double* __restrict out_fx = mine.out_fx.data();
-  double* __restrict out_fz = mine.out_fz.data();
-  double* __restrict out_torque = mine.out_torque.data();
+  std::uint32_t* __restrict out_contact = mine.out_contact.data();
   std::uint32_t out = 0;
   const std::uint32_t block_end = static_cast<std::uint32_t>(g1);
   const bool too_deep = touching_pair_forces<Record>(
@@ -502,9 +499,7 @@ bool DemEngine::thread_pair_forces(ThreadContacts& mine, std::size_t g0, std::si
         torque_b[c] = r.torque_b;
         // Appended without a branch: whether b lies beyond the block is as unpredictable as a contact.
         out_grain[out] = b;
-        out_fx[out] = r.fx;
-        out_fz[out] = r.fz;
-        out_torque[out] = r.torque_b;
+        out_contact[out] = c;
         out += b >= block_end ? 1 : 0;
       });
   mine.out_count = out;
@@ -520,8 +515,8 @@ bool DemEngine::thread_pair_forces(ThreadContacts& mine, std::size_t g0, std::si
 // Blocks for phases A and B hold equal shares of the pair work (balance_blocks()) rather than of grains or of
 // listed pairs: rows differ in length and in contacts (the dense bottom of a chute against its loose free
 // surface), and an even split by grains, or by listed pairs, left one thread a third more work (measured).
-// Any split gives the same numbers: it only decides which thread computes what. The arithmetic and the order of every sum are the serial path's, so
-// the state is bitwise the same for any thread count. Exceptions (a deep overlap, a bad list) cannot leave an
+// Any split gives the same numbers: it only decides which thread computes what. The arithmetic and the order
+// of every sum are the serial path's, so the state is bitwise the same for any thread count. Exceptions (a deep overlap, a bad list) cannot leave an
 // OpenMP region: the single blocks catch them, every thread stops at the next barrier, and the call rethrows
 // after the region.
 void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs) {
@@ -563,7 +558,7 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs) {
     if (block_start_.size() != static_cast<std::size_t>(team) + 1 || blocks_at_build_ != nl.builds)
       balance_blocks(team);
     double busy = 0.0;  // seconds of this thread's own work since the last balance
-    double* busy_slot = &thread_busy_[static_cast<std::size_t>(tid) * 8];
+    double* busy_slot = &thread_busy_[static_cast<std::size_t>(tid) * kBusyStride];
     // The kick-drift costs the same per grain, so it is split evenly rather than on the force blocks: every
     // phase ends at a barrier, and one balanced on the sum of the phases still waits at each.
     const std::size_t k0 = g.size() * static_cast<std::size_t>(tid) / static_cast<std::size_t>(team);
@@ -596,7 +591,7 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs) {
           pair_damping_.resize(nl.pair_count());
           balance_blocks(team);
         }
-        busy_slot = &thread_busy_[static_cast<std::size_t>(tid) * 8];
+        busy_slot = &thread_busy_[static_cast<std::size_t>(tid) * kBusyStride];
 #pragma omp for schedule(static)
         for (std::size_t p = 0; p < nl.pair_count(); ++p)
           pair_damping_[p] =
@@ -633,9 +628,10 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs) {
         for (std::uint32_t c = 0; c < lower.out_count; ++c) {
           const std::uint32_t b = lower.out_grain[c];
           if (b < g0 || b >= g1) continue;
-          fx[b] += lower.out_fx[c];
-          fz[b] += lower.out_fz[c];
-          torque[b] += lower.out_torque[c];
+          const std::uint32_t k = lower.out_contact[c];
+          fx[b] += lower.fx[k];
+          fz[b] += lower.fz[k];
+          torque[b] += lower.torque_b[k];
         }
       }
       for (std::uint32_t c = 0; c < mine.count; ++c) {

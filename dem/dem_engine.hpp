@@ -119,10 +119,9 @@ class DemEngine {
     std::vector<std::uint32_t> pair;
     std::uint32_t count = 0;
     std::vector<double> fx, fz, torque_a, torque_b;
-    // The touching pairs whose b a higher thread owns, in the same order: b and the force and torque on b.
-    std::vector<std::uint32_t> out_grain;
+    // The touching pairs whose b a higher thread owns, in the same order: b and the pair's index c above.
+    std::vector<std::uint32_t> out_grain, out_contact;
     std::uint32_t out_count = 0;
-    std::vector<double> out_fx, out_fz, out_torque;
   };
   std::vector<ThreadContacts> thread_contacts_;
   /// Splits the grains into `team` blocks of equal pair work for advance_parallel(), into block_start_.
@@ -133,7 +132,8 @@ class DemEngine {
   std::vector<std::size_t> block_start_;  // team + 1 grain indices
   std::uint64_t blocks_at_build_ = 0;     // the list build block_start_ was balanced for
   std::vector<double> block_work_;   // modelled work of each block at the last balance
-  std::vector<double> thread_busy_;  // seconds each thread worked since then, one cache line apart
+  std::vector<double> thread_busy_;  // seconds each thread worked since then, kBusyStride doubles apart
+  static constexpr std::size_t kBusyStride = 8;  // one cache line
   std::vector<double> block_cost_;   // prefix sums of the grains' corrected work (scratch)
   NeighborBuildScratch build_scratch_;
 };
