@@ -45,7 +45,7 @@ void bin_grains(CellGrid& grid, const Grains& g, double length_x, double cell) {
 // Appends grain a's row (partners b > a within reach, increasing) to `out`, carrying each persisting pair's
 // spring from the previous list; returns how many of its partners touch a.
 std::uint32_t build_row(std::size_t a, const Grains& g, const CellGrid& grid, double length_x, double skin,
-               const NeighborBuildScratch& s, NeighborBuildScratch::Rows& out) {
+                        const NeighborBuildScratch& s, NeighborBuildScratch::Rows& out) {
   std::vector<std::uint32_t>& row = out.row;
   row.clear();
   const int dx_lo = grid.nx == 1 ? 0 : -1, dx_hi = grid.nx == 1 ? 0 : 1;
