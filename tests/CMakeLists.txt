@@ -17,6 +17,7 @@ wallforce_unit_test(test_control_volume control_volume/test_geometry.cpp control
 wallforce_unit_test(test_scene scene/test_wall_scene.cpp scene/test_closure_scene.cpp)
 wallforce_unit_test(test_checkpoint checkpoint/test_chute_checkpoint_file.cpp checkpoint/test_wall_checkpoint_file.cpp)
 wallforce_unit_test(test_compare compare/test_comparator.cpp)
+wallforce_unit_test(test_report report/test_gnuplot_figure.cpp)
 
 add_executable(test_cli cli/test_cli.cpp cli/test_examples.cpp cli/test_calibrate_closure.cpp)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR})

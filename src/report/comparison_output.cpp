@@ -52,21 +52,15 @@ std::vector<double> column(const ModelSeries& s, const char* name) {
   throw std::logic_error(std::string("no comparison field ") + name);
 }
 
-std::string escaped(const std::string& s) {  // underscores are subscripts in gnuplot's enhanced text
-  std::string out;
-  for (char c : s) out += c == '_' ? std::string("\\_") : std::string(1, c);
-  return out;
-}
-
 }  // namespace
 
 std::vector<Figure> comparison_figures(const ComparisonSweep& sweep, const std::filesystem::path& folder,
                                        const std::string& title) {
-  Figure ratio{folder / "fn_over_f0_vs_I.png", "F_n / F_0^{hydro} against I (cf. Fig. 8b) - " + escaped(title),
+  Figure ratio{folder / "fn_over_f0_vs_I.png", "F_n / F_0^{hydro} against I (cf. Fig. 8b) - " + gnuplot_plain_text(title),
                "inertial number I", "F_n / F_0^{hydro}", true, false, {}, {}, "inside left top"};
-  Figure force{folder / "fn_vs_theta.png", "Normal force on the wall - " + escaped(title), "slope {/Symbol q} (deg)",
+  Figure force{folder / "fn_vs_theta.png", "Normal force on the wall - " + gnuplot_plain_text(title), "slope {/Symbol q} (deg)",
                "F_n (N/m)", false, false, {}, {}, "inside left top"};
-  Figure speed{folder / "speed_vs_error.png", "Speed against error (reference: DEM) - " + escaped(title),
+  Figure speed{folder / "speed_vs_error.png", "Speed against error (reference: DEM) - " + gnuplot_plain_text(title),
                "wall time of one answer (s)", "|F_n - F_n^{DEM}| / F_n^{DEM}", true, true, {}, {}, "inside left bottom"};
   int point_type = 4;
   const char* colors[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e"};

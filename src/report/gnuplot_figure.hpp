@@ -1,6 +1,7 @@
 #pragma once
-// PNG figures drawn by gnuplot (Debian package gnuplot-nox, pngcairo terminal): the tool writes each
-// figure's data inline into one gnuplot script and runs gnuplot once for all figures.
+// PNG figures drawn by gnuplot (Debian package gnuplot-nox, pngcairo terminal): each figure's data go
+// inline into a gnuplot script fed to one gnuplot process (no shell), whose standard output is the PNG.
+// Titles and labels may hold a scene's text and are quoted so that gnuplot can never run them.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -26,10 +27,17 @@ struct Figure {
   std::string key = "inside left top";  // gnuplot legend placement
 };
 
-/// The gnuplot script drawing all figures.
-std::string gnuplot_script(const std::vector<Figure>& figures);
+/// `text` as a gnuplot single-quoted string: no escapes or substitutions, control characters as spaces.
+std::string gnuplot_quoted(const std::string& text);
 
-/// Draws the figures; returns false (and draws nothing) when gnuplot is not installed or fails.
+/// `text` with gnuplot's enhanced-text markup escaped, so that a user's name prints as written.
+std::string gnuplot_plain_text(const std::string& text);
+
+/// The gnuplot script drawing `fig` to standard output; it names no file.
+std::string gnuplot_script(const Figure& fig);
+
+/// Draws the figures, each written under a temporary name and renamed once complete; returns false (and
+/// leaves no new file) when gnuplot is not installed or fails or a picture cannot be written whole.
 bool render_figures(const std::vector<Figure>& figures, std::string& error);
 
 }  // namespace wallforce

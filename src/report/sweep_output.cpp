@@ -24,9 +24,7 @@ std::vector<Figure> sweep_figures(const SlopeSweep& sweep, const WallScene& scen
   const std::vector<double> theta = column(sweep, "theta_deg");
   const std::vector<double> I = column(sweep, "I");
   const double theta_max_deg = scene.rheology.law().theta_max * 180.0 / M_PI;
-  std::string name;  // underscores would be subscripts in gnuplot's enhanced text
-  for (char c : scene.name) name += c == '_' ? std::string("\\_") : std::string(1, c);
-  const std::string who = name + ": control-volume model, closure " +
+  const std::string who = gnuplot_plain_text(scene.name) + ": control-volume model, closure " +
                           (scene.closure.kind == ClosureKind::final_sec4 ? "final" : "implicit");
   Figure a{folder / "fn_vs_theta.png", "Normal force on the wall (cf. Fig. 8a) - " + who, "slope {/Symbol q} (deg)",
            "force per unit width (N/m)", false, false, {theta_max_deg}, {}, "inside left top"};

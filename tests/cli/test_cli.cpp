@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "src/base/hdf5_file.hpp"
@@ -109,6 +110,34 @@ TEST(Cli, SweepWritesTablesPlotsAndProvenance) {
   }
   for (const auto& entry : std::filesystem::directory_iterator(out))
     EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << "left behind: " << entry.path();
+}
+
+// Issue 18's reproducer: a colleague's scene whose name and output folder try to make gnuplot run a
+// command ('!' lines, backquotes, system()). The sweep must draw its figures and run nothing.
+TEST(Cli, SweepOfAHostileSceneRunsNoCommand) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("wallforce_hostile_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ifstream in(std::string(WALLFORCE_SOURCE_DIR) + "/examples/paper_default.toml");
+  std::string scene((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string m = dir.string() + "/PWNED";
+  const auto replace_line = [&](const std::string& key, const std::string& value) {
+    const std::size_t at = scene.find("\n" + key + " = ");
+    ASSERT_NE(at, std::string::npos) << key;
+    scene.replace(at + 1, scene.find('\n', at + 1) - at - 1, key + " = " + value);
+  };
+  replace_line("name", "\"x\\\"\\n!touch " + m + "1\\n`touch " + m + "2`'.system('touch " + m + "3').'\"");
+  replace_line("output_dir", "\"" + dir.string() + "/out\\n!touch " + m + "4\\n\\\"`touch " + m + "5`\"");
+  const std::filesystem::path scene_path = dir / "hostile.toml";
+  std::ofstream(scene_path) << scene;
+  const auto run = run_tool("sweep '" + scene_path.string() + "' --theta 16:20:2");
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  for (int k = 1; k <= 5; ++k)  // '/' in the folder name makes folders, so only a file is a marker
+    EXPECT_FALSE(std::filesystem::is_regular_file(m + std::to_string(k))) << "the scene ran a command (" << k << ")";
+  std::size_t pngs = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) pngs += entry.path().extension() == ".png";
+  EXPECT_EQ(pngs, 3u);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, ShallowRunsTheWallSceneAndWritesFieldsAndForces) {
