@@ -1,9 +1,9 @@
 cmake_minimum_required(VERSION 3.20)
 project(wallforce VERSION 0.1.0 LANGUAGES C CXX)
 
-# One library per stage; data flows one way: dem -> calib -> shallow / analytic (src) -> comparator (src).
-# wallforce_base (src/base) holds no physics: the single HDF5 module, scene-key schema, provenance and
-# errors that every stage shares.
+# One library per stage; data flows one way: core -> dem -> calib -> control_volume -> shallow -> src
+# (the application). core holds no physics: the single HDF5 module, scene-key schema, statistics,
+# provenance and errors that every stage shares. tests/layout checks that no stage reaches a later one.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -36,10 +36,12 @@ if(WALLFORCE_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
-add_subdirectory(src)
-add_subdirectory(calib)
+add_subdirectory(core)
 add_subdirectory(dem)
+add_subdirectory(calib)
+add_subdirectory(control_volume)
 add_subdirectory(shallow)
+add_subdirectory(src)
 
 enable_testing()
 add_subdirectory(tests)

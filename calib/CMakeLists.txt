@@ -3,4 +3,4 @@ add_library(wallforce_calib rheology.cpp rheology_file.cpp rheology_uncertainty.
   least_squares_fit.cpp rheology_fits.cpp rheology_calibration.cpp fit_file.cpp wall_sweep_file.cpp closure_fits.cpp
   closure_file.cpp)
 target_include_directories(wallforce_calib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wallforce_calib PUBLIC wallforce_base fmt::fmt Eigen3::Eigen PRIVATE GSL::gsl)
+target_link_libraries(wallforce_calib PUBLIC wallforce_core fmt::fmt Eigen3::Eigen PRIVATE GSL::gsl)

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "calib/fit_file.hpp"
-#include "src/base/error.hpp"
-#include "src/base/hdf5_file.hpp"
+#include "core/error.hpp"
+#include "core/hdf5_file.hpp"
 
 namespace wallforce::calib {
 namespace {

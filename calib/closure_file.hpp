@@ -8,7 +8,7 @@
 
 #include "calib/closure_fits.hpp"
 #include "calib/dead_zone_closure.hpp"
-#include "src/base/provenance.hpp"
+#include "core/provenance.hpp"
 
 namespace wallforce::calib {
 

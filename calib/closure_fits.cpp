@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 
 namespace wallforce::calib {
 namespace {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "calib/least_squares_fit.hpp"
-#include "src/base/hdf5_file.hpp"
+#include "core/hdf5_file.hpp"
 
 namespace wallforce::calib {
 

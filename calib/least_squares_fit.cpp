@@ -9,7 +9,7 @@
 #include <cmath>
 #include <memory>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 
 namespace wallforce::calib {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "src/base/error.hpp"
-#include "src/base/interpolation_1d.hpp"
+#include "core/error.hpp"
+#include "core/interpolation_1d.hpp"
 
 namespace wallforce::calib {
 

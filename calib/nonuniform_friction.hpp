@@ -12,7 +12,7 @@
 // beta = 5/4), k = 1 and Delta x = 200 d.
 #include <vector>
 
-#include "calib/inertial_number.hpp"
+#include "core/inertial_number.hpp"
 
 namespace wallforce::calib {
 

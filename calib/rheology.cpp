@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "src/base/error.hpp"
-#include "src/base/root_bracketed.hpp"
+#include "core/error.hpp"
+#include "core/root_bracketed.hpp"
 
 namespace wallforce::calib {
 

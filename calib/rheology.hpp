@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "calib/rheology_law.hpp"
-#include "src/base/interpolation_1d.hpp"
+#include "core/interpolation_1d.hpp"
 
 namespace wallforce::calib {
 

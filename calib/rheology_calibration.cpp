@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 
 namespace wallforce::calib {
 

@@ -8,8 +8,8 @@
 #include "calib/rheology.hpp"
 #include "calib/rheology_calibration.hpp"
 #include "calib/rheology_uncertainty.hpp"
-#include "src/base/hdf5_file.hpp"
-#include "src/base/provenance.hpp"
+#include "core/hdf5_file.hpp"
+#include "core/provenance.hpp"
 
 namespace wallforce::calib {
 

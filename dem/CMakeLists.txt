@@ -14,7 +14,7 @@ add_library(wallforce_dem
   wall_reservoir_feed.cpp
 )
 target_include_directories(wallforce_dem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wallforce_dem PUBLIC Eigen3::Eigen wallforce_calib PRIVATE fmt::fmt)
+target_link_libraries(wallforce_dem PUBLIC Eigen3::Eigen wallforce_core PRIVATE fmt::fmt)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(wallforce_dem PUBLIC OpenMP::OpenMP_CXX)
 endif()

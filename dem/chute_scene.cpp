@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "calib/inertial_number.hpp"
+#include "core/inertial_number.hpp"
 
 namespace wallforce::dem {
 
@@ -183,9 +183,9 @@ void chute_block_results(const ChuteConfig& c, const ChuteProgress& p, ChuteResu
                                     [](auto& b) { return b[1] != 0.0 ? b[0] / b[1] : 0.0; });
   const double d = c.material.diameter;
   const double g_cos = c.gravity * std::cos(slope_rad(c));
-  const calib::InertialNumberDefinition eq1{};
+  const InertialNumberDefinition eq1{};
   r.inertial_number = block_function({&s.mean_velocity, &s.flow_depth}, first, blocks, [&](auto& b) {
-    return b[1] > 0.0 ? calib::inertial_number(b[0], b[1], d, g_cos, eq1) : 0.0;
+    return b[1] > 0.0 ? inertial_number(b[0], b[1], d, g_cos, eq1) : 0.0;
   });
 }
 

@@ -18,14 +18,14 @@
 #include <memory>
 #include <vector>
 
-#include "dem/block_average.hpp"
+#include "core/block_average.hpp"
 #include "dem/contact_parameters.hpp"
 #include "dem/dem_engine.hpp"
 #include "dem/depth_profiles.hpp"
 #include "dem/grain_sizes.hpp"
 #include "dem/lammps_dump.hpp"
 #include "dem/rough_base.hpp"
-#include "dem/steady_state.hpp"
+#include "core/steady_state.hpp"
 
 namespace wallforce::dem {
 

@@ -49,7 +49,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/block_average.hpp"
+#include "core/block_average.hpp"
 #include "dem/chute_scene.hpp"
 #include "dem/dem_engine.hpp"
 

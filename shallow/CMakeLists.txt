@@ -10,7 +10,7 @@ add_library(wallforce_shallow
 )
 target_include_directories(wallforce_shallow PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wallforce_shallow
-  PUBLIC wallforce_calib
+  PUBLIC wallforce_calib wallforce_control_volume wallforce_core
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::sunlinsolspgmr_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared)
 

@@ -15,7 +15,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "calib/inertial_number.hpp"
+#include "core/inertial_number.hpp"
 #include "calib/rheology_law.hpp"
 
 namespace wallforce::shallow {
@@ -83,7 +83,7 @@ struct FrictionModel {
   FrictionKind kind = FrictionKind::mu_i_law;
   double mu_coulomb = 0.57735026918962573;  // tan(delta), coulomb only; default delta = 30 deg
   calib::RheologyLaw law{};                 // mu_i_law (paper defaults: Eq. 3, 14/24 deg, I0 = 0.3)
-  calib::InertialNumberDefinition inertial{};
+  InertialNumberDefinition inertial{};
   double grain_diameter = 1e-3;  // m, d in Eq. (1), > 0
   double I_cap = 10.0;           // inertial-number cap at thin fronts, > 0
   FrictionTable table{};         // mu_i_table only

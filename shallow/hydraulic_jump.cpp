@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "shallow/steady_profile_cvode.hpp"
-#include "src/base/root_bracketed.hpp"
+#include "core/root_bracketed.hpp"
 
 namespace wallforce::shallow {
 

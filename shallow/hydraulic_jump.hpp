@@ -23,7 +23,7 @@ inline double jump_momentum_function(double h, double q, const ModelParams& m) {
   return b.value * q * q / h + 0.5 * m.k * m.g_cos() * h * h;
 }
 
-/// The depth on the other side of the critical depth with the same M (GSL Brent, src/base); empty for
+/// The depth on the other side of the critical depth with the same M (GSL Brent, core/); empty for
 /// h at the critical depth (within 1e-9) or no bracket.
 std::optional<double> jump_conjugate_depth(double h, double q, const ModelParams& m);
 

@@ -40,7 +40,7 @@ inline FrictionStepParams friction_step_params(const ModelParams& mp, const Fric
   p.tan_theta = std::tan(mp.theta);
   p.h_dry = mp.h_dry;
   p.h_thin = mp.h_thin;
-  p.inertial_factor = calib::inertial_number_factor(fm.inertial) * fm.grain_diameter / std::sqrt(p.g_cos);
+  p.inertial_factor = inertial_number_factor(fm.inertial) * fm.grain_diameter / std::sqrt(p.g_cos);
   p.mu_static = friction_mu_static(fm);
   if (fm.kind == FrictionKind::mu_i_table && fm.table.mu.size() >= 2) {
     p.table_I_end = std::min(fm.I_cap, fm.table.I_max());

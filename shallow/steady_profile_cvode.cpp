@@ -11,7 +11,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "calib/inertial_number.hpp"
+#include "core/inertial_number.hpp"
 
 namespace wallforce::shallow {
 
@@ -82,7 +82,7 @@ SteadyProfileTerms steady_profile_terms(double h, double q, double bed_slope, co
                                         const FrictionModel& f) {
   const double gc = m.g_cos();
   const double u = q / h;
-  const double I = calib::inertial_number(std::abs(u), h, f.grain_diameter, gc, f.inertial);
+  const double I = inertial_number(std::abs(u), h, f.grain_diameter, gc, f.inertial);
   const double mu = friction_mu(I, f) * (u > 0.0 ? 1.0 : (u < 0.0 ? -1.0 : 0.0));
   const BetaEffective b = beta_effective(h, m.beta, m.h_beta);
   return {std::tan(m.theta) - mu - m.k * bed_slope, m.k - (b.value - b.h_derivative) * u * u / (gc * h)};

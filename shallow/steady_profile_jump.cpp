@@ -9,7 +9,7 @@
 
 #include "shallow/hydraulic_jump.hpp"
 #include "shallow/steady_profile_cvode.hpp"
-#include "src/base/root_bracketed.hpp"
+#include "core/root_bracketed.hpp"
 
 namespace wallforce::shallow {
 

@@ -6,7 +6,7 @@
 #include <ctime>
 #include <stdexcept>
 
-#include "calib/inertial_number.hpp"
+#include "core/inertial_number.hpp"
 #include "calib/rheology_law.hpp"
 #include "shallow/reference_solutions.hpp"
 #include "shallow/scene.hpp"
@@ -143,7 +143,7 @@ Level parabolic_cap(const VerificationConfig& v, std::size_t n) {
 std::pair<double, double> uniform_state(const SolverConfig& c, double h) {
   const auto I = calib::uniform_flow_inertial_number(c.model.theta, c.friction.law);
   if (!I) throw std::invalid_argument("uniform flow: no steady uniform mu*(I) flow at this slope");
-  return {h, h * calib::velocity_from_inertial_number(*I, h, c.friction.grain_diameter, c.model.g_cos(), c.friction.inertial)};
+  return {h, h * velocity_from_inertial_number(*I, h, c.friction.grain_diameter, c.model.g_cos(), c.friction.inertial)};
 }
 
 Level uniform_flow(const VerificationConfig& v, std::size_t n) {

@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "calib/inertial_number.hpp"
+#include "control_volume/momentum_balance.hpp"
+#include "core/inertial_number.hpp"
 #include "calib/rheology_law.hpp"
 
 namespace wallforce::shallow {
@@ -31,7 +32,7 @@ WallForce wall_force_balance(const SolverConfig& c, const std::vector<double>& h
   F.h1 = at(g, h, p.x_section1);
   const double q1 = at(g, q, p.x_section1);
   F.u1 = F.h1 > m.h_dry ? q1 / F.h1 : 0.0;
-  F.I1 = F.h1 > m.h_dry ? calib::inertial_number(std::abs(F.u1), F.h1, c.friction.grain_diameter, gc,
+  F.I1 = F.h1 > m.h_dry ? inertial_number(std::abs(F.u1), F.h1, c.friction.grain_diameter, gc,
                                                  c.friction.inertial)
                         : 0.0;
   // Eq. (6) is linear in I and leaves [phi_min, phi_max] beyond I = 1 (thin or fast sections): hold it
@@ -61,10 +62,12 @@ WallForce wall_force_balance(const SolverConfig& c, const std::vector<double>& h
     const double overlap = std::max(0.0, std::min(xr, o.x_wall) - std::max(xl, p.x_section1));
     F.V0 += (h[i] + bed[i]) * overlap;
   }
-  F.dynamic = m.beta * F.rho1 * (q1 * F.u1 - q2 * F.u2 * std::cos(F.alpha));
-  F.pressure = 0.5 * m.k * F.rho1 * m.g * F.h1 * F.h1 * std::cos(m.theta);
-  F.weight_friction = F.rho1 * m.g * F.V0 * (std::sin(m.theta) - p.mu_zm * std::cos(m.theta));
-  F.total = F.dynamic + F.pressure + F.weight_friction;
+  const MomentumBalance balance = control_volume_momentum_balance(
+      {F.rho1, m.g, m.theta, F.h1, q1, F.u1, q2, F.u2, F.alpha, F.V0}, {m.beta, m.k, p.mu_zm});
+  F.dynamic = balance.F_dyn;
+  F.pressure = balance.F_pressure;
+  F.weight_friction = balance.F_weight_friction;
+  F.total = balance.Fn;
   if (o.kind == ObstacleKind::reflective_wall) F.face = F.rho1 * face_momentum_flux;
   return F;
 }

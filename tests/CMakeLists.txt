@@ -9,7 +9,7 @@ function(wallforce_unit_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endfunction()
 
-wallforce_unit_test(test_base base/test_scene_schema.cpp base/test_hdf5_file.cpp base/test_numerics.cpp)
+wallforce_unit_test(test_core core/test_scene_schema.cpp core/test_hdf5_file.cpp core/test_numerics.cpp)
 wallforce_unit_test(test_calib calib/test_rheology.cpp calib/test_rheology_fits.cpp calib/test_rheology_calibration.cpp
                     calib/test_nonuniform_friction.cpp calib/test_closure_fits.cpp calib/test_closure_file.cpp)
 wallforce_unit_test(test_control_volume control_volume/test_geometry.cpp control_volume/test_closure.cpp
@@ -37,3 +37,17 @@ gtest_discover_tests(test_calibrate_lammps_long PROPERTIES LABELS long TIMEOUT 1
 
 add_subdirectory(dem)
 add_subdirectory(shallow)
+
+# Layout: no stage includes or links a later one (docs/architecture.md). The second test runs the same
+# check on a small tree with one back-edge of each kind and passes only when both are reported, so the
+# check itself is shown able to fail.
+set(LAYOUT_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_stage_links.cmake)
+add_test(NAME Layout.StagesIncludeAndLinkOnlyEarlierStages COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${LAYOUT_CHECK})
+set(LAYOUT_BAD_TREE ${CMAKE_CURRENT_BINARY_DIR}/layout_back_edge_tree)
+file(WRITE ${LAYOUT_BAD_TREE}/core/ok.hpp "#pragma once\n")
+file(WRITE ${LAYOUT_BAD_TREE}/dem/back_edge.cpp "#include \"core/ok.hpp\"\n#include \"calib/rheology.hpp\"\n")
+file(WRITE ${LAYOUT_BAD_TREE}/calib/CMakeLists.txt "target_link_libraries(wallforce_calib PUBLIC wallforce_core\n  PRIVATE wallforce_shallow)\n")
+add_test(NAME Layout.CheckReportsABackEdge COMMAND ${CMAKE_COMMAND} -DROOT=${LAYOUT_BAD_TREE} -P ${LAYOUT_CHECK})
+set_tests_properties(Layout.CheckReportsABackEdge PROPERTIES
+  PASS_REGULAR_EXPRESSION "dem/back_edge.cpp includes calib/rheology.hpp.*calib/CMakeLists.txt links wallforce_shallow")
+set_tests_properties(Layout.StagesIncludeAndLinkOnlyEarlierStages Layout.CheckReportsABackEdge PROPERTIES LABELS unit)

@@ -148,7 +148,7 @@ PrecisionRow precision(double tc_over_dt, const ChuteConfig& base) {
   return row;
 }
 
-std::string mwe(const MeanWithError& v) { return fmt::format("{{\"mean\": {:.6g}, \"se\": {:.3g}}}", v.mean, v.standard_error); }
+std::string mwe(const wallforce::MeanWithError& v) { return fmt::format("{{\"mean\": {:.6g}, \"se\": {:.3g}}}", v.mean, v.standard_error); }
 
 }  // namespace
 

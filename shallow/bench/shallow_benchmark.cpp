@@ -284,7 +284,7 @@ void steady_path() {
   const FrictionModel f;
   const double theta = 20 * deg, h_u = 0.02;
   const double I = *calib::uniform_flow_inertial_number(theta, f.law);
-  const double u = calib::velocity_from_inertial_number(I, h_u, f.grain_diameter, 9.81 * std::cos(theta), f.inertial);
+  const double u = velocity_from_inertial_number(I, h_u, f.grain_diameter, 9.81 * std::cos(theta), f.inertial);
   SolverConfig c;
   c.model.theta = theta;
   c.grid = {0.0, 0.6, 300};

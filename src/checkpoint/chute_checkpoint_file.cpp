@@ -1,7 +1,7 @@
 #include "src/checkpoint/chute_checkpoint_file.hpp"
 
-#include "src/base/error.hpp"
-#include "src/base/hdf5_file.hpp"
+#include "core/error.hpp"
+#include "core/hdf5_file.hpp"
 #include "src/checkpoint/dem_state_archive.hpp"
 
 namespace wallforce {

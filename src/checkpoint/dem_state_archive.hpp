@@ -10,8 +10,8 @@
 
 #include "dem/chute_scene.hpp"
 #include "dem/dem_engine.hpp"
-#include "src/base/error.hpp"
-#include "src/base/hdf5_file.hpp"
+#include "core/error.hpp"
+#include "core/hdf5_file.hpp"
 
 namespace wallforce::checkpoint_archive {
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "dem/wall_scene.hpp"
-#include "src/base/provenance.hpp"
+#include "core/provenance.hpp"
 
 namespace wallforce {
 

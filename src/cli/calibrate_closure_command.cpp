@@ -7,7 +7,7 @@
 
 #include "calib/closure_file.hpp"
 #include "calib/rheology_file.hpp"
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 #include "src/cli/commands.hpp"
 #include "src/compare/closure_force_comparison.hpp"
 #include "src/report/closure_output.hpp"

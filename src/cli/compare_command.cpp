@@ -2,13 +2,13 @@
 
 #include <iostream>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 #include "src/cli/commands.hpp"
 #include "src/cli/progress_line.hpp"
 #include "src/compare/comparison_sweep.hpp"
 #include "src/report/comparison_output.hpp"
 #include "src/report/cross_validation_report.hpp"
-#include "src/base/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "src/scene/scene_keys.hpp"
 #include "src/scene/wall_scene.hpp"
 

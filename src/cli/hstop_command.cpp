@@ -5,8 +5,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "src/base/error.hpp"
-#include "src/base/provenance.hpp"
+#include "core/error.hpp"
+#include "core/provenance.hpp"
 #include "src/cli/commands.hpp"
 #include "src/report/hstop_output.hpp"
 #include "src/scene/dem_scene.hpp"

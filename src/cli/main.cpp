@@ -4,8 +4,8 @@
 
 #include <iostream>
 
-#include "src/base/error.hpp"
-#include "src/base/provenance.hpp"
+#include "core/error.hpp"
+#include "core/provenance.hpp"
 #include "src/cli/commands.hpp"
 
 namespace {

@@ -4,7 +4,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 #include "src/cli/commands.hpp"
 #include "src/report/sweep_output.hpp"
 #include "src/scene/scene_keys.hpp"

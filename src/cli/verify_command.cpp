@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 #include "src/cli/commands.hpp"
 #include "src/scene/scene_keys.hpp"
 #include "src/scene/verification_scene.hpp"

@@ -4,7 +4,7 @@
 #include <iostream>
 #include <mutex>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 #include "src/cli/commands.hpp"
 #include "src/cli/progress_line.hpp"
 #include "src/report/wall_sweep_output.hpp"

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "src/base/error.hpp"
-#include "src/control_volume/wall_force_model.hpp"
+#include "core/error.hpp"
+#include "control_volume/wall_force_model.hpp"
 #include "src/scene/wall_scene.hpp"
 
 namespace wallforce {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 #include "src/sweep/slope_sweep.hpp"
 
 namespace wallforce {

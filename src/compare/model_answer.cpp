@@ -4,7 +4,8 @@
 
 #include <cmath>
 
-#include "src/control_volume/control_volume_geometry.hpp"
+#include "control_volume/control_volume_geometry.hpp"
+#include "control_volume/momentum_balance.hpp"
 
 namespace wallforce {
 
@@ -48,8 +49,8 @@ ModelAnswer answer_from(const ShallowCase& c, const std::string& model, const sh
   a.L = c.influence_length;
   a.alpha_zm_deg = (c.wall.theta - c.obstacle().theta_min) * 180.0 / M_PI;
   const double g_cos = c.wall.g * std::cos(c.wall.theta);
-  a.F0_hydro = 0.5 * c.inflow.rho1 * c.wall.g * c.inflow.h1 * c.inflow.h1 * std::cos(c.wall.theta);
-  a.I = calib::inertial_number(c.inflow.u1, c.inflow.h1, c.inflow.d, g_cos, c.inflow.inertial_number);
+  a.F0_hydro = hydrostatic_force(c.inflow.rho1, c.wall.g, c.inflow.h1, c.wall.theta);
+  a.I = inertial_number(c.inflow.u1, c.inflow.h1, c.inflow.d, g_cos, c.inflow.inertial_number);
   a.wall_seconds = wall_seconds;
   return a;
 }
@@ -61,14 +62,17 @@ ModelAnswer answer_from(const DemWallRecord& r, const ClosureParameters& closure
   a.Fn = r.Fn;
   a.Ft = r.Ft;
   const double theta = r.theta_deg * kDeg, alpha = r.alpha_deg * kDeg;
-  const double delta_u = r.h1 / r.h2;
+  // The DEM's measured geometry in the paper's steady balance: mass conservation gives u2 = u1 h1 / h2.
+  const double q1 = r.u1 * r.h1;
   const double V0 = control_volume_area(r.L, r.h1, r.H, r.h2, alpha);
-  a.F_dyn = closure.beta * r.rho1 * r.u1 * r.u1 * r.h1 * (1.0 - delta_u * std::cos(alpha));
-  a.F_pressure = 0.5 * closure.k * r.rho1 * g * r.h1 * r.h1 * std::cos(theta);
-  a.F_weight_friction = r.rho1 * g * V0 * (std::sin(theta) - r.mu_zm * std::cos(theta));
+  const MomentumBalance balance = control_volume_momentum_balance(
+      {r.rho1, g, theta, r.h1, q1, r.u1, q1, q1 / r.h2, alpha, V0}, {closure.beta, closure.k, r.mu_zm});
+  a.F_dyn = balance.F_dyn;
+  a.F_pressure = balance.F_pressure;
+  a.F_weight_friction = balance.F_weight_friction;
   a.L = r.L;
   a.alpha_zm_deg = r.alpha_zm_deg;
-  a.F0_hydro = 0.5 * r.rho1 * g * r.h1 * r.h1 * std::cos(theta);
+  a.F0_hydro = hydrostatic_force(r.rho1, g, r.h1, theta);
   a.I = r.I;
   a.Fn_band = r.Fn_ci;
   a.band_note = "95 % confidence interval of the block-averaged mean";

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "src/control_volume/wall_force_model.hpp"
+#include "control_volume/wall_force_model.hpp"
 #include "src/compare/dem_wall_data.hpp"
 #include "src/runners/shallow_runner.hpp"
 

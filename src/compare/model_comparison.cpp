@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "calib/rheology_file.hpp"
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 #include "src/compare/dem_wall_data.hpp"
 #include "src/compare/prediction_band.hpp"
 #include "src/compare/validation_set.hpp"

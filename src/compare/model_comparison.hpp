@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "src/base/scene_schema.hpp"
+#include "core/scene_schema.hpp"
 #include "src/compare/model_answer.hpp"
 #include "src/scene/compare_scene.hpp"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 
 namespace wallforce {
 

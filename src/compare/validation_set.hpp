@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "src/base/provenance.hpp"
+#include "core/provenance.hpp"
 
 namespace wallforce {
 

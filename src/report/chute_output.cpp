@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "src/base/error.hpp"
-#include "src/base/hdf5_file.hpp"
+#include "core/error.hpp"
+#include "core/hdf5_file.hpp"
 #include "src/report/particle_snapshot.hpp"
 
 namespace wallforce {
@@ -14,7 +14,7 @@ namespace {
 struct ResultField {
   const char* name;
   const char* unit;
-  dem::MeanWithError dem::ChuteResult::*member;
+  MeanWithError dem::ChuteResult::*member;
 };
 const ResultField kResultFields[] = {
     {"flow_depth", "m", &dem::ChuteResult::flow_depth},
@@ -90,7 +90,7 @@ ChuteFiles write_chute_outputs(const dem::ChuteConfig& config, const dem::ChuteR
     h5.set_attribute("/result", "time_step_limit_s", r.time_step_limit);
     h5.set_attribute("/result", "wall_seconds", wall_seconds);
     for (const ResultField& f : kResultFields) {
-      const dem::MeanWithError& m = r.*f.member;
+      const MeanWithError& m = r.*f.member;
       h5.write_dataset(std::string("/result/") + f.name, std::vector<double>{m.mean, m.standard_error}, f.unit,
                        "block-averaged mean and its standard error");
     }

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "dem/chute_scene.hpp"
-#include "src/base/provenance.hpp"
+#include "core/provenance.hpp"
 
 namespace wallforce {
 

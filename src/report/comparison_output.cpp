@@ -5,8 +5,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "src/base/atomic_file.hpp"
-#include "src/base/hdf5_file.hpp"
+#include "core/atomic_file.hpp"
+#include "core/hdf5_file.hpp"
 
 namespace wallforce {
 namespace {

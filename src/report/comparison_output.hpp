@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "src/base/provenance.hpp"
+#include "core/provenance.hpp"
 #include "src/compare/comparison_sweep.hpp"
 #include "src/report/gnuplot_figure.hpp"
 

@@ -12,7 +12,7 @@
 #include <csignal>
 #include <cstring>
 
-#include "src/base/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 extern char** environ;
 

@@ -1,8 +1,8 @@
 #include "src/report/hstop_output.hpp"
 
 #include "calib/rheology_file.hpp"
-#include "src/base/error.hpp"
-#include "src/base/hdf5_file.hpp"
+#include "core/error.hpp"
+#include "core/hdf5_file.hpp"
 
 namespace wallforce {
 

@@ -7,7 +7,7 @@
 
 #include "calib/rheology_calibration.hpp"
 #include "dem/hstop_scene.hpp"
-#include "src/base/provenance.hpp"
+#include "core/provenance.hpp"
 
 namespace wallforce {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "dem/grains.hpp"
-#include "src/base/provenance.hpp"
+#include "core/provenance.hpp"
 
 namespace wallforce {
 

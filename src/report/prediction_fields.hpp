@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "src/control_volume/wall_force_model.hpp"
+#include "control_volume/wall_force_model.hpp"
 
 namespace wallforce {
 

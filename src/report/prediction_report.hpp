@@ -2,7 +2,7 @@
 // One prediction as JSON (`predict --json`) or as a readable table.
 #include <string>
 
-#include "src/control_volume/wall_force_model.hpp"
+#include "control_volume/wall_force_model.hpp"
 
 namespace wallforce {
 

@@ -4,8 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "src/base/atomic_file.hpp"
-#include "src/base/hdf5_file.hpp"
+#include "control_volume/momentum_balance.hpp"
+#include "core/atomic_file.hpp"
+#include "core/hdf5_file.hpp"
 
 namespace wallforce {
 namespace {
@@ -116,7 +117,7 @@ std::string shallow_summary_json(const ShallowCase& c, const ShallowWallRun& run
   j["obstacle"] = obstacle_name(c.obstacle().kind);
   for (const ForceField& f : kForceFields) j[f.name] = run.mean.*f.member;
   if (c.obstacle().kind == shallow::ObstacleKind::reflective_wall) j["F_face"] = run.result.mean_face_force;
-  const double F0_hydro = 0.5 * c.inflow.rho1 * c.wall.g * c.inflow.h1 * c.inflow.h1 * std::cos(c.wall.theta);
+  const double F0_hydro = hydrostatic_force(c.inflow.rho1, c.wall.g, c.inflow.h1, c.wall.theta);
   j["F0_hydro"] = F0_hydro;
   j["Fn_over_F0hydro"] = run.mean.total / F0_hydro;
   j["Fn_relative_spread"] = run.force_relative_spread;

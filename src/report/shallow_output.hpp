@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "src/base/provenance.hpp"
+#include "core/provenance.hpp"
 #include "src/runners/shallow_runner.hpp"
 
 namespace wallforce {

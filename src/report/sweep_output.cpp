@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include "src/base/atomic_file.hpp"
-#include "src/base/hdf5_file.hpp"
+#include "core/atomic_file.hpp"
+#include "core/hdf5_file.hpp"
 #include "src/report/gnuplot_figure.hpp"
 #include "src/report/prediction_fields.hpp"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "src/base/provenance.hpp"
+#include "core/provenance.hpp"
 #include "src/sweep/slope_sweep.hpp"
 
 namespace wallforce {

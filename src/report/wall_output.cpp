@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "src/base/error.hpp"
-#include "src/base/hdf5_file.hpp"
+#include "core/error.hpp"
+#include "core/hdf5_file.hpp"
 #include "src/report/gnuplot_figure.hpp"
 #include "src/report/particle_snapshot.hpp"
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "dem/wall_scene.hpp"
-#include "src/base/provenance.hpp"
+#include "core/provenance.hpp"
 
 namespace wallforce {
 

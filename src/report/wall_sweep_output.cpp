@@ -2,7 +2,8 @@
 
 #include <cmath>
 
-#include "src/base/hdf5_file.hpp"
+#include "control_volume/momentum_balance.hpp"
+#include "core/hdf5_file.hpp"
 #include "src/report/gnuplot_figure.hpp"
 
 namespace wallforce {
@@ -26,7 +27,7 @@ std::vector<double> derived(const std::vector<WallSummary>& runs, F&& f) {
 }  // namespace
 
 double hydrostatic_force(const WallSummary& s, double gravity) {
-  return 0.5 * s.rho1 * gravity * std::cos(s.theta_deg * kDeg) * s.h1 * s.h1;
+  return hydrostatic_force(s.rho1, gravity, s.h1, s.theta_deg * kDeg);
 }
 
 std::filesystem::path write_wall_sweep(const std::vector<WallSummary>& runs, double gravity, double theta_min_deg,

@@ -7,7 +7,7 @@
 #include <mutex>
 
 #include "dem/lammps_deck.hpp"
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 #include "src/report/hstop_output.hpp"
 #include "src/runners/chute_runner.hpp"
 #include "src/runners/job_pool.hpp"

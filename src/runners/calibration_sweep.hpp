@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "calib/rheology_calibration.hpp"
-#include "src/base/scene_schema.hpp"
+#include "core/scene_schema.hpp"
 
 namespace wallforce {
 

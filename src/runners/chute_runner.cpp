@@ -4,7 +4,7 @@
 #include <cmath>
 #include <optional>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 #include "src/checkpoint/chute_checkpoint_file.hpp"
 #include "src/runners/resume_scene.hpp"
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "dem/chute_scene.hpp"
-#include "src/base/provenance.hpp"
+#include "core/provenance.hpp"
 #include "src/report/chute_output.hpp"
 
 namespace wallforce {

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 
 namespace wallforce {
 

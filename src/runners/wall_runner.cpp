@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "src/base/error.hpp"
-#include "src/base/hdf5_file.hpp"
+#include "core/error.hpp"
+#include "core/hdf5_file.hpp"
 #include "src/checkpoint/chute_checkpoint_file.hpp"
 #include "src/checkpoint/wall_checkpoint_file.hpp"
 #include "src/runners/resume_scene.hpp"

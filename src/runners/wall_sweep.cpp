@@ -5,7 +5,7 @@
 #include <mutex>
 #include <optional>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 #include "src/runners/job_pool.hpp"
 #include "src/runners/wall_runner.hpp"
 #include "src/scene/dem_scene.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "src/base/scene_schema.hpp"
+#include "core/scene_schema.hpp"
 #include "src/report/wall_output.hpp"
 
 namespace wallforce {

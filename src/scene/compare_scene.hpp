@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "src/base/scene_schema.hpp"
+#include "core/scene_schema.hpp"
 
 namespace wallforce {
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 
 namespace wallforce {
 

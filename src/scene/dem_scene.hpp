@@ -5,7 +5,7 @@
 #include "dem/chute_scene.hpp"
 #include "dem/hstop_scene.hpp"
 #include "dem/wall_scene.hpp"
-#include "src/base/scene_schema.hpp"
+#include "core/scene_schema.hpp"
 
 namespace wallforce {
 

@@ -1,7 +1,7 @@
 #pragma once
 // All keys a scene file may hold, from every stage: one scene describes a case completely and each
 // command reads the tables it needs (`wallforce keys` prints them, docs/scene_keys.md).
-#include "src/base/scene_schema.hpp"
+#include "core/scene_schema.hpp"
 
 namespace wallforce {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "shallow/bed_dead_zone.hpp"
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 
 namespace wallforce {
 namespace {

@@ -3,7 +3,7 @@
 // [slope], its scheme from [shallow] (flux, limiter, integrator, splitting, cfl) and its own
 // [verification] table (case, refinement ladder, depth, speed, friction angle, run length).
 #include "shallow/verification.hpp"
-#include "src/base/scene_schema.hpp"
+#include "core/scene_schema.hpp"
 
 namespace wallforce {
 

@@ -6,8 +6,8 @@
 
 #include "calib/closure_file.hpp"
 #include "calib/rheology_file.hpp"
-#include "src/base/error.hpp"
-#include "src/base/interpolation_1d.hpp"
+#include "core/error.hpp"
+#include "core/interpolation_1d.hpp"
 
 namespace wallforce {
 namespace {
@@ -199,8 +199,8 @@ WallScene build_wall_scene(const Scene& scene, const WallSceneOverrides& overrid
     w.rheology = calib::Rheology::from_law(law);
   }
   if (overrides.rheology) w.rheology = *overrides.rheology;
-  w.inertial_definition.form = scene.text("rheology.inertial_number") == "eq1" ? calib::InertialNumberForm::paper_eq1
-                                                                              : calib::InertialNumberForm::bagnold_phi;
+  w.inertial_definition.form = scene.text("rheology.inertial_number") == "eq1" ? InertialNumberForm::paper_eq1
+                                                                              : InertialNumberForm::bagnold_phi;
   w.inertial_definition.phi = w.phi;
 
   const calib::RheologyLaw& law = w.rheology.law();
@@ -274,16 +274,16 @@ IncomingFlow incoming_flow_at(const WallScene& w, double theta) {
       case InflowRule::mass_flux: f.h1 = w.h1; f.u1 = w.mass_flux / (f.rho1 * w.h1); break;
       case InflowRule::inertial_number:
         f.h1 = w.h1;
-        f.u1 = calib::velocity_from_inertial_number(w.inertial_number, f.h1, w.d, g_cos, f.inertial_number);
+        f.u1 = velocity_from_inertial_number(w.inertial_number, f.h1, w.d, g_cos, f.inertial_number);
         break;
       case InflowRule::uniform_flow:
         f.h1 = w.h1;
-        f.u1 = calib::velocity_from_inertial_number(uniform_I(), f.h1, w.d, g_cos, f.inertial_number);
+        f.u1 = velocity_from_inertial_number(uniform_I(), f.h1, w.d, g_cos, f.inertial_number);
         break;
       case InflowRule::uniform_mass_flux: {
         // q = rho1 u1 h1 with u1 = I h1^{3/2} sqrt(g cos) / (c d)  =>  h1^{5/2} = q c d / (rho1 I sqrt(g cos)).
         const double I = uniform_I();
-        const double c = calib::inertial_number_factor(f.inertial_number);
+        const double c = inertial_number_factor(f.inertial_number);
         f.h1 = std::pow(w.mass_flux * c * w.d / (f.rho1 * I * std::sqrt(g_cos)), 0.4);
         f.u1 = w.mass_flux / (f.rho1 * f.h1);
         break;
@@ -298,7 +298,7 @@ IncomingFlow incoming_flow_at(const WallScene& w, double theta) {
       }
     }
     if (!w.phi_from_rheology) break;
-    const double I = calib::inertial_number(f.u1, f.h1, w.d, g_cos, f.inertial_number);
+    const double I = inertial_number(f.u1, f.h1, w.d, g_cos, f.inertial_number);
     const double next = w.rheology.phi(I);
     if (!(next > 0.0 && next < 1.0))
       throw ModelDomainError(fmt::format("phi(I) = {:.4g} at I = {:.4g} is not a volume fraction", next, I));

@@ -9,8 +9,8 @@
 
 #include "calib/dead_zone_closure.hpp"
 #include "calib/rheology.hpp"
-#include "src/base/scene_schema.hpp"
-#include "src/control_volume/wall_force_model.hpp"
+#include "core/scene_schema.hpp"
+#include "control_volume/wall_force_model.hpp"
 
 namespace wallforce {
 
@@ -52,7 +52,7 @@ struct WallScene {
   double wall_height = 0.0;        // m; when not given, H = h1 (the paper's H/h1 = 1)
   calib::Rheology rheology = calib::Rheology::from_law({});
   std::filesystem::path rheology_file;  // empty: law parameters from the scene
-  calib::InertialNumberDefinition inertial_definition;
+  InertialNumberDefinition inertial_definition;
   ClosureParameters closure;
   std::filesystem::path closure_file;  // empty: the built-in (paper) closure
 };

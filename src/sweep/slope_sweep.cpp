@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 
 namespace wallforce {
 

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "calib/closure_file.hpp"
-#include "src/base/error.hpp"
-#include "src/base/hdf5_file.hpp"
+#include "core/error.hpp"
+#include "core/hdf5_file.hpp"
 #include "tests/support/synthetic_wall_sweep.hpp"
 
 namespace wallforce::calib {

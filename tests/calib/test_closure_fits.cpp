@@ -9,7 +9,7 @@
 #include <iostream>
 
 #include "calib/closure_fits.hpp"
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 #include "tests/support/synthetic_wall_sweep.hpp"
 
 namespace wallforce::calib {

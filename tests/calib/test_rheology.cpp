@@ -3,10 +3,10 @@
 
 #include <cmath>
 
-#include "calib/inertial_number.hpp"
+#include "core/inertial_number.hpp"
 #include "calib/rheology_file.hpp"
-#include "src/base/error.hpp"
-#include "src/base/hdf5_file.hpp"
+#include "core/error.hpp"
+#include "core/hdf5_file.hpp"
 
 namespace wallforce::calib {
 namespace {

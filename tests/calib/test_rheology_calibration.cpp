@@ -7,8 +7,8 @@
 
 #include "calib/rheology_calibration.hpp"
 #include "calib/rheology_file.hpp"
-#include "src/base/error.hpp"
-#include "src/base/hdf5_file.hpp"
+#include "core/error.hpp"
+#include "core/hdf5_file.hpp"
 
 namespace wallforce::calib {
 namespace {

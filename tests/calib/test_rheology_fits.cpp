@@ -11,7 +11,7 @@
 #include <random>
 
 #include "calib/rheology_fits.hpp"
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 
 namespace wallforce::calib {
 namespace {

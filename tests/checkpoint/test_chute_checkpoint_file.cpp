@@ -2,8 +2,8 @@
 // uninterrupted run ends (fixed thread count), and damaged or foreign files are refused.
 #include <gtest/gtest.h>
 
-#include "src/base/error.hpp"
-#include "src/base/hdf5_file.hpp"
+#include "core/error.hpp"
+#include "core/hdf5_file.hpp"
 #include "src/checkpoint/chute_checkpoint_file.hpp"
 
 namespace wallforce {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 #include "src/checkpoint/chute_checkpoint_file.hpp"
 #include "src/checkpoint/wall_checkpoint_file.hpp"
 

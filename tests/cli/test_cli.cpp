@@ -8,7 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "src/base/hdf5_file.hpp"
+#include "core/hdf5_file.hpp"
 #include "src/report/wall_output.hpp"
 #include "tests/cli/run_tool.hpp"
 

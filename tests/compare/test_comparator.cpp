@@ -7,8 +7,8 @@
 #include <filesystem>
 
 #include "calib/rheology_uncertainty.hpp"
-#include "src/base/error.hpp"
-#include "src/base/hdf5_file.hpp"
+#include "core/error.hpp"
+#include "core/hdf5_file.hpp"
 #include "src/compare/comparison_sweep.hpp"
 #include "src/compare/dem_wall_data.hpp"
 #include "src/compare/model_comparison.hpp"

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "src/base/error.hpp"
-#include "src/control_volume/wall_force_closure.hpp"
+#include "core/error.hpp"
+#include "control_volume/wall_force_closure.hpp"
 
 namespace wallforce {
 namespace {

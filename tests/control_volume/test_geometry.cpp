@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "src/control_volume/control_volume_geometry.hpp"
+#include "control_volume/control_volume_geometry.hpp"
 
 namespace wallforce {
 namespace {

@@ -5,8 +5,8 @@
 #include <random>
 
 #include "calib/rheology_law.hpp"
-#include "src/base/error.hpp"
-#include "src/control_volume/wall_force_model.hpp"
+#include "core/error.hpp"
+#include "control_volume/wall_force_model.hpp"
 
 namespace wallforce {
 namespace {

@@ -5,7 +5,7 @@
 function(wallforce_dem_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE wallforce_dem GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS dem
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS unit
                        ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endfunction()
 
@@ -28,7 +28,7 @@ wallforce_dem_test(test_dem_lammps_import)
 # The LAMMPS cross-check and the script that stores its LAMMPS side for machines without LAMMPS.
 add_library(lammps_cross_case STATIC lammps_cross_case.cpp)
 target_include_directories(lammps_cross_case PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lammps_cross_case PUBLIC wallforce_dem wallforce_base PRIVATE fmt::fmt)
+target_link_libraries(lammps_cross_case PUBLIC wallforce_dem wallforce_core PRIVATE fmt::fmt)
 add_executable(make_lammps_reference make_lammps_reference.cpp)
 target_link_libraries(make_lammps_reference PRIVATE lammps_cross_case)
 add_executable(test_dem_lammps_cross test_dem_lammps_cross.cpp)

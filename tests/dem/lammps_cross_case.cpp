@@ -9,7 +9,7 @@
 
 #include "dem/lammps_deck.hpp"
 #include "dem/lammps_dump.hpp"
-#include "src/base/hdf5_file.hpp"
+#include "core/hdf5_file.hpp"
 
 namespace wallforce::dem {
 namespace {

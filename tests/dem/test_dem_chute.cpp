@@ -8,12 +8,13 @@
 
 #include <gtest/gtest.h>
 
-#include "dem/block_average.hpp"
+#include "core/block_average.hpp"
 #include "dem/chute_scene.hpp"
 #include "dem/grain_sizes.hpp"
-#include "dem/steady_state.hpp"
+#include "core/steady_state.hpp"
 
 using namespace wallforce::dem;
+using namespace wallforce;
 
 namespace {
 ChuteConfig small_chute() {

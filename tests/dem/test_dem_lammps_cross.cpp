@@ -11,10 +11,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "dem/block_average.hpp"
+#include "core/block_average.hpp"
 #include "tests/dem/lammps_cross_case.hpp"
 
 using namespace wallforce::dem;
+using namespace wallforce;
 
 TEST(LammpsCrossCheck, SmallChuteVelocityAndVolumeFraction) {
   const auto c = make_cross_case();

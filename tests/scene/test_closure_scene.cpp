@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "calib/closure_file.hpp"
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 #include "src/report/prediction_fields.hpp"
 #include "src/scene/scene_keys.hpp"
 #include "src/scene/shallow_scene.hpp"

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 #include "src/scene/dem_scene.hpp"
 #include "src/scene/scene_keys.hpp"
 #include "src/scene/wall_scene.hpp"
@@ -70,12 +70,12 @@ TEST(WallScene, InflowRulesGiveTheFlowTheyPromise) {
   {
     const WallScene w = scene_with({"inflow.rule=inertial_number", "inflow.h1_m=0.02", "inflow.inertial_number=0.2"});
     const IncomingFlow f = incoming_flow_at(w, w.theta);
-    EXPECT_NEAR(calib::inertial_number(f.u1, f.h1, w.d, g_cos, f.inertial_number), 0.2, 1e-14);
+    EXPECT_NEAR(inertial_number(f.u1, f.h1, w.d, g_cos, f.inertial_number), 0.2, 1e-14);
   }
   {
     const WallScene w = scene_with({"inflow.rule=uniform_flow", "inflow.h1_m=0.02"});
     const IncomingFlow f = incoming_flow_at(w, w.theta);
-    const double I = calib::inertial_number(f.u1, f.h1, w.d, g_cos, f.inertial_number);
+    const double I = inertial_number(f.u1, f.h1, w.d, g_cos, f.inertial_number);
     EXPECT_NEAR(w.rheology.mu(I), std::tan(20 * kDeg), 1e-13);
     EXPECT_THROW(incoming_flow_at(w, 25 * kDeg), ModelDomainError);  // Eq. 3: no uniform flow above theta_max
   }
@@ -83,7 +83,7 @@ TEST(WallScene, InflowRulesGiveTheFlowTheyPromise) {
     const WallScene w = scene_with({"inflow.rule=uniform_mass_flux", "inflow.mass_flux_kg_m_s=3.0"});
     const IncomingFlow f = incoming_flow_at(w, w.theta);
     EXPECT_NEAR(f.rho1 * f.u1 * f.h1, 3.0, 1e-12);
-    EXPECT_NEAR(w.rheology.mu(calib::inertial_number(f.u1, f.h1, w.d, g_cos, f.inertial_number)), std::tan(20 * kDeg),
+    EXPECT_NEAR(w.rheology.mu(inertial_number(f.u1, f.h1, w.d, g_cos, f.inertial_number)), std::tan(20 * kDeg),
                 1e-12);
   }
   {
@@ -101,7 +101,7 @@ TEST(WallScene, VolumeFractionFromTheRheologyIsSelfConsistent) {
                                   "rheology.inertial_number=bagnold_phi"});
   const IncomingFlow f = incoming_flow_at(w, w.theta);
   const double phi = f.rho1 / w.rho_p;
-  const double I = calib::inertial_number(f.u1, f.h1, w.d, 9.81 * std::cos(w.theta), f.inertial_number);
+  const double I = inertial_number(f.u1, f.h1, w.d, 9.81 * std::cos(w.theta), f.inertial_number);
   EXPECT_NEAR(phi, calib::volume_fraction_phi(I, w.rheology.law()), 1e-12);
   EXPECT_DOUBLE_EQ(f.inertial_number.phi, phi);
 }

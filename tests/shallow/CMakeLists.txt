@@ -1,4 +1,4 @@
-# Default tests of the shallow stage (about 4 s in Release). None is long yet; a long one would get LABELS long.
+# Default tests of the shallow stage (about 4 s in Release), label unit like every fast kernel test (README).
 add_executable(shallow_tests
   test_flux.cpp
   test_well_balanced.cpp
@@ -14,7 +14,7 @@ add_executable(shallow_tests
   test_hydraulic_jump.cpp
 )
 target_link_libraries(shallow_tests PRIVATE wallforce_shallow GTest::gtest_main)
-gtest_discover_tests(shallow_tests PROPERTIES LABELS shallow)
+gtest_discover_tests(shallow_tests PROPERTIES LABELS unit)
 
 # Long verification ladders: `ctest -L long` (excluded by `ctest -LE long`).
 add_executable(shallow_tests_long test_long_convergence.cpp test_long_random_scenes.cpp)

@@ -58,7 +58,7 @@ TEST(SourceFriction, SteadyUniformMuIFlowIsAFixedPoint) {
   const FrictionStepParams p = friction_step_params(mp, m);
   const double h = 0.02;
   const double I = *wallforce::calib::uniform_flow_inertial_number(mp.theta, m.law);
-  const double u = wallforce::calib::velocity_from_inertial_number(I, h, m.grain_diameter, mp.g_cos(), m.inertial);
+  const double u = wallforce::velocity_from_inertial_number(I, h, m.grain_diameter, mp.g_cos(), m.inertial);
   EXPECT_NEAR(source_friction_velocity<FrictionKind::mu_i_law>(u, h, 0.01, m, p), u, 1e-14 * u);
   // and a faster flow is braked towards it, a slower one accelerated
   EXPECT_LT(source_friction_velocity<FrictionKind::mu_i_law>(1.2 * u, h, 0.01, m, p), 1.2 * u);

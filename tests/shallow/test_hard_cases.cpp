@@ -18,7 +18,7 @@ constexpr double deg = M_PI / 180.0;
 
 double uniform_speed(double theta, double h, const FrictionModel& f = {}) {
   const double I = *calib::uniform_flow_inertial_number(theta, f.law);
-  return calib::velocity_from_inertial_number(I, h, f.grain_diameter, 9.81 * std::cos(theta), f.inertial);
+  return velocity_from_inertial_number(I, h, f.grain_diameter, 9.81 * std::cos(theta), f.inertial);
 }
 
 struct Checked {

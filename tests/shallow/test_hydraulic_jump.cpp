@@ -15,7 +15,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "calib/inertial_number.hpp"
+#include "core/inertial_number.hpp"
 #include "calib/rheology_law.hpp"
 #include "shallow/hydraulic_jump.hpp"
 #include "shallow/scene.hpp"
@@ -64,7 +64,7 @@ SceneConfig default_scene(std::size_t cells) {
   sc.friction.law.b = 0.5;
   sc.friction.kind = FrictionKind::mu_i_law;
   const double I = *calib::uniform_flow_inertial_number(sc.model.theta, sc.friction.law);
-  const double u = calib::velocity_from_inertial_number(I, 0.02, 1e-3, sc.model.g_cos(), sc.friction.inertial);
+  const double u = velocity_from_inertial_number(I, 0.02, 1e-3, sc.model.g_cos(), sc.friction.inertial);
   sc.upstream = {BoundaryKind::inflow, 0.02, 0.02 * u};
   const double L = 0.02 / std::tan(6 * deg);
   sc.grid = {0.0, 3 * L, cells};

@@ -94,7 +94,7 @@ DeadZoneRun run_dead_zone(std::size_t n) {
   const double theta = 20 * deg;
   d.h_u = 0.02;
   const double I = *calib::uniform_flow_inertial_number(theta, f.law);
-  const double u = calib::velocity_from_inertial_number(I, d.h_u, f.grain_diameter, 9.81 * std::cos(theta), f.inertial);
+  const double u = velocity_from_inertial_number(I, d.h_u, f.grain_diameter, 9.81 * std::cos(theta), f.inertial);
   d.q_in = d.h_u * u;
   SolverConfig& c = d.config;
   c.model.theta = theta;
@@ -181,7 +181,7 @@ SubcriticalComparison subcritical_dead_zone(std::size_t n) {
   const FrictionModel f;
   const double theta = 15 * deg, h_u = 0.02;
   const double I = *calib::uniform_flow_inertial_number(theta, f.law);
-  const double u = calib::velocity_from_inertial_number(I, h_u, f.grain_diameter, 9.81 * std::cos(theta), f.inertial);
+  const double u = velocity_from_inertial_number(I, h_u, f.grain_diameter, 9.81 * std::cos(theta), f.inertial);
   const double L = *dead_zone_length(h_u, theta, 14 * deg), x_wall = L + 0.5;
   SolverConfig c;
   c.model.theta = theta;
@@ -237,7 +237,7 @@ TEST(OverflowableStep, InflowOverflowsTheStepStably) {
   const FrictionModel f;
   const double theta = 20 * deg, h_u = 0.02;
   const double I = *calib::uniform_flow_inertial_number(theta, f.law);
-  const double u = calib::velocity_from_inertial_number(I, h_u, f.grain_diameter, 9.81 * std::cos(theta), f.inertial);
+  const double u = velocity_from_inertial_number(I, h_u, f.grain_diameter, 9.81 * std::cos(theta), f.inertial);
   SolverConfig c;
   c.model.theta = theta;
   c.grid = {0.0, 0.8, 400};

@@ -17,7 +17,7 @@ TEST(Scene, DeadZoneSceneReportsProgressAndMeanWallForce) {
   SceneConfig sc;
   sc.model.theta = 20 * M_PI / 180;
   const double I = *calib::uniform_flow_inertial_number(sc.model.theta, sc.friction.law);
-  const double u = calib::velocity_from_inertial_number(I, 0.02, 1e-3, sc.model.g_cos(), sc.friction.inertial);
+  const double u = velocity_from_inertial_number(I, 0.02, 1e-3, sc.model.g_cos(), sc.friction.inertial);
   sc.upstream = {BoundaryKind::inflow, 0.02, 0.02 * u};
   sc.grid = {0.0, 0.6, 300};
   sc.obstacle = ObstacleConfig{};
@@ -74,7 +74,7 @@ TEST(Scene, SteadyPredictionPicksTheIntegrationDirectionAndMatchesTheFvForce) {
     SceneConfig sc;
     sc.model.theta = theta_deg * M_PI / 180;
     const double I = *calib::uniform_flow_inertial_number(sc.model.theta, sc.friction.law);
-    const double u = calib::velocity_from_inertial_number(I, 0.02, 1e-3, sc.model.g_cos(), sc.friction.inertial);
+    const double u = velocity_from_inertial_number(I, 0.02, 1e-3, sc.model.g_cos(), sc.friction.inertial);
     sc.upstream = {BoundaryKind::inflow, 0.02, 0.02 * u};
     const double L = 0.02 / std::tan(sc.model.theta - 14 * M_PI / 180);
     sc.grid = {0.0, L + length_extra, n};
@@ -95,7 +95,7 @@ TEST(Scene, SteadyPredictionPlacesTheJumpOfAChokedSupercriticalInflow) {
   SceneConfig sc;
   sc.model.theta = 16 * M_PI / 180;
   const double I = *calib::uniform_flow_inertial_number(sc.model.theta, sc.friction.law);
-  const double u = calib::velocity_from_inertial_number(I, 0.05, 1e-3, sc.model.g_cos(), sc.friction.inertial);
+  const double u = velocity_from_inertial_number(I, 0.05, 1e-3, sc.model.g_cos(), sc.friction.inertial);
   sc.upstream = {BoundaryKind::inflow, 0.05, 0.05 * u};
   sc.grid = {0.0, 1.0, 200};
   sc.obstacle = ObstacleConfig{};

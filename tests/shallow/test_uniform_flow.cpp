@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "calib/inertial_number.hpp"
+#include "core/inertial_number.hpp"
 #include "calib/rheology_law.hpp"
 #include "shallow/solver.hpp"
 #include "shallow/steady_profile_cvode.hpp"
@@ -28,7 +28,7 @@ Uniform uniform_flow(const FrictionModel& f, double theta, double h) {
   s.theta = theta;
   s.h = h;
   const double I = *calib::uniform_flow_inertial_number(theta, f.law);
-  s.u = calib::velocity_from_inertial_number(I, h, f.grain_diameter, 9.81 * std::cos(theta), f.inertial);
+  s.u = velocity_from_inertial_number(I, h, f.grain_diameter, 9.81 * std::cos(theta), f.inertial);
   s.q = s.h * s.u;
   return s;
 }
@@ -122,7 +122,7 @@ TEST(SteadyProfileCvode, UniformDepthIsAFixedPointAndPerturbationsDecayDownstrea
   ModelParams m;
   m.theta = uf.theta;
   const double h = 1.3 * uf.h, u = uf.q / h;
-  const double I = calib::inertial_number(u, h, f.grain_diameter, m.g_cos(), f.inertial);
+  const double I = inertial_number(u, h, f.grain_diameter, m.g_cos(), f.inertial);
   m.h_beta = 0.0;  // the paper's constant beta
   const double expected = (std::tan(m.theta) - calib::friction_mu(I, f.law)) / (1.0 - 1.25 * u * u / (m.g_cos() * h));
   EXPECT_NEAR(steady_profile_slope(h, uf.q, 0.0, m, f), expected, 1e-14);

@@ -9,8 +9,8 @@
 
 #include "calib/dead_zone_closure.hpp"
 #include "calib/wall_sweep_file.hpp"
-#include "src/base/hdf5_file.hpp"
-#include "src/control_volume/wall_force_model.hpp"
+#include "core/hdf5_file.hpp"
+#include "control_volume/wall_force_model.hpp"
 #include "src/scene/wall_scene.hpp"
 
 namespace wallforce::test {

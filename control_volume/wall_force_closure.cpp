@@ -1,11 +1,11 @@
-#include "src/control_volume/wall_force_closure.hpp"
+#include "control_volume/wall_force_closure.hpp"
 
 #include <fmt/format.h>
 
 #include "calib/dead_zone_closure.hpp"
-#include "src/base/error.hpp"
-#include "src/base/root_bracketed.hpp"
-#include "src/control_volume/control_volume_geometry.hpp"
+#include "core/error.hpp"
+#include "core/root_bracketed.hpp"
+#include "control_volume/control_volume_geometry.hpp"
 
 namespace wallforce {
 namespace {

@@ -3,9 +3,9 @@
 
 #include <fstream>
 
-#include "src/base/error.hpp"
-#include "src/base/hdf5_file.hpp"
-#include "src/base/provenance.hpp"
+#include "core/error.hpp"
+#include "core/hdf5_file.hpp"
+#include "core/provenance.hpp"
 
 namespace wallforce {
 namespace {

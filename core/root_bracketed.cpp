@@ -1,4 +1,4 @@
-#include "src/base/root_bracketed.hpp"
+#include "core/root_bracketed.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>

@@ -1,11 +1,11 @@
-#include "src/base/hdf5_file.hpp"
+#include "core/hdf5_file.hpp"
 
 #include <fmt/format.h>
 
 #include <hdf5.h>
 
-#include "src/base/atomic_file.hpp"
-#include "src/base/error.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
 
 namespace wallforce {
 namespace {

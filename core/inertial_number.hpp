@@ -8,7 +8,7 @@
 // The paper's Eq. (1), I = 5 u d / (h^{3/2} sqrt(2 g cos(theta))), is this form with phi = 1/2.
 #include <cmath>
 
-namespace wallforce::calib {
+namespace wallforce {
 
 enum class InertialNumberForm { paper_eq1, bagnold_phi };
 
@@ -34,4 +34,4 @@ inline double velocity_from_inertial_number(double I, double h, double d, double
   return I * h * std::sqrt(h * g_cos_theta) / (d * inertial_number_factor(def));
 }
 
-}  // namespace wallforce::calib
+}  // namespace wallforce

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "src/base/error.hpp"
-#include "src/base/interpolation_1d.hpp"
-#include "src/base/root_bracketed.hpp"
+#include "core/error.hpp"
+#include "core/interpolation_1d.hpp"
+#include "core/root_bracketed.hpp"
 
 namespace wallforce {
 namespace {

@@ -1,11 +1,12 @@
-#include "src/control_volume/wall_force_model.hpp"
+#include "control_volume/wall_force_model.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 
-#include "src/base/error.hpp"
-#include "src/control_volume/control_volume_geometry.hpp"
+#include "core/error.hpp"
+#include "control_volume/control_volume_geometry.hpp"
+#include "control_volume/momentum_balance.hpp"
 
 namespace wallforce {
 namespace {
@@ -48,17 +49,21 @@ WallForcePrediction predict_wall_force(const IncomingFlow& f, const ClosureParam
   const double momentum = closure.beta * f.rho1 * f.u1 * f.u1 * f.h1;  // beta Q_m u1
 
   p.V0 = control_volume_area(c.L, f.h1, f.wall_height, h2, c.alpha);
-  p.F_dyn = momentum * (1.0 - c.delta_u * std::cos(c.alpha));
-  p.F_pressure = 0.5 * closure.k * f.rho1 * f.g * f.h1 * f.h1 * cos_theta;
-  p.F_weight_friction = f.rho1 * f.g * p.V0 * (std::sin(f.theta) - closure.mu_zm * cos_theta);
-  p.Fn = p.F_dyn + p.F_pressure + p.F_weight_friction;
+  const double q1 = f.u1 * f.h1;  // steady: the same flux leaves through S2 at u2 = delta_u u1
+  const MomentumBalance balance = control_volume_momentum_balance(
+      {f.rho1, f.g, f.theta, f.h1, q1, f.u1, q1, c.delta_u * f.u1, c.alpha, p.V0},
+      {closure.beta, closure.k, closure.mu_zm});
+  p.F_dyn = balance.F_dyn;
+  p.F_pressure = balance.F_pressure;
+  p.F_weight_friction = balance.F_weight_friction;
+  p.Fn = balance.Fn;
   p.Ft = 0.0;
   p.P_y = -f.rho1 * f.g * p.V0 * cos_theta;
   p.momentum_y = -momentum * c.delta_u * std::sin(c.alpha);
   p.R_y = p.Ft - p.momentum_y - p.P_y;
-  p.F0_hydro = 0.5 * f.rho1 * f.g * f.h1 * f.h1 * cos_theta;
+  p.F0_hydro = hydrostatic_force(f.rho1, f.g, f.h1, f.theta);
   p.F0_dyn = 0.5 * f.rho1 * f.u1 * f.u1 * f.h1;
-  p.I = calib::inertial_number(f.u1, f.h1, f.d, f.g * cos_theta, f.inertial_number);
+  p.I = inertial_number(f.u1, f.h1, f.d, f.g * cos_theta, f.inertial_number);
   p.Fr = f.u1 / std::sqrt(f.g * f.h1 * cos_theta);
   check_finite(p);
   return p;

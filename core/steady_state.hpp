@@ -11,7 +11,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace wallforce::dem {
+namespace wallforce {
 
 enum class SteadyVerdict { not_yet, steady, arrested };
 
@@ -33,4 +33,4 @@ inline SteadyVerdict steady_verdict(const std::vector<double>& window_means, dou
   return std::abs(mean_b - mean_a) <= allowed ? SteadyVerdict::steady : SteadyVerdict::not_yet;
 }
 
-}  // namespace wallforce::dem
+}  // namespace wallforce

@@ -1,4 +1,4 @@
-#include "src/base/scene_schema.hpp"
+#include "core/scene_schema.hpp"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <toml.hpp>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 
 namespace wallforce {
 namespace {

@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace wallforce::dem {
+namespace wallforce {
 
 struct MeanWithError {
   double mean = 0.0;
@@ -34,4 +34,4 @@ inline MeanWithError block_average(const std::vector<double>& series, std::size_
   return out;
 }
 
-}  // namespace wallforce::dem
+}  // namespace wallforce

@@ -1,4 +1,4 @@
-#include "src/base/interpolation_1d.hpp"
+#include "core/interpolation_1d.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_interp.h>
@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 
 namespace wallforce {
 

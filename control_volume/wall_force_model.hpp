@@ -10,8 +10,8 @@
 // The model does not determine Ft and R_y separately; the paper closes Eq. (13) with its DEM finding
 // Ft ~ 0, so R_y = beta rho1 u1^2 h1 delta_u sin(alpha) + rho1 g V0 cos(theta) is reported.
 // The reference forces are F0_hydro = rho1 g h1^2 cos(theta) / 2 and F0_dyn = rho1 u1^2 h1 / 2.
-#include "calib/inertial_number.hpp"
-#include "src/control_volume/wall_force_closure.hpp"
+#include "core/inertial_number.hpp"
+#include "control_volume/wall_force_closure.hpp"
 
 namespace wallforce {
 
@@ -24,7 +24,7 @@ struct IncomingFlow {
   double wall_height = 0;  // m, H, normal to the bed
   double d = 1e-3;         // m, grain diameter (for I only)
   double g = 9.81;         // m/s^2
-  calib::InertialNumberDefinition inertial_number;  // which definition of I is reported
+  InertialNumberDefinition inertial_number;  // which definition of I is reported
 };
 
 struct WallForcePrediction {

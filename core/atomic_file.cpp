@@ -1,11 +1,11 @@
-#include "src/base/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 #include <unistd.h>
 
 #include <fstream>
 #include <system_error>
 
-#include "src/base/error.hpp"
+#include "core/error.hpp"
 
 namespace wallforce {
 

@@ -1,9 +1,9 @@
-#include "src/base/provenance.hpp"
+#include "core/provenance.hpp"
 
 #include <chrono>
 #include <ctime>
 
-#include "src/base/hdf5_file.hpp"
+#include "core/hdf5_file.hpp"
 
 namespace wallforce {
 

@@ -5,8 +5,8 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "src/base/error.hpp"
-#include "src/base/scene_schema.hpp"
+#include "core/error.hpp"
+#include "core/scene_schema.hpp"
 
 namespace wallforce {
 namespace {
