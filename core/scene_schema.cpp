@@ -139,6 +139,8 @@ SceneSchema& SceneSchema::add(KeySpec spec) {
   return *this;
 }
 
+SceneSchema& SceneSchema::declare(KeySpec spec) { return add(std::move(spec)); }
+
 SceneSchema& SceneSchema::real(std::string path, std::string unit, std::optional<double> default_value,
                                Range range, std::string doc) {
   return add({std::move(path), KeyType::real, std::move(unit), std::move(doc),

@@ -60,6 +60,9 @@ class SceneSchema {
   SceneSchema& optional_text(std::string path, std::string doc);
   SceneSchema& boolean(std::string path, bool default_value, std::string doc);
   SceneSchema& optional_real_list(std::string path, std::string unit, Range range, std::string doc);
+  /// Any key, as a parameter table declares it (core/parameter_table.hpp); a key declared twice is a
+  /// programming error (std::logic_error).
+  SceneSchema& declare(KeySpec spec);
 
   const KeySpec* find(const std::string& path) const;
   const std::vector<KeySpec>& keys() const { return keys_; }

@@ -12,6 +12,7 @@ add_library(wallforce_dem
   grain_exchange.cpp
   wall_scene.cpp
   wall_reservoir_feed.cpp
+  wall_parameters.cpp
 )
 target_include_directories(wallforce_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wallforce_dem PUBLIC Eigen3::Eigen wallforce_core PRIVATE fmt::fmt)

@@ -15,7 +15,7 @@ namespace wallforce::dem {
 namespace {
 
 void require(bool ok, const char* key, double value, const char* range) {
-  if (!ok) throw std::invalid_argument(fmt::format("chute: {} = {} must be in {}", key, value, range));
+  if (!ok) throw std::invalid_argument(fmt::format("key '{}' = {} must be in {}", key, value, range));
 }
 
 double slope_rad(const ChuteConfig& c) { return c.slope_deg * M_PI / 180.0; }
@@ -44,26 +44,58 @@ MeanWithError block_function(const std::vector<const std::vector<double>*>& seri
 
 }  // namespace
 
+const ParameterTable<ChuteConfig>& chute_parameters() {
+  static const ParameterTable<ChuteConfig> table = [] {
+    ParameterTable<ChuteConfig> t;
+    t.include(grain_material_parameters(), [](auto& c) -> auto& { return c.material; })
+        .include(contact_target_parameters(), [](auto& c) -> auto& { return c.contact; })
+        .external_real("slope.theta_deg", [](auto& c) -> auto& { return c.slope_deg; })
+        .external_real("slope.gravity_m_s2", [](auto& c) -> auto& { return c.gravity; })
+        .real("dem.time_step_s", "s", [](auto& c) -> auto& { return c.time_step; }, Range::positive(),
+              "DEM time step (paper: 4e-6 s); must resolve the binary collision time, the run states t_c/dt")
+        .integer("dem.threads", [](auto& c) -> auto& { return c.threads; }, Range::closed(1, 256),
+                 "OpenMP threads (results identical for any count)")
+        .integer("dem.seed", [](auto& c) -> auto& { return c.seed; }, Range::at_least(0),
+                 "random seed of grain sizes, positions and initial velocities")
+        .real("dem.skin_over_d", "1", [](auto& c) -> auto& { return c.skin_over_d; }, Range::positive(),
+              "Verlet skin of the neighbour list, in d")
+        .real("dem.max_overlap_ratio", "1", [](auto& c) -> auto& { return c.max_overlap_ratio; }, Range::open(0.0, 1.0),
+              "an overlap above this fraction of the radii sum stops the run (dt or kn do not resolve contacts)")
+        .real("chute.length_over_d", "1", [](auto& c) -> auto& { return c.length_over_d; }, Range::at_least(10.0),
+              "periodic length of the chute, in d")
+        .real("chute.depth_over_d", "1", [](auto& c) -> auto& { return c.depth_over_d; }, Range::positive(),
+              "target flow depth h/d (when grain_count = 0)")
+        .integer("chute.grain_count", [](auto& c) -> auto& { return c.grain_count; }, Range::at_least(0),
+                 "flowing grains; 0: from depth_over_d")
+        .real("chute.sample_interval_s", "s", [](auto& c) -> auto& { return c.sample_interval; }, Range::positive(),
+              "time between samples of the flow")
+        .real("chute.steady_window_s", "s", [](auto& c) -> auto& { return c.steady_window; }, Range::positive(),
+              "window of the steady-state test")
+        .real("chute.steady_tolerance", "1", [](auto& c) -> auto& { return c.steady_tolerance; }, Range::positive(),
+              "relative drift of the kinetic energy allowed for a steady state")
+        .real("chute.max_transient_s", "s", [](auto& c) -> auto& { return c.max_transient; }, Range::at_least(0.0),
+              "give up waiting for a steady state after this simulated time")
+        .real("chute.averaging_time_s", "s", [](auto& c) -> auto& { return c.averaging_time; }, Range::positive(),
+              "simulated time averaged once steady")
+        .integer("chute.blocks", [](auto& c) -> auto& { return c.blocks; }, Range::at_least(2),
+                 "blocks of the block-averaged standard errors")
+        .real("chute.bin_width_over_d", "1", [](auto& c) -> auto& { return c.bin_width_over_d; }, Range::positive(),
+              "width of the depth-profile bins, in d");
+    return t;
+  }();
+  return table;
+}
+
 void chute_validate(const ChuteConfig& c) {
-  const GrainMaterial& m = c.material;
-  require(m.diameter > 0.0 && std::isfinite(m.diameter), "material.diameter [m]", m.diameter, "(0, inf)");
-  require(m.polydispersity >= 0.0 && m.polydispersity < 0.5, "material.polydispersity", m.polydispersity, "[0, 0.5)");
-  require(m.density > 0.0 && std::isfinite(m.density), "material.density [kg/m^3]", m.density, "(0, inf)");
-  make_contact_law(c.contact);  // names its own keys
-  require(c.slope_deg > 0.0 && c.slope_deg < 90.0, "slope_deg", c.slope_deg, "(0, 90)");
-  require(c.gravity > 0.0, "gravity [m/s^2]", c.gravity, "(0, inf)");
-  require(c.length_over_d >= 10.0, "length_over_d", c.length_over_d, "[10, inf)");
-  require(c.grain_count > 0 || c.depth_over_d > 0.0, "depth_over_d", c.depth_over_d, "(0, inf) when grain_count = 0");
-  require(c.skin_over_d > 0.0, "skin_over_d", c.skin_over_d, "(0, inf)");
-  require(c.threads >= 1, "threads", c.threads, "[1, inf)");
-  require(c.time_step > 0.0, "time_step [s]", c.time_step, "(0, stability limit]");
-  require(c.sample_interval >= c.time_step, "sample_interval [s]", c.sample_interval, "[time_step, inf)");
-  require(c.steady_window >= c.sample_interval, "steady_window [s]", c.steady_window, "[sample_interval, inf)");
-  require(c.steady_tolerance > 0.0, "steady_tolerance", c.steady_tolerance, "(0, inf)");
-  require(c.max_transient >= 0.0, "max_transient [s]", c.max_transient, "[0, inf)");
-  require(c.averaging_time >= c.sample_interval, "averaging_time [s]", c.averaging_time, "[sample_interval, inf)");
-  require(c.blocks >= 2, "blocks", static_cast<double>(c.blocks), "[2, inf)");
-  require(c.bin_width_over_d > 0.0, "bin_width_over_d", c.bin_width_over_d, "(0, inf)");
+  chute_parameters().check(c);
+  make_contact_law(c.contact);  // e against the damping law
+  require(c.slope_deg > 0.0 && c.slope_deg < 90.0, "slope.theta_deg", c.slope_deg, "(0, 90)");
+  require(c.gravity > 0.0, "slope.gravity_m_s2", c.gravity, "(0, inf)");
+  require(c.sample_interval >= c.time_step, "chute.sample_interval_s", c.sample_interval, "[dem.time_step_s, inf)");
+  require(c.steady_window >= c.sample_interval, "chute.steady_window_s", c.steady_window,
+          "[chute.sample_interval_s, inf)");
+  require(c.averaging_time >= c.sample_interval, "chute.averaging_time_s", c.averaging_time,
+          "[chute.sample_interval_s, inf)");
 }
 
 DemSetup chute_setup(const ChuteConfig& c) {

@@ -29,7 +29,7 @@
 
 namespace wallforce::dem {
 
-/// Every key of the chute scene with its unit, default and range (validated by chute_validate).
+/// A periodic chute run; each member is a scene key of chute_parameters(), which gives its unit and range.
 struct ChuteConfig {
   GrainMaterial material;                 // see rough_base.hpp
   ContactTargets contact;                 // see contact_parameters.hpp
@@ -51,6 +51,10 @@ struct ChuteConfig {
   std::uint64_t blocks = 10;              // block count for standard errors, >= 2
   double bin_width_over_d = 0.5;          // profile bin width / d, > 0
 };
+
+/// The scene keys of ChuteConfig: the material and contact tables, dem.* numerics and chute.*; the slope and
+/// gravity are the scene's own keys (slope.theta_deg, slope.gravity_m_s2), read here, declared by the scene.
+const ParameterTable<ChuteConfig>& chute_parameters();
 
 enum class ChutePhase { transient, averaging, finished };
 

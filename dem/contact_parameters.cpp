@@ -17,6 +17,32 @@ void require(bool ok, const std::string& message) {
 }
 }  // namespace
 
+const ParameterTable<ContactTargets>& contact_target_parameters() {
+  static const ParameterTable<ContactTargets> table = [] {
+    ParameterTable<ContactTargets> t;
+    t.real("material.kn_N_m", "N/m", [](auto& c) -> auto& { return c.normal_stiffness; }, Range::positive(),
+           "DEM normal contact stiffness k_n")
+        .real("material.kt_over_kn", "1", [](auto& c) -> auto& { return c.tangential_ratio; }, Range::closed(0.0, 10.0),
+              "DEM tangential to normal stiffness k_t/k_n")
+        .real("material.restitution", "1", [](auto& c) -> auto& { return c.restitution; }, Range::left_open(0.0, 1.0),
+              "restitution coefficient e of a binary collision (DEM; kappa_e of the closure)")
+        .real("material.friction_coefficient", "1", [](auto& c) -> auto& { return c.friction; },
+              Range::closed(0.0, 10.0), "DEM inter-grain friction mu")
+        .choice("dem.damping", [](auto& c) -> auto& { return c.damping; },
+                std::vector<std::pair<std::string, DampingCalibration>>{
+                    {"exact_no_tension", DampingCalibration::exact_no_tension},
+                    {"tensile_formula", DampingCalibration::tensile_formula}},
+                "how the dashpot is set from e: exact for the no-tension law, or the classic tensile formula")
+        .choice("dem.coulomb_normal", [](auto& c) -> auto& { return c.coulomb_normal; },
+                std::vector<std::pair<std::string, CoulombNormal>>{{"elastic", CoulombNormal::elastic},
+                                                                   {"total", CoulombNormal::total}},
+                "normal force of the Coulomb cap mu N: its elastic part kn delta (the paper), or the total one with "
+                "the dashpot (as LAMMPS)");
+    return t;
+  }();
+  return table;
+}
+
 double damping_ratio_tensile(double e) {
   const double l = std::log(e);
   return -l / std::sqrt(M_PI * M_PI + l * l);
@@ -31,8 +57,8 @@ double restitution_no_tension(double zeta) {
 
 double damping_ratio_no_tension(double e) {
   require(e > std::exp(-2.0) && e <= 1.0,
-          fmt::format("restitution = {} is outside (exp(-2) = 0.1353, 1], the range reachable by a "
-                      "no-tension linear dashpot; use DampingCalibration::tensile_formula below it",
+          fmt::format("key 'material.restitution' = {} is outside (exp(-2) = 0.1353, 1], the range reachable by a "
+                      "no-tension linear dashpot; use dem.damping = \"tensile_formula\" below it",
                       e));
   if (e == 1.0) return 0.0;
   // x (pi - 2 atan x) grows monotonically from 0 to 2; bisection on x, then zeta = x / sqrt(1 + x^2).
@@ -62,14 +88,7 @@ double normal_stiffness_for_collision_time(double t_c, double m_eff, double zeta
 }
 
 ContactLaw make_contact_law(const ContactTargets& t) {
-  require(t.normal_stiffness > 0.0 && std::isfinite(t.normal_stiffness),
-          fmt::format("normal_stiffness = {} N/m must be in (0, inf)", t.normal_stiffness));
-  require(t.tangential_ratio >= 0.0 && std::isfinite(t.tangential_ratio),
-          fmt::format("tangential_ratio kt/kn = {} must be in [0, inf)", t.tangential_ratio));
-  require(t.restitution > 0.0 && t.restitution <= 1.0,
-          fmt::format("restitution = {} must be in (0, 1]", t.restitution));
-  require(t.friction >= 0.0 && std::isfinite(t.friction),
-          fmt::format("friction mu = {} must be in [0, inf)", t.friction));
+  contact_target_parameters().check(t);
   ContactLaw law;
   law.kn = t.normal_stiffness;
   law.kt = t.tangential_ratio * t.normal_stiffness;
@@ -97,7 +116,7 @@ double stable_time_step(const ContactLaw& law, double m_min, double r_min, Grain
 void check_time_step(double dt, const ContactLaw& law, double m_min, double r_min, GrainShape shape) {
   const double dt_max = stable_time_step(law, m_min, r_min, shape);
   require(dt > 0.0 && dt <= dt_max,
-          fmt::format("time_step = {:.4g} s must be in (0, {:.4g}] s: the velocity-Verlet stability limit "
+          fmt::format("key 'dem.time_step_s' = {:.4g} s must be in (0, {:.4g}] s: the velocity-Verlet stability limit "
                       "2/(2 omega_max) for the smallest grains (mass {:.4g} kg, kn = {:.4g} N/m, kt = {:.4g} N/m)",
                       dt, dt_max, m_min, law.kn, law.kt));
 }

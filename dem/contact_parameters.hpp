@@ -18,6 +18,7 @@
 // frequency by up to sqrt(z) (Gershgorin bound on the stiffness matrix). Hence dt_max = 2 / (sqrt(4) omega_max).
 #include <string>
 
+#include "core/parameter_table.hpp"
 #include "dem/grain_shape.hpp"
 
 namespace wallforce::dem {
@@ -69,6 +70,9 @@ double collision_time_no_tension(double kn, double m_eff, double zeta);
 double collision_time_tensile(double kn, double m_eff, double zeta);
 
 /// Validates the targets (std::invalid_argument naming the parameter and its range) and derives the law.
+/// The scene keys of ContactTargets (material.kn_N_m, ..., dem.damping, dem.coulomb_normal).
+const ParameterTable<ContactTargets>& contact_target_parameters();
+
 ContactLaw make_contact_law(const ContactTargets& targets);
 
 /// kn that gives the collision time t_c (no-tension law) to a pair of effective mass m_eff.

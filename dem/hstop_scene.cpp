@@ -41,7 +41,25 @@ HstopTrial hstop_trial(const ChuteConfig& chute, double depth_over_d) {
   return t;
 }
 
+const ParameterTable<HstopConfig>& hstop_parameters() {
+  static const ParameterTable<HstopConfig> table = [] {
+    ParameterTable<HstopConfig> t;
+    t.include(chute_parameters(), [](auto& h) -> auto& { return h.chute; })
+        .real("hstop.depth_min_over_d", "1", [](auto& h) -> auto& { return h.depth_min_over_d; }, Range::positive(),
+              "bracket bottom: a layer this thin must stop")
+        .real("hstop.depth_max_over_d", "1", [](auto& h) -> auto& { return h.depth_max_over_d; }, Range::positive(),
+              "bracket top: a layer this deep must flow")
+        .integer("hstop.bisections", [](auto& h) -> auto& { return h.bisections; }, Range::closed(1, 30),
+                 "bisections of the depth bracket per slope");
+    return t;
+  }();
+  return table;
+}
+
 HstopResult hstop_measure(const HstopConfig& config) {
+  hstop_parameters().check(config);
+  if (!(config.depth_max_over_d > config.depth_min_over_d))
+    throw std::invalid_argument("key 'hstop.depth_max_over_d' must exceed hstop.depth_min_over_d");
   return hstop_bisect(config.depth_min_over_d, config.depth_max_over_d, config.bisections,
                       [&](double h) { return hstop_trial(config.chute, h); });
 }

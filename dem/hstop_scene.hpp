@@ -24,6 +24,9 @@ struct HstopConfig {
   int bisections = 5;              // >= 1
 };
 
+/// The scene keys of HstopConfig: hstop.* and the chute's (chute_parameters()).
+const ParameterTable<HstopConfig>& hstop_parameters();
+
 struct HstopTrial {
   double depth_over_d = 0.0;  // target depth of the build
   bool arrested = false;

@@ -7,6 +7,7 @@
 // grains of mean diameter d"; LAMMPS and MercuryDPM build rough bases by freezing grains the same way.
 #include <cstddef>
 
+#include "core/parameter_table.hpp"
 #include "dem/grain_shape.hpp"
 #include "dem/grain_sizes.hpp"
 #include "dem/grains.hpp"
@@ -19,6 +20,9 @@ struct GrainMaterial {
   double density = 2450.0;       // rho_p [kg/m^3], > 0
   GrainShape shape = GrainShape::sphere;
 };
+
+/// The scene keys of GrainMaterial (material.d_m, material.rho_p_kg_m3, material.polydispersity, dem.shape).
+const ParameterTable<GrainMaterial>& grain_material_parameters();
 
 /// Appends the base row to `grains`; returns the number of base grains.
 std::size_t rough_base_build(Grains& grains, double length_x, const GrainMaterial& material, SplitMix64& rng);

@@ -97,6 +97,11 @@ struct WallConfig {
   int friction_fit_degree = 3;          // polynomial P_mu, [0, 6]
 };
 
+/// The scene keys of ReservoirFeedConfig (wall_reservoir.*) and of WallConfig (wall_dem.*, the reservoir's and
+/// the control cell's, chute_parameters()); defined in wall_parameters.cpp.
+const ParameterTable<ReservoirFeedConfig>& reservoir_feed_parameters();
+const ParameterTable<WallConfig>& wall_parameters();
+
 enum class WallPhase { control, transient, averaging, finished };
 
 /// Lengths of the domain, in engine coordinates (m).

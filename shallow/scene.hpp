@@ -3,7 +3,6 @@
 // TOML reader and HDF5 writer, which live in src/ (this library does no I/O). A scene is a channel on a
 // slope with an upstream boundary, an optional obstacle at its downstream end, an initial state and a
 // run length; the result carries the fields over time, the invariant diagnostics and the wall force.
-// Every parameter with its unit, default, range and meaning: shallow_parameter_docs().
 #include <optional>
 #include <string>
 #include <vector>
@@ -73,16 +72,5 @@ struct SteadyPrediction {
 
 /// Needs an inflow upstream boundary and obstacle kind dead_zone_closure.
 SteadyPrediction scene_steady_profile(const SceneConfig& scene);
-
-struct ParameterDoc {
-  std::string key;      // suggested scene key
-  std::string unit;
-  std::string default_value;
-  std::string range;
-  std::string meaning;
-};
-
-/// Every scene parameter of this stage, for the self-documenting scene format.
-std::vector<ParameterDoc> shallow_parameter_docs();
 
 }  // namespace wallforce::shallow

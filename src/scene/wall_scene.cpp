@@ -19,15 +19,8 @@ constexpr double kDeg = M_PI / 180.0;
 void declare_wall_scene_keys(SceneSchema& s) {
   s.optional_text("scene.name", "case name; default: the scene file's name without .toml")
       .optional_text("scene.output_dir", "folder for outputs, relative to the working folder; default out/<name>");
-  s.real("material.d_m", "m", 1e-3, Range::left_open(0.0, 1.0), "mean grain diameter d")
-      .real("material.rho_p_kg_m3", "kg/m^3", 2450.0, Range::open(0.0, 1e5), "grain density rho_p")
-      .real("material.kn_N_m", "N/m", 1e4, Range::positive(), "DEM normal contact stiffness k_n")
-      .real("material.kt_over_kn", "1", 0.5, Range::closed(0.0, 10.0), "DEM tangential to normal stiffness k_t/k_n")
-      .real("material.restitution", "1", 0.5, Range::left_open(0.0, 1.0),
-            "restitution coefficient e of a binary collision (DEM; kappa_e of the closure)")
-      .real("material.friction_coefficient", "1", 0.5, Range::closed(0.0, 10.0), "DEM inter-grain friction mu")
-      .real("material.polydispersity", "1", 0.1, Range{0.0, 0.5, false, true},
-            "half-width of the uniform grain-size distribution relative to d");
+  // material.* are the DEM's keys (dem::grain_material_parameters(), dem::contact_target_parameters()):
+  // d, rho_p and e configure this model too and are read below.
   s.real("slope.theta_deg", "deg", std::nullopt, Range{0.0, 90.0, false, true}, "bed inclination theta")
       .real("slope.gravity_m_s2", "m/s^2", 9.81, Range::positive(), "gravitational acceleration g");
   s.text("inflow.rule", "velocity",

@@ -135,16 +135,21 @@ TEST(ChuteConfigCheck, BadKeysNamedWithRange) {
   };
   ChuteConfig c = small_chute();
   c.slope_deg = 95.0;
-  EXPECT_NE(message(c).find("slope_deg = 95 must be in (0, 90)"), std::string::npos) << message(c);
+  EXPECT_NE(message(c).find("key 'slope.theta_deg' = 95 must be in (0, 90)"), std::string::npos) << message(c);
   c = small_chute();
   c.material.polydispersity = 0.7;
-  EXPECT_NE(message(c).find("polydispersity"), std::string::npos);
+  EXPECT_NE(message(c).find("key 'material.polydispersity' = 0.7 is outside the allowed range [0.0, 0.5)"),
+            std::string::npos) << message(c);
+  c = small_chute();
+  c.length_over_d = 5.0;
+  EXPECT_NE(message(c).find("key 'chute.length_over_d' = 5.0 is outside the allowed range >= 10.0"), std::string::npos)
+      << message(c);
   c = small_chute();
   c.contact.normal_stiffness = -5.0;
-  EXPECT_NE(message(c).find("normal_stiffness"), std::string::npos);
+  EXPECT_NE(message(c).find("key 'material.kn_N_m'"), std::string::npos) << message(c);
   c = small_chute();
   c.contact.restitution = 1.2;
-  EXPECT_NE(message(c).find("restitution"), std::string::npos);
+  EXPECT_NE(message(c).find("key 'material.restitution'"), std::string::npos) << message(c);
   c = small_chute();
   c.time_step = 1e-5;
   try {
@@ -152,7 +157,7 @@ TEST(ChuteConfigCheck, BadKeysNamedWithRange) {
     ChuteRunner r(chute_build(c));
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("time_step"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("key 'dem.time_step_s'"), std::string::npos) << e.what();
   }
 }
 

@@ -93,21 +93,22 @@ TEST(ContactParameters, BadInputNamesParameterAndRange) {
   ContactTargets t;
   t.normal_stiffness = -1.0;
   std::string msg = invalid_argument_message([&] { make_contact_law(t); });
-  EXPECT_NE(msg.find("normal_stiffness"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("(0, inf)"), std::string::npos) << msg;
+  // The message names the scene key a user sets (contact_target_parameters()) and its declared range.
+  EXPECT_NE(msg.find("key 'material.kn_N_m' = -1.0 is outside the allowed range > 0.0 N/m"), std::string::npos) << msg;
 
   for (double e : {0.0, -0.2, 1.5}) {
     ContactTargets te;
     te.restitution = e;
     te.damping = DampingCalibration::tensile_formula;
     msg = invalid_argument_message([&] { make_contact_law(te); });
-    EXPECT_NE(msg.find("restitution"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("(0, 1]"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("key 'material.restitution'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("(0.0, 1.0]"), std::string::npos) << msg;
   }
   ContactTargets low;
   low.restitution = 0.1;  // below exp(-2): out of reach of the exact no-tension calibration
   msg = invalid_argument_message([&] { make_contact_law(low); });
-  EXPECT_NE(msg.find("restitution"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("key 'material.restitution' = 0.1 is outside (exp(-2)"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("use dem.damping = \"tensile_formula\""), std::string::npos) << msg;
 
   ContactTargets tm;
   tm.friction = -0.1;

@@ -113,12 +113,3 @@ TEST(Scene, SteadyPredictionPlacesTheJumpOfAChokedSupercriticalInflow) {
   EXPECT_EQ(p.h.size(), 200u);
 }
 
-TEST(Scene, ParameterDocsCoverEveryKeyOnce) {
-  const auto docs = shallow_parameter_docs();
-  EXPECT_GT(docs.size(), 40u);
-  for (std::size_t i = 0; i < docs.size(); ++i) {
-    EXPECT_FALSE(docs[i].unit.empty()) << docs[i].key;
-    EXPECT_FALSE(docs[i].meaning.empty()) << docs[i].key;
-    for (std::size_t j = i + 1; j < docs.size(); ++j) EXPECT_NE(docs[i].key, docs[j].key);
-  }
-}
