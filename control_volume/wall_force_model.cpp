@@ -11,7 +11,7 @@
 namespace wallforce {
 namespace {
 
-void check_inputs(const IncomingFlow& f) {
+void check_inputs(const ApproachFlow& f) {
   const double theta_deg = f.theta * 180.0 / M_PI;
   if (!(f.theta > 0.0 && f.theta < M_PI / 2.0))
     throw InputError(fmt::format("slope theta = {:.6g} deg: allowed (0, 90) deg", theta_deg));
@@ -39,7 +39,7 @@ void check_finite(const WallForcePrediction& p) {
 
 }  // namespace
 
-WallForcePrediction predict_wall_force(const IncomingFlow& f, const ClosureParameters& closure) {
+WallForcePrediction predict_wall_force(const ApproachFlow& f, const ClosureParameters& closure) {
   check_inputs(f);
   WallForcePrediction p;
   p.closure = solve_closure(f.theta, f.h1, f.wall_height, closure);

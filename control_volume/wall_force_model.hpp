@@ -16,7 +16,7 @@
 namespace wallforce {
 
 /// The undisturbed incoming flow at S1 and the wall.
-struct IncomingFlow {
+struct ApproachFlow {
   double theta = 0;        // rad, bed slope
   double h1 = 0;           // m, flow depth normal to the bed
   double u1 = 0;           // m/s, depth-averaged velocity
@@ -46,6 +46,6 @@ struct WallForcePrediction {
 
 /// Throws InputError for impossible inputs (h1 <= 0, H <= 0, u1 <= 0, theta >= 90 deg, rho1 <= 0) and
 /// ModelDomainError outside the model's domain; every returned field is finite.
-WallForcePrediction predict_wall_force(const IncomingFlow& flow, const ClosureParameters& closure);
+WallForcePrediction predict_wall_force(const ApproachFlow& flow, const ClosureParameters& closure);
 
 }  // namespace wallforce

@@ -1,4 +1,6 @@
 // The wall scene's keys, each declared once beside WallConfig and ReservoirFeedConfig (wall_scene.hpp).
+// The wall height has one key for every model, wall.height_m (declared with the control-volume scene);
+// WallConfig::wall_height_over_d is derived from it by the application.
 #include "dem/wall_scene.hpp"
 
 namespace wallforce::dem {
@@ -35,8 +37,6 @@ const ParameterTable<WallConfig>& wall_parameters() {
     ParameterTable<WallConfig> t;
     t.include(chute_parameters(), [](auto& w) -> auto& { return w.control; })
         .include(reservoir_feed_parameters(), [](auto& w) -> auto& { return w.reservoir; })
-        .real("wall_dem.height_over_d", "1", [](auto& w) -> auto& { return w.wall_height_over_d; }, Range::at_least(0.0),
-              "wall height H/d normal to the bed; 0: H = h1 of the control flow (paper)")
         .real("wall_dem.theta_min_deg", "deg", [](auto& w) -> auto& { return w.theta_min_deg; }, Range::open(0.0, 90.0),
               "theta_min of the first estimate L = H / tan(theta - theta_min) (paper: 14 deg); below the slope")
         .real("wall_dem.upstream_factor", "1", [](auto& w) -> auto& { return w.upstream_factor; }, Range::at_least(1.0),

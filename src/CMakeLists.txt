@@ -2,7 +2,7 @@
 # The only folder that links every stage.
 
 add_library(wallforce_src
-  scene/scene_keys.cpp scene/wall_scene.cpp scene/shallow_scene.cpp scene/dem_scene.cpp scene/verification_scene.cpp sweep/slope_sweep.cpp runners/shallow_runner.cpp
+  scene/scene_keys.cpp scene/control_volume_scene.cpp scene/shallow_scene.cpp scene/dem_scene.cpp scene/verification_scene.cpp sweep/slope_sweep.cpp runners/shallow_runner.cpp
   report/prediction_fields.cpp report/prediction_report.cpp report/gnuplot_figure.cpp report/sweep_output.cpp
   report/shallow_output.cpp compare/model_answer.cpp compare/model_comparison.cpp compare/dem_wall_data.cpp
   compare/prediction_band.cpp compare/validation_set.cpp compare/comparison_sweep.cpp scene/compare_scene.cpp

@@ -15,7 +15,7 @@ wallforce_unit_test(test_calib calib/test_rheology.cpp calib/test_rheology_fits.
                     calib/test_nonuniform_friction.cpp calib/test_closure_fits.cpp calib/test_closure_file.cpp)
 wallforce_unit_test(test_control_volume control_volume/test_geometry.cpp control_volume/test_closure.cpp
                     control_volume/test_wall_force_model.cpp)
-wallforce_unit_test(test_scene scene/test_wall_scene.cpp scene/test_closure_scene.cpp scene/test_dem_parameters.cpp)
+wallforce_unit_test(test_scene scene/test_control_volume_scene.cpp scene/test_closure_scene.cpp scene/test_dem_parameters.cpp)
 wallforce_unit_test(test_checkpoint checkpoint/test_chute_checkpoint_file.cpp checkpoint/test_wall_checkpoint_file.cpp)
 wallforce_unit_test(test_compare compare/test_comparator.cpp)
 wallforce_unit_test(test_report report/test_gnuplot_figure.cpp)

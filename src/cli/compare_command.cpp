@@ -10,7 +10,7 @@
 #include "src/report/cross_validation_report.hpp"
 #include "core/atomic_file.hpp"
 #include "src/scene/scene_keys.hpp"
-#include "src/scene/wall_scene.hpp"
+#include "src/scene/control_volume_scene.hpp"
 
 namespace wallforce::cli {
 namespace {
@@ -67,7 +67,7 @@ int run_compare(const SceneInput& input, const CompareOptions& o, bool json) {
   progress.finish();
   if (sweep.slopes.empty())
     throw ModelDomainError("no slope of " + *o.sweep + " has an answer; first reason: " + sweep.skipped.front().second);
-  const WallScene wall = build_wall_scene(scene);
+  const ControlVolumeScene wall = build_control_volume_scene(scene);
   const std::filesystem::path folder = o.out_dir ? std::filesystem::path(*o.out_dir) : wall.output_dir / "compare";
   const ComparisonFiles files =
       write_comparison_outputs(sweep, folder, wall.name, make_provenance(input.command_line, scene.resolved_toml()));
@@ -99,7 +99,7 @@ int run_cross_validate(const SceneInput& input, const CrossValidateOptions& o) {
   progress.finish();
   if (sweep.slopes.empty())
     throw ModelDomainError("no slope of " + o.sweep + " has an answer; first reason: " + sweep.skipped.front().second);
-  const WallScene wall = build_wall_scene(scene);
+  const ControlVolumeScene wall = build_control_volume_scene(scene);
   const std::filesystem::path report = o.report;
   const std::filesystem::path figures_dir = report.parent_path() / report.stem();
   const Provenance provenance = make_provenance(input.command_line, scene.resolved_toml());

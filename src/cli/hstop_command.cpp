@@ -11,7 +11,7 @@
 #include "src/report/hstop_output.hpp"
 #include "src/scene/dem_scene.hpp"
 #include "src/scene/scene_keys.hpp"
-#include "src/scene/wall_scene.hpp"
+#include "src/scene/control_volume_scene.hpp"
 
 namespace wallforce::cli {
 
@@ -35,7 +35,7 @@ int run_dem_hstop(const SceneInput& input, const std::optional<std::string>& out
                              theta, r.hstop_over_d, r.bracket_low_over_d, r.bracket_high_over_d,
                              r.bracketed ? "" : " NOT bracketed", r.trials.size(), slopes.back().wall_seconds);
   }
-  const calib::HstopCalibration h = calib::calibrate_hstop(slopes, build_wall_scene(scene).rheology.law());
+  const calib::HstopCalibration h = calib::calibrate_hstop(slopes, build_control_volume_scene(scene).rheology.law());
   const std::filesystem::path folder = out_dir ? std::filesystem::path(*out_dir) : std::filesystem::path("out") / "dem_hstop";
   write_hstop_file(folder / "hstop.h5", h, make_provenance(input.command_line, scene.resolved_toml()));
 

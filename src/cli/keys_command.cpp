@@ -2,7 +2,7 @@
 
 #include "src/cli/commands.hpp"
 #include "src/scene/scene_keys.hpp"
-#include "src/scene/wall_scene.hpp"
+#include "src/scene/control_volume_scene.hpp"
 
 namespace wallforce::cli {
 

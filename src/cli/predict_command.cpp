@@ -4,15 +4,15 @@
 #include "src/cli/commands.hpp"
 #include "src/report/prediction_report.hpp"
 #include "src/scene/scene_keys.hpp"
-#include "src/scene/wall_scene.hpp"
+#include "src/scene/control_volume_scene.hpp"
 
 namespace wallforce::cli {
 
 int run_predict(const SceneInput& input, bool json) {
   const Scene scene = Scene::load(scene_keys(), input.file, input.overrides);
-  const WallScene wall = build_wall_scene(scene);
+  const ControlVolumeScene wall = build_control_volume_scene(scene);
   const auto start = std::chrono::steady_clock::now();
-  const IncomingFlow flow = incoming_flow_at(wall, wall.theta);
+  const ApproachFlow flow = approach_flow_at(wall, wall.theta);
   const WallForcePrediction prediction = predict_wall_force(flow, wall.closure);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (json)

@@ -8,7 +8,7 @@
 #include "src/cli/commands.hpp"
 #include "src/report/sweep_output.hpp"
 #include "src/scene/scene_keys.hpp"
-#include "src/scene/wall_scene.hpp"
+#include "src/scene/control_volume_scene.hpp"
 
 namespace wallforce::cli {
 
@@ -16,7 +16,7 @@ int run_sweep(const SceneInput& input, const std::string& theta_range, const std
               bool json) {
   const auto start = std::chrono::steady_clock::now();
   const Scene scene = Scene::load(scene_keys(), input.file, input.overrides);
-  const WallScene wall = build_wall_scene(scene);
+  const ControlVolumeScene wall = build_control_volume_scene(scene);
   const std::vector<double> thetas = parse_slope_range(theta_range);
   const SlopeSweep sweep = run_slope_sweep(wall, thetas);
   if (sweep.points.empty())

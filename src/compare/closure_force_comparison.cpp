@@ -5,12 +5,12 @@
 
 #include "core/error.hpp"
 #include "control_volume/wall_force_model.hpp"
-#include "src/scene/wall_scene.hpp"
+#include "src/scene/control_volume_scene.hpp"
 
 namespace wallforce {
 namespace {
 
-double predicted_Fn(const IncomingFlow& flow, const calib::DeadZoneClosure& constants, std::string& refused) {
+double predicted_Fn(const ApproachFlow& flow, const calib::DeadZoneClosure& constants, std::string& refused) {
   ClosureParameters p;  // beta = 5/4, k = 1, final closure: the paper's Sec. IV choices
   apply_closure_file(constants, p);
   p.extrapolate = true;  // the rows compared are the calibration's own slopes
@@ -32,7 +32,7 @@ ClosureForceComparison compare_closure_forces(const calib::WallSweep& s, const s
   ClosureForceComparison c;
   double ss_paper = 0.0, ss_closure = 0.0, sum_change = 0.0, max_change = 0.0;
   for (std::size_t i : rows) {
-    IncomingFlow flow;
+    ApproachFlow flow;
     flow.theta = s.theta[i];
     flow.h1 = s.h1[i];
     flow.u1 = s.u1[i];

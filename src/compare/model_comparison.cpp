@@ -16,7 +16,7 @@
 #include "src/runners/wall_runner.hpp"
 #include "src/scene/dem_scene.hpp"
 #include "src/scene/shallow_scene.hpp"
-#include "src/scene/wall_scene.hpp"
+#include "src/scene/control_volume_scene.hpp"
 
 namespace wallforce {
 namespace {
@@ -28,11 +28,11 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 /// One continuum model run on the scene with the comparison's overrides.
-ModelAnswer run_continuum(ModelKind kind, const Scene& scene, const WallSceneOverrides& overrides) {
+ModelAnswer run_continuum(ModelKind kind, const Scene& scene, const ControlVolumeSceneOverrides& overrides) {
   if (kind == ModelKind::analytic) {
-    const WallScene wall = build_wall_scene(scene, overrides);  // not timed, as the shallow cases' set-up
+    const ControlVolumeScene wall = build_control_volume_scene(scene, overrides);  // not timed, as the shallow cases' set-up
     const auto start = std::chrono::steady_clock::now();
-    const WallForcePrediction p = predict_wall_force(incoming_flow_at(wall, wall.theta), wall.closure);
+    const WallForcePrediction p = predict_wall_force(approach_flow_at(wall, wall.theta), wall.closure);
     return answer_from(p, seconds_since(start));
   }
   const ShallowCase c = build_shallow_case(scene, overrides);
@@ -50,7 +50,7 @@ struct DemLookup {
 DemLookup run_dem_here(const Scene& scene, double theta_deg) {
   DemLookup out;
   WallRunOptions options;
-  options.folder = build_wall_scene(scene).output_dir / "dem_wall" / fmt::format("theta_{:g}", theta_deg);
+  options.folder = build_control_volume_scene(scene).output_dir / "dem_wall" / fmt::format("theta_{:g}", theta_deg);
   options.checkpoint_interval = dem_checkpoint_interval(scene);
   options.resume = true;
   options.particles = false;
@@ -79,8 +79,8 @@ DemLookup look_up_dem(const CompareSettings& settings, double theta_deg) {
   return out;
 }
 
-void add_band(ModelAnswer& answer, ModelKind kind, const Scene& scene, const WallSceneOverrides& overrides,
-              const WallScene& nominal, const CompareSettings& settings, BandPolicy policy) {
+void add_band(ModelAnswer& answer, ModelKind kind, const Scene& scene, const ControlVolumeSceneOverrides& overrides,
+              const ControlVolumeScene& nominal, const CompareSettings& settings, BandPolicy policy) {
   if (policy == BandPolicy::none) {
     answer.band_note = "bands not requested";
     return;
@@ -101,7 +101,7 @@ void add_band(ModelAnswer& answer, ModelKind kind, const Scene& scene, const Wal
     return;
   }
   const PredictionBand band = prediction_band(*u, nominal.rheology, [&](const calib::Rheology& r) {
-    WallSceneOverrides perturbed = overrides;
+    ControlVolumeSceneOverrides perturbed = overrides;
     perturbed.rheology = r;
     return run_continuum(kind, scene, perturbed).Fn;
   });
@@ -158,10 +158,10 @@ ModelComparison compare_models(const Scene& scene, const CompareRequest& request
     dem = run_dem_here(scene, out.theta_deg);
     ran_dem = true;
   }
-  WallSceneOverrides overrides;
+  ControlVolumeSceneOverrides overrides;
   if (settings.inflow == InflowSource::dem && dem.record) {
     const DemWallRecord& r = *dem.record;
-    overrides.inflow = WallSceneOverrides::Inflow{r.h1, r.u1, r.phi1, r.H};
+    overrides.inflow = ControlVolumeSceneOverrides::Inflow{r.h1, r.u1, r.phi1, r.H};
     out.inflow = fmt::format("DEM control flow at S1 ({}): h1 = {:.4g} m, u1 = {:.4g} m/s, phi1 = {:.4g}, H = {:.4g} m",
                              dem.source, r.h1, r.u1, r.phi1, r.H);
   } else {
@@ -169,10 +169,10 @@ ModelComparison compare_models(const Scene& scene, const CompareRequest& request
                  (settings.inflow == InflowSource::dem && settings.dem_data ? "; " + dem.missing : std::string());
   }
 
-  std::optional<WallScene> nominal;  // built once (it reads the rheology file), inside the try: it may refuse the slope
+  std::optional<ControlVolumeScene> nominal;  // built once (it reads the rheology file), inside the try: it may refuse the slope
   for (ModelKind kind : request.models) {
     try {
-      if (!nominal) nominal.emplace(build_wall_scene(scene, overrides));
+      if (!nominal) nominal.emplace(build_control_volume_scene(scene, overrides));
       if (kind == ModelKind::dem) {
         if (!dem.record) throw ModelDomainError(dem.missing);
         ModelAnswer a = answer_from(*dem.record, nominal->closure, nominal->g, dem.source);

@@ -5,7 +5,7 @@
 namespace wallforce {
 namespace {
 constexpr double kDeg = 180.0 / M_PI;
-using F = const IncomingFlow&;
+using F = const ApproachFlow&;
 using P = const WallForcePrediction&;
 }  // namespace
 

@@ -12,7 +12,7 @@ struct PredictionField {
   const char* name;  // JSON key and column name
   const char* unit;
   const char* doc;
-  double (*value)(const IncomingFlow&, const WallForcePrediction&);
+  double (*value)(const ApproachFlow&, const WallForcePrediction&);
 };
 
 const std::vector<PredictionField>& prediction_fields();

@@ -13,7 +13,7 @@ const char* closure_name(const ClosureParameters& c) {
 }
 }  // namespace
 
-std::string prediction_json(const IncomingFlow& flow, const WallForcePrediction& p, const ClosureParameters& c,
+std::string prediction_json(const ApproachFlow& flow, const WallForcePrediction& p, const ClosureParameters& c,
                             double wall_seconds) {
   nlohmann::ordered_json j;
   j["model"] = "control_volume";
@@ -38,7 +38,7 @@ std::string prediction_json(const IncomingFlow& flow, const WallForcePrediction&
   return j.dump(2);
 }
 
-std::string prediction_table(const IncomingFlow& flow, const WallForcePrediction& p, const ClosureParameters& c) {
+std::string prediction_table(const ApproachFlow& flow, const WallForcePrediction& p, const ClosureParameters& c) {
   std::string out = fmt::format("control-volume model, closure {}  (beta = {:g}, k = {:g}, kappa = {:.4g}, mu_zm = {:.4g})\n",
                                 closure_name(c), c.beta, c.k, c.kappa, c.mu_zm);
   for (const PredictionField& field : prediction_fields())

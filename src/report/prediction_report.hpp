@@ -7,10 +7,10 @@
 namespace wallforce {
 
 /// One JSON object: "model", every prediction field, closure details and units.
-std::string prediction_json(const IncomingFlow& flow, const WallForcePrediction& prediction,
+std::string prediction_json(const ApproachFlow& flow, const WallForcePrediction& prediction,
                             const ClosureParameters& closure, double wall_seconds);
 
-std::string prediction_table(const IncomingFlow& flow, const WallForcePrediction& prediction,
+std::string prediction_table(const ApproachFlow& flow, const WallForcePrediction& prediction,
                              const ClosureParameters& closure);
 
 }  // namespace wallforce

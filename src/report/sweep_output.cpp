@@ -20,7 +20,7 @@ std::vector<double> column(const SlopeSweep& sweep, const char* name) {
   throw std::logic_error(std::string("no prediction field ") + name);
 }
 
-std::vector<Figure> sweep_figures(const SlopeSweep& sweep, const WallScene& scene, const std::filesystem::path& folder) {
+std::vector<Figure> sweep_figures(const SlopeSweep& sweep, const ControlVolumeScene& scene, const std::filesystem::path& folder) {
   const std::vector<double> theta = column(sweep, "theta_deg");
   const std::vector<double> I = column(sweep, "I");
   const double theta_max_deg = scene.rheology.law().theta_max * 180.0 / M_PI;
@@ -61,7 +61,7 @@ std::string sweep_csv(const SlopeSweep& sweep) {
   return out;
 }
 
-SweepFiles write_sweep_outputs(const SlopeSweep& sweep, const WallScene& scene, const std::filesystem::path& folder,
+SweepFiles write_sweep_outputs(const SlopeSweep& sweep, const ControlVolumeScene& scene, const std::filesystem::path& folder,
                                const Provenance& provenance) {
   SweepFiles files;
   files.csv = folder / "sweep.csv";

@@ -19,7 +19,7 @@ struct SweepFiles {
 
 std::string sweep_csv(const SlopeSweep& sweep);
 
-SweepFiles write_sweep_outputs(const SlopeSweep& sweep, const WallScene& scene, const std::filesystem::path& folder,
+SweepFiles write_sweep_outputs(const SlopeSweep& sweep, const ControlVolumeScene& scene, const std::filesystem::path& folder,
                                const Provenance& provenance);
 
 }  // namespace wallforce

@@ -77,6 +77,8 @@ dem::WallConfig build_wall_dem_config(const Scene& scene) {
   dem::WallConfig w;
   w.control = build_chute_config(scene);
   w = dem::wall_parameters().read(scene, w);
+  // One wall-height key for every model: the DEM's H/d is derived from wall.height_m (not given: H = h1).
+  if (scene.has("wall.height_m")) w.wall_height_over_d = scene.real("wall.height_m") / w.control.material.diameter;
   if (!(w.theta_min_deg < w.control.slope_deg))
     scene.fail("wall_dem.theta_min_deg", fmt::format("= {:g} deg must be below slope.theta_deg = {:g} deg: the "
                                                      "estimate L = H / tan(theta - theta_min) needs theta > theta_min",

@@ -71,11 +71,11 @@ shallow::NumericsConfig shallow_numerics(const Scene& scene) {
   return n;
 }
 
-ShallowCase build_shallow_case(const Scene& scene, const WallSceneOverrides& overrides) {
+ShallowCase build_shallow_case(const Scene& scene, const ControlVolumeSceneOverrides& overrides) {
   ShallowCase c;
-  c.wall = build_wall_scene(scene, overrides);
-  const WallScene& w = c.wall;
-  c.inflow = incoming_flow_at(w, w.theta);
+  c.wall = build_control_volume_scene(scene, overrides);
+  const ControlVolumeScene& w = c.wall;
+  c.inflow = approach_flow_at(w, w.theta);
   const double H = c.inflow.wall_height;
   // The dead zone's surface angle to the horizontal: theta_min of the rheology with the paper's
   // closure, the calibrated theta - alpha_zm with a closure file (which must cover the slope).

@@ -4,13 +4,13 @@
 // obstacle, run length). The incoming flow enters at the left boundary; the obstacle stands at the
 // right end of a channel `upstream_length_over_L` dead-zone lengths long.
 #include "shallow/scene.hpp"
-#include "src/scene/wall_scene.hpp"
+#include "src/scene/control_volume_scene.hpp"
 
 namespace wallforce {
 
 struct ShallowCase {
-  WallScene wall;
-  IncomingFlow inflow;              // at the scene's slope (the left boundary state)
+  ControlVolumeScene wall;
+  ApproachFlow inflow;              // at the scene's slope (the left boundary state)
   shallow::SceneConfig scene;       // the solver's whole case; its obstacle is always set
   double influence_length = 0.0;    // m, L = H / tan(theta - theta_min)
   const shallow::ObstacleConfig& obstacle() const { return *scene.obstacle; }
@@ -22,6 +22,6 @@ void declare_shallow_scene_keys(SceneSchema& schema);
 shallow::NumericsConfig shallow_numerics(const Scene& scene);
 
 /// InputError names the key at fault; ModelDomainError where no dead zone exists (theta <= theta_min).
-ShallowCase build_shallow_case(const Scene& scene, const WallSceneOverrides& overrides = {});
+ShallowCase build_shallow_case(const Scene& scene, const ControlVolumeSceneOverrides& overrides = {});
 
 }  // namespace wallforce

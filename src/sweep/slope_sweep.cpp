@@ -26,11 +26,11 @@ std::vector<double> parse_slope_range(const std::string& spec) {
   return thetas;
 }
 
-SlopeSweep run_slope_sweep(const WallScene& scene, const std::vector<double>& thetas) {
+SlopeSweep run_slope_sweep(const ControlVolumeScene& scene, const std::vector<double>& thetas) {
   SlopeSweep sweep;
   for (double theta : thetas) {
     try {
-      const IncomingFlow flow = incoming_flow_at(scene, theta);
+      const ApproachFlow flow = approach_flow_at(scene, theta);
       sweep.points.push_back({flow, predict_wall_force(flow, scene.closure)});
     } catch (const ModelDomainError& e) {
       sweep.skipped.push_back({theta, e.what()});

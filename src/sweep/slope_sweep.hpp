@@ -4,12 +4,12 @@
 #include <string>
 #include <vector>
 
-#include "src/scene/wall_scene.hpp"
+#include "src/scene/control_volume_scene.hpp"
 
 namespace wallforce {
 
 struct SweepPoint {
-  IncomingFlow flow;
+  ApproachFlow flow;
   WallForcePrediction prediction;
 };
 
@@ -26,6 +26,6 @@ struct SlopeSweep {
 /// "start:stop:step" in degrees, stop included (to round-off); InputError names the flag and range.
 std::vector<double> parse_slope_range(const std::string& spec);
 
-SlopeSweep run_slope_sweep(const WallScene& scene, const std::vector<double>& thetas);
+SlopeSweep run_slope_sweep(const ControlVolumeScene& scene, const std::vector<double>& thetas);
 
 }  // namespace wallforce

@@ -18,7 +18,7 @@
 #include "src/report/cross_validation_report.hpp"
 #include "src/report/wall_sweep_output.hpp"
 #include "src/scene/scene_keys.hpp"
-#include "src/scene/wall_scene.hpp"
+#include "src/scene/control_volume_scene.hpp"
 
 namespace wallforce {
 namespace {
@@ -31,8 +31,8 @@ std::filesystem::path temp_path(const std::string& name) {
 
 /// A DEM record whose geometry is exactly the closure's prediction for its incoming flow.
 DemWallRecord record_from_closure(double theta_deg, double h1, double u1, double phi1, double Fn_offset) {
-  const WallScene w = build_wall_scene(Scene::load(scene_keys(), std::nullopt, {"slope.theta_deg=20", "inflow.h1_m=0.01", "inflow.u1_m_s=0.2"}));
-  IncomingFlow f;
+  const ControlVolumeScene w = build_control_volume_scene(Scene::load(scene_keys(), std::nullopt, {"slope.theta_deg=20", "inflow.h1_m=0.01", "inflow.u1_m_s=0.2"}));
+  ApproachFlow f;
   f.theta = theta_deg * kDeg;
   f.h1 = h1;
   f.u1 = u1;
@@ -73,8 +73,8 @@ void write_dem_data(const std::filesystem::path& path, const std::vector<DemWall
 TEST(DemAnswer, ContributionsOfClosureGeometryEqualTheControlVolumeModel) {
   // With the closure's own L, alpha, h2 and mu_zm, the DEM's balance is the model's, term by term.
   const DemWallRecord r = record_from_closure(24.0, 0.012, 0.35, 0.52, 0.0);
-  const WallScene w = build_wall_scene(Scene::load(scene_keys(), std::nullopt, {"slope.theta_deg=24", "inflow.h1_m=0.01", "inflow.u1_m_s=0.2"}));
-  IncomingFlow f;
+  const ControlVolumeScene w = build_control_volume_scene(Scene::load(scene_keys(), std::nullopt, {"slope.theta_deg=24", "inflow.h1_m=0.01", "inflow.u1_m_s=0.2"}));
+  ApproachFlow f;
   f.theta = 24 * kDeg;
   f.h1 = f.wall_height = 0.012;
   f.u1 = 0.35;
@@ -254,7 +254,7 @@ TEST(ModelSelection, ValidationSetRoundTripsAndDrivesTheComparator) {
 
 TEST(CrossValidation, NamesTheContributionResponsibleForADeparture) {
   const DemWallRecord r = record_from_closure(24, 0.012, 0.35, 0.52, 0.0);
-  const WallScene w = build_wall_scene(Scene::load(scene_keys(), std::nullopt, {"slope.theta_deg=24", "inflow.h1_m=0.01", "inflow.u1_m_s=0.2"}));
+  const ControlVolumeScene w = build_control_volume_scene(Scene::load(scene_keys(), std::nullopt, {"slope.theta_deg=24", "inflow.h1_m=0.01", "inflow.u1_m_s=0.2"}));
   const ModelAnswer dem = answer_from(r, w.closure, 9.81, "synthetic");
   ModelAnswer model = dem;
   model.model = "analytic";

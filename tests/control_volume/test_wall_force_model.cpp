@@ -13,8 +13,8 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-IncomingFlow flow_at(double theta_deg, double h1 = 0.02, double u1 = 0.3) {
-  IncomingFlow f;
+ApproachFlow flow_at(double theta_deg, double h1 = 0.02, double u1 = 0.3) {
+  ApproachFlow f;
   f.theta = theta_deg * kDeg;
   f.h1 = h1;
   f.u1 = u1;
@@ -25,7 +25,7 @@ IncomingFlow flow_at(double theta_deg, double h1 = 0.02, double u1 = 0.3) {
 
 TEST(WallForceModel, ContributionsFollowEquations12To16) {
   const ClosureParameters p;
-  const IncomingFlow f = flow_at(20.0);
+  const ApproachFlow f = flow_at(20.0);
   const WallForcePrediction r = predict_wall_force(f, p);
   const ClosureState& c = r.closure;
   const double rho = f.rho1, g = f.g, h = f.h1, u = f.u1;
@@ -73,7 +73,7 @@ TEST(WallForceModel, ImplicitClosureGivesTheSameOrderOfForce) {
   EXPECT_LT(r.Fn, 20 * r.F0_hydro);
 }
 
-std::string input_error(const IncomingFlow& f) {
+std::string input_error(const ApproachFlow& f) {
   try {
     predict_wall_force(f, ClosureParameters{});
   } catch (const InputError& e) {
@@ -83,7 +83,7 @@ std::string input_error(const IncomingFlow& f) {
 }
 
 TEST(WallForceModel, InvalidInputsGiveTheirDocumentedMessages) {
-  IncomingFlow f = flow_at(20.0);
+  ApproachFlow f = flow_at(20.0);
   f.theta = 90 * kDeg;
   EXPECT_NE(input_error(f).find("allowed (0, 90) deg"), std::string::npos) << input_error(f);
   f = flow_at(20.0);
@@ -106,7 +106,7 @@ TEST(WallForceModel, NeverReturnsNonFiniteValues) {
   std::uniform_real_distribution<double> theta(0.5, 89.9), depth(1e-4, 1.0), speed(1e-6, 50.0), ratio(0.05, 5.0);
   int answered = 0;
   for (int i = 0; i < 20000; ++i) {
-    IncomingFlow f = flow_at(theta(rng), depth(rng), speed(rng));
+    ApproachFlow f = flow_at(theta(rng), depth(rng), speed(rng));
     f.wall_height = ratio(rng) * f.h1;
     for (ClosureKind kind : {ClosureKind::final_sec4, ClosureKind::implicit_sec3}) {
       ClosureParameters p;

@@ -11,7 +11,7 @@
 #include "src/report/prediction_fields.hpp"
 #include "src/scene/scene_keys.hpp"
 #include "src/scene/shallow_scene.hpp"
-#include "src/scene/wall_scene.hpp"
+#include "src/scene/control_volume_scene.hpp"
 #include "tests/support/synthetic_wall_sweep.hpp"
 
 namespace wallforce {
@@ -49,8 +49,8 @@ TEST(ClosureScene, PaperClosureFileReproducesTheBuiltInClosureBitForBit) {
   const auto path = closure_file("paper.h5", calib::paper_dead_zone_closure());
   for (const char* kind : {"final", "implicit"}) {
     const std::string k = std::string("closure.kind=\"") + kind + "\"";
-    const WallScene built_in = build_wall_scene(scene({k}));
-    const WallScene file = build_wall_scene(scene(from_file(path, {k})));
+    const ControlVolumeScene built_in = build_control_volume_scene(scene({k}));
+    const ControlVolumeScene file = build_control_volume_scene(scene(from_file(path, {k})));
     EXPECT_EQ(file.closure.theta_min, built_in.closure.theta_min);
     EXPECT_EQ(file.closure.theta_max, built_in.closure.theta_max);
     EXPECT_EQ(file.closure.alpha_sl_c, built_in.closure.alpha_sl_c);
@@ -59,7 +59,7 @@ TEST(ClosureScene, PaperClosureFileReproducesTheBuiltInClosureBitForBit) {
     EXPECT_EQ(file.closure.mu_zm, built_in.closure.mu_zm);
     EXPECT_EQ(dead_zone_angle_to_horizontal(file.closure), dead_zone_angle_to_horizontal(built_in.closure));
     for (double theta_deg = 14.5; theta_deg <= 40.0; theta_deg += 0.5) {
-      const IncomingFlow a = incoming_flow_at(built_in, theta_deg * kDeg), b = incoming_flow_at(file, theta_deg * kDeg);
+      const ApproachFlow a = approach_flow_at(built_in, theta_deg * kDeg), b = approach_flow_at(file, theta_deg * kDeg);
       const WallForcePrediction pa = predict_wall_force(a, built_in.closure), pb = predict_wall_force(b, file.closure);
       for (const PredictionField& field : prediction_fields())
         EXPECT_EQ(field.value(a, pa), field.value(b, pb)) << kind << " theta = " << theta_deg << " " << field.name;
@@ -79,9 +79,9 @@ calib::DeadZoneClosure calibrated() {
 TEST(ClosureScene, CalibratedClosureReachesTheModel) {
   const calib::DeadZoneClosure truth = calibrated();
   const auto path = closure_file("calibrated.h5", truth);
-  const WallScene w = build_wall_scene(scene(from_file(path)));
+  const ControlVolumeScene w = build_control_volume_scene(scene(from_file(path)));
   EXPECT_EQ(w.closure_file, path);
-  const WallForcePrediction p = predict_wall_force(incoming_flow_at(w, w.theta), w.closure);
+  const WallForcePrediction p = predict_wall_force(approach_flow_at(w, w.theta), w.closure);
   EXPECT_EQ(p.closure.alpha_zm, w.theta - truth.dead_zone_angle);
   EXPECT_EQ(p.closure.L, 0.02 / std::tan(w.theta - truth.dead_zone_angle));
   EXPECT_EQ(p.closure.alpha_sl, calib::free_surface_angle_law(w.theta, truth));
@@ -92,22 +92,22 @@ TEST(ClosureScene, CalibratedClosureReachesTheModel) {
 
 TEST(ClosureScene, SlopesOutsideTheCalibratedRangeAreRefusedOrFlagged) {
   const auto path = closure_file("range.h5", calibrated());
-  const WallScene refuse = build_wall_scene(scene(from_file(path)));
-  const std::string message = error_of([&] { predict_wall_force(incoming_flow_at(refuse, 33 * kDeg), refuse.closure); });
+  const ControlVolumeScene refuse = build_control_volume_scene(scene(from_file(path)));
+  const std::string message = error_of([&] { predict_wall_force(approach_flow_at(refuse, 33 * kDeg), refuse.closure); });
   EXPECT_NE(message.find("outside the slopes [16, 32] deg the closure was calibrated on"), std::string::npos) << message;
-  EXPECT_THROW(predict_wall_force(incoming_flow_at(refuse, 15.9 * kDeg), refuse.closure), ModelDomainError);
-  EXPECT_FALSE(predict_wall_force(incoming_flow_at(refuse, 32 * kDeg), refuse.closure).closure.extrapolated);
-  const WallScene extrapolate = build_wall_scene(scene(from_file(path, {"closure.outside_range=\"extrapolate\""})));
-  const WallForcePrediction p = predict_wall_force(incoming_flow_at(extrapolate, 33 * kDeg), extrapolate.closure);
+  EXPECT_THROW(predict_wall_force(approach_flow_at(refuse, 15.9 * kDeg), refuse.closure), ModelDomainError);
+  EXPECT_FALSE(predict_wall_force(approach_flow_at(refuse, 32 * kDeg), refuse.closure).closure.extrapolated);
+  const ControlVolumeScene extrapolate = build_control_volume_scene(scene(from_file(path, {"closure.outside_range=\"extrapolate\""})));
+  const WallForcePrediction p = predict_wall_force(approach_flow_at(extrapolate, 33 * kDeg), extrapolate.closure);
   EXPECT_TRUE(p.closure.extrapolated);
   EXPECT_TRUE(std::isfinite(p.Fn));
-  EXPECT_FALSE(predict_wall_force(incoming_flow_at(extrapolate, 20 * kDeg), extrapolate.closure).closure.extrapolated);
+  EXPECT_FALSE(predict_wall_force(approach_flow_at(extrapolate, 20 * kDeg), extrapolate.closure).closure.extrapolated);
   std::filesystem::remove(path);
 }
 
 TEST(ClosureScene, KeysThatWouldBeIgnoredAreRefused) {
   const auto path = closure_file("keys.h5", calibrated());
-  const auto build = [&](std::vector<std::string> o) { return error_of([&] { build_wall_scene(scene(o)); }); };
+  const auto build = [&](std::vector<std::string> o) { return error_of([&] { build_control_volume_scene(scene(o)); }); };
   EXPECT_NE(build(from_file(path, {"closure.kappa=0.3"})).find("key 'closure.kappa': the closure comes from closure.file"),
             std::string::npos);
   EXPECT_NE(build({"closure.source=\"file\""}).find("key 'closure.file': closure.source = 'file' needs this key"),

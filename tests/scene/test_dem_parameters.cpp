@@ -58,6 +58,15 @@ TEST(DemParameters, ASceneWithoutDemKeysGivesTheStructDefaults) {
     EXPECT_EQ(e.get(read), e.get(defaults)) << e.spec.path;
 }
 
+TEST(DemParameters, TheOneWallHeightKeySetsTheDemWall) {
+  const auto load = [](std::vector<std::string> o) {
+    o.push_back("slope.theta_deg=20");
+    return build_wall_dem_config(Scene::load(scene_keys(), std::nullopt, o));
+  };
+  EXPECT_DOUBLE_EQ(load({"wall.height_m=0.015", "material.d_m=0.002"}).wall_height_over_d, 7.5);
+  EXPECT_EQ(load({}).wall_height_over_d, 0.0);  // not given: H = h1 of the control flow, as the analytic model
+}
+
 TEST(DemParameters, LibraryErrorsNameTheSceneKey) {
   const auto error = [](const std::vector<std::string>& extra) -> std::string {
     std::vector<std::string> o = {"slope.theta_deg=20"};

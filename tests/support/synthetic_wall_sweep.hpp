@@ -11,7 +11,7 @@
 #include "calib/wall_sweep_file.hpp"
 #include "core/hdf5_file.hpp"
 #include "control_volume/wall_force_model.hpp"
-#include "src/scene/wall_scene.hpp"
+#include "src/scene/control_volume_scene.hpp"
 
 namespace wallforce::test {
 
@@ -49,7 +49,7 @@ inline calib::WallSweep synthetic_wall_sweep(const calib::DeadZoneClosure& truth
     const double alpha = 0.5 * (alpha_sl + alpha_zm);
     const double h2 = h1 / (1.0 - truth.kappa * alpha);
     const double L = H / std::tan(theta - truth.dead_zone_angle);
-    IncomingFlow flow;
+    ApproachFlow flow;
     flow.theta = theta;
     flow.h1 = h1;
     flow.u1 = u1;

@@ -24,21 +24,13 @@ enum class InflowRule {
   table,              // h1(theta), u1(theta) interpolated in a given table
 };
 
-struct DemMaterial {  // contact parameters for the DEM stages (Sec. II A 2)
-  double kn = 1e4;           // N/m
-  double kt_over_kn = 0.5;   // 1
-  double restitution = 0.5;  // 1
-  double friction = 0.5;     // 1
-  double polydispersity = 0.1;  // 1, half-width of the uniform size distribution relative to d
-};
-
-struct WallScene {
+struct ControlVolumeScene {
   std::string name;
   std::filesystem::path output_dir;
   double d = 1e-3;         // m
   double rho_p = 2450.0;   // kg/m^3
   double g = 9.81;         // m/s^2
-  DemMaterial dem;
+  double restitution = 0.5;  // e of the grains (material.restitution): kappa_e of the closure, Eq. 21
   double theta = 0.0;      // rad
   InflowRule inflow_rule = InflowRule::velocity;
   double h1 = 0.0;                 // m (all rules but uniform_mass_flux, table)
@@ -58,11 +50,11 @@ struct WallScene {
 };
 
 /// Declares the keys of the scene, material, slope, inflow, wall, rheology and closure tables.
-void declare_wall_scene_keys(SceneSchema& schema);
+void declare_control_volume_scene_keys(SceneSchema& schema);
 
 /// What a comparison imposes on a scene after reading it: the same scene with a perturbed rheology
 /// (prediction bands) or with the incoming flow measured by the DEM at S1 (cross-validation).
-struct WallSceneOverrides {
+struct ControlVolumeSceneOverrides {
   std::optional<calib::Rheology> rheology;  // replaces the scene's; the closure follows it as usual
   struct Inflow {
     double h1 = 0, u1 = 0, phi = 0, wall_height = 0;  // m, m/s, 1, m
@@ -71,13 +63,13 @@ struct WallSceneOverrides {
 };
 
 /// Builds the typed scene; InputError names the key at fault.
-WallScene build_wall_scene(const Scene& scene, const WallSceneOverrides& overrides = {});
+ControlVolumeScene build_control_volume_scene(const Scene& scene, const ControlVolumeSceneOverrides& overrides = {});
 
 /// The closure constants of a closure file in place of the scene's (theta_min and theta_max of
 /// Eqs. 17-18 included); beta, k, the closure kind and Eq. 20's form stay the scene's.
 void apply_closure_file(const calib::DeadZoneClosure& file, ClosureParameters& closure);
 
 /// The incoming flow and wall at slope theta (rad) under the scene's inflow rule.
-IncomingFlow incoming_flow_at(const WallScene& scene, double theta);
+ApproachFlow approach_flow_at(const ControlVolumeScene& scene, double theta);
 
 }  // namespace wallforce

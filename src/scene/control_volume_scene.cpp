@@ -1,4 +1,4 @@
-#include "src/scene/wall_scene.hpp"
+#include "src/scene/control_volume_scene.hpp"
 
 #include <fmt/format.h>
 
@@ -16,7 +16,7 @@ constexpr double kDeg = M_PI / 180.0;
 
 }  // namespace
 
-void declare_wall_scene_keys(SceneSchema& s) {
+void declare_control_volume_scene_keys(SceneSchema& s) {
   s.optional_text("scene.name", "case name; default: the scene file's name without .toml")
       .optional_text("scene.output_dir", "folder for outputs, relative to the working folder; default out/<name>");
   // material.* are the DEM's keys (dem::grain_material_parameters(), dem::contact_target_parameters()):
@@ -98,8 +98,8 @@ std::vector<double> to_radians(std::vector<double> deg) {
 
 }  // namespace
 
-WallScene build_wall_scene(const Scene& scene, const WallSceneOverrides& overrides) {
-  WallScene w;
+ControlVolumeScene build_control_volume_scene(const Scene& scene, const ControlVolumeSceneOverrides& overrides) {
+  ControlVolumeScene w;
   w.name = scene.has("scene.name") ? scene.text("scene.name")
            : scene.source() == "command line" ? "predict"
                                               : std::filesystem::path(scene.source()).stem().string();
@@ -108,8 +108,7 @@ WallScene build_wall_scene(const Scene& scene, const WallSceneOverrides& overrid
   w.d = scene.real("material.d_m");
   w.rho_p = scene.real("material.rho_p_kg_m3");
   w.g = scene.real("slope.gravity_m_s2");
-  w.dem = {scene.real("material.kn_N_m"), scene.real("material.kt_over_kn"), scene.real("material.restitution"),
-           scene.real("material.friction_coefficient"), scene.real("material.polydispersity")};
+  w.restitution = scene.real("material.restitution");
   w.theta = scene.real("slope.theta_deg") * kDeg;
 
   const std::string rule = scene.text("inflow.rule");
@@ -206,7 +205,7 @@ WallScene build_wall_scene(const Scene& scene, const WallSceneOverrides& overrid
   if (!(c.theta_c > c.theta_max)) scene.fail("closure.theta_c_deg", "must exceed the rheology's theta_max");
   c.beta = scene.real("closure.beta");
   c.k = scene.real("closure.k");
-  c.kappa = scene.has("closure.kappa") ? scene.real("closure.kappa") : kappa_from_restitution(w.dem.restitution);
+  c.kappa = scene.has("closure.kappa") ? scene.real("closure.kappa") : kappa_from_restitution(w.restitution);
   c.mu_zm = scene.has("closure.mu_zm") ? scene.real("closure.mu_zm") : std::tan(law.theta_min);
   c.eq20_form = scene.text("closure.eq20_form") == "geometric" ? Eq20Form::geometric : Eq20Form::as_printed;
   if (scene.text("closure.source") == "file") {
@@ -237,8 +236,8 @@ void apply_closure_file(const calib::DeadZoneClosure& file, ClosureParameters& c
   c.theta_valid_max = file.theta_valid_max;
 }
 
-IncomingFlow incoming_flow_at(const WallScene& w, double theta) {
-  IncomingFlow f;
+ApproachFlow approach_flow_at(const ControlVolumeScene& w, double theta) {
+  ApproachFlow f;
   f.theta = theta;
   f.d = w.d;
   f.g = w.g;
