@@ -11,7 +11,10 @@ add_library(wallforce_dem
   hstop_scene.cpp
   grain_exchange.cpp
   wall_scene.cpp
-  wall_reservoir_feed.cpp
+  wall/wall_runner.cpp
+  wall/feed_periodic_cell.cpp
+  wall/feed_reservoir.cpp
+  wall/wall_measures.cpp
 )
 target_include_directories(wallforce_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wallforce_dem PUBLIC Eigen3::Eigen wallforce_core PRIVATE fmt::fmt)

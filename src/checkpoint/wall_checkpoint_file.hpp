@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "dem/wall_scene.hpp"
+#include "dem/wall/wall_runner.hpp"
 #include "core/provenance.hpp"
 
 namespace wallforce {

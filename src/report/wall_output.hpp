@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/wall_scene.hpp"
+#include "dem/wall/wall_runner.hpp"
 #include "core/provenance.hpp"
 
 namespace wallforce {

@@ -16,7 +16,7 @@ namespace wallforce {
 namespace {
 
 void require_same_scene(const std::filesystem::path& checkpoint, const std::string& stored, const Provenance& p) {
-  // averaging_time_s may be raised on resume to lengthen a finished run's average (dem/wall_scene.hpp).
+  // averaging_time_s may be raised on resume to lengthen a finished run's average (dem/wall/wall_runner.cpp).
   if (scene_for_resume(stored, {"particles", "averaging_time_s"}) !=
       scene_for_resume(p.scene_toml, {"particles", "averaging_time_s"}))
     throw InputError("--resume: checkpoint '" + checkpoint.string() +

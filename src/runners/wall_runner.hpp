@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-#include "dem/wall_scene.hpp"
+#include "dem/wall/wall_runner.hpp"
 #include "core/provenance.hpp"
 #include "src/report/wall_output.hpp"
 

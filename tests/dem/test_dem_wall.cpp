@@ -6,7 +6,7 @@
 
 #include "dem/grain_exchange.hpp"
 #include "dem/segment_wall.hpp"
-#include "dem/wall_scene.hpp"
+#include "dem/wall/wall_runner.hpp"
 
 using namespace wallforce::dem;
 

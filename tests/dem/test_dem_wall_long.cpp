@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "dem/wall_scene.hpp"
+#include "dem/wall/wall_runner.hpp"
 
 using namespace wallforce::dem;
 

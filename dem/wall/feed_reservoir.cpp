@@ -1,6 +1,6 @@
 // The wall scene's reservoir feed: the paper's geometry (a) (Faug et al., PRE 80, 021305 (2009), Sec. II B),
 // a reservoir of length L_r emptying through an aperture H_r into a channel of length L_c, the wall at 900 d.
-// Layout, phases and definitions: dem/wall_scene.hpp ("Reservoir feed") and docs/dem_wall.md.
+// Layout, phases and definitions: dem/wall/wall_runner.hpp ("Reservoir feed") and docs/dem_wall.md.
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -9,7 +9,7 @@
 
 #include "dem/grain_exchange.hpp"
 #include "dem/rough_base.hpp"
-#include "dem/wall_scene.hpp"
+#include "dem/wall/wall_runner.hpp"
 
 namespace wallforce::dem {
 
@@ -195,13 +195,8 @@ void WallRunner::insert_wall() {
   const double d = cc.material.diameter;
   ChuteResult cr;
   chute_block_results(cc, progress_.section, cr);
-  IncomingFlow& in = progress_.incoming;
-  in.steady_reached = progress_.section.steady_reached;
-  in.u1 = cr.mean_velocity.mean, in.u1_se = cr.mean_velocity.standard_error;
-  in.h1 = cr.flow_depth.mean, in.h1_se = cr.flow_depth.standard_error;
-  in.phi1 = cr.phi_3d_bulk.mean, in.phi1_se = cr.phi_3d_bulk.standard_error;
-  in.inertial_number = cr.inertial_number.mean, in.inertial_number_se = cr.inertial_number.standard_error;
-  in.averaging_time = cr.averaging_time;
+  progress_.incoming = incoming_flow(cr, progress_.section.steady_reached);
+  const IncomingFlow& in = progress_.incoming;
 
   WallGeometry& g = geometry_;
   g.wall_height = config_.wall_height_over_d > 0.0 ? config_.wall_height_over_d * d : in.h1;

@@ -1,0 +1,139 @@
+// The wall scene's default feed: a periodic control-flow cell run alongside the channel, whose grains enter
+// the channel as ghosts and become free grains at the inlet (layout: wall_runner.hpp, docs/dem_wall.md).
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "dem/wall/wall_runner.hpp"
+
+namespace wallforce::dem {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+}  // namespace
+
+void WallRunner::start_wall_phase() {
+  const ChuteResult cr = control_->result();
+  progress_.incoming = incoming_flow(cr, cr.steady_reached);
+  const IncomingFlow& in = progress_.incoming;
+  ChuteCheckpoint cp = control_->checkpoint();
+  control_.reset();
+
+  const GrainMaterial& mat = config_.control.material;
+  const double d = mat.diameter;
+  WallGeometry& g = geometry_;
+  g.cell_length = config_.control.length_over_d * d;
+  g.wall_height = config_.wall_height_over_d > 0.0 ? config_.wall_height_over_d * d : in.h1;
+  if (!(g.wall_height > 0.0))
+    throw std::runtime_error("wall: the control flow has no depth (h1 = 0: it stopped), so H = h1 is undefined; "
+                             "set wall_height_over_d or a steeper slope");
+  g.upstream_estimate = g.wall_height / std::tan((config_.control.slope_deg - config_.theta_min_deg) * kDeg);
+  const double upstream = std::clamp(config_.upstream_factor * g.upstream_estimate + config_.upstream_margin_over_d * d,
+                                     config_.upstream_min_over_d * d, config_.upstream_max_over_d * d);
+  g.x0 = 5.0 * d;
+  g.x_inlet = g.x0 + g.cell_length;
+  g.x_wall = g.x_inlet + upstream;
+  g.x_outlet = g.x_wall + config_.downstream_over_d * d;
+  g.x_end = g.x_outlet;
+  g.z_base = 0.5 * d;
+  g.thickness = out_of_plane_thickness(d, mat.shape);
+  g.inflow_base_grains = cp.base_grains;
+
+  const Grains& pg = cp.dem.grains;
+  DemState channel;
+  Grains& cg = channel.grains;
+  // The bed is the cell's own rough base tiled along the whole domain: the tiled initial flow then rests in
+  // the hollows it was made on, and the inflow's grains meet the same bed in the channel as in the cell.
+  for (int k = 0; g.x0 + k * g.cell_length < g.x_outlet; ++k)
+    for (std::size_t i = 0; i < cp.base_grains; ++i) {
+      const double x = g.x0 + pg.x[i] + k * g.cell_length;
+      if (x - pg.radius[i] < g.x_outlet) cg.add(x, pg.z[i], pg.radius[i], pg.mass[i], 1.0, true);
+    }
+  g.base_grains = cg.size();
+  const std::size_t flowing = pg.size() - cp.base_grains;
+  g.ghost_grains = flowing;
+  auto copy_motion = [&](std::size_t to, std::size_t from) {
+    cg.vx[to] = pg.vx[from];
+    cg.vz[to] = pg.vz[from];
+    cg.omega[to] = pg.omega[from];
+  };
+  for (std::size_t j = 0; j < flowing; ++j) {
+    const std::size_t i = cp.base_grains + j;
+    copy_motion(cg.add(g.x0 + pg.x[i], pg.z[i], pg.radius[i], pg.mass[i], 1.0, true), i);
+  }
+  SegmentWall wall;
+  wall.bottom = Eigen::Vector2d(g.x_wall, 0.0);
+  wall.top = Eigen::Vector2d(g.x_wall, g.z_base + g.wall_height);
+  // The channel starts as the uniform control flow: tiled copies of the cell, minus grains the wall cuts.
+  for (int k = 1; g.x0 + k * g.cell_length < g.x_outlet; ++k) {
+    for (std::size_t j = 0; j < flowing; ++j) {
+      const std::size_t i = cp.base_grains + j;
+      const double x = g.x0 + pg.x[i] + k * g.cell_length;
+      if (x >= g.x_outlet) continue;
+      if (segment_contact(x, pg.z[i], pg.radius[i], wall).overlap > -0.05 * d) continue;
+      copy_motion(cg.add(x, pg.z[i], pg.radius[i], pg.mass[i], 1.0 / pg.inv_inertia[i], false), i);
+    }
+  }
+  channel.segments.push_back(wall);
+  progress_.initial_grains = cg.size() - g.base_grains - g.ghost_grains;
+  progress_.crossed.assign(flowing, 0);
+  progress_.phase = WallPhase::transient;
+  set_step_counts();
+  inflow_.emplace(chute_setup(config_.control), std::move(cp.dem));
+  channel_.emplace(wall_channel_setup(config_, geometry_), std::move(channel));
+}
+
+void WallRunner::step_with_inflow() {
+  const double dt = config_.control.time_step;
+  const WallGeometry& g = geometry_;
+  inflow_->advance(1, false);
+  const Grains& pg = inflow_->state().grains;
+  Grains& cg = channel_->prescribed_state().grains;
+  const std::size_t nb = g.inflow_base_grains, cb = g.base_grains;
+  // Ghost velocities: the periodic grains' displacement over this step, so that the channel's drift brings
+  // each ghost onto its grain's new position; the channel's forces then see the same half-step velocity.
+  for (std::size_t j = 0; j < g.ghost_grains; ++j) {
+    const std::size_t i = nb + j, c = cb + j;
+    const double x_old = cg.x[c] - g.x0 - progress_.crossed[j] * g.cell_length;
+    if (pg.x[i] < x_old - 0.5 * g.cell_length) ++progress_.crossed[j];  // left the cell at x = L_p
+    if (pg.x[i] > x_old + 0.5 * g.cell_length) --progress_.crossed[j];  // stepped back across x = 0
+    const double x_new = g.x0 + pg.x[i] + progress_.crossed[j] * g.cell_length;
+    cg.vx[c] = (x_new - cg.x[c]) / dt;
+    cg.vz[c] = (pg.z[i] - cg.z[c]) / dt;
+    cg.omega[c] = pg.omega[i];
+  }
+  channel_->advance(1, false);
+  Grains& cg2 = channel_->prescribed_state().grains;
+  for (std::size_t j = 0; j < g.ghost_grains; ++j) {
+    const std::size_t i = nb + j, c = cb + j;
+    cg2.x[c] = g.x0 + pg.x[i] + progress_.crossed[j] * g.cell_length;
+    cg2.z[c] = pg.z[i];
+  }
+  const std::uint64_t step = channel_->state().step;
+  if (step % steps_per_record_ == 0) record_force();
+  if (step % steps_per_sample_ == 0) sample();
+  if (step % steps_per_exchange_ == 0) exchange();
+}
+
+void WallRunner::hand_over_ghosts(DemState& state, bool& changed) {
+  const WallGeometry& g = geometry_;
+  Grains& cg = state.grains;
+  const Grains& pg = inflow_->state().grains;
+  const std::size_t nb = g.inflow_base_grains, cb = g.base_grains;
+  for (std::size_t j = 0; j < g.ghost_grains; ++j) {
+    if (progress_.crossed[j] <= 0) continue;
+    const std::size_t i = nb + j, c = cb + j;
+    const std::size_t k = cg.add(cg.x[c], cg.z[c], cg.radius[c], cg.mass[c], 1.0 / pg.inv_inertia[i], false);
+    cg.vx[k] = cg.vx[c];
+    cg.vz[k] = cg.vz[c];
+    cg.omega[k] = cg.omega[c];
+    cg.x[c] = g.x0 + pg.x[i];
+    progress_.crossed[j] = 0;
+    ++progress_.grains_in;
+    changed = true;
+  }
+}
+
+}  // namespace wallforce::dem

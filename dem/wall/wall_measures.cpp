@@ -1,0 +1,160 @@
+#include "dem/wall/wall_measures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/statistics.hpp"
+#include "dem/depth_profiles.hpp"
+
+namespace wallforce::dem {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kOccupied = 0.3;  // phi_2D above which a field cell holds material (dense flow ~0.8)
+
+}  // namespace
+
+ForceStatistics force_statistics(const WallSeries& s, std::size_t first, std::size_t blocks) {
+  ForceStatistics r;
+  const std::vector<double> fn(s.normal.begin() + static_cast<long>(first), s.normal.end());
+  const std::vector<double> ft(s.tangential.begin() + static_cast<long>(first), s.tangential.end());
+  r.normal = block_average(fn, blocks);
+  r.tangential = block_average(ft, blocks);
+  const double t_q = student_t_975(blocks - 1);
+  r.normal_ci = t_q * r.normal.standard_error;
+  r.tangential_ci = t_q * r.tangential.standard_error;
+  std::vector<double> ratios;
+  for (std::size_t k = first; k < s.max_ratio.size(); ++k)
+    if (s.max_ratio[k] > 0.0) ratios.push_back(s.max_ratio[k]);
+  if (!ratios.empty()) {
+    r.max_ratio_mean = std::accumulate(ratios.begin(), ratios.end(), 0.0) / static_cast<double>(ratios.size());
+    double var = 0.0;
+    for (double x : ratios) var += (x - r.max_ratio_mean) * (x - r.max_ratio_mean);
+    r.max_ratio_std = std::sqrt(var / static_cast<double>(ratios.size()));
+    r.max_ratio_median = quantile(ratios, 0.5);
+    r.max_ratio_p95 = quantile(ratios, 0.95);
+  }
+  return r;
+}
+
+WallFields average_fields(const WallFieldSums& f, double cell, std::size_t nx_up, double z_base) {
+  WallFields out;
+  out.nx = f.nx, out.nz = f.nz, out.cell = cell;
+  for (std::size_t ix = 0; ix < f.nx; ++ix) out.x.push_back((static_cast<double>(ix) - static_cast<double>(nx_up) + 0.5) * cell);
+  for (std::size_t iz = 0; iz < f.nz; ++iz) out.z.push_back((static_cast<double>(iz) + 0.5) * cell - z_base);
+  const double samples = static_cast<double>(std::max<std::uint64_t>(f.samples, 1));
+  out.phi_2d.resize(f.nx * f.nz);
+  out.velocity_x.resize(f.nx * f.nz);
+  out.velocity_z.resize(f.nx * f.nz);
+  for (std::size_t k = 0; k < f.nx * f.nz; ++k) {
+    out.phi_2d[k] = f.area[k] / (samples * cell * cell);
+    out.velocity_x[k] = f.mass[k] > 0.0 ? f.mom_x[k] / f.mass[k] : 0.0;
+    out.velocity_z[k] = f.mass[k] > 0.0 ? f.mom_z[k] / f.mass[k] : 0.0;
+  }
+  ProfileGrid column_grid;
+  column_grid.z_min = 0.0;
+  column_grid.bin_width = cell;
+  column_grid.bins = f.nz;
+  out.surface_height.resize(f.nx);
+  for (std::size_t ix = 0; ix < f.nx; ++ix) {
+    std::vector<double> phi(f.nz);
+    for (std::size_t iz = 0; iz < f.nz; ++iz) phi[iz] = out.phi_2d[iz * f.nx + ix];
+    out.surface_height[ix] = flow_depth(phi, column_grid, z_base);
+  }
+  return out;
+}
+
+DeadZone measure_dead_zone(const WallFields& f, double v_t, std::size_t nx_up, double z_base) {
+  DeadZone r;
+  const double cell = f.cell;
+  r.dead.resize(f.nx * f.nz);
+  for (std::size_t k = 0; k < f.nx * f.nz; ++k)
+    r.dead[k] = f.phi_2d[k] > kOccupied && std::hypot(f.velocity_x[k], f.velocity_z[k]) < v_t ? 1.0 : 0.0;
+  r.dead_height.resize(f.nx);
+  for (std::size_t ix = 0; ix < f.nx; ++ix) {
+    // Dead height: the highest dead cell with no moving material below it. Cells the time average leaves
+    // nearly empty (phi_2D <= 0.3: centre binning in a locally ordered packing) do not interrupt it.
+    std::size_t top = 0;
+    for (std::size_t iz = 0; iz < f.nz; ++iz) {
+      const std::size_t k = iz * f.nx + ix;
+      if (r.dead[k] > 0.0) top = iz + 1;
+      else if (f.phi_2d[k] > kOccupied) break;
+    }
+    r.dead_height[ix] = top > 0 ? std::max(0.0, static_cast<double>(top) * cell - z_base) : 0.0;
+  }
+  // The columns upstream of the wall with a dead cell above the bed, contiguous from the wall up to gaps of
+  // two columns (its thin upstream tail flickers in the time average).
+  std::size_t gap = 0;
+  for (std::size_t ix = nx_up; ix-- > 0;) {
+    if (r.dead_height[ix] <= 0.0) {
+      if (++gap > 2) break;
+      continue;
+    }
+    r.columns = nx_up - ix;
+    gap = 0;
+  }
+  for (std::size_t ix = nx_up - r.columns; ix < nx_up; ++ix) r.area += r.dead_height[ix] * cell;
+  const double L = static_cast<double>(r.columns) * cell;
+  r.length = L;
+  // alpha_zm: the paper's triangle (Fig. 5) of length L and the dead height at the wall (largest of the three
+  // columns next to it), tan = h_dz / L;
+  // the triangle of the same length and area is kept beside it (the dead zone is not a triangle).
+  for (std::size_t ix = nx_up - std::min<std::size_t>(r.columns, 3); ix < nx_up; ++ix)
+    r.height = std::max(r.height, r.dead_height[ix]);
+  r.alpha_zm_deg = L > 0.0 ? std::atan(r.height / L) / kDeg : 0.0;
+  r.alpha_zm_area_deg = L > 0.0 ? std::atan(2.0 * r.area / (L * L)) / kDeg : 0.0;
+  return r;
+}
+
+FreeSurface measure_free_surface(const WallFields& out, const WallFieldSums& f, std::size_t nx_up,
+                                 std::size_t dead_columns, double wall_height) {
+  FreeSurface r;
+  // Free-surface angle: least-squares line of h(x) over the influence zone [-L, 0) (at least 3 columns).
+  const std::size_t n = std::min(nx_up, std::max<std::size_t>(dead_columns, 3));
+  const std::vector<double> x(out.x.begin() + static_cast<long>(nx_up - n), out.x.begin() + static_cast<long>(nx_up));
+  const std::vector<double> h(out.surface_height.begin() + static_cast<long>(nx_up - n),
+                              out.surface_height.begin() + static_cast<long>(nx_up));
+  r.alpha_sl_deg = std::atan(least_squares_slope(x, h)) / kDeg;
+  if (nx_up > 0) r.h2 = std::max(0.0, out.surface_height[nx_up - 1] - wall_height);
+  double px = 0.0, pz = 0.0;
+  for (std::size_t ix = nx_up >= 2 ? nx_up - 2 : 0; ix < nx_up; ++ix)
+    for (std::size_t iz = 0; iz < f.nz; ++iz)
+      if (out.z[iz] > wall_height) px += f.mom_x[iz * f.nx + ix], pz += f.mom_z[iz * f.nx + ix];
+  r.alpha_deg = px != 0.0 || pz != 0.0 ? std::atan2(pz, px) / kDeg : 0.0;
+  return r;
+}
+
+BasalFriction measure_basal_friction(const WallFieldSums& f, double bin, std::size_t nb_up, double thickness,
+                                     double L, int degree) {
+  BasalFriction r;
+  const double samples = static_cast<double>(std::max<std::uint64_t>(f.samples, 1));
+  std::vector<double> xi, mu;
+  for (std::size_t b = 0; b < f.basal_bins; ++b) {
+    const double x = (static_cast<double>(b) - static_cast<double>(nb_up) + 0.5) * bin;
+    const double area = samples * bin * thickness;
+    const double tau = f.basal_fx[b] / area, sigma = -f.basal_fz[b] / area;
+    r.x.push_back(x);
+    r.shear_stress.push_back(tau);
+    r.normal_stress.push_back(sigma);
+    r.friction.push_back(sigma > 0.0 ? tau / sigma : 0.0);
+    if (L > 0.0 && x >= -L && x < 0.0 && sigma > 0.0) xi.push_back(x / L), mu.push_back(tau / sigma);
+  }
+  r.fit = polynomial_fit(xi, mu, degree);
+  r.mu_zm = r.fit.empty() ? 0.0 : polynomial_value(r.fit, -1.0 / 3.0);
+  return r;
+}
+
+double surface_height_near_inlet(const WallFields& out, std::size_t nx_up, double channel_upstream, double d) {
+  double height = 0.0;
+  std::size_t columns = 0;
+  const double cell = out.cell;
+  for (std::size_t k = 0; k < nx_up; ++k) {
+    const double from_inlet = (static_cast<double>(k) + 0.5) * cell - (channel_upstream - static_cast<double>(nx_up) * cell);
+    if (from_inlet >= 10.0 * d && from_inlet <= 20.0 * d) height += out.surface_height[k], ++columns;
+  }
+  return columns > 0 ? height / static_cast<double>(columns) : 0.0;
+}
+
+}  // namespace wallforce::dem

@@ -1,0 +1,367 @@
+// The wall scene's orchestration: phases, stepping, the force record and field sums, checkpoints, and the
+// result as a composition of the measures (wall_measures.hpp). Layout and phases: wall_runner.hpp.
+#include "dem/wall/wall_runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "dem/grain_exchange.hpp"
+
+namespace wallforce::dem {
+
+namespace {
+
+std::uint64_t steps_for(double interval, double dt) {
+  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt)));
+}
+
+}  // namespace
+
+IncomingFlow incoming_flow(const ChuteResult& cr, bool steady_reached) {
+  IncomingFlow in;
+  in.steady_reached = steady_reached;
+  in.u1 = cr.mean_velocity.mean, in.u1_se = cr.mean_velocity.standard_error;
+  in.h1 = cr.flow_depth.mean, in.h1_se = cr.flow_depth.standard_error;
+  in.phi1 = cr.phi_3d_bulk.mean, in.phi1_se = cr.phi_3d_bulk.standard_error;
+  in.inertial_number = cr.inertial_number.mean, in.inertial_number_se = cr.inertial_number.standard_error;
+  in.averaging_time = cr.averaging_time;
+  return in;
+}
+
+WallRunner::WallRunner(const WallConfig& config) : config_(config) {
+  wall_validate(config_);
+  if (config_.feed == WallFeed::reservoir)
+    build_reservoir();
+  else
+    control_.emplace(chute_build(config_.control));
+}
+
+WallRunner::WallRunner(const WallConfig& config, ChuteCheckpoint control) : config_(config) {
+  wall_validate(config_);
+  if (config_.feed != WallFeed::periodic_cell)
+    throw std::invalid_argument("wall: a chute checkpoint resumes only the periodic-cell feed");
+  control.config = config_.control;
+  control_.emplace(std::move(control));
+}
+
+WallRunner::WallRunner(WallCheckpoint cp)
+    : config_(cp.config), geometry_(cp.geometry), progress_(std::move(cp.progress)) {
+  wall_validate(config_);
+  if (config_.feed == WallFeed::periodic_cell) inflow_.emplace(chute_setup(config_.control), std::move(cp.inflow));
+  channel_.emplace(wall_channel_setup(config_, geometry_), std::move(cp.channel));
+  const double dt = config_.control.time_step;
+  set_step_counts();
+  // A finished run resumed with a longer averaging_time goes on averaging (lengthening a data set).
+  if (progress_.phase == WallPhase::finished &&
+      channel_->time() < progress_.steady_time + config_.averaging_time - 0.5 * dt)
+    progress_.phase = WallPhase::averaging;
+}
+
+void WallRunner::set_step_counts() {
+  const double dt = config_.control.time_step;
+  steps_per_exchange_ = steps_for(config_.exchange_interval, dt);
+  steps_per_record_ = steps_for(config_.force_interval, dt);
+  steps_per_sample_ = steps_for(config_.sample_interval, dt);
+}
+
+ChuteCheckpoint WallRunner::control_checkpoint() const {
+  if (!control_) throw std::logic_error("wall: control_checkpoint() after the control phase");
+  return control_->checkpoint();
+}
+
+WallCheckpoint WallRunner::checkpoint() const {
+  if (!channel_) throw std::logic_error("wall: checkpoint() during the control phase");
+  return {config_, geometry_, inflow_ ? inflow_->state() : DemState{}, channel_->state(), progress_};
+}
+
+std::size_t WallRunner::grains_held() const {
+  if (!channel_) return 0;
+  return channel_->state().grains.size() - geometry_.base_grains - geometry_.ghost_grains;
+}
+
+void WallRunner::run(std::uint64_t max_steps, const WallProgressCallback& callback) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  std::uint64_t done = 0, particle_steps = 0;
+  const double dt = config_.control.time_step;
+  while (!finished() && (max_steps == 0 || done < max_steps)) {
+    if (progress_.phase == WallPhase::control && control_) {
+      const std::uint64_t before = control_->engine().state().step;
+      const std::uint64_t chunk = steps_for(config_.control.sample_interval, dt);
+      control_->run(max_steps == 0 ? chunk : std::min(chunk, max_steps - done));
+      const std::uint64_t n = control_->engine().state().step - before;
+      done += n;
+      particle_steps += n * control_->engine().state().grains.size();
+      if (control_->finished()) start_wall_phase();
+    } else {
+      const std::size_t grains = channel_->state().grains.size() + (inflow_ ? inflow_->state().grains.size() : 0);
+      const std::uint64_t n = step_wall(max_steps == 0 ? std::numeric_limits<std::uint64_t>::max() : max_steps - done);
+      done += n;
+      particle_steps += n * grains;
+    }
+    const std::uint64_t step = control_ ? control_->engine().state().step : channel_->state().step;
+    if (callback && step % steps_for(config_.control.sample_interval, dt) == 0) {
+      const double seconds = std::chrono::duration<double>(clock::now() - t0).count();
+      speed_ = seconds > 0.0 ? static_cast<double>(particle_steps) / seconds : 0.0;
+      double fraction = 1.0;
+      if (progress_.phase == WallPhase::control && control_) {
+        fraction = 0.2 * control_->engine().time() / (config_.control.max_transient + config_.control.averaging_time);
+      } else if (progress_.phase == WallPhase::control) {
+        const ReservoirFeedConfig& rc = config_.reservoir;
+        const double end = progress_.section.phase == ChutePhase::transient
+                               ? rc.control_max_transient + rc.control_averaging_time
+                               : progress_.section.steady_time + rc.control_averaging_time;
+        fraction = 0.4 * channel_->time() / end;
+      } else if (progress_.phase != WallPhase::finished) {
+        const double t = channel_->time() - progress_.wall_start_time;
+        const double end = progress_.phase == WallPhase::transient
+                               ? config_.max_transient + config_.averaging_time
+                               : progress_.steady_time - progress_.wall_start_time + config_.averaging_time;
+        const double control_share = control_ || inflow_ ? 0.2 : 0.4;
+        fraction = control_share + (1.0 - control_share) * t / end;
+      }
+      callback(std::min(1.0, fraction), speed_);
+    }
+  }
+  const double seconds = std::chrono::duration<double>(clock::now() - t0).count();
+  if (seconds > 0.0) speed_ = static_cast<double>(particle_steps) / seconds;
+}
+
+std::uint64_t WallRunner::step_wall(std::uint64_t at_most) {
+  if (!inflow_) {
+    // Without a periodic inflow nothing happens between the sample, force-record and exchange steps, so the
+    // channel takes the steps up to the next of them in one call: the same numbers as one step at a time
+    // (the engine fuses each step's closing half kick into the next step's, in the same operations), with one
+    // pass over the grains less per step. No scene reads the per-pair forces, so none are recorded.
+    const std::uint64_t now = channel_->state().step;
+    auto to_next = [now](std::uint64_t every) { return every - now % every; };
+    const std::uint64_t n =
+        std::min({to_next(steps_per_sample_), to_next(steps_per_record_), to_next(steps_per_exchange_), at_most});
+    channel_->advance(n, false);
+    const std::uint64_t step = channel_->state().step;
+    if (progress_.phase == WallPhase::control) {
+      if (step % steps_per_sample_ == 0) sample_section();
+    } else {
+      if (step % steps_per_record_ == 0) record_force();
+      if (step % steps_per_sample_ == 0) sample();
+    }
+    if (step % steps_per_exchange_ == 0) exchange();
+    return n;
+  }
+  step_with_inflow();
+  return 1;
+}
+
+void WallRunner::exchange() {
+  const WallGeometry& g = geometry_;
+  DemState state = channel_->state();
+  Grains& cg = state.grains;
+  const std::size_t first_free = g.base_grains + g.ghost_grains;
+  bool changed = false;
+  if (config_.feed == WallFeed::periodic_cell) hand_over_ghosts(state, changed);
+  const double d = config_.control.material.diameter;
+  std::vector<std::uint8_t> keep(cg.size(), 1);
+  std::uint64_t removed = 0;
+  for (std::size_t i = first_free; i < cg.size(); ++i) {
+    if (cg.x[i] > g.x_end || cg.x[i] < g.x0 || cg.z[i] < -5.0 * d) keep[i] = 0, ++removed;
+  }
+  if (removed > 0) {
+    grains_remove(state, keep);
+    progress_.grains_out += removed;
+    changed = true;
+  }
+  if (config_.feed == WallFeed::reservoir) refill_reservoir(state, changed);
+  if (changed) {
+    state.forces_current = false;  // grains were added: a fresh force evaluation on the new list
+    channel_.emplace(wall_channel_setup(config_, geometry_), std::move(state));
+  }
+  const std::uint64_t held = grains_held();
+  if (progress_.initial_grains + progress_.grains_in != progress_.grains_out + held)
+    throw std::runtime_error(fmt::format("wall: mass balance broken at step {}: initial {} + in {} != out {} + held {}",
+                                         channel_->state().step, progress_.initial_grains, progress_.grains_in,
+                                         progress_.grains_out, held));
+}
+
+void WallRunner::record_force() {
+  const SegmentWall& w = channel_->state().segments.front();
+  WallSeries& s = progress_.series;
+  const double t = channel_->time();
+  const double interval = t - (s.time.empty() ? progress_.wall_start_time : s.time.back());
+  const Eigen::Vector2d impulse = w.impulse - progress_.impulse_at_last_record;
+  progress_.impulse_at_last_record = w.impulse;
+  double sum = 0.0, largest = 0.0;
+  for (const SegmentContactRecord& c : w.contacts) {
+    sum += c.force_x;
+    largest = std::max(largest, c.force_x);
+  }
+  const double fn = impulse.x() / interval / geometry_.thickness;
+  s.time.push_back(t);
+  s.normal.push_back(fn);
+  s.tangential.push_back(impulse.y() / interval / geometry_.thickness);
+  s.max_ratio.push_back(sum > 0.0 ? largest / sum : 0.0);
+  s.contacts.push_back(static_cast<double>(w.contacts.size()));
+  if (progress_.phase == WallPhase::transient) {
+    progress_.window_force_sum += fn;
+    ++progress_.window_records;
+  }
+}
+
+void WallRunner::sample() {
+  const Grains& cg = channel_->state().grains;
+  const WallGeometry& g = geometry_;
+  const double t = channel_->time();
+  const std::size_t first_free = g.base_grains + g.ghost_grains;
+  const double held = static_cast<double>(grains_held());
+  double ke = 0.0;
+  for (std::size_t i = first_free; i < cg.size(); ++i)
+    ke += 0.5 * cg.mass[i] * (cg.vx[i] * cg.vx[i] + cg.vz[i] * cg.vz[i]);
+  progress_.samples.time.push_back(t);
+  progress_.samples.held.push_back(held);
+  progress_.samples.kinetic_energy.push_back(held > 0.0 ? ke / held : 0.0);
+
+  if (progress_.phase == WallPhase::transient) {
+    progress_.window_held_sum += held;
+    ++progress_.window_samples;
+    const auto per_window = steps_for(config_.steady_window, config_.sample_interval);
+    if (progress_.window_samples < per_window) return;
+    progress_.window_force.push_back(progress_.window_force_sum / static_cast<double>(progress_.window_records));
+    progress_.window_held.push_back(progress_.window_held_sum / static_cast<double>(progress_.window_samples));
+    progress_.window_force_sum = progress_.window_held_sum = 0.0;
+    progress_.window_records = progress_.window_samples = 0;
+    const double tol = config_.steady_tolerance;
+    // The held grain count is far less noisy than Fn: a fifth of the tolerance keeps a slowly growing
+    // deposit from passing for steady.
+    const bool steady = steady_verdict(progress_.window_force, tol, -1.0) == SteadyVerdict::steady &&
+                        steady_verdict(progress_.window_held, 0.2 * tol, -1.0) == SteadyVerdict::steady;
+    if (steady || t - progress_.wall_start_time >= config_.max_transient) {
+      progress_.steady_reached = steady;
+      progress_.steady_time = t;
+      progress_.averaging_first_record = progress_.series.time.size();
+      progress_.phase = WallPhase::averaging;
+      const double d = config_.control.material.diameter, cell = config_.cell_over_d * d;
+      WallFieldSums& f = progress_.fields;
+      f.nx = static_cast<std::size_t>(std::floor((g.x_wall - g.x_inlet) / cell)) +
+             static_cast<std::size_t>(std::ceil((g.x_outlet - g.x_wall) / cell));
+      f.nz = static_cast<std::size_t>(std::ceil((g.z_base + g.wall_height + 2.0 * progress_.incoming.h1 + 10.0 * d) / cell));
+      for (std::vector<double>* v : {&f.area, &f.mass, &f.mom_x, &f.mom_z}) v->assign(f.nx * f.nz, 0.0);
+      const double bin = config_.basal_bin_over_d * d;
+      f.basal_bins = static_cast<std::size_t>(std::floor((g.x_wall - g.x_inlet) / bin)) +
+                     static_cast<std::size_t>(std::ceil((g.x_outlet - g.x_wall) / bin));
+      f.basal_fx.assign(f.basal_bins, 0.0);
+      f.basal_fz.assign(f.basal_bins, 0.0);
+    }
+    return;
+  }
+  if (progress_.phase != WallPhase::averaging) return;
+  // Grid origins sit a whole number of cells (bins) upstream of the wall, so the wall is a cell boundary.
+  const double d = config_.control.material.diameter, cell = config_.cell_over_d * d;
+  WallFieldSums& f = progress_.fields;
+  const double x_grid = g.x_wall - std::floor((g.x_wall - g.x_inlet) / cell) * cell;
+  for (std::size_t i = first_free; i < cg.size(); ++i) {
+    const long ix = static_cast<long>(std::floor((cg.x[i] - x_grid) / cell));
+    const long iz = static_cast<long>(std::floor(cg.z[i] / cell));
+    if (ix < 0 || iz < 0 || ix >= static_cast<long>(f.nx) || iz >= static_cast<long>(f.nz)) continue;
+    const std::size_t k = static_cast<std::size_t>(iz) * f.nx + static_cast<std::size_t>(ix);
+    f.area[k] += M_PI * cg.radius[i] * cg.radius[i];
+    f.mass[k] += cg.mass[i];
+    f.mom_x[k] += cg.mass[i] * cg.vx[i];
+    f.mom_z[k] += cg.mass[i] * cg.vz[i];
+  }
+  const double bin = config_.basal_bin_over_d * d;
+  const double x_bins = g.x_wall - std::floor((g.x_wall - g.x_inlet) / bin) * bin;
+  for (std::size_t i = 0; i < g.base_grains; ++i) {
+    const long ib = static_cast<long>(std::floor((cg.x[i] - x_bins) / bin));
+    if (ib < 0 || ib >= static_cast<long>(f.basal_bins)) continue;
+    f.basal_fx[static_cast<std::size_t>(ib)] += cg.fx[i];
+    f.basal_fz[static_cast<std::size_t>(ib)] += cg.fz[i];
+  }
+  ++f.samples;
+  if (t >= progress_.steady_time + config_.averaging_time - 0.5 * config_.control.time_step)
+    progress_.phase = WallPhase::finished;
+}
+
+WallResult WallRunner::result() const {
+  WallResult r;
+  const WallConfig& c = config_;
+  const WallGeometry& g = geometry_;
+  r.finished = finished();
+  r.incoming = progress_.incoming;
+  r.theta_deg = c.control.slope_deg;
+  r.wall_height = g.wall_height;
+  r.channel_upstream = g.x_wall - g.x_inlet;
+  r.upstream_estimate = g.upstream_estimate;
+  r.steady_reached = progress_.steady_reached;
+  r.steady_time = progress_.steady_time;
+  r.initial_grains = progress_.initial_grains;
+  r.grains_in = progress_.grains_in;
+  r.grains_out = progress_.grains_out;
+  r.grains_held = grains_held();
+  r.inflow_grains = g.ghost_grains;
+  r.base_grains = g.base_grains;
+  r.series = progress_.series;
+  r.samples = progress_.samples;
+  r.particle_steps_per_second = speed_;
+  const double d = c.control.material.diameter;
+  {
+    const double m = grain_mass(d, c.control.material.density, c.control.material.shape);
+    r.collision_time_over_dt =
+        collision_figures(make_contact_law(c.control.contact), 0.5 * m).collision_time / c.control.time_step;
+  }
+  if (progress_.phase != WallPhase::finished) return r;
+
+  const WallSeries& s = progress_.series;
+  r.averaging_time = s.time.empty() ? 0.0 : s.time.back() - progress_.steady_time;
+  const ForceStatistics forces = force_statistics(s, progress_.averaging_first_record, c.blocks);
+  r.normal_force = forces.normal;
+  r.tangential_force = forces.tangential;
+  r.normal_force_ci = forces.normal_ci;
+  r.tangential_force_ci = forces.tangential_ci;
+  r.max_ratio_mean = forces.max_ratio_mean;
+  r.max_ratio_std = forces.max_ratio_std;
+  r.max_ratio_median = forces.max_ratio_median;
+  r.max_ratio_p95 = forces.max_ratio_p95;
+
+  const WallFieldSums& f = progress_.fields;
+  const double cell = c.cell_over_d * d;
+  const std::size_t nx_up = static_cast<std::size_t>(std::floor((g.x_wall - g.x_inlet) / cell));
+  WallFields& out = r.fields;
+  out = average_fields(f, cell, nx_up, g.z_base);
+  DeadZone dead = measure_dead_zone(out, c.dead_velocity_ratio * progress_.incoming.u1, nx_up, g.z_base);
+  out.dead = std::move(dead.dead);
+  out.dead_height = std::move(dead.dead_height);
+  r.dead_zone_length = dead.length;
+  r.dead_zone_area = dead.area;
+  r.dead_zone_height = dead.height;
+  r.alpha_zm_deg = dead.alpha_zm_deg;
+  r.alpha_zm_area_deg = dead.alpha_zm_area_deg;
+  const FreeSurface surface = measure_free_surface(out, f, nx_up, dead.columns, g.wall_height);
+  r.alpha_sl_deg = surface.alpha_sl_deg;
+  r.h2 = surface.h2;
+  r.alpha_deg = surface.alpha_deg;
+  const double bin = c.basal_bin_over_d * d;
+  const std::size_t nb_up = static_cast<std::size_t>(std::floor((g.x_wall - g.x_inlet) / bin));
+  BasalFriction basal = measure_basal_friction(f, bin, nb_up, g.thickness, dead.length, c.friction_fit_degree);
+  out.basal_x = std::move(basal.x);
+  out.basal_friction = std::move(basal.friction);
+  out.basal_normal_stress = std::move(basal.normal_stress);
+  out.basal_shear_stress = std::move(basal.shear_stress);
+  out.friction_fit = std::move(basal.fit);
+  r.mu_zm = basal.mu_zm;
+  // Did the obstacle's influence reach the inlet? A surface raised more than 5 % above h1 near it, or the
+  // dead zone within 5 d of it. The reservoir's outflow thins from H_r to h1 over the first hundreds of d,
+  // so there only the dead zone's reach counts (within 50 d of the gate).
+  const double L = dead.length;
+  r.influence_reached_inlet =
+      c.feed == WallFeed::reservoir
+          ? L >= r.channel_upstream - 50.0 * d
+          : L >= r.channel_upstream - 5.0 * d ||
+                surface_height_near_inlet(out, nx_up, r.channel_upstream, d) > 1.05 * progress_.incoming.h1;
+  return r;
+}
+
+}  // namespace wallforce::dem

@@ -1,0 +1,177 @@
+#pragma once
+// The wall scene: a dense flow down a rough incline overflowing a wall of height H normal to the bed
+// (Faug, Beguin, Chanut, PRE 80, 021305 (2009), Sec. II B 2, Figs. 3, 4, 6, 7), fed one of two ways
+// (WallFeed): a minimal domain fed by a periodic control-flow cell (default, below), or the paper's own
+// geometry, a reservoir feeding a long channel (further below, "Reservoir feed").
+//
+// Domain (x along the bed, z normal to it; engine coordinates, docs/dem_wall.md has the sketch):
+//   [X0, X_in)      the inflow cell: ghosts of a periodic steady chute cell (the control flow itself) of
+//                   length L_p, run alongside in its own periodic engine. Ghosts are prescribed-motion grains
+//                   (inv_mass = 0) that follow the periodic grains step by step; channel grains feel them,
+//                   they do not feel the channel (one-way, as MercuryDPM's ChuteWithPeriodicInflow). A periodic
+//                   grain leaving its cell at x = L_p keeps its ghost going on into the channel until the
+//                   next exchange, where it becomes a free grain of the channel (grain in) and the ghost
+//                   restarts at the cell's upstream end. A periodic grain that steps back across x = 0 moves
+//                   its ghost upstream of the cell (never jumps onto channel grains) until it crosses again.
+//   [X_in, X_wall)  the channel upstream of the wall: L_u = factor H / tan(theta - theta_min) + margin
+//                   (first estimate of the influence zone, Sec. IV B), clamped to [min, max].
+//   X_wall          the wall, a segment from the bed to z_base + H (segment_wall.hpp), H = h1 by default.
+//   (X_wall, X_out] a short bed downstream; grains beyond X_out (or fallen below the bed) are removed.
+// The rough base (fixed grains) runs from X0 to X_out: the periodic cell's own base row, tiled. Mass accounting: initial + in = out + held, checked at every exchange (in-run invariant).
+//
+// Run: (1) control: the periodic cell runs as a ChuteRunner to its steady state and averages: u1, h1, phi1,
+// I, Fr of the incoming flow (section S1 without obstacle). (2) wall: the channel starts filled with tiled
+// copies of the cell (grains cut by the wall left out) and runs until the window means of Fn and of the
+// held grain count pass steady_state.hpp's test (both; the count with a fifth of the tolerance), or max_transient; then averages over averaging_time.
+//
+// Reservoir feed (the paper's geometry (a), Sec. II B): x from the reservoir's back wall (a plane wall):
+//   [X0, X_gate)    the reservoir, L_r = 150 d long, kept filled to fill_over_d by rows of fresh grains
+//                   dropped in at its top whenever its grain count falls a row below the initial fill ("the
+//                   channel was constantly fed by releasing grains into the reservoir"); a gate (segment wall)
+//                   at X_gate from z_base + H_r (aperture H_r = 35 d) upwards.
+//   [X_gate, X_end] the channel, L_c = 1700 d, bed of fixed grains throughout; grains beyond X_end removed.
+//   X_wall          the wall at 900 d from the gate. S1 is the section there.
+// Run: (1) control: no wall yet; the flow fills the channel and, once the flux h u through S1 and the held
+// grain count pass the steady test in windows of chute.steady_window (or after control_max_transient), S1's u1, h1, phi1, I are block averaged
+// over control_averaging_time from a window section_width_over_d wide (the chute's own frame measures):
+// the incoming flow "without obstacle" of the paper, measured where the wall will stand. (2) wall: the wall
+// (H = h1 by default) is inserted, grains it cuts are removed (counted out), and the run goes on exactly as
+// the minimal domain's wall phase. Fields span [X_gate, X_wall + downstream_over_d d].
+//
+// Measurements: dem/wall/wall_measures.hpp. Feeds: feed_periodic_cell.cpp, feed_reservoir.cpp.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "core/block_average.hpp"
+#include "dem/chute_scene.hpp"
+#include "dem/dem_engine.hpp"
+#include "dem/wall/wall_geometry.hpp"
+#include "dem/wall/wall_measures.hpp"
+#include "dem/wall/wall_records.hpp"
+#include "dem/wall_scene.hpp"
+
+namespace wallforce::dem {
+
+enum class WallPhase { control, transient, averaging, finished };
+
+struct WallProgress {
+  WallPhase phase = WallPhase::control;
+  IncomingFlow incoming;
+  std::vector<std::int8_t> crossed;        // per periodic flowing grain: net wraps of its ghost since the last
+                                           // hand-over, +1 past the inlet, -1 back upstream of the cell
+  std::uint64_t initial_grains = 0, grains_in = 0, grains_out = 0;
+  Eigen::Vector2d impulse_at_last_record = Eigen::Vector2d::Zero();
+  std::vector<double> window_force, window_held;  // steady-test window means
+  double window_force_sum = 0.0, window_held_sum = 0.0;
+  std::uint64_t window_records = 0, window_samples = 0;
+  bool steady_reached = false;
+  double wall_start_time = 0.0;            // s, channel time when the wall phase began (reservoir: its insertion)
+  double steady_time = 0.0;                // s, channel time at the end of the transient
+  std::uint64_t averaging_first_record = 0;
+  WallSeries series;
+  WallSamples samples;
+  WallFieldSums fields;
+  // Reservoir feed, control phase: S1 frame measures (time, kinetic energy, u, h, phi, basal stresses).
+  ChuteProgress section;
+  std::uint64_t rng_state = 0;             // sizes of the grains dropped into the reservoir
+  bool operator==(const WallProgress&) const = default;
+};
+
+/// Everything a bitwise restart of the wall phase needs (the control phase restarts from a ChuteCheckpoint).
+struct WallCheckpoint {
+  WallConfig config;
+  WallGeometry geometry;
+  DemState inflow;   // the periodic cell (empty with the reservoir feed)
+  DemState channel;
+  WallProgress progress;
+};
+
+
+struct WallResult {
+  bool finished = false;
+  IncomingFlow incoming;
+  double theta_deg = 0.0;
+  double wall_height = 0.0;                 // H [m]
+  double channel_upstream = 0.0;            // L_u [m]
+  double upstream_estimate = 0.0;           // H / tan(theta - theta_min) [m]
+  bool steady_reached = false;
+  double steady_time = 0.0, averaging_time = 0.0;  // s
+  MeanWithError normal_force, tangential_force;   // N/m
+  double normal_force_ci = 0.0, tangential_force_ci = 0.0;  // half-width of the 95 % CI
+  double max_ratio_mean = 0.0, max_ratio_std = 0.0, max_ratio_median = 0.0, max_ratio_p95 = 0.0;
+  double dead_zone_length = 0.0;            // L [m]
+  double dead_zone_area = 0.0;              // m^2
+  double dead_zone_height = 0.0;            // m, dead height in the column at the wall
+  double alpha_zm_area_deg = 0.0;           // angle of the triangle of length L and the dead zone's area
+  double alpha_zm_deg = 0.0, alpha_sl_deg = 0.0, alpha_deg = 0.0;
+  double h2 = 0.0;                          // m
+  double mu_zm = 0.0;
+  bool influence_reached_inlet = false;
+  std::uint64_t initial_grains = 0, grains_in = 0, grains_out = 0, grains_held = 0;
+  std::uint64_t inflow_grains = 0, base_grains = 0;
+  double collision_time_over_dt = 0.0;
+  WallFields fields;
+  WallSeries series;
+  WallSamples samples;
+  double particle_steps_per_second = 0.0;
+};
+
+/// The incoming flow from the control flow's block averages (steady_reached: its own steady test).
+IncomingFlow incoming_flow(const ChuteResult& control, bool steady_reached);
+
+using WallProgressCallback = std::function<void(double fraction_done, double particle_steps_per_second)>;
+
+class WallRunner {
+ public:
+  /// Starts afresh (control phase).
+  explicit WallRunner(const WallConfig& config);
+  /// Resumes the control phase.
+  WallRunner(const WallConfig& config, ChuteCheckpoint control);
+  /// Resumes the wall phase.
+  explicit WallRunner(WallCheckpoint checkpoint);
+
+  WallPhase phase() const { return progress_.phase; }
+  bool finished() const { return progress_.phase == WallPhase::finished; }
+  /// Advances until finished or about max_steps more steps (0: no limit).
+  void run(std::uint64_t max_steps = 0, const WallProgressCallback& callback = {});
+  /// Valid in the control phase.
+  ChuteCheckpoint control_checkpoint() const;
+  /// Valid after the control phase, and throughout with the reservoir feed.
+  WallCheckpoint checkpoint() const;
+  /// Whether the control phase runs in a periodic cell (checkpointed as a chute: control_checkpoint()).
+  bool control_in_cell() const { return control_.has_value(); }
+  WallResult result() const;
+  const DemEngine* channel() const { return channel_ ? &*channel_ : nullptr; }
+  const WallGeometry& geometry() const { return geometry_; }
+  std::size_t grains_held() const;
+
+ private:
+  // Orchestration (wall_runner.cpp).
+  void set_step_counts();
+  /// One wall-phase step, or without a periodic inflow up to `at_most` steps to the next event; returns how many.
+  std::uint64_t step_wall(std::uint64_t at_most);
+  void exchange();
+  void record_force();
+  void sample();
+  // Periodic-cell feed (feed_periodic_cell.cpp).
+  void start_wall_phase();
+  /// One step of the periodic cell and of the channel with the cell's ghosts moved along.
+  void step_with_inflow();
+  void hand_over_ghosts(DemState& state, bool& changed);
+  // Reservoir feed (feed_reservoir.cpp).
+  void build_reservoir();
+  void refill_reservoir(DemState& state, bool& changed);
+  void sample_section();
+  void insert_wall();
+  WallConfig config_;
+  std::optional<ChuteRunner> control_;
+  std::optional<DemEngine> inflow_, channel_;
+  WallGeometry geometry_;
+  WallProgress progress_;
+  std::uint64_t steps_per_exchange_ = 1, steps_per_record_ = 1, steps_per_sample_ = 1;
+  double speed_ = 0.0;
+};
+
+}  // namespace wallforce::dem
