@@ -9,7 +9,8 @@ function(wallforce_unit_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endfunction()
 
-wallforce_unit_test(test_core core/test_scene_schema.cpp core/test_hdf5_file.cpp core/test_numerics.cpp)
+wallforce_unit_test(test_core core/test_scene_schema.cpp core/test_hdf5_file.cpp core/test_numerics.cpp
+                    core/test_statistics.cpp)
 wallforce_unit_test(test_calib calib/test_rheology.cpp calib/test_rheology_fits.cpp calib/test_rheology_calibration.cpp
                     calib/test_nonuniform_friction.cpp calib/test_closure_fits.cpp calib/test_closure_file.cpp)
 wallforce_unit_test(test_control_volume control_volume/test_geometry.cpp control_volume/test_closure.cpp
