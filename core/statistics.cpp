@@ -1,28 +1,22 @@
 #include "core/statistics.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 #include <Eigen/Dense>
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_statistics_double.h>
 
 namespace wallforce {
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
-  const double at = q * static_cast<double>(v.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(at));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
+  return gsl_stats_quantile_from_sorted_data(v.data(), 1, v.size(), q);
 }
 
 double student_t_975(std::size_t nu) {
-  static const double table[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
-                                 2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
-                                 2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
   if (nu == 0) return 0.0;
-  if (nu <= 30) return table[nu - 1];
-  return 1.95996 + 2.4 / static_cast<double>(nu);  // within 0.2 % of the exact quantile above 30
+  return gsl_cdf_tdist_Pinv(0.975, static_cast<double>(nu));
 }
 
 std::vector<double> polynomial_fit(const std::vector<double>& x, const std::vector<double>& y, int degree) {

@@ -22,13 +22,13 @@ TEST(Statistics, QuantileInterpolatesBetweenOrderStatistics) {
 }
 
 TEST(Statistics, StudentQuantileMatchesTheTable) {
-  // t_{0.975, nu}: NIST/SEMATECH e-Handbook of Statistical Methods, Table 1.3.6.7.2 (12.706, 2.262, 2.042 to
-  // three decimals); six decimals as R's qt(0.975, nu). Tolerance 5e-4: the values are typed to three
-  // decimals (error <= 5e-4); a neighbouring row is off by >= 3e-3.
-  EXPECT_NEAR(student_t_975(1), 12.706205, 5e-4);
-  EXPECT_NEAR(student_t_975(9), 2.262157, 5e-4);
-  EXPECT_NEAR(student_t_975(30), 2.042272, 5e-4);
-  EXPECT_NEAR(student_t_975(100), 1.983972, 5e-4);
+  // t_{0.975, nu}: NIST/SEMATECH e-Handbook of Statistical Methods, Table 1.3.6.7.2 (12.706, 2.262, 2.042,
+  // 1.984 to three decimals); six decimals as R's qt(0.975, nu). Tolerance 1e-6: the reference is rounded to
+  // six decimals (<= 5e-7) and GSL's inversion is far more accurate; the three-decimal table fails it.
+  EXPECT_NEAR(student_t_975(1), 12.706205, 1e-6);
+  EXPECT_NEAR(student_t_975(9), 2.262157, 1e-6);
+  EXPECT_NEAR(student_t_975(30), 2.042272, 1e-6);
+  EXPECT_NEAR(student_t_975(100), 1.983972, 1e-6);
   EXPECT_EQ(student_t_975(0), 0.0);
 }
 

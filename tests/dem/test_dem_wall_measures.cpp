@@ -128,8 +128,8 @@ TEST(WallMeasures, BasalFrictionOfAnExactCubic) {
 TEST(WallMeasures, ForceStatisticsOfKnownBlockMeans) {
   // 10 blocks of 4 records, block b at m_b with +-1 alternating inside it (block means exactly m_b), after 5
   // transient records the statistics must skip. Mean = mean(m_b) = 100.5, SE = sd(m_b) / sqrt(10), and the
-  // 95 % half-width t_{0.975, 9} SE with t = 2.262157 (R's qt(0.975, 9)); 1e-4 relative: the t quantile
-  // is typed to three decimals (2.262).
+  // 95 % half-width t_{0.975, 9} SE with t = 2.262157 (R's qt(0.975, 9)); 1e-6 relative: the reference t
+  // is rounded to six decimals (2e-7 relative).
   const std::vector<double> m = {98, 101, 103, 99, 100, 102, 97, 104, 101, 100};
   WallSeries s;
   for (int k = 0; k < 5; ++k) s.normal.push_back(1e4), s.tangential.push_back(1e4), s.max_ratio.push_back(1.0);
@@ -148,7 +148,7 @@ TEST(WallMeasures, ForceStatisticsOfKnownBlockMeans) {
   const ForceStatistics f = force_statistics(s, 5, 10);
   EXPECT_NEAR(f.normal.mean, 100.5, 1e-12);
   EXPECT_NEAR(f.normal.standard_error, se, 1e-12);
-  EXPECT_NEAR(f.normal_ci, 2.262157 * se, 1e-4 * 2.262157 * se);
+  EXPECT_NEAR(f.normal_ci, 2.262157 * se, 1e-6 * 2.262157 * se);
   EXPECT_NEAR(f.tangential.mean, -10.05, 1e-12);
   EXPECT_NEAR(f.tangential_ci, 0.1 * f.normal_ci, 1e-12);
   EXPECT_NEAR(f.max_ratio_mean, 0.3, 1e-12);
