@@ -10,8 +10,8 @@ add_library(wallforce_dem
   lammps_dump.cpp
   hstop_scene.cpp
   grain_exchange.cpp
-  wall_scene.cpp
-  wall_parameters.cpp
+  wall/wall_config.cpp
+  wall/wall_parameters.cpp
   wall/wall_runner.cpp
   wall/feed_periodic_cell.cpp
   wall/feed_reservoir.cpp

@@ -50,7 +50,7 @@
 #include "dem/wall/wall_geometry.hpp"
 #include "dem/wall/wall_measures.hpp"
 #include "dem/wall/wall_records.hpp"
-#include "dem/wall_scene.hpp"
+#include "dem/wall/wall_config.hpp"
 
 namespace wallforce::dem {
 

@@ -4,7 +4,7 @@
 // every model ([material], [slope]).
 #include "dem/chute_scene.hpp"
 #include "dem/hstop_scene.hpp"
-#include "dem/wall_scene.hpp"
+#include "dem/wall/wall_runner.hpp"
 #include "core/scene_schema.hpp"
 
 namespace wallforce {

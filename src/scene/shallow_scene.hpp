@@ -1,6 +1,6 @@
 #pragma once
 // The shallow-solver case of a wall scene: the same material, slope, incoming flow, rheology and
-// closure as the control-volume model (wall_scene.hpp), plus the [shallow] table (grid, scheme,
+// closure as the control-volume model (control_volume_scene.hpp), plus the [shallow] table (grid, scheme,
 // obstacle, run length). The incoming flow enters at the left boundary; the obstacle stands at the
 // right end of a channel `upstream_length_over_L` dead-zone lengths long.
 #include "shallow/scene.hpp"

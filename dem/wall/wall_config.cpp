@@ -1,4 +1,4 @@
-#include "dem/wall_scene.hpp"
+#include "dem/wall/wall_config.hpp"
 
 #include <algorithm>
 #include <stdexcept>

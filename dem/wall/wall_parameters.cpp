@@ -1,7 +1,7 @@
-// The wall scene's keys, each declared once beside WallConfig and ReservoirFeedConfig (wall_scene.hpp).
+// The wall scene's keys, each declared once beside WallConfig and ReservoirFeedConfig (wall_config.hpp).
 // The wall height has one key for every model, wall.height_m (declared with the control-volume scene);
 // WallConfig::wall_height_over_d is derived from it by the application.
-#include "dem/wall_scene.hpp"
+#include "dem/wall/wall_config.hpp"
 
 namespace wallforce::dem {
 

@@ -63,6 +63,3 @@ void wall_validate(const WallConfig& config);
 DemSetup wall_channel_setup(const WallConfig& config, const WallGeometry& geometry);
 
 }  // namespace wallforce::dem
-
-// The runner, its records and measures, for every user of this header from before the split.
-#include "dem/wall/wall_runner.hpp"
