@@ -39,4 +39,7 @@ WallSweep read_wall_sweep_file(const std::filesystem::path& path);
 /// Standard error from the half-width of a 95 % confidence interval.
 inline double standard_error_from_ci95(double half_width) { return half_width / 1.959963984540054; }
 
+/// Half-width of a 95 % confidence interval from a standard error (the inverse of the above).
+inline double ci95_from_standard_error(double se) { return se * 1.959963984540054; }
+
 }  // namespace wallforce::calib

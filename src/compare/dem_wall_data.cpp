@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "calib/wall_sweep_file.hpp"
 #include "core/error.hpp"
-#include "core/hdf5_file.hpp"
 
 namespace wallforce {
 
@@ -20,28 +20,37 @@ DemWallData read_dem_wall_data(const std::filesystem::path& path) {
   if (!std::filesystem::exists(data.file))
     throw InputError("DEM wall data set '" + data.file.string() +
                      "' does not exist (made by `wallforce dem wall-sweep`, see docs/dem_wall.md)");
-  const Hdf5Reader file(data.file);
-  const auto schema = file.read_string_attribute("/", "schema");
-  if (!schema || *schema != "wallforce.dem_wall_sweep")
-    throw InputError("file '" + data.file.string() + "' is not a DEM wall sweep (root attribute schema = '" +
-                     schema.value_or("") + "', expected 'wallforce.dem_wall_sweep')");
-  const std::vector<double> theta = file.read_dataset("/sweep/theta_deg");
-  const auto column = [&](const char* name) {
-    std::vector<double> v = file.read_dataset(std::string("/sweep/") + name);
-    if (v.size() != theta.size())
-      throw InputError("DEM wall data set '" + data.file.string() + "': /sweep/" + name + " has " +
-                       std::to_string(v.size()) + " values for " + std::to_string(theta.size()) + " slopes");
-    return v;
-  };
-  data.records.resize(theta.size());
-  for (std::size_t i = 0; i < theta.size(); ++i) data.records[i].theta_deg = theta[i];
-  for (const WallSummaryField& f : wall_summary_fields()) {
-    if (std::string(f.name) == "theta_deg") continue;
-    const std::vector<double> v = column(f.name);
-    for (std::size_t i = 0; i < v.size(); ++i) data.records[i].*f.member = v[i];
+  // The one reader of the file kind (schema, shapes, ranges); here its columns become per-slope records
+  // in the units of a run's own summary (degrees, 95 % half-widths).
+  const calib::WallSweep s = calib::read_wall_sweep_file(data.file);
+  constexpr double kDeg = M_PI / 180.0;
+  const auto ci = [](double se) { return calib::ci95_from_standard_error(se); };
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    DemWallRecord r;
+    r.theta_deg = s.theta[i] / kDeg;
+    r.H = s.H[i];
+    r.h1 = s.h1[i];
+    r.u1 = s.u1[i];
+    r.phi1 = s.phi1[i];
+    r.rho1 = s.rho1[i];
+    r.I = s.I[i];
+    r.Fr = s.Fr[i];
+    r.Fn = s.Fn[i];
+    r.Fn_ci = ci(s.Fn_se[i]);
+    r.Ft = s.Ft[i];
+    r.Ft_ci = ci(s.Ft_se[i]);
+    r.L = s.L[i];
+    r.alpha_zm_deg = s.alpha_zm[i] / kDeg;
+    r.alpha_sl_deg = s.alpha_sl[i] / kDeg;
+    r.alpha_deg = s.alpha[i] / kDeg;
+    r.h2 = s.h2[i];
+    r.mu_zm = s.mu_zm[i];
+    r.steady_reached = s.steady_reached[i];
+    r.averaging_time_s = s.averaging_time_s[i];
+    r.grains = s.grains[i];
+    r.wall_seconds = s.wall_seconds[i];
+    data.records.push_back(r);
   }
-  const std::vector<double> steady = column("steady_reached");
-  for (std::size_t i = 0; i < steady.size(); ++i) data.records[i].steady_reached = steady[i] != 0.0;
   std::sort(data.records.begin(), data.records.end(),
             [](const DemWallRecord& a, const DemWallRecord& b) { return a.theta_deg < b.theta_deg; });
   return data;

@@ -2,7 +2,8 @@
 // A DEM wall data set already on disk (schema wallforce.dem_wall_sweep v1, written by
 // `wallforce dem wall-sweep`, docs/hdf5_schema.md): one record per slope with the mean wall force and
 // its confidence interval, the dead-zone and free-surface geometry and the incoming flow at S1 — the
-// same summary a single `wallforce dem wall` run writes (report/wall_output.hpp). The comparator reads
+// same summary a single `wallforce dem wall` run writes (report/wall_output.hpp), read through the one reader
+// of the file kind, calib/wall_sweep_file.hpp. The comparator reads
 // it instead of re-running the DEM (issue 7, deliverable 2).
 #include <filesystem>
 #include <optional>
