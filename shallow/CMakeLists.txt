@@ -1,5 +1,6 @@
 add_library(wallforce_shallow
   solver.cpp
+  numerics_parameters.cpp
   steady_profile_cvode.cpp
   steady_profile_jump.cpp
   hydraulic_jump.cpp

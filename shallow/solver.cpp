@@ -42,7 +42,7 @@ Solver::Solver(SolverConfig config, const std::vector<double>& h0, const std::ve
   const Grid& g = cfg_.grid;
   const auto& nm = cfg_.numerics;
   if (g.n < 4 || !(g.length > 0.0)) throw std::invalid_argument("shallow: need n >= 4 cells and length > 0");
-  if (!(nm.cfl > 0.0 && nm.cfl <= 0.5)) throw std::invalid_argument("shallow: cfl must be in (0, 0.5]");
+  numerics_parameters().check(nm);
   if (!(nm.cfl_limit >= nm.cfl && nm.cfl_limit <= 1.0))
     throw std::invalid_argument("shallow: cfl_limit must be in [cfl, 1]");
   if (!(cfg_.model.beta >= 1.0) || !(cfg_.model.k > 0.0) || !(cfg_.model.g > 0.0) ||

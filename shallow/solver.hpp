@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "core/parameter_table.hpp"
 #include "shallow/boundary.hpp"
 #include "shallow/friction_law.hpp"
 #include "shallow/grid.hpp"
@@ -43,6 +44,10 @@ struct NumericsConfig {
   double cfl_limit = 0.5;                                 // a stage above this is redone, [cfl, 1]
   bool rest_threshold = true;                             // Coulomb threshold at rest (see header)
 };
+
+/// The scene keys of NumericsConfig (shallow.flux, .limiter, .integrator, .splitting, .cfl); cfl_limit and
+/// rest_threshold are the solver's own and have no key.
+const ParameterTable<NumericsConfig>& numerics_parameters();
 
 /// Everything fixed for a run.
 struct SolverConfig {

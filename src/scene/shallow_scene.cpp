@@ -20,6 +20,7 @@ Enum choose(const std::string& value, std::initializer_list<std::pair<const char
 }  // namespace
 
 void declare_shallow_scene_keys(SceneSchema& s) {
+  shallow::numerics_parameters().declare(s);
   s.text("shallow.obstacle", "dead_zone_closure", {"dead_zone_closure", "overflowable_step", "reflective_wall"},
          "the wall in the depth-averaged model: the paper's dead-zone closure in the effective bed, an "
          "overflowable step with no imposed dead zone, or a reflective wall taller than the flow")
@@ -29,17 +30,12 @@ void declare_shallow_scene_keys(SceneSchema& s) {
       .real("shallow.upstream_length_over_L", "1", 3.0, Range::closed(1.05, 1000.0),
             "channel length in dead-zone lengths L = H/tan(theta - theta_min) (when domain_length_m is not given)")
       .optional_real("shallow.step_width_m", "m", Range::positive(), "crest length of the overflowable step; default H")
-      .text("shallow.flux", "hll", {"hll", "hll_einfeldt", "hllc", "rusanov"}, "numerical flux")
-      .text("shallow.limiter", "minmod", {"first_order", "minmod", "van_leer", "mc"}, "MUSCL slope limiter")
-      .text("shallow.integrator", "ssp_rk2", {"ssp_rk2", "ssp_rk3"}, "time integrator of the hyperbolic part")
-      .text("shallow.splitting", "strang", {"strang", "lie"}, "splitting of the gravity-friction source step")
       .text("shallow.release", "steady_inflow", {"steady_inflow", "finite_avalanche"},
             "what enters the channel: the steady incoming flow at the upstream boundary (mean wall force), or a "
             "finite avalanche, a block of the incoming flow (h1, u1) released at the upstream end of a channel "
             "closed there (time history of the wall force, the paper's open question)")
       .optional_real("shallow.avalanche_length_m", "m", Range::positive(),
                      "length of the released block (finite_avalanche); default L = H/tan(theta - theta_min)")
-      .real("shallow.cfl", "1", 0.4, Range::left_open(0.0, 0.5), "target Courant number")
       .optional_real("shallow.t_end_s", "s", Range::positive(), "simulated time; default flow_throughs channel transits")
       .real("shallow.flow_throughs", "1", 8.0, Range::positive(),
             "default run length in transit times of the channel at u1 (when t_end_s is not given)")
@@ -50,26 +46,7 @@ void declare_shallow_scene_keys(SceneSchema& s) {
             "cap on I at thin fronts (h -> 0 gives I -> infinity)");
 }
 
-shallow::NumericsConfig shallow_numerics(const Scene& scene) {
-  shallow::NumericsConfig n;
-  n.flux = choose<shallow::FluxKind>(scene.text("shallow.flux"),
-                                               {{"hll", shallow::FluxKind::hll},
-                                                {"hll_einfeldt", shallow::FluxKind::hll_einfeldt},
-                                                {"hllc", shallow::FluxKind::hllc},
-                                                {"rusanov", shallow::FluxKind::rusanov}});
-  n.limiter = choose<shallow::Limiter>(scene.text("shallow.limiter"),
-                                                 {{"minmod", shallow::Limiter::minmod},
-                                                  {"first_order", shallow::Limiter::first_order},
-                                                  {"van_leer", shallow::Limiter::van_leer},
-                                                  {"mc", shallow::Limiter::mc}});
-  n.integrator = choose<shallow::TimeIntegrator>(
-      scene.text("shallow.integrator"),
-      {{"ssp_rk2", shallow::TimeIntegrator::ssp_rk2}, {"ssp_rk3", shallow::TimeIntegrator::ssp_rk3}});
-  n.splitting = choose<shallow::Splitting>(
-      scene.text("shallow.splitting"), {{"strang", shallow::Splitting::strang}, {"lie", shallow::Splitting::lie}});
-  n.cfl = scene.real("shallow.cfl");
-  return n;
-}
+shallow::NumericsConfig shallow_numerics(const Scene& scene) { return shallow::numerics_parameters().read(scene); }
 
 ShallowCase build_shallow_case(const Scene& scene, const ControlVolumeSceneOverrides& overrides) {
   ShallowCase c;
