@@ -14,4 +14,5 @@ add_library(wallforce_core
 add_dependencies(wallforce_core wallforce_build_info)
 target_include_directories(wallforce_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(wallforce_core SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(wallforce_core PUBLIC fmt::fmt PRIVATE toml11::toml11 GSL::gsl Eigen3::Eigen ${HDF5_C_LIBRARIES})
+find_package(Threads REQUIRED)
+target_link_libraries(wallforce_core PUBLIC fmt::fmt Threads::Threads PRIVATE toml11::toml11 GSL::gsl Eigen3::Eigen ${HDF5_C_LIBRARIES})
