@@ -210,6 +210,8 @@ Scene Scene::load(const SceneSchema& schema, const std::optional<std::filesystem
     scene.source_ = file->string();
     scene.folder_ = file->parent_path();
     if (!std::filesystem::exists(*file)) throw InputError("scene file '" + file->string() + "' does not exist");
+    if (!std::filesystem::is_regular_file(*file))
+      throw InputError("scene file '" + file->string() + "' is not a file (a folder?): give a .toml scene");
     toml::value doc;
     try {
       doc = toml::parse(file->string());

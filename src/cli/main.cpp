@@ -2,10 +2,13 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 #include "core/error.hpp"
 #include "core/provenance.hpp"
+#include "shallow/solver.hpp"
 #include "src/cli/commands.hpp"
 
 namespace {
@@ -145,7 +148,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int code = app.exit(e);  // --help and --version: 0; every usage error is bad input (README: 2)
+    return code == 0 ? 0 : 2;
   }
 
   try {
@@ -194,6 +198,15 @@ int main(int argc, char** argv) {
   } catch (const RunFailure& e) {
     std::cerr << "wallforce: run stopped: " << e.what() << "\n";
     return 4;
+  } catch (const shallow::InvariantViolation& e) {  // the run's own state broke (h < 0, non-finite)
+    std::cerr << "wallforce: run stopped: " << e.what() << "\n";
+    return 4;
+  } catch (const std::filesystem::filesystem_error& e) {  // an --out that is a file, a read-only folder
+    std::cerr << "wallforce: error: " << e.path1().string() << ": " << e.code().message() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {  // a library's check of its parameters
+    std::cerr << "wallforce: error: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "wallforce: internal error: " << e.what() << "\n";
     return 1;

@@ -1,6 +1,9 @@
 #include "src/report/prediction_fields.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <string>
 
 namespace wallforce {
 namespace {
@@ -11,7 +14,8 @@ using P = const WallForcePrediction&;
 
 const std::vector<PredictionField>& prediction_fields() {
   static const std::vector<PredictionField> fields = {
-      {"theta_deg", "deg", "bed slope theta", [](F f, P) { return f.theta * kDeg; }},
+      // the slope as the user gave it: deg -> rad -> deg leaves 29.999999999999996 for 30
+      {"theta_deg", "deg", "bed slope theta", [](F f, P) { return std::stod(fmt::format("{:.12g}", f.theta * kDeg)); }},
       {"h1", "m", "incoming depth h1 at S1", [](F f, P) { return f.h1; }},
       {"u1", "m/s", "incoming depth-averaged velocity u1", [](F f, P) { return f.u1; }},
       {"rho1", "kg/m^3", "incoming bulk density phi rho_p", [](F f, P) { return f.rho1; }},

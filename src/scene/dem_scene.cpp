@@ -52,8 +52,10 @@ dem::HstopConfig build_hstop_config(const Scene& scene, double theta_deg) {
 }
 
 std::vector<double> hstop_slopes(const Scene& scene) {
-  return scene.has("hstop.slopes_deg") ? scene.real_list("hstop.slopes_deg")
-                                       : std::vector<double>{scene.real("slope.theta_deg")};
+  if (!scene.has("hstop.slopes_deg")) return {scene.real("slope.theta_deg")};
+  const std::vector<double> slopes = scene.real_list("hstop.slopes_deg");
+  if (slopes.empty()) scene.fail("hstop.slopes_deg", "is empty: give at least one slope in (0, 90) deg");
+  return slopes;
 }
 
 dem::ChuteConfig build_chute_config(const Scene& scene) {

@@ -21,9 +21,10 @@ void declare_verification_scene_keys(SceneSchema& s) {
       .real("verification.beta", "1", 1.25, Range::closed(1.0, 2.0),
             "profile factor (uniform_flow, uniform_relaxation, bore_reflection, steady_vs_fv; the dam breaks and "
             "the cap are for beta = 1)")
-      .optional_real("verification.depth_m", "m", Range::positive(),
+      // Bounded so that g h^2 and u^2 stay finite (1e300 m overflowed at t = 0); no flow is 10 km deep.
+      .optional_real("verification.depth_m", "m", Range::left_open(0.0, 1e4),
                      "depth scale: reservoir, cap centre, pile plateau, inflow (default per case, docs/shallow.md)")
-      .optional_real("verification.speed_m_s", "m/s", Range::positive(), "inflow speed of bore_reflection (default 1)")
+      .optional_real("verification.speed_m_s", "m/s", Range::left_open(0.0, 1e4), "inflow speed of bore_reflection (default 1)")
       .optional_real("verification.t_end_s", "s", Range::positive(), "simulated time (default per case)")
       .optional_real("verification.film_depth_m", "m", Range::at_least(0.0),
                      "film depth h_thin below which velocities are damped (default 1e-5 m; 0: off)")

@@ -83,6 +83,28 @@ TEST(Cli, InvalidInputsExitNonZeroWithTheirMessages) {
   }
 }
 
+// Issue 18, items 9 and 11: every way a user can get the input wrong exits 2 (README) with a message
+// naming what is wrong, and predict reports the slope as given.
+TEST(Cli, BadInputOfEveryKindExitsTwoAndNamesIt) {
+  const auto expect_two = [](const std::string& args, const std::string& says) {
+    const auto run = run_tool(args);
+    EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.err;
+    EXPECT_NE(run.err.find(says), std::string::npos) << args << "\n" << run.err;
+  };
+  expect_two("predict --thetaa 20", "--thetaa");                        // a CLI11 parse error (was 109)
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / ("wallforce_a_file_" + std::to_string(::getpid()));
+  std::ofstream(file) << "x";
+  expect_two("sweep examples/paper_default.toml --theta 16:20:2 --out '" + file.string() + "'", file.string());  // was 1
+  std::filesystem::remove(file);
+  expect_two("predict examples/", "is not a file");                      // was std::bad_alloc
+  expect_two("dem hstop examples/dem_chute_small.toml --set 'hstop.slopes_deg=[]'", "hstop.slopes_deg");  // was 0
+  expect_two("verify examples/verify_ritter.toml --set verification.depth_m=1e300", "verification.depth_m");  // was 1
+  EXPECT_EQ(run_tool("--help").exit_code, 0);
+  const auto predict = run_tool("predict --theta 30 --h1 0.02 --u1 0.3 --json");
+  ASSERT_EQ(predict.exit_code, 0) << predict.err;
+  EXPECT_EQ(nlohmann::json::parse(predict.out)["theta_deg"].get<double>(), 30.0);  // was 29.999999999999996
+}
+
 TEST(Cli, SweepWritesTablesPlotsAndProvenance) {
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "wallforce_test_sweep";
   std::filesystem::remove_all(out);
