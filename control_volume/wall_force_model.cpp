@@ -31,10 +31,29 @@ void check_inputs(const ApproachFlow& f) {
 void check_finite(const WallForcePrediction& p) {
   const double values[] = {p.V0, p.F_dyn, p.F_pressure, p.F_weight_friction, p.Fn, p.Ft, p.R_y,
                            p.P_y, p.momentum_y, p.F0_hydro, p.F0_dyn, p.I, p.Fr, p.closure.L, p.closure.alpha,
-                           p.closure.delta_u, p.closure.delta_h};
+                           p.closure.delta_u, p.closure.delta_h, p.Fn / p.F0_hydro, p.Fn / p.F0_dyn};
   for (double v : values)
     if (!std::isfinite(v))
-      throw ModelDomainError("the control-volume model produced a non-finite value for this input");
+      throw ModelDomainError(
+          "the control-volume model produced a non-finite value for this input (a reference force "
+          "rho u1^2 h1 / 2 or rho g h1^2 cos(theta) / 2 that underflows to 0 needs u1 and h1 of a real flow)");
+}
+
+// The balance describes a dense flow pushing on a wall through a control volume of positive area; a
+// closure evaluated far from the slopes it was made for (e.g. theta = 80 deg, where alpha makes S2
+// overhang V0) gives V0 <= 0 or a wall pulled upstream, which no granular flow (no tension) can do.
+void check_physical(const ApproachFlow& f, const WallForcePrediction& p) {
+  const double theta_deg = f.theta * 180.0 / M_PI;
+  if (!(p.V0 > 0.0))
+    throw ModelDomainError(fmt::format(
+        "at theta = {:.4g} deg the closure gives a control volume of no positive area (V0 = {:.4g} m^2: L = {:.4g} m, "
+        "alpha = {:.4g} deg); the model holds only where V0 > 0 (Eq. 10)", theta_deg, p.V0, p.closure.L,
+        p.closure.alpha * 180.0 / M_PI));
+  if (!(p.Fn >= 0.0))
+    throw ModelDomainError(fmt::format(
+        "at theta = {:.4g} deg the balance gives Fn = {:.4g} N/m < 0 (F_dyn = {:.4g}, F_pressure = {:.4g}, "
+        "F_weight-friction = {:.4g} N/m, Eq. 12): a wall pulled upstream, which a granular flow cannot exert; "
+        "the closure is outside its range here", theta_deg, p.Fn, p.F_dyn, p.F_pressure, p.F_weight_friction));
 }
 
 }  // namespace
@@ -66,6 +85,7 @@ WallForcePrediction predict_wall_force(const ApproachFlow& f, const ClosureParam
   p.I = inertial_number(f.u1, f.h1, f.d, f.g * cos_theta, f.inertial_number);
   p.Fr = f.u1 / std::sqrt(f.g * f.h1 * cos_theta);
   check_finite(p);
+  check_physical(f, p);
   return p;
 }
 

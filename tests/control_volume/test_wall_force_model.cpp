@@ -125,3 +125,34 @@ TEST(WallForceModel, NeverReturnsNonFiniteValues) {
 
 }  // namespace
 }  // namespace wallforce
+
+namespace wallforce {
+namespace {
+
+// Issue 18, item 8: outside its domain the model refuses (ModelDomainError, exit 3) rather than report a
+// negative control volume, a wall pulled upstream or an infinite ratio as a result.
+std::string domain_error(const ApproachFlow& f) {
+  try {
+    const WallForcePrediction p = predict_wall_force(f, ClosureParameters{});
+    return "no error, Fn = " + std::to_string(p.Fn) + ", V0 = " + std::to_string(p.V0);
+  } catch (const ModelDomainError& e) {
+    return e.what();
+  }
+}
+
+TEST(WallForceModel, RefusesWhatNoGranularFlowCanDo) {
+  // theta = 80 deg: the final closure gives alpha = 72 deg, the section S2 overhangs V0 (V0 < 0).
+  EXPECT_NE(domain_error(flow_at(80.0)).find("no positive area"), std::string::npos) << domain_error(flow_at(80.0));
+  EXPECT_NE(domain_error(flow_at(89.9)).find("no positive area"), std::string::npos);
+  // u1 = 1e-300 m/s: F0_dyn = rho u1^2 h1 / 2 underflows to 0 and Fn / F0_dyn would be infinite.
+  EXPECT_NE(domain_error(flow_at(20.0, 0.02, 1e-300)).find("non-finite"), std::string::npos);
+  // The slopes the model is for still answer, with V0 > 0 and Fn > 0.
+  for (double theta = 16.0; theta <= 40.0; theta += 2.0) {
+    const WallForcePrediction p = predict_wall_force(flow_at(theta), ClosureParameters{});
+    EXPECT_GT(p.V0, 0.0) << theta;
+    EXPECT_GT(p.Fn, 0.0) << theta;
+  }
+}
+
+}  // namespace
+}  // namespace wallforce
