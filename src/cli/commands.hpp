@@ -27,7 +27,7 @@ struct CrossValidateOptions {
   std::string report = "docs/cross_validation.md";
   std::optional<std::string> record, models, bands;
 };
-int run_cross_validate(const SceneInput& input, const CrossValidateOptions& options);
+int run_cross_validate(const SceneInput& input, const CrossValidateOptions& options, bool json);
 int run_dem_chute(const SceneInput& input, const std::optional<std::string>& out_dir, bool resume, bool json);
 int run_calibrate(const SceneInput& input, const std::string& out_file, const std::optional<std::string>& runs_dir,
                   bool json);

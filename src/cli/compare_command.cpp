@@ -84,7 +84,7 @@ int run_compare(const SceneInput& input, const CompareOptions& o, bool json) {
   return 0;
 }
 
-int run_cross_validate(const SceneInput& input, const CrossValidateOptions& o) {
+int run_cross_validate(const SceneInput& input, const CrossValidateOptions& o, bool json) {
   const Scene scene = Scene::load(scene_keys(), input.file, input.overrides);
   if (!scene.has("compare.dem_data"))
     scene.fail("compare.dem_data", "cross-validation measures every model against the DEM: name its data set");
@@ -109,11 +109,16 @@ int run_cross_validate(const SceneInput& input, const CrossValidateOptions& o) {
   for (const auto& p : files.figures) figures.push_back((report.stem() / p.filename()).string());
   const std::string rheology = wall.rheology.describe() + (wall.rheology_file.empty() ? "" : " from " + wall.rheology_file.string());
   write_text_file_atomically(report, cross_validation_markdown(sweep, wall.name, input.command_line, figures));
-  std::cout << "  " << report.string() << "\n  " << files.h5.string() << "\n";
-  for (const auto& p : files.figures) std::cout << "  " << p.string() << "\n";
+  std::vector<std::string> written = {report.string(), files.h5.string()};
+  for (const auto& p : files.figures) written.push_back(p.string());
   if (o.record) {
     write_validation_set(*o.record, validation_set_from(sweep, rheology, scene.text("compare.dem_data")), provenance);
-    std::cout << "  " << *o.record << "\n";
+    written.push_back(*o.record);
+  }
+  if (json) {
+    std::cout << cross_validation_json(sweep, written) << "\n";
+  } else {
+    for (const std::string& w : written) std::cout << "  " << w << "\n";
   }
   return 0;
 }

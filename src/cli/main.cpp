@@ -177,7 +177,7 @@ int main(int argc, char** argv) {
     if (sweep->parsed()) return cli::run_sweep(input, theta_range, out_dir, json);
     if (shallow->parsed()) return cli::run_shallow(input, out_dir, json);
     if (compare->parsed()) return cli::run_compare(input, compare_options, json);
-    if (cross->parsed()) return cli::run_cross_validate(input, cross_options);
+    if (cross->parsed()) return cli::run_cross_validate(input, cross_options, json);
     if (verify->parsed()) return cli::run_verify(input, json);
     if (chute->parsed()) return cli::run_dem_chute(input, out_dir, resume, json);
     if (hstop->parsed()) return cli::run_dem_hstop(input, out_dir, json);

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -50,6 +52,41 @@ ValidationSet validation_set_from(const ComparisonSweep& sweep, const std::strin
     set.models.push_back(std::move(m));
   }
   return set;
+}
+
+std::string cross_validation_json(const ComparisonSweep& sweep, const std::vector<std::string>& files) {
+  nlohmann::ordered_json j;
+  j["reference"] = "dem";
+  j["models"] = nlohmann::ordered_json::object();
+  for (const ModelSeries& s : series_by_model(sweep)) {
+    if (s.model == "dem") continue;
+    nlohmann::ordered_json m, slopes = nlohmann::ordered_json::array();
+    double sum = 0, worst = 0;
+    std::size_t compared = 0, covered = 0;
+    for (std::size_t i = 0; i < s.answers.size(); ++i) {
+      const ModelAnswer& a = *s.answers[i];
+      const ModelAnswer* d = dem_of(*s.slopes[i]);
+      if (!d) continue;
+      const double e = relative_difference(a, *d);
+      sum += std::abs(e);
+      worst = std::max(worst, std::abs(e));
+      ++compared;
+      covered += !contribution_verdict(a, *d).departs;
+      slopes.push_back({{"theta_deg", s.slopes[i]->theta_deg}, {"Fn", a.Fn}, {"Fn_dem", d->Fn},
+                        {"relative_error", e}, {"wall_seconds", a.wall_seconds}});
+    }
+    m["mean_abs_error"] = compared ? nlohmann::ordered_json(sum / static_cast<double>(compared)) : nlohmann::ordered_json();
+    m["max_abs_error"] = compared ? nlohmann::ordered_json(worst) : nlohmann::ordered_json();
+    m["heldout_mean_abs_error"] = nullptr;
+    m["band_covers_dem"] = covered;
+    m["slopes_compared"] = compared;
+    m["slopes"] = slopes;
+    j["models"][s.model] = m;
+  }
+  j["skipped"] = nlohmann::ordered_json::array();
+  for (const auto& [theta, reason] : sweep.skipped) j["skipped"].push_back({{"theta_deg", theta}, {"reason", reason}});
+  j["files"] = files;
+  return j.dump(2);
 }
 
 std::string cross_validation_markdown(const ComparisonSweep& sweep, const std::string& title, const std::string& command,

@@ -25,6 +25,12 @@ ContributionVerdict contribution_verdict(const ModelAnswer& a, const ModelAnswer
 /// The validation set of a sweep: each continuum model's error against the DEM where both answered.
 ValidationSet validation_set_from(const ComparisonSweep& sweep, const std::string& rheology, const std::string& dem_data);
 
+/// One JSON object: per continuum model its mean and largest |relative error| against the DEM, how many
+/// slopes its 95 % band (with the DEM's CI) covers the DEM, and per slope theta_deg, Fn, Fn_dem,
+/// relative_error and wall_seconds; `files` lists what the run wrote. Held-out slopes are not yet part of
+/// the reference sweep: heldout_mean_abs_error is null.
+std::string cross_validation_json(const ComparisonSweep& sweep, const std::vector<std::string>& files);
+
 /// Markdown; `figures` are the PNG paths relative to the Markdown file, `command` how it was made.
 std::string cross_validation_markdown(const ComparisonSweep& sweep, const std::string& title, const std::string& command,
                                       const std::vector<std::string>& figures);

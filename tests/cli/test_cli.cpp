@@ -105,6 +105,37 @@ TEST(Cli, BadInputOfEveryKindExitsTwoAndNamesIt) {
   EXPECT_EQ(nlohmann::json::parse(predict.out)["theta_deg"].get<double>(), 30.0);  // was 29.999999999999996
 }
 
+// Issue 18, item 12: cross-validate --json prints one JSON object (it printed file names), with the
+// fields issue 16 asks for; each figure follows from the per-slope rows it summarises.
+TEST(Cli, CrossValidateJsonIsOneObjectOfErrorsPerModel) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("wallforce_cv_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const auto run = run_tool("cross-validate examples/calibrated_default.toml --bands none --models analytic,steady "
+                            "--report '" + (dir / "cv.md").string() + "' --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);  // throws (fails) unless stdout is one JSON value
+  ASSERT_TRUE(j["models"].contains("analytic"));
+  ASSERT_TRUE(j["models"].contains("steady"));
+  EXPECT_FALSE(j["models"].contains("dem"));  // the reference
+  for (const auto& [name, m] : j["models"].items()) {
+    const auto& slopes = m["slopes"];
+    ASSERT_EQ(slopes.size(), 9u) << name;  // the committed DEM sweep, 16-32 deg
+    double sum = 0, worst = 0;
+    for (const auto& s : slopes) {
+      const double e = (s["Fn"].get<double>() - s["Fn_dem"].get<double>()) / s["Fn_dem"].get<double>();
+      EXPECT_NEAR(s["relative_error"].get<double>(), e, 1e-12) << name;
+      sum += std::abs(e);
+      worst = std::max(worst, std::abs(e));
+    }
+    EXPECT_NEAR(m["mean_abs_error"].get<double>(), sum / 9.0, 1e-12) << name;
+    EXPECT_NEAR(m["max_abs_error"].get<double>(), worst, 1e-12) << name;
+    EXPECT_LE(m["band_covers_dem"].get<int>(), 9) << name;
+    EXPECT_TRUE(m["heldout_mean_abs_error"].is_null());
+  }
+  EXPECT_TRUE(std::filesystem::exists(j["files"][0].get<std::string>()));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, SweepWritesTablesPlotsAndProvenance) {
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "wallforce_test_sweep";
   std::filesystem::remove_all(out);
