@@ -106,6 +106,15 @@ RheologyCalibration calibrate_rheology(const std::vector<ChutePointInput>& runs,
     throw InputError(fmt::format("calibration: {} steady points remain ({} runs rejected); Eqs. 2 and 6 need at least 3 - "
                                  "add slopes between theta_min and theta_max or lengthen chute.max_transient_s",
                                  n, c.rejected.size()));
+  // In steady uniform flow mu* = tan(theta) is set by the slope, so runs repeating a slope add no lever
+  // arm to Eqs. 2 and 6: three runs at one slope gave a fit with a covariance of 1e27, written as a success.
+  std::vector<double> slopes = c.theta_deg;
+  std::sort(slopes.begin(), slopes.end());
+  const auto distinct = static_cast<std::size_t>(std::unique(slopes.begin(), slopes.end()) - slopes.begin());
+  if (distinct < 3)
+    throw InputError(fmt::format("calibration: the {} steady points come from {} distinct slope(s); Eqs. 2 and 6 need "
+                                 "at least 3 distinct slopes in calibrate.slopes_deg (between theta_min and theta_max)",
+                                 n, distinct));
   c.I_min = *std::min_element(c.points.I.begin(), c.points.I.end());
   c.I_max = *std::max_element(c.points.I.begin(), c.points.I.end());
   // In steady uniform flow mu* = tan(theta) is exact (set by the slope, Sec. II B 1) and the measured

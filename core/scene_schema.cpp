@@ -274,6 +274,30 @@ Scene Scene::load(const SceneSchema& schema, const std::optional<std::filesystem
 }
 
 bool Scene::has(const std::string& path) const { return values_.count(path) > 0; }
+
+std::optional<SceneValue> Scene::value_of(const std::string& path) const {
+  const auto it = values_.find(path);
+  if (it == values_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::map<std::string, SceneValue> scene_values_in(const SceneSchema& schema, const std::string& toml_text,
+                                                  const std::string& source) {
+  std::istringstream in(toml_text);
+  toml::value doc;
+  try {
+    doc = toml::parse(in, source);
+  } catch (const std::exception& e) {
+    throw InputError(source + ": the recorded scene is not valid TOML:\n" + e.what());
+  }
+  std::map<std::string, toml::value> raw;
+  flatten(doc, "", raw);
+  std::map<std::string, SceneValue> out;
+  for (const auto& [path, v] : raw)
+    if (const KeySpec* spec = schema.find(path))
+      if (std::optional<SceneValue> value = convert(v, spec->type)) out[path] = *value;
+  return out;
+}
 bool Scene::given(const std::string& path) const { return given_.count(path) > 0; }
 
 const SceneValue& Scene::value(const std::string& path, KeyType type) const {

@@ -83,6 +83,7 @@ class Scene {
                     const std::vector<std::string>& overrides);
 
   bool has(const std::string& path) const;          // given, overridden or defaulted
+  std::optional<SceneValue> value_of(const std::string& path) const;  // any type; none if no value
   bool given(const std::string& path) const;        // given in the file or on the command line
   double real(const std::string& path) const;
   long long integer(const std::string& path) const;
@@ -107,6 +108,12 @@ class Scene {
   std::string source_;
   std::filesystem::path folder_;
 };
+
+/// The values that a resolved scene text (Scene::resolved_toml, as stored in every output's provenance)
+/// gives the keys `schema` declares, typed as declared; keys the schema no longer declares, or whose
+/// value no longer converts, are left out. InputError naming `source` if the text is not TOML.
+std::map<std::string, SceneValue> scene_values_in(const SceneSchema& schema, const std::string& toml_text,
+                                                  const std::string& source);
 
 /// Format of a value as it would stand in a TOML file.
 std::string format_scene_value(const SceneValue& value);

@@ -6,12 +6,14 @@
 #include <fstream>
 #include <mutex>
 
-#include "dem/lammps_deck.hpp"
 #include "core/error.hpp"
+#include "core/hdf5_file.hpp"
+#include "dem/lammps_deck.hpp"
 #include "src/report/hstop_output.hpp"
 #include "src/runners/chute_runner.hpp"
 #include "src/runners/job_pool.hpp"
 #include "src/scene/dem_scene.hpp"
+#include "src/scene/scene_keys.hpp"
 
 namespace wallforce {
 namespace {
@@ -20,6 +22,34 @@ struct PlannedRun {
   double theta_deg, depth_over_d;  // depth 0: an h_stop measurement at this slope
   std::filesystem::path folder;
 };
+
+// A finished run is reused only if it was made with this calibration's material, contact law and
+// numerics: its folder's name says only the slope and depth, and a rerun with another friction
+// coefficient used to reuse every run and label the old data with the new material (issue 18). The
+// keys compared are the table's (`keys`) but those the plan sets per run; a key the run's version
+// did not declare yet is skipped.
+template <class Config>
+void require_made_with_this_scene(const std::filesystem::path& result, const ParameterTable<Config>& keys,
+                                  const Scene& scene) {
+  const Hdf5Reader h5(result);
+  const std::optional<std::string> stored = h5.read_string_attribute("/", "scene_toml");
+  if (!stored)
+    throw InputError("run '" + result.string() + "' records no scene, so it cannot be checked for reuse: remove "
+                     "its folder to run it again");
+  const std::map<std::string, SceneValue> then = scene_values_in(scene_keys(), *stored, result.string());
+  for (const auto& e : keys.entries()) {
+    const std::string& key = e.spec.path;
+    if (key == "slope.theta_deg" || key == "chute.depth_over_d" || key == "chute.grain_count" || key == "dem.threads")
+      continue;
+    const std::optional<SceneValue> now = scene.value_of(key);
+    const auto it = then.find(key);
+    if (!now || it == then.end() || it->second == *now) continue;
+    throw InputError(fmt::format("run folder '{}' was made with {} = {}, this calibration has {} = {}: give "
+                                 "another --runs folder, or remove that run to redo it",
+                                 result.parent_path().string(), key, format_scene_value(it->second), key,
+                                 format_scene_value(*now)));
+  }
+}
 
 calib::ChutePointInput point_from(const ChuteSummary& s, double depth_over_d) {
   calib::ChutePointInput p;
@@ -104,6 +134,7 @@ CalibrationSweep run_calibration_sweep(const Scene& scene, const std::filesystem
         const std::filesystem::path hstop_file = r.folder / "hstop.h5";
         const std::filesystem::path result_file = r.folder / "chute.h5";
         if (r.depth_over_d == 0.0 && std::filesystem::exists(hstop_file)) {
+          require_made_with_this_scene(hstop_file, dem::hstop_parameters(), scene);
           hstop_results[k] = read_hstop_file(hstop_file).at(0);
           event.what = "reused";
           event.wall_seconds = hstop_results[k]->wall_seconds;
@@ -123,6 +154,7 @@ CalibrationSweep run_calibration_sweep(const Scene& scene, const std::filesystem
           event.what = "finished";
           event.wall_seconds = seconds;
         } else if (std::filesystem::exists(result_file)) {
+          require_made_with_this_scene(result_file, dem::chute_parameters(), scene);
           results[k] = point_from(read_chute_summary(result_file), r.depth_over_d);
           event.what = "reused";
           event.wall_seconds = results[k]->wall_seconds;

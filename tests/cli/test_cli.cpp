@@ -455,6 +455,17 @@ TEST(Cli, CalibrateRunsATinySweepEndToEndAndReusesFinishedRuns) {
   EXPECT_EQ(b["runs_ran"], 0);
   EXPECT_EQ(b["runs_reused"], 4);
   EXPECT_EQ(b["eq2"]["b"], a["eq2"]["b"]);
+  // Issue 18: runs made with another material are not reused (they were, labelled with the new mu), and
+  // one slope repeated is no calibration (it was fitted with a covariance of 1e27 and exit 0).
+  const auto other_material = run_tool(args + " --set material.friction_coefficient=0.3");
+  EXPECT_EQ(other_material.exit_code, 2);
+  EXPECT_NE(other_material.err.find("was made with material.friction_coefficient = 0.5, this calibration has "
+                                    "material.friction_coefficient = 0.3"),
+            std::string::npos)
+      << other_material.err;
+  const auto one_slope = run_tool(args + " --set 'calibrate.slopes_deg=[23.0, 23.0, 23.0]'");
+  EXPECT_EQ(one_slope.exit_code, 2);
+  EXPECT_NE(one_slope.err.find("1 distinct slope(s)"), std::string::npos) << one_slope.err;
   // h_stop slopes join the same pool and the same resumable folder: only they run now.
   const auto with_hstop = run_tool(args + " --set calibrate.hstop=true --set 'hstop.slopes_deg=[18.0, 30.0]' "
                                           "--set hstop.depth_max_over_d=4 --set hstop.bisections=1");
