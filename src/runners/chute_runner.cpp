@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "core/error.hpp"
+#include "core/folder_lock.hpp"
 #include "src/checkpoint/chute_checkpoint_file.hpp"
 #include "src/runners/resume_scene.hpp"
 
@@ -12,7 +13,12 @@ namespace wallforce {
 
 ChuteRunOutcome run_chute_in_folder(const dem::ChuteConfig& config, const ChuteRunOptions& options) {
   ChuteRunOutcome out;
+  const FolderLock lock(options.folder);
   out.checkpoint = options.folder / "chute.checkpoint.h5";
+  if (!options.resume && std::filesystem::exists(out.checkpoint))
+    throw InputError("folder '" + options.folder.string() + "' holds the checkpoint of an earlier run (" +
+                     out.checkpoint.filename().string() +
+                     "): --resume to continue it (or to read a finished one back), or remove it to start afresh");
   dem::ChuteCheckpoint start;
   if (options.resume && std::filesystem::exists(out.checkpoint)) {
     std::string stored_scene;

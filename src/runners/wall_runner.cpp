@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/hdf5_file.hpp"
+#include "core/folder_lock.hpp"
 #include "src/checkpoint/chute_checkpoint_file.hpp"
 #include "src/checkpoint/wall_checkpoint_file.hpp"
 #include "src/runners/resume_scene.hpp"
@@ -43,9 +44,14 @@ void write_seconds(const std::filesystem::path& file, double seconds, const Prov
 
 WallRunOutcome run_wall_in_folder(const dem::WallConfig& config, const WallRunOptions& options) {
   WallRunOutcome out;
-  std::filesystem::create_directories(options.folder);
+  const FolderLock lock(options.folder);
   const std::filesystem::path control_cp = options.folder / "control.checkpoint.h5";
   out.checkpoint = options.folder / "wall.checkpoint.h5";
+  for (const std::filesystem::path& cp : {control_cp, out.checkpoint})
+    if (!options.resume && std::filesystem::exists(cp))
+      throw InputError("folder '" + options.folder.string() + "' holds the checkpoint of an earlier run (" +
+                       cp.filename().string() +
+                       "): --resume to continue it (or to read a finished one back), or remove it to start afresh");
   const std::filesystem::path clock_file = options.folder / "wall.clock.h5";
   std::optional<dem::WallRunner> runner;
   double before = 0.0;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/folder_lock.hpp"
 #include "core/hdf5_file.hpp"
 #include "src/report/wall_output.hpp"
 #include "tests/cli/run_tool.hpp"
@@ -352,9 +353,26 @@ TEST(Cli, DemChuteRunsResumesAndRefusesAnUnstableTimeStep) {
   EXPECT_EQ(short_average.exit_code, 2);
   EXPECT_NE(short_average.err.find("key 'chute.averaging_time_s': holds 4 samples"), std::string::npos) << short_average.err;
 
-  const auto unstable = run_tool("dem chute " + scene + " --set dem.time_step_s=2e-5");
+  // Issue 18, item 6: a run without --resume no longer discards the folder's checkpoint silently, and a
+  // second run into a folder in use is refused (the lock held here, as another wallforce would).
+  const auto afresh = run_tool("dem chute " + scene);
+  EXPECT_EQ(afresh.exit_code, 2);
+  EXPECT_NE(afresh.err.find("holds the checkpoint of an earlier run"), std::string::npos) << afresh.err;
+  {
+    const FolderLock held(out);
+    const auto busy = run_tool("dem chute " + scene + " --resume");
+    EXPECT_EQ(busy.exit_code, 2);
+    EXPECT_NE(busy.err.find("is in use by another wallforce run"), std::string::npos) << busy.err;
+  }
+  EXPECT_EQ(run_tool("dem chute " + scene + " --resume").exit_code, 0);  // released with its holder
+
+  const std::filesystem::path fresh = out.string() + "_unstable";
+  std::filesystem::remove_all(fresh);
+  const auto unstable = run_tool("dem chute examples/dem_chute_small.toml --out '" + fresh.string() +
+                                 "' --set dem.time_step_s=2e-5");
   EXPECT_EQ(unstable.exit_code, 2);
   EXPECT_NE(unstable.err.find("dem.time_step_s"), std::string::npos) << unstable.err;
+  std::filesystem::remove_all(fresh);
 }
 
 TEST(Cli, DemWallPrintsTheAgreedJsonFieldsAndWritesTheSameSummary) {
