@@ -139,8 +139,18 @@ int read_everything_in_child(const char* path) {
   return ok ? 0 : 1;
 }
 
+// A sanitizer's runtime can hold its allocator's locks across fork in a threaded process (a calibration's
+// workers), so its child would wait forever: sanitized builds read in process, and test the reader's own
+// bounds instead (tests/core/test_hdf5_file.cpp); the library's crashes are caught in release builds.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kReadFirstInChild = false;
+#else
+constexpr bool kReadFirstInChild = true;
+#endif
+
 // "" when the file can be read safely, else what happened to the child that read it.
 std::string damage_found_in_child(const std::filesystem::path& path) {
+  if (!kReadFirstInChild) return "";
   double limit_s = 60.0;  // no file of this tool takes a second to read; WALLFORCE_READ_DEADLINE_S for tests
   if (const char* env = std::getenv("WALLFORCE_READ_DEADLINE_S")) {
     const double s = std::strtod(env, nullptr);

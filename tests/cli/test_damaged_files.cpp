@@ -52,6 +52,11 @@ std::vector<Damage> damaged_copies(const std::string& good) {
 
 // Runs `command` (with FILE replaced by each damaged copy of `good_file`) and checks the outcome.
 void expect_refused_or_correct(const std::string& good_file, const std::string& command) {
+#if defined(__SANITIZE_ADDRESS__)
+  // The sanitized tool reads without its child check (core/hdf5_file.cpp), so HDF5's own crashes on
+  // these files would end it; the reader's bounds are tested under ASan in tests/core/test_hdf5_file.cpp.
+  GTEST_SKIP() << "needs the release build's child check";
+#endif
   const fs::path dir = fs::temp_directory_path() / ("wallforce_damaged_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   ::setenv("WALLFORCE_READ_DEADLINE_S", "2", 1);  // a library loop ends as exit 2 well within ctest's timeout

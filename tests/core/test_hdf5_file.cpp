@@ -3,6 +3,9 @@
 
 #include <fstream>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "core/error.hpp"
 #include "core/hdf5_file.hpp"
 #include "core/provenance.hpp"
@@ -90,4 +93,59 @@ TEST(Hdf5File, ReaderRejectsMissingAndNonHdf5Files) {
 }
 
 }  // namespace
+
+// Issue 18's reproducer: every 97th byte from offset 8000 of the shipped rheology file flipped. The reader
+// took the element count from a second opening of the dataset and let HDF5 write a whole dataset into a
+// one-element buffer (ASan: a 1608-byte write into 8 bytes). Every read must now fail cleanly or return
+// what the dataspace holds; run under ASan too.
+TEST(Hdf5File, AFlippedFileIsRefusedWithoutWritingPastABuffer) {
+  const std::string good = std::string(WALLFORCE_SOURCE_DIR) + "/data/rheology_paper_material.h5";
+  const std::vector<const char*> datasets = {"/table/I", "/table/mu", "/table/phi", "/fits/eq3/parameters",
+                                             "/fits/eq3/covariance"};
+  {
+    const Hdf5Reader intact(good);  // so that a refusal below is the damage, not a wrong name
+    for (const char* d : datasets) ASSERT_TRUE(intact.exists(d)) << d;
+  }
+  std::ifstream in(good, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 8000u);
+  for (std::size_t i = 8000; i < bytes.size(); i += 97) bytes[i] = static_cast<char>(bytes[i] ^ 0xFF);
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "wallforce_flipped_rheology.h5";
+  std::ofstream(path, std::ios::binary) << bytes;
+  // Read in a child: under ASan a bad access ends it with a report and a non-zero status, and HDF5
+  // 1.10.8's own 56-byte leak on this file's error path (inside libhdf5) does not fail the suite, since
+  // the child leaves with _exit. The reads and checks are the same in a release build.
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    int refused = 0, wrong = 0;
+    try {
+      const Hdf5Reader h5(path);
+      for (const char* dataset : datasets) {
+        try {
+          const std::vector<double> v = h5.read_dataset(dataset);
+          std::size_t n = 1;
+          for (std::size_t d : h5.dataset_shape(dataset)) n *= d;
+          wrong += v.size() != n;
+        } catch (const InputError& e) {
+          ++refused;
+          wrong += std::string(e.what()).find(path.string()) == std::string::npos;  // names the file
+        }
+      }
+      (void)h5.read_string_attribute("/", "schema");
+    } catch (const InputError&) {
+      ++refused;  // refused whole (release builds: the child read found the damage)
+    }
+    ::_exit(wrong > 0 ? 2 : refused > 0 ? 0 : 3);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "the reader crashed (signal " << WTERMSIG(status) << ")";
+  EXPECT_NE(WEXITSTATUS(status), 2) << "a read returned the wrong size or a message without the file";
+  EXPECT_NE(WEXITSTATUS(status), 3) << "the damage at /table/I went unnoticed";
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "an AddressSanitizer report (exit 1) or another failure";
+  std::filesystem::remove(path);
+}
+
 }  // namespace wallforce
+
