@@ -187,6 +187,8 @@ ControlVolumeScene build_control_volume_scene(const Scene& scene, const ControlV
     law.I0 = scene.real("rheology.I0");
     law.phi_max = scene.real("rheology.phi_max");
     law.phi_min = scene.real("rheology.phi_min");
+    if (!(law.phi_min < law.phi_max))  // Eq. 6: the flow dilates as I grows
+      scene.fail("rheology.phi_min", "must be below rheology.phi_max (Eq. 6: phi falls from phi_max as I grows)");
     law.B = scene.real("rheology.hstop_B");
     w.rheology = calib::Rheology::from_law(law);
   }

@@ -7,9 +7,9 @@
 
 namespace wallforce {
 
-std::vector<double> parse_slope_range(const std::string& spec) {
+std::vector<double> parse_slope_range(const std::string& spec, const std::string& flag) {
   const auto bad = [&](const std::string& why) {
-    return InputError("--theta '" + spec + "': " + why +
+    return InputError(flag + " '" + spec + "': " + why +
                       "; expected start:stop:step in degrees with 0 < start <= stop < 90 and step > 0, e.g. 16:32:0.5");
   };
   std::istringstream in(spec);

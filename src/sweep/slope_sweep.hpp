@@ -23,8 +23,9 @@ struct SlopeSweep {
   std::vector<SkippedSlope> skipped;
 };
 
-/// "start:stop:step" in degrees, stop included (to round-off); InputError names the flag and range.
-std::vector<double> parse_slope_range(const std::string& spec);
+/// "start:stop:step" in degrees, stop included (to round-off); InputError names `flag` (as the user wrote
+/// it, e.g. "--theta" or "--sweep theta=") and the range.
+std::vector<double> parse_slope_range(const std::string& spec, const std::string& flag = "--theta");
 
 SlopeSweep run_slope_sweep(const ControlVolumeScene& scene, const std::vector<double>& thetas);
 

@@ -100,6 +100,8 @@ TEST(Cli, BadInputOfEveryKindExitsTwoAndNamesIt) {
   expect_two("predict examples/", "is not a file");                      // was std::bad_alloc
   expect_two("dem hstop examples/dem_chute_small.toml --set 'hstop.slopes_deg=[]'", "hstop.slopes_deg");  // was 0
   expect_two("verify examples/verify_ritter.toml --set verification.depth_m=1e300", "verification.depth_m");  // was 1
+  expect_two("predict examples/paper_default.toml --set rheology.phi_min=0.6", "rheology.phi_min");  // was accepted
+  expect_two("compare examples/calibrated_default.toml --sweep theta=16:x", "--sweep theta= '16:x'");  // named --theta
   EXPECT_EQ(run_tool("--help").exit_code, 0);
   const auto predict = run_tool("predict --theta 30 --h1 0.02 --u1 0.3 --json");
   ASSERT_EQ(predict.exit_code, 0) << predict.err;
