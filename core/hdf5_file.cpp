@@ -71,6 +71,18 @@ long long element_count(hid_t space) {
   return static_cast<long long>(n);
 }
 
+// Opens a dataset for reading into the given handles; returns the element count the read must hold.
+long long open_dataset_for_read(hid_t file, const std::string& path, const std::string& where, Handle& set,
+                                Handle& type, Handle& space) {
+  set.id = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+  if (set.id < 0) throw InputError("cannot open " + where + " (damaged file?)");
+  type.id = H5Dget_type(set.id);
+  space.id = H5Dget_space(set.id);
+  const long long count = element_count(space.id);
+  if (type.id < 0 || count < 0) throw InputError(where + " has a damaged type or an oversized shape");
+  return count;
+}
+
 // The HDF5 library itself (1.10) crashes or loops forever on some damaged files (a corrupted global heap
 // behind a variable-length string: H5HG_read), before any check of ours can run. So a file is first read
 // whole in a child process, the way this reader reads it: every numeric dataset and attribute as doubles,
@@ -375,14 +387,10 @@ std::vector<double> Hdf5Reader::read_dataset(const std::string& path) const {
   const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   if (!exists(path)) throw InputError("file '" + path_.string() + "' has no dataset '" + path + "'");
   const std::string where = "dataset '" + path + "' in '" + path_.string() + "'";
-  Handle set{H5Dopen2(file_, path.c_str(), H5P_DEFAULT), H5Dclose};
-  if (set.id < 0) throw InputError("cannot open " + where + " (damaged file?)");
-  Handle type{H5Dget_type(set.id), H5Tclose};
-  if (type.id < 0 || (H5Tget_class(type.id) != H5T_FLOAT && H5Tget_class(type.id) != H5T_INTEGER))
+  Handle set{-1, H5Dclose}, type{-1, H5Tclose}, space{-1, H5Sclose};
+  const long long count = open_dataset_for_read(file_, path, where, set, type, space);
+  if (H5Tget_class(type.id) != H5T_FLOAT && H5Tget_class(type.id) != H5T_INTEGER)
     throw InputError(where + " is not numeric");
-  Handle space{H5Dget_space(set.id), H5Sclose};
-  const long long count = element_count(space.id);
-  if (count < 0) throw InputError(where + " has a damaged or oversized shape");
   std::vector<double> values(static_cast<std::size_t>(count));
   if (count == 0) return values;
   const hsize_t n = static_cast<hsize_t>(count);
@@ -396,14 +404,10 @@ std::vector<std::string> Hdf5Reader::read_strings(const std::string& path) const
   const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   if (!exists(path)) throw InputError("file '" + path_.string() + "' has no dataset '" + path + "'");
   const std::string where = "dataset '" + path + "' in '" + path_.string() + "'";
-  Handle set{H5Dopen2(file_, path.c_str(), H5P_DEFAULT), H5Dclose};
-  if (set.id < 0) throw InputError("cannot open " + where + " (damaged file?)");
-  Handle file_type{H5Dget_type(set.id), H5Tclose};
-  if (file_type.id < 0 || H5Tget_class(file_type.id) != H5T_STRING || H5Tis_variable_str(file_type.id) <= 0)
+  Handle set{-1, H5Dclose}, file_type{-1, H5Tclose}, space{-1, H5Sclose};
+  const long long count = open_dataset_for_read(file_, path, where, set, file_type, space);
+  if (H5Tget_class(file_type.id) != H5T_STRING || H5Tis_variable_str(file_type.id) <= 0)
     throw InputError(where + " is not a list of strings");
-  Handle space{H5Dget_space(set.id), H5Sclose};
-  const long long count = element_count(space.id);
-  if (count < 0) throw InputError(where + " has a damaged or oversized shape");
   std::vector<std::string> values;
   if (count == 0) return values;
   Handle type{H5Tcopy(H5T_C_S1), H5Tclose};

@@ -56,10 +56,14 @@ const ParameterTable<HstopConfig>& hstop_parameters() {
   return table;
 }
 
-HstopResult hstop_measure(const HstopConfig& config) {
+void hstop_validate(const HstopConfig& config) {
   hstop_parameters().check(config);
   if (!(config.depth_max_over_d > config.depth_min_over_d))
     throw std::invalid_argument("key 'hstop.depth_max_over_d' must exceed hstop.depth_min_over_d");
+}
+
+HstopResult hstop_measure(const HstopConfig& config) {
+  hstop_validate(config);
   return hstop_bisect(config.depth_min_over_d, config.depth_max_over_d, config.bisections,
                       [&](double h) { return hstop_trial(config.chute, h); });
 }

@@ -47,6 +47,9 @@ HstopResult hstop_bisect(double low, double high, int bisections, const std::fun
 /// One chute trial at depth h/d: builds, runs to a verdict, reports it.
 HstopTrial hstop_trial(const ChuteConfig& chute, double depth_over_d);
 
+/// Throws std::invalid_argument naming the scene key at fault (the table's ranges, depth_max > depth_min).
+void hstop_validate(const HstopConfig& config);
+
 HstopResult hstop_measure(const HstopConfig& config);
 
 }  // namespace wallforce::dem

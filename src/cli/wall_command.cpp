@@ -62,7 +62,7 @@ int run_dem_wall_sweep(const SceneInput& input, const std::string& theta_range, 
   const Scene scene = load({});
   const std::filesystem::path folder = out_dir ? std::filesystem::path(*out_dir) : std::filesystem::path("out") / "dem_wall_sweep";
   std::vector<double> slopes;  // parse_slope_range gives radians; the scene and the run folders use degrees
-  for (double theta : parse_slope_range(theta_range)) slopes.push_back(std::round(theta * 180.0 / M_PI * 1e9) / 1e9);
+  for (double theta : parse_slope_range(theta_range)) slopes.push_back(degrees_as_written(theta));
   std::mutex lock;
   const WallSweep sweep = run_wall_sweep(load, slopes, folder, input.command_line, [&](const WallSweepEvent& e) {
     std::lock_guard<std::mutex> guard(lock);

@@ -12,7 +12,7 @@ std::vector<double> parse_sweep_spec(const std::string& spec) {
   if (spec.rfind(prefix, 0) != 0)
     throw InputError("--sweep '" + spec + "': expected theta=start:stop:step in degrees, e.g. theta=16:32:2");
   std::vector<double> thetas = parse_slope_range(spec.substr(prefix.size()), "--sweep theta=");
-  for (double& t : thetas) t = std::round(t * 180.0 / M_PI * 1e9) / 1e9;  // degrees as written, not 16.000000001
+  for (double& t : thetas) t = degrees_as_written(t);
   return thetas;
 }
 

@@ -1,9 +1,8 @@
 #include "src/report/prediction_fields.hpp"
 
-#include <fmt/format.h>
-
 #include <cmath>
-#include <string>
+
+#include "src/sweep/slope_sweep.hpp"
 
 namespace wallforce {
 namespace {
@@ -14,8 +13,7 @@ using P = const WallForcePrediction&;
 
 const std::vector<PredictionField>& prediction_fields() {
   static const std::vector<PredictionField> fields = {
-      // the slope as the user gave it: deg -> rad -> deg leaves 29.999999999999996 for 30
-      {"theta_deg", "deg", "bed slope theta", [](F f, P) { return std::stod(fmt::format("{:.12g}", f.theta * kDeg)); }},
+      {"theta_deg", "deg", "bed slope theta", [](F f, P) { return degrees_as_written(f.theta); }},
       {"h1", "m", "incoming depth h1 at S1", [](F f, P) { return f.h1; }},
       {"u1", "m/s", "incoming depth-averaged velocity u1", [](F f, P) { return f.u1; }},
       {"rho1", "kg/m^3", "incoming bulk density phi rho_p", [](F f, P) { return f.rho1; }},

@@ -15,10 +15,7 @@ ChuteRunOutcome run_chute_in_folder(const dem::ChuteConfig& config, const ChuteR
   ChuteRunOutcome out;
   const FolderLock lock(options.folder);
   out.checkpoint = options.folder / "chute.checkpoint.h5";
-  if (!options.resume && std::filesystem::exists(out.checkpoint))
-    throw InputError("folder '" + options.folder.string() + "' holds the checkpoint of an earlier run (" +
-                     out.checkpoint.filename().string() +
-                     "): --resume to continue it (or to read a finished one back), or remove it to start afresh");
+  require_resume_over_checkpoints(options.folder, {out.checkpoint}, options.resume);
   dem::ChuteCheckpoint start;
   if (options.resume && std::filesystem::exists(out.checkpoint)) {
     std::string stored_scene;

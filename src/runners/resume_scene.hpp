@@ -4,11 +4,26 @@
 // The resolved scene is compared line by line with those lines left out. A key added to the schema after a
 // run was checkpointed appears in the new resolved scene only; at the value that reproduces the older
 // behaviour it is left out as well, so the old checkpoint still resumes.
+#include <filesystem>
 #include <initializer_list>
 #include <sstream>
 #include <string>
 
+#include "core/error.hpp"
+
 namespace wallforce {
+
+/// A run without --resume must not start afresh over an earlier run's checkpoint (issue 18): InputError
+/// naming the folder and the checkpoint.
+inline void require_resume_over_checkpoints(const std::filesystem::path& folder,
+                                            std::initializer_list<std::filesystem::path> checkpoints, bool resume) {
+  if (resume) return;
+  for (const std::filesystem::path& cp : checkpoints)
+    if (std::filesystem::exists(cp))
+      throw InputError("folder '" + folder.string() + "' holds the checkpoint of an earlier run (" +
+                       cp.filename().string() +
+                       "): --resume to continue it (or to read a finished one back), or remove it to start afresh");
+}
 
 inline std::string scene_for_resume(const std::string& toml, std::initializer_list<const char*> also_free = {}) {
   std::string out, line;

@@ -47,11 +47,7 @@ WallRunOutcome run_wall_in_folder(const dem::WallConfig& config, const WallRunOp
   const FolderLock lock(options.folder);
   const std::filesystem::path control_cp = options.folder / "control.checkpoint.h5";
   out.checkpoint = options.folder / "wall.checkpoint.h5";
-  for (const std::filesystem::path& cp : {control_cp, out.checkpoint})
-    if (!options.resume && std::filesystem::exists(cp))
-      throw InputError("folder '" + options.folder.string() + "' holds the checkpoint of an earlier run (" +
-                       cp.filename().string() +
-                       "): --resume to continue it (or to read a finished one back), or remove it to start afresh");
+  require_resume_over_checkpoints(options.folder, {control_cp, out.checkpoint}, options.resume);
   const std::filesystem::path clock_file = options.folder / "wall.clock.h5";
   std::optional<dem::WallRunner> runner;
   double before = 0.0;

@@ -44,8 +44,11 @@ dem::HstopConfig build_hstop_config(const Scene& scene, double theta_deg) {
   h.chute = build_chute_config(scene);
   h = dem::hstop_parameters().read(scene, h);
   h.chute.slope_deg = theta_deg;
-  if (!(h.depth_max_over_d > h.depth_min_over_d))
-    scene.fail("hstop.depth_max_over_d", "must exceed hstop.depth_min_over_d");
+  try {
+    dem::hstop_validate(h);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(scene.source() + ": " + e.what());
+  }
   if (scene.has("hstop.length_over_d")) h.chute.length_over_d = scene.real("hstop.length_over_d");
   if (scene.has("hstop.max_trial_s")) h.chute.max_transient = scene.real("hstop.max_trial_s");
   return h;
