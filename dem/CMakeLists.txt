@@ -1,6 +1,7 @@
 add_library(wallforce_dem
   contact_parameters.cpp
   neighbor_list.cpp
+  dem_state_check.cpp
   dem_engine.cpp
   binary_collision.cpp
   rough_base.cpp

@@ -1,6 +1,9 @@
 #include "src/checkpoint/chute_checkpoint_file.hpp"
 
+#include <cmath>
+
 #include "core/error.hpp"
+#include "dem/dem_state_check.hpp"
 #include "core/hdf5_file.hpp"
 #include "src/checkpoint/dem_state_archive.hpp"
 
@@ -28,7 +31,7 @@ void visit(Archive& a, dem::ProfileSums& p) {
 
 template <typename Archive>
 void visit(Archive& a, dem::ChuteProgress& p) {
-  a.choice("/progress/phase", p.phase);
+  a.choice("/progress/phase", p.phase, 3);
   a.field("/progress/window_means", p.window_means);
   a.field("/progress/window_sum", p.window_sum);
   a.field("/progress/window_samples", p.window_samples);
@@ -62,6 +65,27 @@ void visit(Archive& a, dem::ChuteCheckpoint& c, std::uint64_t& wall_count) {
   a.field("/counts/base_grains", c.base_grains);
 }
 
+// What the runner indexes without checking, for a file from someone else.
+std::string progress_defect(const dem::ChuteCheckpoint& c) {
+  const dem::ChuteTimeSeries& s = c.progress.series;
+  if (std::string d = checkpoint_archive::series_defect({&s.time, &s.kinetic_energy, &s.mean_velocity, &s.flow_depth,
+                                                         &s.phi_3d_bulk, &s.basal_shear, &s.basal_normal,
+                                                         &s.contact_count});
+      !d.empty())
+    return d;
+  if (c.progress.averaging_first_sample > s.time.size()) return "averaging starts after the last sample";
+  if (s.bulk_shear.size() != s.bulk_normal.size() || s.bulk_shear.size() > s.time.size())  // averaging samples only
+    return "its bulk-stress series do not match its samples";
+  const dem::ProfileSums& p = c.progress.profile_sums;
+  for (const std::vector<double>* v : {&p.area, &p.mass, &p.mom_x, &p.mom_z, &p.mvv_xx, &p.mvv_zz, &p.mvv_xz,
+                                       &p.fr_xx, &p.fr_zz, &p.fr_xz})
+    if (v->size() != p.area.size() || (!v->empty() && v->size() != c.grid.bins)) return "profile sums do not match the grid";
+  if (!(c.grid.bin_width > 0.0 && c.grid.length_x > 0.0 && c.grid.thickness > 0.0 && std::isfinite(c.grid.z_min)))
+    return "the profile grid is not a grid";
+  if (c.flowing_grains + c.base_grains != c.dem.grains.size()) return "grain counts do not add up";
+  return {};
+}
+
 }  // namespace
 
 void write_chute_checkpoint(const std::filesystem::path& path, const dem::ChuteCheckpoint& checkpoint,
@@ -69,11 +93,12 @@ void write_chute_checkpoint(const std::filesystem::path& path, const dem::ChuteC
   Hdf5Writer file(path);
   write_provenance(file, provenance);
   file.set_attribute("/", "schema", "wallforce.dem_checkpoint");
-  file.set_attribute("/", "schema_version", 1.0);
-  CheckpointWriter writer{file};
+  file.set_attribute("/", "schema_version", 2.0);
+  CheckpointWriter writer{file, {}};
   dem::ChuteCheckpoint copy = checkpoint;  // the visitor takes references for both directions
   std::uint64_t walls = copy.dem.walls.size();
   visit(writer, copy, walls);
+  writer.seal(provenance.scene_toml);
   file.commit();
 }
 
@@ -82,10 +107,13 @@ dem::ChuteCheckpoint read_chute_checkpoint(const std::filesystem::path& path, st
   if (file.read_string_attribute("/", "schema").value_or("") != "wallforce.dem_checkpoint")
     throw InputError("file '" + path.string() + "' is not a wallforce DEM checkpoint");
   scene_toml = file.read_string_attribute("/", "scene_toml").value_or("");
-  CheckpointReader reader{file};
+  CheckpointReader reader{file, {}};
   dem::ChuteCheckpoint c;
   std::uint64_t walls = 0;
   visit(reader, c, walls);
+  reader.verify(scene_toml);
+  checkpoint_archive::refuse_defect(path, "its state", dem::dem_state_defect(c.dem));
+  checkpoint_archive::refuse_defect(path, "its progress", progress_defect(c));
   return c;
 }
 

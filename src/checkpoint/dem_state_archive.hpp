@@ -2,7 +2,14 @@
 // The field archive shared by the DEM checkpoint files: one list of fields per struct serves writing and
 // reading, so the two can never disagree. Integers are stored as doubles, exact below 2^53 (indices, counts
 // and step numbers are far below). Each DemState is stored under a prefix (the chute: "/state").
+// Integrity: writer and reader checksum every field in visit order (its path and its values as stored)
+// and the scene the run was made with; the file stores the writer's sum in the root attribute
+// "checksum", and reading a file whose fields do not give it back is refused as damaged (issue 18).
+#include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <initializer_list>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -10,6 +17,7 @@
 
 #include "dem/chute_scene.hpp"
 #include "dem/dem_engine.hpp"
+#include "core/checksum.hpp"
 #include "core/error.hpp"
 #include "core/hdf5_file.hpp"
 
@@ -17,32 +25,45 @@ namespace wallforce::checkpoint_archive {
 
 struct CheckpointWriter {
   Hdf5Writer& file;
-  void field(const std::string& path, std::vector<double>& v) { file.write_dataset(path, v, "SI"); }
-  template <typename Int>
-  void field(const std::string& path, std::vector<Int>& v) {
-    file.write_dataset(path, std::vector<double>(v.begin(), v.end()), "1");
+  Checksum checksum;
+  void values(const std::string& path, const std::vector<double>& v, const char* unit) {
+    checksum.add(path);
+    checksum.add_length(v.size());
+    for (double x : v) checksum.add(x);
+    file.write_dataset(path, v, unit);
   }
-  void field(const std::string& path, double& x) { file.write_dataset(path, std::vector<double>{x}, "SI"); }
+  void field(const std::string& path, std::vector<double>& v) { values(path, v, "SI"); }
+  template <typename Int>
+  void field(const std::string& path, std::vector<Int>& v) { values(path, std::vector<double>(v.begin(), v.end()), "1"); }
+  void field(const std::string& path, double& x) { values(path, {x}, "SI"); }
   void field(const std::string& path, std::uint64_t& x) { scalar(path, static_cast<double>(x)); }
   void field(const std::string& path, int& x) { scalar(path, static_cast<double>(x)); }
   void field(const std::string& path, bool& x) { scalar(path, x ? 1.0 : 0.0); }
-  void field(const std::string& path, Eigen::Vector2d& v) {
-    file.write_dataset(path, std::vector<double>{v.x(), v.y()}, "SI");
-  }
+  void field(const std::string& path, Eigen::Vector2d& v) { values(path, {v.x(), v.y()}, "SI"); }
   template <typename Enum>
-  void choice(const std::string& path, Enum& e) {
+  void choice(const std::string& path, Enum& e, int /*count*/) {
     scalar(path, static_cast<double>(static_cast<int>(e)));
   }
-  void scalar(const std::string& path, double x) { file.write_dataset(path, std::vector<double>{x}, "1"); }
+  void scalar(const std::string& path, double x) { values(path, {x}, "1"); }
+  /// After the last field: the scene joins the sum, which is stored.
+  void seal(const std::string& scene_toml) {
+    checksum.add(scene_toml);
+    file.set_attribute("/", "checksum", checksum.hex());
+  }
 };
 
 struct CheckpointReader {
   const Hdf5Reader& file;
+  Checksum checksum;
   std::vector<double> read(const std::string& path) {
     if (!file.exists(path))
       throw InputError("checkpoint '" + file.path().string() + "' lacks '" + path +
                        "': made by another version of wallforce, or damaged");
-    return file.read_dataset(path);
+    std::vector<double> v = file.read_dataset(path);
+    checksum.add(path);
+    checksum.add_length(v.size());
+    for (double x : v) checksum.add(x);
+    return v;
   }
   double scalar(const std::string& path) {
     const std::vector<double> v = read(path);
@@ -50,25 +71,65 @@ struct CheckpointReader {
     return v[0];
   }
   void field(const std::string& path, std::vector<double>& v) { v = read(path); }
+  /// A count or index stored as a double: a whole number in [min, max] (converting anything else is undefined).
+  double whole(const std::string& path, double x, double max, double min = 0.0) const {
+    if (!(x >= min && x <= max && x == std::floor(x)))
+      throw InputError("checkpoint '" + file.path().string() + "': '" + path + "' holds " + std::to_string(x) +
+                       " where a whole number in [" + std::to_string(min) + ", " + std::to_string(max) + "] belongs");
+    return x;
+  }
   template <typename Int>
   void field(const std::string& path, std::vector<Int>& v) {
     const std::vector<double> d = read(path);
-    v.assign(d.begin(), d.end());
+    v.resize(d.size());
+    const double max = static_cast<double>(std::numeric_limits<Int>::max());
+    const double min = static_cast<double>(std::numeric_limits<Int>::min());
+    for (std::size_t i = 0; i < d.size(); ++i) v[i] = static_cast<Int>(whole(path, d[i], max, min));
   }
   void field(const std::string& path, double& x) { x = scalar(path); }
-  void field(const std::string& path, std::uint64_t& x) { x = static_cast<std::uint64_t>(scalar(path)); }
-  void field(const std::string& path, int& x) { x = static_cast<int>(scalar(path)); }
+  void field(const std::string& path, std::uint64_t& x) {
+    x = static_cast<std::uint64_t>(whole(path, scalar(path), 9007199254740992.0));  // 2^53
+  }
+  void field(const std::string& path, int& x) { x = static_cast<int>(whole(path, scalar(path), 2147483647.0)); }
   void field(const std::string& path, bool& x) { x = scalar(path) != 0.0; }
   void field(const std::string& path, Eigen::Vector2d& v) {
     const std::vector<double> d = read(path);
     if (d.size() != 2) throw InputError("checkpoint '" + file.path().string() + "': '" + path + "' is not a 2-vector");
     v = Eigen::Vector2d(d[0], d[1]);
   }
+  /// An enumeration stored as its index, which must be one of the `count` values.
   template <typename Enum>
-  void choice(const std::string& path, Enum& e) {
-    e = static_cast<Enum>(static_cast<int>(scalar(path)));
+  void choice(const std::string& path, Enum& e, int count) {
+    const double k = scalar(path);
+    if (!(k >= 0.0 && k < count && k == std::floor(k)))
+      throw InputError("checkpoint '" + file.path().string() + "': '" + path + "' is not one of its choices");
+    e = static_cast<Enum>(static_cast<int>(k));
+  }
+  /// After the last field: the stored checksum must be that of what was read and of `scene_toml`.
+  void verify(const std::string& scene_toml) {
+    checksum.add(scene_toml);
+    const std::string stored = file.read_string_attribute("/", "checksum").value_or("");
+    if (stored != checksum.hex())
+      throw InputError("checkpoint '" + file.path().string() + "' is damaged: " +
+                       (stored.empty() ? std::string("it has no checksum (made by an older wallforce?)")
+                                       : "its checksum does not match its contents") +
+                       "; remove it to start the run afresh");
   }
 };
+
+/// Refuses a checkpoint whose state is inconsistent (a defect in words, empty when none).
+inline void refuse_defect(const std::filesystem::path& file, const std::string& where, const std::string& defect) {
+  if (!defect.empty())
+    throw InputError("checkpoint '" + file.string() + "' is damaged: " + where + ": " + defect +
+                     "; remove it to start the run afresh");
+}
+
+/// Every series of one sampling has one entry per sample.
+inline std::string series_defect(std::initializer_list<const std::vector<double>*> series) {
+  for (const std::vector<double>* v : series)
+    if (v->size() != (*series.begin())->size()) return "its time series differ in length";
+  return {};
+}
 
 template <typename Archive>
 void visit(Archive& a, dem::Grains& g, const std::string& at) {

@@ -1,6 +1,7 @@
 #include "src/checkpoint/wall_checkpoint_file.hpp"
 
 #include "core/error.hpp"
+#include "dem/dem_state_check.hpp"
 #include "core/hdf5_file.hpp"
 #include "src/checkpoint/dem_state_archive.hpp"
 
@@ -48,7 +49,7 @@ template <typename Archive>
 void visit(Archive& a, dem::WallProgress& p) {
   // The generator state is 64 bits; the archive stores doubles (exact below 2^53), hence two halves.
   std::uint64_t rng_hi = p.rng_state >> 32, rng_lo = p.rng_state & 0xffffffffULL;
-  a.choice("/progress/phase", p.phase);
+  a.choice("/progress/phase", p.phase, 4);
   visit(a, p.incoming);
   a.field("/progress/crossed", p.crossed);
   a.field("/progress/initial_grains", p.initial_grains);
@@ -69,7 +70,7 @@ void visit(Archive& a, dem::WallProgress& p) {
   p.rng_state = (rng_hi << 32) | rng_lo;
   // Reservoir feed: the S1 measures of the control phase.
   dem::ChuteProgress& sec = p.section;
-  a.choice("/progress/section/phase", sec.phase);
+  a.choice("/progress/section/phase", sec.phase, 3);
   a.field("/progress/section/steady_reached", sec.steady_reached);
   a.field("/progress/section/steady_time", sec.steady_time);
   a.field("/progress/section/averaging_first_sample", sec.averaging_first_sample);
@@ -110,6 +111,37 @@ void visit(Archive& a, dem::WallCheckpoint& c) {
   visit(a, c.progress);
 }
 
+// What the runner indexes without checking, for a file from someone else.
+std::string progress_defect(const dem::WallCheckpoint& c) {
+  const dem::WallGeometry& g = c.geometry;
+  const dem::WallProgress& p = c.progress;
+  if (g.base_grains + g.ghost_grains > c.channel.grains.size()) return "grain counts exceed the channel's grains";
+  if (g.ghost_grains > 0 && (g.inflow_base_grains + g.ghost_grains > c.inflow.grains.size() ||
+                             p.crossed.size() != g.ghost_grains))
+    return "the ghost grains do not match the feed cell";
+  if (std::string d = checkpoint_archive::series_defect({&p.series.time, &p.series.normal, &p.series.tangential,
+                                                         &p.series.max_ratio, &p.series.contacts});
+      !d.empty())
+    return d;
+  if (std::string d = checkpoint_archive::series_defect({&p.samples.time, &p.samples.held, &p.samples.kinetic_energy});
+      !d.empty())
+    return d;
+  const dem::ChuteTimeSeries& s = p.section.series;
+  if (std::string d = checkpoint_archive::series_defect({&s.time, &s.kinetic_energy, &s.mean_velocity, &s.flow_depth,
+                                                         &s.phi_3d_bulk, &s.basal_shear, &s.basal_normal,
+                                                         &s.contact_count});
+      !d.empty())
+    return d;
+  if (p.averaging_first_record > p.series.time.size() || p.section.averaging_first_sample > s.time.size())
+    return "averaging starts after the last record";
+  const dem::WallFieldSums& f = p.fields;
+  if (f.nx > (1u << 24) || f.nz > (1u << 24)) return "the field grid is too large";
+  for (const std::vector<double>* v : {&f.area, &f.mass, &f.mom_x, &f.mom_z})
+    if (v->size() != f.nx * f.nz) return "field sums do not match the field grid";
+  if (f.basal_fx.size() != f.basal_bins || f.basal_fz.size() != f.basal_bins) return "basal sums do not match their bins";
+  return {};
+}
+
 }  // namespace
 
 void write_wall_checkpoint(const std::filesystem::path& path, const dem::WallCheckpoint& checkpoint,
@@ -117,10 +149,11 @@ void write_wall_checkpoint(const std::filesystem::path& path, const dem::WallChe
   Hdf5Writer file(path);
   write_provenance(file, provenance);
   file.set_attribute("/", "schema", "wallforce.dem_wall_checkpoint");
-  file.set_attribute("/", "schema_version", 1.0);
-  CheckpointWriter writer{file};
+  file.set_attribute("/", "schema_version", 2.0);
+  CheckpointWriter writer{file, {}};
   dem::WallCheckpoint copy = checkpoint;  // the visitor takes references for both directions
   visit(writer, copy);
+  writer.seal(provenance.scene_toml);
   file.commit();
 }
 
@@ -129,9 +162,13 @@ dem::WallCheckpoint read_wall_checkpoint(const std::filesystem::path& path, std:
   if (file.read_string_attribute("/", "schema").value_or("") != "wallforce.dem_wall_checkpoint")
     throw InputError("file '" + path.string() + "' is not a wallforce DEM wall checkpoint");
   scene_toml = file.read_string_attribute("/", "scene_toml").value_or("");
-  CheckpointReader reader{file};
+  CheckpointReader reader{file, {}};
   dem::WallCheckpoint c;
   visit(reader, c);
+  reader.verify(scene_toml);
+  checkpoint_archive::refuse_defect(path, "its feed-cell state", dem::dem_state_defect(c.inflow));
+  checkpoint_archive::refuse_defect(path, "its channel state", dem::dem_state_defect(c.channel));
+  checkpoint_archive::refuse_defect(path, "its progress", progress_defect(c));
   return c;
 }
 

@@ -2,6 +2,10 @@
 // uninterrupted run ends (fixed thread count), and damaged or foreign files are refused.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
+#include <iterator>
+
 #include "core/error.hpp"
 #include "core/hdf5_file.hpp"
 #include "src/checkpoint/chute_checkpoint_file.hpp"
@@ -77,6 +81,56 @@ TEST(ChuteCheckpointFile, ForeignAndIncompleteFilesAreRefused) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("lacks '/state/grains/z'"), std::string::npos) << e.what();
   }
+}
+
+// Issue 18, item 4. A checkpoint whose numbers were changed after writing fails its checksum; one whose
+// checksum is right but whose state is inconsistent (a file crafted by someone else, or written by a
+// bug) fails the state check, before an engine reads outside its arrays.
+TEST(ChuteCheckpointFile, AlteredNumbersAndInconsistentStatesAreRefused) {
+  const dem::ChuteConfig c = tiny_chute();
+  dem::ChuteRunner leg(dem::chute_build(c));
+  leg.run(500);
+  const auto path = temp_file("altered_checkpoint");
+  const Provenance prov = make_provenance("test", "[slope]\ntheta_deg = 24.0\n");
+  std::string scene;
+  const auto refusal = [&]() -> std::string {
+    try {
+      read_chute_checkpoint(path, scene);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+
+  write_chute_checkpoint(path, leg.checkpoint(), prov);
+  EXPECT_EQ(refusal(), "");
+  {  // one velocity changed in place, as flipped bytes would (the issue's u = -336 m/s): HDF5 stores the
+     // array contiguously, so its value's eight bytes are found in the file and overwritten
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    std::string bytes{std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+    const double old_value = leg.checkpoint().dem.grains.vx[leg.checkpoint().dem.grains.size() - 1], new_value = -336.0;
+    ASSERT_NE(old_value, 0.0);
+    const std::size_t at = bytes.find(std::string(reinterpret_cast<const char*>(&old_value), sizeof(double)));
+    ASSERT_NE(at, std::string::npos);
+    f.seekp(static_cast<std::streamoff>(at));
+    f.write(reinterpret_cast<const char*>(&new_value), sizeof(double));
+  }
+  EXPECT_NE(refusal().find("its checksum does not match its contents"), std::string::npos) << refusal();
+
+  const auto inconsistent = [&](auto alter, const std::string& expected) {
+    dem::ChuteCheckpoint cp = leg.checkpoint();
+    alter(cp);
+    write_chute_checkpoint(path, cp, prov);
+    EXPECT_NE(refusal().find(expected), std::string::npos) << expected << " | got: " << refusal();
+  };
+  inconsistent([](dem::ChuteCheckpoint& cp) { cp.dem.neighbors.second[0] = 1u << 30; }, "does not belong to row");
+  inconsistent([](dem::ChuteCheckpoint& cp) { cp.dem.neighbors.row_start.pop_back(); }, "neighbors/row_start has");
+  inconsistent([](dem::ChuteCheckpoint& cp) { cp.dem.grains.mass.pop_back(); }, "grains/mass has");
+  inconsistent([](dem::ChuteCheckpoint& cp) { cp.dem.grains.radius[3] = -1e-3; }, "grain 3 has radius");
+  inconsistent([](dem::ChuteCheckpoint& cp) { cp.dem.grains.vz[2] = std::nan(""); }, "grains/vz holds a non-finite");
+  inconsistent([](dem::ChuteCheckpoint& cp) { cp.progress.series.time.push_back(1.0); }, "time series differ in length");
+  inconsistent([](dem::ChuteCheckpoint& cp) { cp.flowing_grains += 1; }, "grain counts do not add up");
+  std::filesystem::remove(path);
 }
 
 }  // namespace
