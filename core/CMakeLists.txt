@@ -9,7 +9,7 @@ add_custom_target(wallforce_build_info
   BYPRODUCTS ${BUILD_INFO_CPP}
   COMMENT "Recording the git commit for provenance")
 add_library(wallforce_core
-  atomic_file.cpp folder_lock.cpp hdf5_file.cpp interpolation_1d.cpp provenance.cpp root_bracketed.cpp scene_schema.cpp statistics.cpp
+  atomic_file.cpp folder_lock.cpp hdf5_file.cpp interrupt.cpp interpolation_1d.cpp provenance.cpp root_bracketed.cpp scene_schema.cpp statistics.cpp
   ${BUILD_INFO_CPP})
 add_dependencies(wallforce_core wallforce_build_info)
 target_include_directories(wallforce_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -32,7 +32,7 @@ int run_dem_chute(const SceneInput& input, const std::optional<std::string>& out
   progress.finish();
   const dem::ChuteResult& result = run.result;
   if (json) {
-    std::cout << chute_summary_json(config, result, run.steps, run.wall_seconds) << "\n";
+    std::cout << chute_summary_json(config, result, run.steps, run.steps_this_call, run.wall_seconds) << "\n";
   } else {
     std::cout << fmt::format("theta = {:g} deg: h/d = {:.3f}, u = {:.4g} +- {:.2g} m/s, I = {:.4g} +- {:.2g}, "
                              "phi_3D = {:.4f} +- {:.2g}, tau/sigma = {:.4f} +- {:.2g} (tan theta = {:.4f})\n",

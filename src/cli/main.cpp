@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/provenance.hpp"
 #include "shallow/solver.hpp"
 #include "src/cli/commands.hpp"
@@ -179,6 +180,8 @@ int main(int argc, char** argv) {
     if (compare->parsed()) return cli::run_compare(input, compare_options, json);
     if (cross->parsed()) return cli::run_cross_validate(input, cross_options, json);
     if (verify->parsed()) return cli::run_verify(input, json);
+    // The DEM runs checkpoint and stop on SIGINT/SIGTERM; every other command is short and simply ends.
+    if (chute->parsed() || wall->parsed() || wall_sweep->parsed() || calibrate->parsed()) catch_interrupts();
     if (chute->parsed()) return cli::run_dem_chute(input, out_dir, resume, json);
     if (hstop->parsed()) return cli::run_dem_hstop(input, out_dir, json);
     if (wall->parsed()) return cli::run_dem_wall(input, out_dir, resume, json);
@@ -189,6 +192,9 @@ int main(int argc, char** argv) {
       return cli::run_calibrate_closure(closure_input, json);
     }
     if (keys->parsed()) return cli::run_keys();
+  } catch (const Interrupted& e) {
+    std::cerr << "\nwallforce: " << e.what() << "\n";
+    return e.exit_code();
   } catch (const InputError& e) {
     std::cerr << "wallforce: error: " << e.what() << "\n";
     return 2;

@@ -137,7 +137,7 @@ ChuteSummary read_chute_summary(const std::filesystem::path& path) {
 }
 
 std::string chute_summary_json(const dem::ChuteConfig& config, const dem::ChuteResult& r, std::uint64_t steps,
-                               double wall_seconds) {
+                               std::uint64_t timed_steps, double wall_seconds) {
   nlohmann::ordered_json j;
   j["model"] = "dem_chute";
   j["theta_deg"] = config.slope_deg;
@@ -161,7 +161,8 @@ std::string chute_summary_json(const dem::ChuteConfig& config, const dem::ChuteR
   j["steps"] = steps;
   j["wall_seconds"] = wall_seconds;
   j["particle_steps_per_second"] =
-      wall_seconds > 0 ? static_cast<double>(steps) * static_cast<double>(r.flowing_grains + r.base_grains) / wall_seconds : 0.0;
+      wall_seconds > 0 ? static_cast<double>(timed_steps) * static_cast<double>(r.flowing_grains + r.base_grains) / wall_seconds
+                       : 0.0;
   return j.dump(2);
 }
 

@@ -33,7 +33,9 @@ struct ChuteSummary {
 
 ChuteSummary read_chute_summary(const std::filesystem::path& results_file);
 
+/// `steps`: of the whole run, every resumption included; the rate is that of the `timed_steps` this call
+/// took in `wall_seconds`.
 std::string chute_summary_json(const dem::ChuteConfig& config, const dem::ChuteResult& result, std::uint64_t steps,
-                               double wall_seconds);
+                               std::uint64_t timed_steps, double wall_seconds);
 
 }  // namespace wallforce

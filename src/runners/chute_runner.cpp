@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/folder_lock.hpp"
+#include "core/interrupt.hpp"
 #include "src/checkpoint/chute_checkpoint_file.hpp"
 #include "src/runners/resume_scene.hpp"
 
@@ -42,6 +43,10 @@ ChuteRunOutcome run_chute_in_folder(const dem::ChuteConfig& config, const ChuteR
   try {
     while (!runner->finished()) {
       runner->run(chunk, options.progress ? dem::ChuteProgressCallback(options.progress) : dem::ChuteProgressCallback());
+      if (interrupt_signal()) {
+        write_chute_checkpoint(out.checkpoint, runner->checkpoint(), options.provenance);
+        throw_if_interrupted("checkpoint written to '" + out.checkpoint.string() + "'; --resume continues the run");
+      }
       const auto now = std::chrono::steady_clock::now();
       if (std::chrono::duration<double>(now - last_checkpoint).count() > options.checkpoint_interval) {
         write_chute_checkpoint(out.checkpoint, runner->checkpoint(), options.provenance);
@@ -54,7 +59,8 @@ ChuteRunOutcome run_chute_in_folder(const dem::ChuteConfig& config, const ChuteR
                                                   : "; no checkpoint had been written yet"));
   }
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  out.steps = runner->engine().state().step - first_step;
+  out.steps = runner->engine().state().step;
+  out.steps_this_call = out.steps - first_step;
   write_chute_checkpoint(out.checkpoint, runner->checkpoint(), options.provenance);
   out.result = runner->result();
   out.files = write_chute_outputs(config, out.result, runner->engine().state().grains, runner->engine().time(),

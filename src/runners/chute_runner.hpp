@@ -23,7 +23,8 @@ struct ChuteRunOptions {
 
 struct ChuteRunOutcome {
   dem::ChuteResult result;
-  std::uint64_t steps = 0;      // taken by this call (a resumed run counts only its new steps)
+  std::uint64_t steps = 0;          // of the whole run, from its start (a resumed run counts its earlier steps)
+  std::uint64_t steps_this_call = 0;  // taken by this call, in wall_seconds
   double wall_seconds = 0.0;
   ChuteFiles files;
   std::filesystem::path checkpoint;

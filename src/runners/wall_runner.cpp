@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/hdf5_file.hpp"
 #include "core/folder_lock.hpp"
 #include "src/checkpoint/chute_checkpoint_file.hpp"
@@ -87,6 +88,10 @@ WallRunOutcome run_wall_in_folder(const dem::WallConfig& config, const WallRunOp
   try {
     while (!runner->finished()) {
       runner->run(chunk, options.progress ? dem::WallProgressCallback(options.progress) : dem::WallProgressCallback());
+      if (interrupt_signal()) {
+        save();
+        throw_if_interrupted("checkpoint written in '" + options.folder.string() + "'; --resume continues the run");
+      }
       if (runner->phase() != phase) {
         if (phase == dem::WallPhase::control && options.notice) {
           const dem::WallGeometry& g = runner->geometry();
