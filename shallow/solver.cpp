@@ -272,6 +272,16 @@ void Solver::check_mass_balance(double mass_before, double dt, const StepInfo& i
   }
 }
 
+void require_step_budget(std::size_t steps, double t, double t_end, double dt, std::size_t max_steps, double cfl) {
+  const double needed = static_cast<double>(steps) + (t_end - t) / dt;
+  if (needed > static_cast<double>(max_steps)) {
+    std::ostringstream os;
+    os << "shallow: the run cannot finish: at t = " << t << " s of " << t_end << " s the step is " << dt
+       << " s, so about " << needed << " steps in all, more than " << max_steps << " (shallow.cfl = " << cfl << ")";
+    throw InvariantViolation(os.str());
+  }
+}
+
 StepInfo Solver::advance(double dt_max, bool defer_closing) {
   constexpr std::size_t G = Grid::ghost;
   const std::size_t n = cfg_.grid.n;
@@ -290,6 +300,7 @@ StepInfo Solver::advance(double dt_max, bool defer_closing) {
   U0_ = U_;
   StepInfo info;
   double clipped = 0.0, max_speed = 0.0;
+  constexpr int max_retries = 40;  // dt shrinks at least 0.9^40 ~ 1/70 over them
   for (;;) {
     info = StepInfo{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, info.retries};
     clipped = max_speed = 0.0;
@@ -298,9 +309,17 @@ StepInfo Solver::advance(double dt_max, bool defer_closing) {
     if (nm.splitting == Splitting::strang) friction(pending_ + 0.5 * dt);
     std::copy(U_.q.begin(), U_.q.end(), q_rest_.begin());
     if (hyperbolic_stages(dt, info, clipped, max_speed)) break;
-    U_ = U0_;  // a stage exceeded cfl_limit: redo the step with the dt of the speed it met
-    dt = nm.cfl * dx / max_speed;
-    ++info.retries;
+    // A stage exceeded cfl_limit: redo the step with the dt of the speed it met, and at least 10 % shorter,
+    // so that the retries end (with cfl = cfl_limit the speed's own dt would shrink by rounding only).
+    U_ = U0_;
+    if (++info.retries > max_retries || !std::isfinite(max_speed)) {
+      std::ostringstream os;
+      os << "shallow: the time step collapsed at t = " << t_ << " s: " << info.retries - 1
+         << " retries of one step, dt down to " << dt << " s, the stages meeting a wave speed of " << max_speed
+         << " m/s; lower shallow.cfl (now " << nm.cfl << ") or choose a less compressive shallow.limiter";
+      throw InvariantViolation(os.str());
+    }
+    dt = std::min(nm.cfl * dx / max_speed, 0.9 * dt);
   }
   // Coulomb threshold: a cell at rest stays at rest if the step's driving force (pressure and bed from
   // the hyperbolic step, gravity along the slope) does not exceed mu_s g' h.
@@ -335,7 +354,7 @@ RunResult Solver::run(const RunOptions& opt) {
   double next_progress = opt.progress_interval;
   auto snapshot = [&] { res.snapshots.push_back({t_, depth(), discharge()}); };
   const double eps_t = 1e-12 * std::max(std::abs(opt.t_end), 1e-300);
-  while (opt.t_end - t_ > eps_t && res.steps < opt.max_steps) {
+  while (opt.t_end - t_ > eps_t && (opt.step_limit == 0 || res.steps < opt.step_limit)) {
     const double target = std::min(next_output, opt.t_end);
     // The closing Strang half step is deferred except where the state is looked at (output times).
     const StepInfo si = advance(std::min(opt.dt_max, target - t_), true);
@@ -345,6 +364,7 @@ RunResult Solver::run(const RunOptions& opt) {
     res.wall_time.push_back(t_);
     res.wall_force_left.push_back(si.momentum_flux_left);
     res.wall_force_right.push_back(si.momentum_flux_right);
+    if (opt.step_limit == 0) require_step_budget(res.steps, t_, opt.t_end, si.dt, opt.max_steps, cfg_.numerics.cfl);
     if (target - t_ <= eps_t && target < opt.t_end - eps_t) {
       snapshot();
       next_output += opt.output_interval;

@@ -12,7 +12,9 @@
 //                        mass flux in that step (otherwise numerical diffusion would make piles creep).
 //   invariants           h >= 0, finite fields and the mass balance (cells + boundary fluxes) are
 //                        checked after every step; a violation throws InvariantViolation with the
-//                        offending cell and state.
+//                        offending cell and state. So does a step that cannot meet its CFL limit
+//                        within a bounded number of retries, and a run that cannot finish within
+//                        RunOptions::max_steps (issue 18: such runs stalled, or never ended).
 // No I/O: progress goes through a callback, results come back as plain structs.
 #include <cstddef>
 #include <functional>
@@ -64,6 +66,10 @@ struct InvariantViolation : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// InvariantViolation when a run at step `steps`, time t, stepping dt, would need more than max_steps steps
+/// to reach t_end.
+void require_step_budget(std::size_t steps, double t, double t_end, double dt, std::size_t max_steps, double cfl);
+
 /// Result of one time step.
 struct StepInfo {
   double dt = 0.0;
@@ -82,7 +88,11 @@ struct RunOptions {
   double t_end = 1.0;             // s
   double output_interval = 0.0;   // s between field snapshots; <= 0: final state only
   double dt_max = 1e30;           // s
-  std::size_t max_steps = 100000000;
+  // A run that would need more than max_steps steps at its current dt (a collapsing step, a CFL number
+  // far too small) throws InvariantViolation rather than run for days; step_limit > 0 instead stops the
+  // run quietly after that many steps (benchmarks time a fixed number of steps).
+  std::size_t max_steps = 10000000;
+  std::size_t step_limit = 0;
   ProgressCallback progress{};    // may be empty
   double progress_interval = 0.01;  // fraction of t_end between callbacks
 };

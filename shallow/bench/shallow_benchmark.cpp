@@ -106,7 +106,7 @@ void throughput(bool quick, int repeats = 3) {
       Solver s(c, h, q);
       RunOptions o;
       o.t_end = 1e9;
-      o.max_steps = quick ? 50 : 300;
+      o.step_limit = quick ? 50 : 300;
       const std::size_t before = s.cell_stage_updates();
       const RunResult res = s.run(o);
       best = std::max(best, res.cell_stage_updates_per_second);

@@ -86,6 +86,27 @@ TEST(Cli, InvalidInputsExitNonZeroWithTheirMessages) {
 
 // Issue 18, items 9 and 11: every way a user can get the input wrong exits 2 (README) with a message
 // naming what is wrong, and predict reports the slope as given.
+// Issue 18, item 7. With the MC limiter at cfl = cfl_limit = 0.5 a step's retries shrank dt by rounding
+// only and never ended (the run "stalled at 67 %"); now each retry shortens dt by at least 10 %, and the run
+// finishes with the force of the minmod run (the limiter changes the answer by far less than 1 %).
+// A CFL number of 1e-300 was accepted and never ended; a run that cannot finish within its step budget now
+// stops at once with exit 4 and the numbers that put it there.
+TEST(Cli, ShallowRunsEitherFinishOrStopWithExitFourAndSayWhy) {
+  const std::string scene = "shallow examples/paper_default.toml --set slope.theta_deg=25 --set shallow.cfl=0.5 --json "
+                            "--out '" + (std::filesystem::temp_directory_path() / ("wallforce_shallow_" + std::to_string(::getpid()))).string() + "'";
+  const auto mc = run_tool(scene + " --set 'shallow.limiter=\"mc\"'");
+  ASSERT_EQ(mc.exit_code, 0) << mc.err;
+  const auto minmod = run_tool(scene + " --set 'shallow.limiter=\"minmod\"'");
+  ASSERT_EQ(minmod.exit_code, 0) << minmod.err;
+  const double fn_mc = nlohmann::json::parse(mc.out)["Fn"], fn_minmod = nlohmann::json::parse(minmod.out)["Fn"];
+  EXPECT_NEAR(fn_mc / fn_minmod, 1.0, 0.01);
+
+  const auto tiny = run_tool(scene + " --set shallow.cfl=1e-300");
+  EXPECT_EQ(tiny.exit_code, 4) << tiny.err;
+  EXPECT_NE(tiny.err.find("the run cannot finish"), std::string::npos) << tiny.err;
+  EXPECT_NE(tiny.err.find("shallow.cfl = 1e-300"), std::string::npos) << tiny.err;
+}
+
 TEST(Cli, BadInputOfEveryKindExitsTwoAndNamesIt) {
   const auto expect_two = [](const std::string& args, const std::string& says) {
     const auto run = run_tool(args);
