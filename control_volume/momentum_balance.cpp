@@ -2,6 +2,10 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
 namespace wallforce {
 
 MomentumBalance control_volume_momentum_balance(const ControlVolumeFlow& f, const MomentumBalanceCoefficients& c) {
@@ -12,6 +16,17 @@ MomentumBalance control_volume_momentum_balance(const ControlVolumeFlow& f, cons
   b.F_weight_friction = f.rho1 * f.g * f.V0 * (std::sin(f.theta) - c.mu_zm * cos_theta);
   b.Fn = b.F_dyn + b.F_pressure + b.F_weight_friction;
   return b;
+}
+
+void require_pushing_wall_force(const MomentumBalance& b, double theta, const std::string& model) {
+  if (std::isfinite(b.F_dyn) && std::isfinite(b.F_pressure) && std::isfinite(b.F_weight_friction) && b.Fn >= 0.0 &&
+      std::isfinite(b.Fn))
+    return;
+  throw ModelDomainError(fmt::format(
+      "at theta = {:.4g} deg the {} gives Fn = {:.4g} N/m (F_dyn = {:.4g}, F_pressure = {:.4g}, F_weight-friction = "
+      "{:.4g} N/m, Eq. 12): {}; the case is outside the model's domain",
+      theta * 180.0 / M_PI, model, b.Fn, b.F_dyn, b.F_pressure, b.F_weight_friction,
+      b.Fn < 0.0 ? "a wall pulled upstream, which a granular flow cannot exert" : "a force that is not a number"));
 }
 
 }  // namespace wallforce

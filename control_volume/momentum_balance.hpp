@@ -1,4 +1,5 @@
 #pragma once
+#include <string>
 // x-momentum balance (along the bed) of the control volume V0 between the upstream section S1 and the
 // outgoing section S2 at the wall top (Faug et al. 2009, Sec. III A, Fig. 5), steady, per unit width:
 //   Fn = F_dyn + F_pressure + F_weight-friction                                   (12)
@@ -53,5 +54,11 @@ inline double hydrostatic_force(double rho, double g, double h, double theta) {
 }
 
 MomentumBalance control_volume_momentum_balance(const ControlVolumeFlow& flow, const MomentumBalanceCoefficients& c);
+
+/// The domain every model of the wall force shares: a dense flow pushes on the wall, so a balance with a
+/// non-finite term or Fn < 0 (a wall pulled upstream: no granular flow has tension) is outside the model's
+/// validity, wherever it came from (the closure far from its slopes, an incoming flow no dense rheology
+/// describes). ModelDomainError naming `model`, the slope (rad) and the terms of Eq. 12.
+void require_pushing_wall_force(const MomentumBalance& balance, double theta, const std::string& model);
 
 }  // namespace wallforce

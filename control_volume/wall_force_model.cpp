@@ -49,17 +49,23 @@ void check_physical(const ApproachFlow& f, const WallForcePrediction& p) {
         "at theta = {:.4g} deg the closure gives a control volume of no positive area (V0 = {:.4g} m^2: L = {:.4g} m, "
         "alpha = {:.4g} deg); the model holds only where V0 > 0 (Eq. 10)", theta_deg, p.V0, p.closure.L,
         p.closure.alpha * 180.0 / M_PI));
-  if (!(p.Fn >= 0.0))
-    throw ModelDomainError(fmt::format(
-        "at theta = {:.4g} deg the balance gives Fn = {:.4g} N/m < 0 (F_dyn = {:.4g}, F_pressure = {:.4g}, "
-        "F_weight-friction = {:.4g} N/m, Eq. 12): a wall pulled upstream, which a granular flow cannot exert; "
-        "the closure is outside its range here", theta_deg, p.Fn, p.F_dyn, p.F_pressure, p.F_weight_friction));
+  require_pushing_wall_force({p.F_dyn, p.F_pressure, p.F_weight_friction, p.Fn}, f.theta, "control-volume model");
 }
 
 }  // namespace
 
+void require_dense_approach_flow(const ApproachFlow& f) {
+  const double I = inertial_number(f.u1, f.h1, f.d, f.g * std::cos(f.theta), f.inertial_number);
+  if (!(I <= kDenseFlowMaxInertialNumber))
+    throw ModelDomainError(fmt::format(
+        "the incoming flow at theta = {:.4g} deg (h1 = {:.4g} m, u1 = {:.4g} m/s) has I = {:.4g}: the wall-force "
+        "models describe dense flows, I <= {:g} (their rheology and closure were measured at 16-32 deg, I <= 1.22 "
+        "in our DEM reference; far above, the flow turns collisional)", f.theta * 180.0 / M_PI, f.h1, f.u1, I, kDenseFlowMaxInertialNumber));
+}
+
 WallForcePrediction predict_wall_force(const ApproachFlow& f, const ClosureParameters& closure) {
   check_inputs(f);
+  require_dense_approach_flow(f);
   WallForcePrediction p;
   p.closure = solve_closure(f.theta, f.h1, f.wall_height, closure);
   const ClosureState& c = p.closure;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "control_volume/momentum_balance.hpp"
 #include "core/error.hpp"
 
 namespace wallforce {
@@ -12,6 +13,8 @@ ShallowWallRun run_shallow_case(const ShallowCase& c, const shallow::ProgressCal
   ShallowWallRun out;
   out.result = shallow::scene_run(c.scene, progress);
   out.mean = *out.result.mean_wall_force;
+  require_pushing_wall_force({out.mean.dynamic, out.mean.pressure, out.mean.weight_friction, out.mean.total},
+                             c.scene.model.theta, "finite-volume solver");
   double sum = 0.0, sum2 = 0.0;
   std::size_t n = 0;
   for (std::size_t k = 0; k < out.result.wall_force_history.size(); ++k)
@@ -43,6 +46,8 @@ SteadyWallRun run_steady_case(const ShallowCase& c) {
     throw ModelDomainError(std::string("the steady-profile path has no answer here (") + e.what() +
                            "); the finite-volume solver (--models shallow) does");
   }
+  const shallow::WallForce& f = out.prediction.force;
+  require_pushing_wall_force({f.dynamic, f.pressure, f.weight_friction, f.total}, c.scene.model.theta, "steady profile");
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

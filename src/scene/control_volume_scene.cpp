@@ -300,6 +300,7 @@ ApproachFlow approach_flow_at(const ControlVolumeScene& w, double theta) {
     phi = next;
   }
   f.wall_height = w.wall_height_given ? w.wall_height : f.h1;
+  require_dense_approach_flow(f);
   return f;
 }
 

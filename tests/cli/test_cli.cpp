@@ -107,6 +107,23 @@ TEST(Cli, ShallowRunsEitherFinishOrStopWithExitFourAndSayWhy) {
   EXPECT_NE(tiny.err.find("shallow.cfl = 1e-300"), std::string::npos) << tiny.err;
 }
 
+// Issue 18, item 8: the finite-volume path at 89.9 deg printed Fn = -1.56e8 N/m with exit 0 (the
+// reflective wall), and 3.7e5 N/m for a 2 cm flow (the dead zone). Every model now refuses with exit 3.
+TEST(Cli, ImpossibleFlowsAreOutsideEveryModelsDomain) {
+  const std::string out = "--out '" + (std::filesystem::temp_directory_path() / ("wallforce_domain_" + std::to_string(::getpid()))).string() + "'";
+  for (const std::string obstacle : {"reflective_wall", "dead_zone_closure"}) {
+    const auto run = run_tool("shallow examples/paper_default.toml --set slope.theta_deg=89.9 --set 'shallow.obstacle=\"" +
+                              obstacle + "\"' " + out);
+    EXPECT_EQ(run.exit_code, 3) << obstacle << ": " << run.out << run.err;
+    EXPECT_NE(run.err.find("describe dense flows"), std::string::npos) << run.err;
+  }
+  const auto analytic = run_tool("predict --theta 80 --h1 0.02 --u1 0.3 --wall-height 0.02");
+  EXPECT_EQ(analytic.exit_code, 3) << analytic.out;
+  const auto underflow = run_tool("predict examples/paper_default.toml --u1 1e-300");
+  EXPECT_EQ(underflow.exit_code, 3) << underflow.out;
+  EXPECT_EQ(underflow.out.find("inf"), std::string::npos) << underflow.out;
+}
+
 TEST(Cli, BadInputOfEveryKindExitsTwoAndNamesIt) {
   const auto expect_two = [](const std::string& args, const std::string& says) {
     const auto run = run_tool(args);

@@ -6,6 +6,7 @@
 
 #include "calib/rheology_law.hpp"
 #include "core/error.hpp"
+#include "control_volume/momentum_balance.hpp"
 #include "control_volume/wall_force_model.hpp"
 
 namespace wallforce {
@@ -123,11 +124,6 @@ TEST(WallForceModel, NeverReturnsNonFiniteValues) {
   EXPECT_GT(answered, 10000);
 }
 
-}  // namespace
-}  // namespace wallforce
-
-namespace wallforce {
-namespace {
 
 // Issue 18, item 8: outside its domain the model refuses (ModelDomainError, exit 3) rather than report a
 // negative control volume, a wall pulled upstream or an infinite ratio as a result.
@@ -143,7 +139,12 @@ std::string domain_error(const ApproachFlow& f) {
 TEST(WallForceModel, RefusesWhatNoGranularFlowCanDo) {
   // theta = 80 deg: the final closure gives alpha = 72 deg, the section S2 overhangs V0 (V0 < 0).
   EXPECT_NE(domain_error(flow_at(80.0)).find("no positive area"), std::string::npos) << domain_error(flow_at(80.0));
-  EXPECT_NE(domain_error(flow_at(89.9)).find("no positive area"), std::string::npos);
+  // theta = 89.9 deg: g cos(theta) is so small that u1 = 0.3 m/s in h1 = 2 cm is I = 2.8, no dense flow.
+  EXPECT_NE(domain_error(flow_at(89.9)).find("describe dense flows, I <= 2"), std::string::npos) << domain_error(flow_at(89.9));
+  // At 30 deg, h1 = 2 cm: I = 5/sqrt(2) u1 d / (h1 sqrt(g h1 cos theta)) (Eq. 1) = 0.4289 u1 s/m, so u1 = 4.6 m/s
+  // is I = 1.973 and answers, u1 = 4.7 m/s is I = 2.016 and is refused.
+  EXPECT_NO_THROW(predict_wall_force(flow_at(30.0, 0.02, 4.6), ClosureParameters{}));
+  EXPECT_NE(domain_error(flow_at(30.0, 0.02, 4.7)).find("has I = 2.016"), std::string::npos) << domain_error(flow_at(30.0, 0.02, 4.7));
   // u1 = 1e-300 m/s: F0_dyn = rho u1^2 h1 / 2 underflows to 0 and Fn / F0_dyn would be infinite.
   EXPECT_NE(domain_error(flow_at(20.0, 0.02, 1e-300)).find("non-finite"), std::string::npos);
   // The slopes the model is for still answer, with V0 > 0 and Fn > 0.
@@ -152,6 +153,26 @@ TEST(WallForceModel, RefusesWhatNoGranularFlowCanDo) {
     EXPECT_GT(p.V0, 0.0) << theta;
     EXPECT_GT(p.Fn, 0.0) << theta;
   }
+}
+
+// The shared domain check of every model's Eq. 12 (issue 18, item 8: the finite-volume path reported
+// Fn = -1.56e8 N/m with exit 0): a pushing wall passes, a pulled or non-finite one is refused and named.
+TEST(WallForceModel, EveryModelsBalanceMustPushOnTheWall) {
+  EXPECT_NO_THROW(require_pushing_wall_force({1.0, 2.0, 3.0, 6.0}, 20.0 * kDeg, "test"));
+  EXPECT_NO_THROW(require_pushing_wall_force({0.0, 0.0, 0.0, 0.0}, 20.0 * kDeg, "test"));
+  const auto refusal = [](const MomentumBalance& b) -> std::string {
+    try {
+      require_pushing_wall_force(b, 30.0 * kDeg, "finite-volume solver");
+    } catch (const ModelDomainError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string pulled = refusal({-9.0, 1.0, 2.0, -6.0});
+  EXPECT_NE(pulled.find("at theta = 30 deg the finite-volume solver gives Fn = -6 N/m"), std::string::npos) << pulled;
+  EXPECT_NE(pulled.find("pulled upstream"), std::string::npos) << pulled;
+  EXPECT_NE(refusal({std::nan(""), 1.0, 2.0, 3.0}).find("not a number"), std::string::npos);
+  EXPECT_NE(refusal({1.0, 1.0, 1.0, HUGE_VAL}).find("not a number"), std::string::npos);
 }
 
 }  // namespace
