@@ -1,8 +1,10 @@
 #include "core/atomic_file.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
-#include <fstream>
+#include <cerrno>
+
 #include <system_error>
 
 #include "core/error.hpp"
@@ -24,17 +26,48 @@ void commit_file(const std::filesystem::path& temporary, const std::filesystem::
   }
 }
 
-void write_text_file_atomically(const std::filesystem::path& final_path, const std::string& text) {
+OutputSet::~OutputSet() {
+  std::error_code ec;
+  for (const auto& [temporary, final_path] : staged_) std::filesystem::remove(temporary, ec);
+}
+
+void OutputSet::stage(std::filesystem::path temporary, std::filesystem::path final_path) {
+  staged_.emplace_back(std::move(temporary), std::move(final_path));
+}
+
+void OutputSet::publish() {
+  // rename(2) allocates nothing, so once every file is complete this cannot fail for want of space.
+  while (!staged_.empty()) {
+    const auto [temporary, final_path] = staged_.front();
+    staged_.erase(staged_.begin());
+    commit_file(temporary, final_path);
+  }
+}
+
+void write_file_atomically(const std::filesystem::path& final_path, std::string_view bytes, OutputSet* set) {
   if (final_path.has_parent_path()) std::filesystem::create_directories(final_path.parent_path());
   const std::filesystem::path tmp = temporary_path_for(final_path);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("cannot write '" + final_path.string() + "': cannot open for writing");
-    out << text;
-    out.flush();
-    if (!out) throw InputError("cannot write '" + final_path.string() + "': write failed");
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw InputError("cannot write '" + final_path.string() + "': " + std::system_category().message(errno));
+  const char* p = bytes.data();
+  std::size_t left = bytes.size();
+  int error = 0;
+  while (left > 0 && error == 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) error = n < 0 ? errno : ENOSPC;
+    else p += n, left -= static_cast<std::size_t>(n);
   }
-  commit_file(tmp, final_path);
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw InputError("cannot write '" + final_path.string() + "': " + std::system_category().message(error) +
+                     " (nothing was replaced)");
+  }
+  if (set) set->stage(tmp, final_path);
+  else commit_file(tmp, final_path);
 }
 
 }  // namespace wallforce

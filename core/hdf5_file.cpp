@@ -196,22 +196,23 @@ std::string damage_found_in_child(const std::filesystem::path& path) {
 
 }  // namespace
 
-Hdf5Writer::Hdf5Writer(std::filesystem::path final_path) : final_path_(std::move(final_path)) {
+Hdf5Writer::Hdf5Writer(std::filesystem::path final_path, OutputSet* set)
+    : final_path_(std::move(final_path)), set_(set) {
   const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   silence_hdf5_errors();
+  // Fail early where the folder cannot be made (an --out that is a file), before anything is computed.
   if (final_path_.has_parent_path()) std::filesystem::create_directories(final_path_.parent_path());
-  temporary_path_ = temporary_path_for(final_path_);
-  file_ = H5Fcreate(temporary_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  Handle fapl{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
+  // In memory, 1 MiB at a time, with no backing store: HDF5 never writes to disk itself.
+  if (fapl.id < 0 || H5Pset_fapl_core(fapl.id, 1 << 20, 0) < 0)
+    throw InputError("cannot create HDF5 file '" + final_path_.string() + "' (core driver)");
+  file_ = H5Fcreate(temporary_path_for(final_path_).c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id);
   if (file_ < 0) throw InputError("cannot create HDF5 file '" + final_path_.string() + "'");
 }
 
 Hdf5Writer::~Hdf5Writer() {
   const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
-  if (file_ >= 0) H5Fclose(file_);
-  if (!committed_) {
-    std::error_code ec;
-    std::filesystem::remove(temporary_path_, ec);
-  }
+  if (file_ >= 0) H5Fclose(file_);  // in memory: nothing to flush, nothing left on disk
 }
 
 long long Hdf5Writer::open_or_create_group(const std::string& path) {
@@ -319,10 +320,13 @@ void Hdf5Writer::set_attribute(const std::string& object_path, const std::string
 void Hdf5Writer::commit() {
   const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   if (committed_) return;
-  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0 || H5Fclose(file_) < 0)
+  const ssize_t size = H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0 ? -1 : H5Fget_file_image(file_, nullptr, 0);
+  std::string image(size > 0 ? static_cast<std::size_t>(size) : 0, '\0');
+  if (size <= 0 || H5Fget_file_image(file_, image.data(), image.size()) != size)
     throw InputError("cannot finish HDF5 file '" + final_path_.string() + "'");
+  H5Fclose(file_);
   file_ = -1;
-  commit_file(temporary_path_, final_path_);
+  write_file_atomically(final_path_, image, set_);
   committed_ = true;
 }
 

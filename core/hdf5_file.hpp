@@ -1,8 +1,11 @@
 #pragma once
 // The one HDF5 module of wallforce: every file the tool writes or reads goes through these two classes
 // (schema in docs/hdf5_schema.md). Datasets are double precision with a `unit` attribute; groups are
-// created on demand. A writer works on a temporary file and renames it onto the final name in
-// commit(), so an interrupted run never leaves a partial file under that name.
+// created on demand. A writer builds the file in memory (HDF5's core driver) and commit() writes the
+// image under a temporary name and renames it onto the final one (or stages it in an OutputSet), so an
+// interrupted run never leaves a partial file under that name, and a full disk is an error of ours,
+// checked and reported, never HDF5's: a failed H5Fclose on a full disk used to crash the library at
+// exit (issue 18, item 5).
 #include <cstddef>
 #include <filesystem>
 #include <optional>
@@ -12,9 +15,12 @@
 
 namespace wallforce {
 
+class OutputSet;  // core/atomic_file.hpp
+
 class Hdf5Writer {
  public:
-  explicit Hdf5Writer(std::filesystem::path final_path);
+  /// With `set`, commit() stages the finished file there, to appear with the set's other files.
+  explicit Hdf5Writer(std::filesystem::path final_path, OutputSet* set = nullptr);
   ~Hdf5Writer();
   Hdf5Writer(const Hdf5Writer&) = delete;
   Hdf5Writer& operator=(const Hdf5Writer&) = delete;
@@ -43,7 +49,7 @@ class Hdf5Writer {
                      std::span<const double> values, const std::string& unit, const std::string& doc);
   void ensure_object(const std::string& path);  // a group is made where nothing stands yet
   std::filesystem::path final_path_;
-  std::filesystem::path temporary_path_;
+  OutputSet* set_ = nullptr;
   long long file_ = -1;
   bool committed_ = false;
 };

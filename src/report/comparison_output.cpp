@@ -152,7 +152,8 @@ ComparisonFiles write_comparison_outputs(const ComparisonSweep& sweep, const std
   ComparisonFiles files;
   files.h5 = folder / "comparison.h5";
   files.csv = folder / "comparison.csv";
-  Hdf5Writer file(files.h5);
+  OutputSet set;  // the file and the table appear together
+  Hdf5Writer file(files.h5, &set);
   write_provenance(file, provenance);
   file.set_attribute("/", "schema", "wallforce.comparison");
   file.set_attribute("/", "schema_version", 1.0);
@@ -172,7 +173,8 @@ ComparisonFiles write_comparison_outputs(const ComparisonSweep& sweep, const std
   file.write_dataset("/skipped/theta_deg", skipped_theta, "deg", "slopes where no model answered");
   file.write_strings("/skipped/reason", skipped_reason);
   file.commit();
-  write_text_file_atomically(files.csv, comparison_sweep_csv(sweep));
+  write_text_file_atomically(files.csv, comparison_sweep_csv(sweep), &set);
+  set.publish();
   const std::vector<Figure> figures = comparison_figures(sweep, folder, title);
   if (render_figures(figures, files.figure_error))
     for (const Figure& f : figures) files.figures.push_back(f.png);

@@ -138,12 +138,12 @@ std::string run_gnuplot(const std::string& script, int out_fd) {
 
 bool render_figures(const std::vector<Figure>& figures, std::string& error) {
   std::vector<std::filesystem::path> drawn;
+  // On failure the earlier run's pictures go too: they would show other numbers than the data beside them.
   auto discard = [&](const std::string& why) {
-    for (const auto& p : drawn) {
-      std::error_code ec;
-      std::filesystem::remove(p, ec);
-    }
-    error = why + "; plots skipped";
+    std::error_code ec;
+    for (const auto& p : drawn) std::filesystem::remove(p, ec);
+    for (const Figure& fig : figures) std::filesystem::remove(fig.png, ec);
+    error = why + "; plots skipped (and earlier ones removed)";
     return false;
   };
   for (const Figure& fig : figures) {

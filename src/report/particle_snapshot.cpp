@@ -28,8 +28,9 @@ std::string particles_xdmf(std::size_t n, double time, const std::string& h5) {
 ParticleFiles write_particle_snapshot(const dem::Grains& grains, double time, const std::filesystem::path& folder,
                                       const std::string& x_meaning, const Provenance& provenance) {
   ParticleFiles files{folder / "particles.h5", folder / "particles.xdmf"};
+  OutputSet set;  // the particles and their XDMF index appear together
   {
-    Hdf5Writer h5(files.h5);
+    Hdf5Writer h5(files.h5, &set);
     write_provenance(h5, provenance);
     h5.set_attribute("/", "schema", "wallforce.dem_particles");
     h5.set_attribute("/", "schema_version", 1.0);
@@ -46,7 +47,8 @@ ParticleFiles write_particle_snapshot(const dem::Grains& grains, double time, co
     h5.commit();
   }
 
-  write_text_file_atomically(files.xdmf, particles_xdmf(grains.size(), time, files.h5.filename().string()));
+  write_text_file_atomically(files.xdmf, particles_xdmf(grains.size(), time, files.h5.filename().string()), &set);
+  set.publish();
   return files;
 }
 

@@ -69,7 +69,8 @@ std::string xdmf_index(const ShallowWallRun& run, const std::string& h5_name) {
 ShallowFiles write_shallow_outputs(const ShallowCase& c, const ShallowWallRun& run, const std::filesystem::path& folder,
                                    const Provenance& provenance) {
   ShallowFiles files{folder / "shallow.h5", folder / "shallow.xdmf"};
-  Hdf5Writer h5(files.hdf5);
+  OutputSet set;  // the fields and their XDMF index appear together
+  Hdf5Writer h5(files.hdf5, &set);
   write_provenance(h5, provenance);
   h5.set_attribute("/", "schema", "wallforce.shallow");
   h5.set_attribute("/", "schema_version", 1.0);
@@ -107,7 +108,8 @@ ShallowFiles write_shallow_outputs(const ShallowCase& c, const ShallowWallRun& r
   h5.set_attribute("/run", "mass_error_max", r.run.mass_error_max);
   h5.set_attribute("/run", "cell_stage_updates_per_second", r.run.cell_stage_updates_per_second);
   h5.commit();
-  write_text_file_atomically(files.xdmf, xdmf_index(run, files.hdf5.filename().string()));
+  write_text_file_atomically(files.xdmf, xdmf_index(run, files.hdf5.filename().string()), &set);
+  set.publish();
   return files;
 }
 

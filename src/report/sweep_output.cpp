@@ -66,9 +66,10 @@ SweepFiles write_sweep_outputs(const SlopeSweep& sweep, const ControlVolumeScene
   SweepFiles files;
   files.csv = folder / "sweep.csv";
   files.hdf5 = folder / "sweep.h5";
-  write_text_file_atomically(files.csv, sweep_csv(sweep));
+  OutputSet set;  // the table and the file appear together, or neither replaces its predecessor
+  write_text_file_atomically(files.csv, sweep_csv(sweep), &set);
 
-  Hdf5Writer h5(files.hdf5);
+  Hdf5Writer h5(files.hdf5, &set);
   write_provenance(h5, provenance);
   h5.set_attribute("/", "schema", "wallforce.sweep");
   h5.set_attribute("/", "schema_version", 1.0);
@@ -85,6 +86,7 @@ SweepFiles write_sweep_outputs(const SlopeSweep& sweep, const ControlVolumeScene
   h5.write_dataset("/skipped/theta_deg", skipped_theta, "deg", "slopes outside the model's domain");
   h5.write_strings("/skipped/reason", skipped_reason);
   h5.commit();
+  set.publish();
 
   if (!sweep.points.empty()) {
     const std::vector<Figure> figures = sweep_figures(sweep, scene, folder);

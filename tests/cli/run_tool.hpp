@@ -16,11 +16,12 @@ struct ToolRun {
   std::string out, err;
 };
 
-inline ToolRun run_tool(const std::string& arguments) {
+/// `shell_before`: shell commands run first in the tool's shell (e.g. a ulimit).
+inline ToolRun run_tool(const std::string& arguments, const std::string& shell_before = "") {
   const auto err_path = std::filesystem::temp_directory_path() /
                         ("wallforce_test_stderr_" + std::to_string(::getpid()) + ".txt");
-  const std::string command = std::string("cd '") + WALLFORCE_SOURCE_DIR + "' && '" + WALLFORCE_EXE + "' " +
-                              arguments + " 2>'" + err_path.string() + "'";
+  const std::string command = std::string("cd '") + WALLFORCE_SOURCE_DIR + "' && " + shell_before + " '" +
+                              WALLFORCE_EXE + "' " + arguments + " 2>'" + err_path.string() + "'";
   ToolRun run;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return run;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "core/folder_lock.hpp"
@@ -122,6 +123,41 @@ TEST(Cli, ImpossibleFlowsAreOutsideEveryModelsDomain) {
   const auto underflow = run_tool("predict examples/paper_default.toml --u1 1e-300");
   EXPECT_EQ(underflow.exit_code, 3) << underflow.out;
   EXPECT_EQ(underflow.out.find("inf"), std::string::npos) << underflow.out;
+}
+
+// Issue 18, item 5. A full disk (here: a file-size limit of 8 blocks, with SIGXFSZ ignored, so every
+// write past it fails as on a full disk) used to leave truncated files and a half-updated folder, and a
+// failed HDF5 close crashed the tool at exit. Now: exit 2 naming the file, the folder's earlier outputs
+// whole and unchanged, and no temporary left behind.
+TEST(Cli, AFullDiskLeavesTheEarlierOutputsWholeAndNoTemporaries) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("wallforce_full_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string full_disk = "trap '' XFSZ; ulimit -f 8;";
+  const auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const auto temporaries = [&] {
+    int n = 0;
+    for (const auto& e : fs::recursive_directory_iterator(dir)) n += e.path().string().find(".tmp.") != std::string::npos;
+    return n;
+  };
+  ASSERT_EQ(run_tool("sweep examples/paper_default.toml --theta 16:32:2 --out '" + dir.string() + "'").exit_code, 0);
+  const std::string csv = bytes(dir / "sweep.csv"), h5 = bytes(dir / "sweep.h5");
+  const auto full = run_tool("sweep examples/paper_default.toml --theta 16:30:2 --out '" + dir.string() + "'", full_disk);
+  EXPECT_EQ(full.exit_code, 2) << full.err;
+  EXPECT_NE(full.err.find("cannot write '" + (dir / "sweep.h5").string() + "'"), std::string::npos) << full.err;
+  EXPECT_EQ(bytes(dir / "sweep.csv"), csv) << "the table was replaced without its HDF5 file";
+  EXPECT_EQ(bytes(dir / "sweep.h5"), h5);
+  EXPECT_EQ(temporaries(), 0);
+
+  const auto shallow = run_tool("shallow examples/paper_default.toml --out '" + (dir / "shallow").string() + "'", full_disk);
+  EXPECT_EQ(shallow.exit_code, 2) << "exit " << shallow.exit_code << " (139: the HDF5 crash at exit): " << shallow.err;
+  EXPECT_FALSE(fs::exists(dir / "shallow" / "shallow.h5"));
+  EXPECT_FALSE(fs::exists(dir / "shallow" / "shallow.xdmf"));
+  EXPECT_EQ(temporaries(), 0);
+  fs::remove_all(dir);
 }
 
 TEST(Cli, BadInputOfEveryKindExitsTwoAndNamesIt) {
