@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "core/error.hpp"
+#include "core/folder_lock.hpp"
 #include "src/cli/commands.hpp"
 #include "src/cli/progress_line.hpp"
 #include "src/compare/comparison_sweep.hpp"
@@ -61,6 +62,9 @@ int run_compare(const SceneInput& input, const CompareOptions& o, bool json) {
     std::cout << (json ? comparison_json(comparison) + "\n" : comparison_table(comparison));
     return 0;
   }
+  const std::filesystem::path folder =
+      o.out_dir ? std::filesystem::path(*o.out_dir) : build_control_volume_scene(scene).output_dir / "compare";
+  const FolderLock lock(folder);  // one run per output folder, refused before the sweep
   ProgressLine progress("compare", "");
   const ComparisonSweep sweep =
       compare_sweep(scene_at(input), parse_sweep_spec(*o.sweep), compare, [&](double f) { progress.update(f, 0.0); });
@@ -68,7 +72,6 @@ int run_compare(const SceneInput& input, const CompareOptions& o, bool json) {
   if (sweep.slopes.empty())
     throw ModelDomainError("no slope of " + *o.sweep + " has an answer; first reason: " + sweep.skipped.front().second);
   const ControlVolumeScene wall = build_control_volume_scene(scene);
-  const std::filesystem::path folder = o.out_dir ? std::filesystem::path(*o.out_dir) : wall.output_dir / "compare";
   const ComparisonFiles files =
       write_comparison_outputs(sweep, folder, wall.name, make_provenance(input.command_line, scene.resolved_toml()));
   for (const auto& [theta, reason] : sweep.skipped)
@@ -92,6 +95,9 @@ int run_cross_validate(const SceneInput& input, const CrossValidateOptions& o, b
   bool has_dem = false;
   for (ModelKind k : request.models) has_dem = has_dem || k == ModelKind::dem;
   if (!has_dem) request.models.push_back(ModelKind::dem);
+  const std::filesystem::path report = o.report;
+  const std::filesystem::path figures_dir = report.parent_path() / report.stem();
+  const FolderLock lock(figures_dir);  // one run per report, refused before the sweep
   ProgressLine progress("cross-validate", "");
   const ComparisonSweep sweep = compare_sweep(
       scene_at(input), parse_sweep_spec(o.sweep), [&](const Scene& s) { return compare_models(s, request); },
@@ -100,8 +106,6 @@ int run_cross_validate(const SceneInput& input, const CrossValidateOptions& o, b
   if (sweep.slopes.empty())
     throw ModelDomainError("no slope of " + o.sweep + " has an answer; first reason: " + sweep.skipped.front().second);
   const ControlVolumeScene wall = build_control_volume_scene(scene);
-  const std::filesystem::path report = o.report;
-  const std::filesystem::path figures_dir = report.parent_path() / report.stem();
   const Provenance provenance = make_provenance(input.command_line, scene.resolved_toml());
   const ComparisonFiles files = write_comparison_outputs(sweep, figures_dir, wall.name, provenance);
   if (!files.figure_error.empty()) std::cerr << "warning: " << files.figure_error << "\n";

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/folder_lock.hpp"
 #include "src/cli/commands.hpp"
 #include "src/report/sweep_output.hpp"
 #include "src/scene/scene_keys.hpp"
@@ -18,11 +19,12 @@ int run_sweep(const SceneInput& input, const std::string& theta_range, const std
   const Scene scene = Scene::load(scene_keys(), input.file, input.overrides);
   const ControlVolumeScene wall = build_control_volume_scene(scene);
   const std::vector<double> thetas = parse_slope_range(theta_range);
+  const std::filesystem::path folder = out_dir ? std::filesystem::path(*out_dir) : wall.output_dir;
+  const FolderLock lock(folder);  // one run per output folder, refused before anything is computed
   const SlopeSweep sweep = run_slope_sweep(wall, thetas);
   if (sweep.points.empty())
     throw ModelDomainError("no slope of " + theta_range + " is inside the model's domain; first reason: " +
                            sweep.skipped.front().reason);
-  const std::filesystem::path folder = out_dir ? std::filesystem::path(*out_dir) : wall.output_dir;
   const SweepFiles files =
       write_sweep_outputs(sweep, wall, folder, make_provenance(input.command_line, scene.resolved_toml()));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -160,6 +160,27 @@ TEST(Cli, AFullDiskLeavesTheEarlierOutputsWholeAndNoTemporaries) {
   fs::remove_all(dir);
 }
 
+// Issue 18, item 6: two runs into one folder at once both exited 0 and left a mix. Every command that
+// writes a folder holds its lock (here held as another wallforce would) and a second one is refused.
+TEST(Cli, EveryOutputFolderIsLockedAgainstASecondRun) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("wallforce_locked_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const FolderLock held(dir);
+  const std::string out = " --out '" + dir.string() + "'";
+  for (const std::string& command :
+       {"sweep examples/paper_default.toml --theta 16:20:2" + out, "shallow examples/paper_default.toml" + out,
+        "compare examples/calibrated_default.toml --sweep theta=16:20:2 --models analytic" + out,
+        "dem chute examples/dem_chute_small.toml" + out, "dem wall examples/dem_wall_tiny.toml" + out}) {
+    const auto run = run_tool(command);
+    EXPECT_EQ(run.exit_code, 2) << command << ": " << run.err;
+    EXPECT_NE(run.err.find("is in use by another wallforce run"), std::string::npos) << command << ": " << run.err;
+  }
+  const auto report = run_tool("cross-validate examples/calibrated_default.toml --bands none --models analytic --report '" +
+                               (dir.parent_path() / (dir.filename().string() + ".md")).string() + "'");
+  EXPECT_EQ(report.exit_code, 2) << report.err;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, BadInputOfEveryKindExitsTwoAndNamesIt) {
   const auto expect_two = [](const std::string& args, const std::string& says) {
     const auto run = run_tool(args);
