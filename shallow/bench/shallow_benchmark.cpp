@@ -7,7 +7,11 @@
 //   B  a smooth perturbed steady-uniform mu*(I) flow on a periodic incline (self-reference: the finest
 //      grid of the most accurate variant, averaged onto each grid).
 // Steady path: CVODE backwater profile against the FV run to steady state over the dead zone.
+#include <spawn.h>
+#include <sys/wait.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +30,8 @@
 #include "shallow/verification.hpp"
 #include "shallow/wall_force.hpp"
 
+
+extern char** environ;
 using namespace wallforce::shallow;
 namespace calib = wallforce::calib;
 
@@ -258,7 +264,14 @@ void work_precision_png(const std::vector<Panel>& panels, const std::string& png
   const std::string script_path = png + ".gp";
   std::FILE* f = std::fopen(script_path.c_str(), "w");
   if (!f) { std::fprintf(stderr, "cannot write %s\n", script_path.c_str()); return; }
-  std::fprintf(f, "set terminal pngcairo size 1500,1500 font ',10'\nset output '%s'\n", png.c_str());
+  // The name from --png goes into a single-quoted gnuplot string (quotes doubled, control characters
+  // refused) and never through a shell (issue 18: text in gnuplot scripts must not run commands).
+  std::string quoted;
+  for (char ch : png) {
+    if (static_cast<unsigned char>(ch) < 0x20) { std::fprintf(stderr, "--png: control character in the name\n"); std::fclose(f); return; }
+    quoted += ch == '\'' ? std::string("''") : std::string(1, ch);
+  }
+  std::fprintf(f, "set terminal pngcairo size 1500,1500 font ',10'\nset output '%s'\n", quoted.c_str());
   std::fprintf(f, "set multiplot layout 2,2 title 'shallow solver: error against CPU time over refinement ladders (shallow\\_benchmark --png)'\n");
   std::fprintf(f, "set logscale xy\nset format x '10^{%%L}'\nset format y '10^{%%L}'\nset grid\nset key bottom left font ',8'\n");
   for (const Panel& p : panels) {
@@ -274,8 +287,12 @@ void work_precision_png(const std::vector<Panel>& panels, const std::string& png
   }
   std::fprintf(f, "unset multiplot\n");
   std::fclose(f);
-  const std::string command = "gnuplot '" + script_path + "'";
-  if (std::system(command.c_str()) != 0) std::fprintf(stderr, "gnuplot failed on %s\n", script_path.c_str());
+  pid_t pid = 0;
+  const char* argv[] = {"gnuplot", script_path.c_str(), nullptr};
+  int status = 1;
+  if (posix_spawnp(&pid, "gnuplot", nullptr, nullptr, const_cast<char* const*>(argv), environ) == 0)
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) std::fprintf(stderr, "gnuplot failed on %s\n", script_path.c_str());
   else std::remove(script_path.c_str());
 }
 
