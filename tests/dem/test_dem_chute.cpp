@@ -11,6 +11,7 @@
 #include "core/block_average.hpp"
 #include "dem/chute_scene.hpp"
 #include "dem/grain_sizes.hpp"
+#include "dem/wall/wall_config.hpp"
 #include "core/steady_state.hpp"
 
 using namespace wallforce::dem;
@@ -187,29 +188,112 @@ TEST(ChuteBuild, GeometryAndReportedCollisionTime) {
   EXPECT_GT(res.time_step_limit, 4e-6);
 }
 
+// Issue 21, item 4: statistics tests with power. Ensembles are drawn from SplitMix64 (dem/grain_sizes.hpp),
+// whose stream is the same on every platform, with normal deviates by Box-Muller, so every threshold
+// below is met or missed the same way everywhere; each threshold sits several of its own standard
+// deviations from the correct value and from the wrong values the comments name.
+double normal_deviate(SplitMix64& rng) {
+  const double u1 = 1.0 - rng.uniform(), u2 = rng.uniform();  // u1 in (0, 1]
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+}
+
+// Six windows with a linear drift whose halves differ by `relative_step` of their level (and no noise).
+std::vector<double> drifting_windows(double relative_step) {
+  std::vector<double> w;
+  for (int i = 0; i < 6; ++i) w.push_back(1.0 + relative_step * (i - 2.5) / 3.0);
+  return w;
+}
+
 TEST(SteadyState, CriterionOnSyntheticSeries) {
   std::vector<double> w{1.0, 2.0, 3.0, 4.0, 5.0, 6.0};
   EXPECT_EQ(steady_verdict(w, 0.02, 1e-9), SteadyVerdict::not_yet);  // steady growth
-  w = {5.0, 5.3, 4.8, 5.1, 4.9, 5.2};
-  EXPECT_EQ(steady_verdict(w, 0.02, 1e-9), SteadyVerdict::steady);   // noise, no drift
   w = {5.0, 5.0, 5.0, 5.0};
   EXPECT_EQ(steady_verdict(w, 0.02, 1e-9), SteadyVerdict::not_yet);  // too few windows
   w = {5.0, 1.0, 1e-12};
   EXPECT_EQ(steady_verdict(w, 0.02, 1e-9), SteadyVerdict::arrested);
+  // The issue's case: a 10 % drift over six windows (halves 6 % apart) is no steady state.
+  EXPECT_EQ(steady_verdict(drifting_windows(0.06), 0.02, -1.0), SteadyVerdict::not_yet);
 }
 
-TEST(BlockAverage, StandardErrorOfIndependentSamples) {
+// The tolerance the chute and the wall runs use, at its edge: halves that differ by 1.5 tol (noise-free)
+// are not steady, by 0.5 tol are. A tolerance doubled (or halved) in either default or in steady_verdict
+// moves one of them across the edge.
+TEST(SteadyState, TheDefaultTolerancesSeparateADriftFromASteadyState) {
+  for (const double tol : {ChuteConfig{}.steady_tolerance, WallConfig{}.steady_tolerance}) {
+    SCOPED_TRACE(tol);
+    EXPECT_EQ(steady_verdict(drifting_windows(1.5 * tol), tol, -1.0), SteadyVerdict::not_yet);
+    EXPECT_EQ(steady_verdict(drifting_windows(0.5 * tol), tol, -1.0), SteadyVerdict::steady);
+  }
+  EXPECT_EQ(ChuteConfig{}.steady_tolerance, 0.02);  // the values the edges above were set for
+  EXPECT_EQ(WallConfig{}.steady_tolerance, 0.05);
+}
+
+// Rates over 2000 seeded series of six noisy windows (noise sd 1 % of the level), tolerance 0.02. The
+// expected rates come from an independent Monte Carlo of the criterion (1e5 series, Python's generator):
+// - stationary: steady in 98.7 % (the halves' difference, sd 0.0082, exceeds 0.02 in 1.4 %); required
+//   >= 96 % (binomial sd over 2000: 0.25 %);
+// - halves 0.04 apart: seen (not steady) in 89.2 %, required >= 85 % (sd 0.7 %); the drift also widens
+//   the within-half variances, hence less than the noise-free edge. With the tolerance doubled only
+//   45.5 % are seen.
+TEST(SteadyState, RatesOfFalseAlarmsAndMissedDriftsOverAnEnsemble) {
+  SplitMix64 rng{20261217};
+  const double tol = ChuteConfig{}.steady_tolerance, noise = 0.01;
+  int steady_when_stationary = 0, drift_seen = 0;
+  const int series = 2000;
+  for (int k = 0; k < series; ++k) {
+    std::vector<double> stationary, drifting = drifting_windows(0.04);
+    for (int i = 0; i < 6; ++i) stationary.push_back(1.0 + noise * normal_deviate(rng));
+    for (double& x : drifting) x += noise * normal_deviate(rng);
+    steady_when_stationary += steady_verdict(stationary, tol, -1.0) == SteadyVerdict::steady;
+    drift_seen += steady_verdict(drifting, tol, -1.0) == SteadyVerdict::not_yet;
+  }
+  EXPECT_GE(steady_when_stationary, 0.96 * series);
+  EXPECT_GE(drift_seen, 0.85 * series);
+}
+
+// Ensemble of 400 series of 4000 independent normal samples (sd 1), 20 blocks each. The block SE of one
+// series estimates 1/sqrt(4000) = 0.01581 with a relative scatter of 1/sqrt(2 * 19) = 16 %, so the ensemble
+// mean of the SE is known to 16 % / sqrt(400) = 0.8 %; its expectation is c4(20) = 0.9869 times the true
+// SE (the bias of a sample standard deviation). Accepting +-4 % (5 sigma) refuses an SE off by sqrt(2)
+// (+41 %) or by 38 %. The coverage of mean +- t(0.975, 19) SE (t = 2.093) is 95 %, known to
+// sqrt(0.95 0.05 / 400) = 1.1 %: accepted in [91 %, 99 %].
+TEST(BlockAverage, StandardErrorAndCoverageOverAnEnsembleOfIndependentSeries) {
   SplitMix64 rng{42};
-  std::vector<double> v(100000);
-  for (double& x : v) x = rng.uniform();  // variance 1/12
-  const MeanWithError m = block_average(v, 20);
-  EXPECT_NEAR(m.mean, 0.5, 4.0 * std::sqrt(1.0 / 12.0 / v.size()));
-  // SE of 20 block means is itself uncertain by ~1/sqrt(2*19) = 16 %.
-  EXPECT_NEAR(m.standard_error, std::sqrt(1.0 / 12.0 / v.size()), 0.5 * std::sqrt(1.0 / 12.0 / v.size()));
-  // Correlated series (each value repeated 1000 times): the block SE sees the true, larger error.
-  std::vector<double> c;
-  for (int k = 0; k < 100; ++k) c.insert(c.end(), 1000, rng.uniform());
-  EXPECT_GT(block_average(c, 10).standard_error, 5.0 * std::sqrt(1.0 / 12.0 / c.size()));
+  const std::size_t n = 4000, blocks = 20, members = 400;
+  const double true_se = 1.0 / std::sqrt(static_cast<double>(n)), c4 = 0.9869;
+  double se_sum = 0.0;
+  int covered = 0;
+  std::vector<double> v(n);
+  for (std::size_t m = 0; m < members; ++m) {
+    for (double& x : v) x = normal_deviate(rng);
+    const MeanWithError r = block_average(v, blocks);
+    se_sum += r.standard_error;
+    covered += std::abs(r.mean) <= 2.093 * r.standard_error;
+  }
+  EXPECT_NEAR(se_sum / members / (c4 * true_se), 1.0, 0.04);
+  EXPECT_GE(covered, 0.91 * members);
+  EXPECT_LE(covered, 0.99 * members);
+}
+
+// An AR(1) series x_k = rho x_{k-1} + sqrt(1 - rho^2) e_k (unit variance, correlation time
+// (1 + rho)/(1 - rho) = 19 samples at rho = 0.9): the variance of the mean of n samples is
+// (1 + rho)/(1 - rho)/n for n >> 19 (e.g. Priestley, Spectral Analysis and Time Series, 1981, Sec. 5.3),
+// 4.36 times the naive 1/sqrt(n). Blocks of 1000 samples >> 19 see it: 200 members, the ensemble mean SE
+// within +-6 % (finite-block bias ~ 19/1000 = 2 %, scatter 16 %/sqrt(200) = 1.1 %). An SE 4.5 times too
+// small (the naive one) or sqrt(2) off is refused.
+TEST(BlockAverage, StandardErrorOfACorrelatedSeriesIsTheTrueOne) {
+  SplitMix64 rng{7};
+  const double rho = 0.9;
+  const std::size_t n = 20000, blocks = 20, members = 200;
+  const double true_se = std::sqrt((1.0 + rho) / (1.0 - rho) / static_cast<double>(n)), c4 = 0.9869;
+  double se_sum = 0.0;
+  std::vector<double> v(n);
+  for (std::size_t m = 0; m < members; ++m) {
+    double x = normal_deviate(rng);
+    for (double& y : v) y = x = rho * x + std::sqrt(1.0 - rho * rho) * normal_deviate(rng);
+    se_sum += block_average(v, blocks).standard_error;
+  }
+  EXPECT_NEAR(se_sum / members / (c4 * true_se), 1.0, 0.06);
 }
 
 TEST(DepthProfiles, DiskSlabAreasAndFlowDepth) {
