@@ -629,7 +629,8 @@ TEST(Cli, CalibrateWithLammpsExportsDecksAndReportsThemAsAwaitingLammps) {
 }
 
 TEST(Cli, SteadyPathAgreesWithTheFiniteVolumeSteadyState) {
-  // Faster than the FV run by orders of magnitude, and the same steady state. At 24 deg both integrate
+  // The same steady state (how much faster the steady path is, is measured by shallow_benchmark, not
+  // here: no timing in unit tests, issue 21 item 6). At 24 deg both integrate
   // Eq. 4 over the dead-zone bed (supercritical throughout); 1 % is the FV solver's discretisation error
   // at 400 cells (docs/shallow.md, dead-zone test). At the default 20 deg the dead zone chokes the
   // inflow: the steady path places a standing jump (shallow/steady_profile_jump.hpp) and the FV forms
@@ -641,7 +642,7 @@ TEST(Cli, SteadyPathAgreesWithTheFiniteVolumeSteadyState) {
     const nlohmann::json j = nlohmann::json::parse(run.out);
     ASSERT_TRUE(j["models"][0].contains("relative_difference")) << run.out;
     EXPECT_LT(std::abs(j["models"][0]["relative_difference"].get<double>()), tolerance) << args;
-    EXPECT_LT(j["models"][0]["wall_seconds"].get<double>(), j["models"][1]["wall_seconds"].get<double>());
+    for (int m : {0, 1}) EXPECT_GE(j["models"][m]["wall_seconds"].get<double>(), 0.0);  // reported, not judged
   }
 }
 

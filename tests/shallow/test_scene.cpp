@@ -30,9 +30,12 @@ TEST(Scene, DeadZoneSceneReportsProgressAndMeanWallForce) {
   ASSERT_GT(fractions.size(), 50u);
   EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
   EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
-  EXPECT_GT(rate, 1e5);
+  EXPECT_GT(rate, 0.0);  // a rate is reported; how fast is the benchmarks' business (issue 21, item 6)
   ASSERT_TRUE(r.mean_wall_force.has_value());
-  // the same steady state as DeadZoneClosure.SteadyFlowOverDeadZone... (15.29 N/m)
+  // Regression guard, not an independent reference: 15.29 N/m is this scene's recorded output (the same
+  // steady state as DeadZoneClosure.SteadyFlowOverDeadZone...); rerun this test after a deliberate change
+  // of the solver and record the new value. The independent checks of the wall force are the jump
+  // conditions of BoreReflection.ShockSpeedAndWallForceMatchJumpConditions (tests/shallow/test_obstacle.cpp).
   EXPECT_NEAR(r.mean_wall_force->total, 15.29, 0.05);
   EXPECT_NEAR(r.bed.back(), 0.02, 1e-3);
   EXPECT_EQ(r.run.snapshots.size(), 20u);  // every 0.1 s, the last at t_end
