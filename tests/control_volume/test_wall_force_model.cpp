@@ -136,6 +136,32 @@ std::string domain_error(const ApproachFlow& f) {
   }
 }
 
+// Issue 21, item 1: F_dyn checked against numbers worked by hand from the paper's equations (in Python,
+// not from wall_force_model.cpp), at a slope where F_dyn dominates: theta = 30 deg > theta_max, h1 = H =
+// 2 cm, u1 = 1.5 m/s (I = 0.64), rho1 = 0.55 x 2450 = 1347.5 kg/m^3, the final closure of Sec. IV with
+// theta_min = 14, theta_max = 24 deg, kappa = 0.5 / (pi/2), mu_zm = tan 14 deg, beta = 5/4, k = 1:
+//   alpha_sl = pi/2 - (theta_min - pi/2)/(theta_max - pi/2) (pi/2 - theta)        = 20.909091 deg (Eq. 24)
+//   alpha_zm = theta - theta_min = 16 deg;  alpha = (alpha_sl + alpha_zm)/2        = 18.454545 deg (Eq. 19)
+//   delta_u = 1 - kappa alpha = 0.8974747;  delta_h = 1/(1 - kappa alpha) = 1.1142375  (Eqs. 21, 22)
+//   L = H / tan(theta - theta_min) = 0.069748289 m                                    (Sec. IV B)
+//   V0 = h1/2 [(2 + delta_h / cos alpha) L - h1 delta_h^2 tan alpha] = 2.1313967e-3 m^2  (Eq. 10)
+//   F_dyn = beta rho u1^2 h1 (1 - delta_u cos alpha)     = 11.269314 N/m              (Eq. 14)
+//   F_pressure = k rho g h1^2 cos(theta) / 2              =  2.2895936 N/m              (Eq. 15)
+//   F_weight-friction = rho g V0 (sin theta - mu_zm cos theta) = 8.0037965 N/m         (Eq. 16)
+//   Fn = 21.562704 N/m (Eq. 12), F_dyn = 4.9 F0_hydro.
+// Relative tolerance 1e-7: the printed digits; any beta off by 1 % moves Fn by 0.5 %.
+TEST(WallForceModel, HandWorkedForceWhereTheMomentumTermDominates) {
+  const WallForcePrediction p = predict_wall_force(flow_at(30.0, 0.02, 1.5), ClosureParameters{});
+  EXPECT_NEAR(p.closure.alpha * 180.0 / M_PI, 18.454545454545, 1e-9);
+  EXPECT_NEAR(p.closure.L, 0.0697482888768, 1e-12);
+  EXPECT_NEAR(p.V0 / 2.1313967438e-3, 1.0, 1e-7);
+  EXPECT_NEAR(p.F_dyn / 11.2693138008, 1.0, 1e-7);
+  EXPECT_NEAR(p.F_pressure / 2.2895936324, 1.0, 1e-7);
+  EXPECT_NEAR(p.F_weight_friction / 8.00379645933, 1.0, 1e-7);
+  EXPECT_NEAR(p.Fn / 21.5627038925, 1.0, 1e-7);
+  EXPECT_NEAR(p.F0_hydro / 2.2895936324, 1.0, 1e-7);
+}
+
 TEST(WallForceModel, RefusesWhatNoGranularFlowCanDo) {
   // theta = 80 deg: the final closure gives alpha = 72 deg, the section S2 overhangs V0 (V0 < 0).
   EXPECT_NE(domain_error(flow_at(80.0)).find("no positive area"), std::string::npos) << domain_error(flow_at(80.0));
