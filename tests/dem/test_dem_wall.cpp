@@ -1,10 +1,17 @@
 // The wall scene in a tiny domain: the segment-wall contact geometry, grain removal keeping the contact
 // history, and a short run (positive mean Fn, |Ft| small against Fn, mass balance to the grain, bitwise restart).
+// Known answers for the wall force (issue 21, item 2): a grain held against the wall on an incline pushes
+// with m g sin(theta), and the scene's Fn is the wall's own impulse over the averaging records.
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include <map>
+
+#include "dem/contact_parameters.hpp"
+#include "dem/dem_engine.hpp"
 #include "dem/grain_exchange.hpp"
+#include "dem/grain_shape.hpp"
 #include "dem/segment_wall.hpp"
 #include "dem/wall/wall_runner.hpp"
 
@@ -53,6 +60,43 @@ TEST(SegmentWall, FacesAndTopEnd) {
   EXPECT_LE(segment_contact(-0.6, 0.5, 0.5, w).overlap, 0.0);
 }
 
+// A grain at rest on a base inclined at theta, against the upstream face of a segment wall, all contacts
+// frictionless (so the base cannot carry any of the load along the slope): statics gives the wall the
+// weight's component along the slope, m g sin(theta) (Newton's second law with zero acceleration; the
+// base carries m g cos(theta)). The dashpots bring the grain to rest within a few hundred t_c.
+TEST(SegmentWall, AGrainHeldOnAnInclinePushesWithItsWeightAlongTheSlope) {
+  const double theta = 30.0 * M_PI / 180.0, g = 9.81, d = 1e-3, r = 0.5 * d;
+  ContactTargets targets;
+  targets.friction = 0.0;
+  targets.restitution = 0.3;
+  DemSetup setup;
+  setup.law = make_contact_law(targets);
+  setup.time_step = 1e-6;
+  setup.gravity = Eigen::Vector2d(g * std::sin(theta), -g * std::cos(theta));
+  setup.length_x = 0.1;
+  setup.skin = 0.2 * d;
+  DemState state;
+  const double m = grain_mass(d, 2450.0, GrainShape::sphere);
+  const double x_wall = 0.05;
+  state.grains.add(x_wall - r, r, r, m, grain_inertia(m, d, GrainShape::sphere), false);
+  PlaneWall base;  // z = 0, facing up
+  state.walls.push_back(base);
+  SegmentWall wall;
+  wall.bottom = Eigen::Vector2d(x_wall, 0.0);
+  wall.top = Eigen::Vector2d(x_wall, 5.0 * d);
+  state.segments.push_back(wall);
+  DemEngine engine(setup, state);
+  engine.advance(100000);  // 0.1 s, about 4000 collision times
+  const SegmentWall& w = engine.state().segments.front();
+  EXPECT_NEAR(w.force.x() / (m * g * std::sin(theta)), 1.0, 1e-6);
+  EXPECT_NEAR(w.force.y(), 0.0, 1e-9 * m * g);
+  EXPECT_NEAR(engine.state().walls.front().force.y() / (-m * g * std::cos(theta)), 1.0, 1e-6);
+  // The impulse the scene reads is the time integral of that force.
+  const Eigen::Vector2d before = w.impulse;
+  engine.advance(10000);
+  EXPECT_NEAR((engine.state().segments.front().impulse - before).x() / (10000 * 1e-6) / (m * g * std::sin(theta)), 1.0, 1e-6);
+}
+
 TEST(GrainExchange, RemovalKeepsSurvivingSprings) {
   WallConfig w = tiny_wall();
   ChuteCheckpoint cp = chute_build(w.control);
@@ -94,9 +138,33 @@ TEST(WallScene, TinyRunForceMassBalanceAndBitwiseRestart) {
   EXPECT_TRUE(full.checkpoint().channel == resumed.checkpoint().channel);
   EXPECT_TRUE(full.checkpoint().inflow == resumed.checkpoint().inflow);
   EXPECT_TRUE(full.checkpoint().progress == resumed.checkpoint().progress);
-  full.run();
+  // From here step by step, keeping the wall's impulse at every step, to recompute Fn from it below.
+  std::map<double, Eigen::Vector2d> impulse_at;
+  while (!full.finished()) {
+    full.run(1);
+    impulse_at[full.channel()->time()] = full.channel()->state().segments.front().impulse;
+  }
   ASSERT_TRUE(full.finished());
   const WallResult r = full.result();
+  // Fn is the mean over the averaging records used by the block average (blocks x records per block, the
+  // last leftovers dropped) of each record's impulse over its interval, per unit width; with records
+  // equally spaced it is the wall's impulse over those records divided by their duration and width.
+  {
+    const std::vector<double>& t = r.series.time;
+    std::size_t first = 0;
+    while (first < t.size() && t[first] <= r.steady_time) ++first;
+    const std::size_t used = (t.size() - first) / w.blocks * w.blocks;
+    ASSERT_GE(first, 1u);
+    ASSERT_GE(used, w.blocks);
+    const auto at = [&](double time) {
+      const auto it = impulse_at.lower_bound(time - 1e-12);
+      EXPECT_TRUE(it != impulse_at.end() && std::abs(it->first - time) < 1e-12) << time;
+      return it->second;
+    };
+    const double t0 = t[first - 1], t1 = t[first + used - 1];
+    const double fn = (at(t1) - at(t0)).x() / (t1 - t0) / full.geometry().thickness;
+    EXPECT_NEAR(r.normal_force.mean / fn, 1.0, 1e-9);
+  }
   EXPECT_GT(r.grains_in, 0u);
   EXPECT_GT(r.grains_out, 0u);
   EXPECT_EQ(r.initial_grains + r.grains_in, r.grains_out + r.grains_held);
@@ -171,9 +239,33 @@ TEST(WallScene, ReservoirFeedKeepsItsFillMeasuresS1ThenRunsTheWall) {
   resumed.run(5000);
   EXPECT_TRUE(full.checkpoint().channel == resumed.checkpoint().channel);
   EXPECT_TRUE(full.checkpoint().progress == resumed.checkpoint().progress);
-  full.run();
+  // From here step by step, keeping the wall's impulse at every step, to recompute Fn from it below.
+  std::map<double, Eigen::Vector2d> impulse_at;
+  while (!full.finished()) {
+    full.run(1);
+    impulse_at[full.channel()->time()] = full.channel()->state().segments.front().impulse;
+  }
   ASSERT_TRUE(full.finished());
   const WallResult r = full.result();
+  // Fn is the mean over the averaging records used by the block average (blocks x records per block, the
+  // last leftovers dropped) of each record's impulse over its interval, per unit width; with records
+  // equally spaced it is the wall's impulse over those records divided by their duration and width.
+  {
+    const std::vector<double>& t = r.series.time;
+    std::size_t first = 0;
+    while (first < t.size() && t[first] <= r.steady_time) ++first;
+    const std::size_t used = (t.size() - first) / w.blocks * w.blocks;
+    ASSERT_GE(first, 1u);
+    ASSERT_GE(used, w.blocks);
+    const auto at = [&](double time) {
+      const auto it = impulse_at.lower_bound(time - 1e-12);
+      EXPECT_TRUE(it != impulse_at.end() && std::abs(it->first - time) < 1e-12) << time;
+      return it->second;
+    };
+    const double t0 = t[first - 1], t1 = t[first + used - 1];
+    const double fn = (at(t1) - at(t0)).x() / (t1 - t0) / full.geometry().thickness;
+    EXPECT_NEAR(r.normal_force.mean / fn, 1.0, 1e-9);
+  }
   EXPECT_EQ(r.initial_grains + r.grains_in, r.grains_out + r.grains_held);
   EXPECT_GT(r.normal_force.mean, 0.0);
   EXPECT_NEAR(r.channel_upstream, 100.0 * d, 1e-12);
