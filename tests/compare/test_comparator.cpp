@@ -84,6 +84,14 @@ TEST(DemAnswer, ContributionsOfClosureGeometryEqualTheControlVolumeModel) {
   EXPECT_NEAR(a.F_dyn, p.F_dyn, 1e-12 * p.Fn);
   EXPECT_NEAR(a.F_pressure, p.F_pressure, 1e-12 * p.Fn);
   EXPECT_NEAR(a.F_weight_friction, p.F_weight_friction, 1e-12 * p.Fn);
+  // Both evaluate Eqs. 12-16, so the numbers themselves are checked against the paper's equations
+  // evaluated by hand (Python; issue 21, item 5): theta = 24 deg = theta_max, so alpha_sl = 14 deg
+  // (Eq. 23), alpha_zm = 10 deg, alpha = 12 deg (Eq. 19), delta_u = 1 - kappa alpha = 0.93333,
+  // delta_h = 1.0714286 (Eqs. 21, 22), L = H / tan 10 deg = 0.068055382 m, V0 = 1.2463690e-3 m^2 (Eq. 10),
+  // with h1 = H = 12 mm, u1 = 0.35 m/s, rho1 = 1274 kg/m^3, beta = 5/4, k = 1, mu_zm = tan 14 deg:
+  EXPECT_NEAR(a.F_dyn / 0.203810525681, 1.0, 1e-7);             // Eq. 14
+  EXPECT_NEAR(a.F_pressure / 0.822055414816, 1.0, 1e-7);        // Eq. 15
+  EXPECT_NEAR(a.F_weight_friction / 2.78773306019, 1.0, 1e-7);  // Eq. 16
   EXPECT_EQ(a.Fn, r.Fn);  // the measured force, not the balance
   EXPECT_EQ(*a.Fn_band, r.Fn_ci);
   EXPECT_TRUE(a.recorded_cost);

@@ -182,9 +182,14 @@ TEST(ChuteBuild, GeometryAndReportedCollisionTime) {
   }
   ChuteRunner r(cp);
   const ChuteResult res = r.result();
-  EXPECT_NEAR(res.collision_time, collision_time_no_tension(1e4, 0.5 * grain_mass(d, 2450.0, GrainShape::sphere),
-                                                            damping_ratio_no_tension(0.5)), 1e-15);
-  EXPECT_NEAR(res.collision_time_over_dt, res.collision_time / 4e-6, 1e-12);
+  // Independent reference (issue 21, item 5: this was the code's own formula and division): the binary
+  // collision of two mean grains (m_eff = m/2 = 6.4141e-7 kg, kn = 1e4 N/m) integrated directly, in
+  // Python (RK4, step 2e-10 s), as m_eff x'' = -kn x - c x' until the normal force kn x + c x' reaches
+  // zero (no tension), with c = 2 zeta sqrt(kn m_eff) and zeta found by bisection to give e = 0.5:
+  // zeta = 0.25527564, t_c = 2.1746203e-5 s, t_c/dt = 5.4365509 at dt = 4e-6 s.
+  EXPECT_NEAR(res.collision_time / 2.1746203466e-5, 1.0, 1e-6);
+  EXPECT_NEAR(res.collision_time_over_dt, 5.43655087, 1e-5);
+  EXPECT_NEAR(damping_ratio_no_tension(0.5), 0.2552756364, 1e-7);
   EXPECT_GT(res.time_step_limit, 4e-6);
 }
 
