@@ -144,7 +144,7 @@ ImexResult imex_arkode_run(const SolverConfig& config, const std::vector<double>
     t = tr;
     ++res.steps;
     res.max_cfl = std::max(res.max_cfl, speed * dt / dx);
-    require_step_budget(res.steps, t, t_end, dt, RunOptions{}.max_steps, config.numerics.cfl);
+    require_step_budget(res.steps, t, t_end, t / static_cast<double>(res.steps), RunOptions{}.max_steps, config.numerics.cfl);
     // the same in-run invariants as the split solver: h >= 0 (this method is not SSP, so it can fail
     // here at fronts), finite fields, and the mass balance where no boundary lets mass through
     for (std::size_t i = 0; i < n; ++i)

@@ -272,11 +272,11 @@ void Solver::check_mass_balance(double mass_before, double dt, const StepInfo& i
   }
 }
 
-void require_step_budget(std::size_t steps, double t, double t_end, double dt, std::size_t max_steps, double cfl) {
-  const double needed = static_cast<double>(steps) + (t_end - t) / dt;
+void require_step_budget(std::size_t steps, double t, double t_end, double mean_dt, std::size_t max_steps, double cfl) {
+  const double needed = static_cast<double>(steps) + (t_end - t) / mean_dt;
   if (needed > static_cast<double>(max_steps)) {
     std::ostringstream os;
-    os << "shallow: the run cannot finish: at t = " << t << " s of " << t_end << " s the step is " << dt
+    os << "shallow: the run cannot finish: at t = " << t << " s of " << t_end << " s the mean step so far is " << mean_dt
        << " s, so about " << needed << " steps in all, more than " << max_steps << " (shallow.cfl = " << cfl << ")";
     throw InvariantViolation(os.str());
   }
@@ -364,7 +364,9 @@ RunResult Solver::run(const RunOptions& opt) {
     res.wall_time.push_back(t_);
     res.wall_force_left.push_back(si.momentum_flux_left);
     res.wall_force_right.push_back(si.momentum_flux_right);
-    if (opt.step_limit == 0) require_step_budget(res.steps, t_, opt.t_end, si.dt, opt.max_steps, cfg_.numerics.cfl);
+    if (opt.step_limit == 0)
+      require_step_budget(res.steps, t_, opt.t_end, (t_ - t0) / static_cast<double>(res.steps), opt.max_steps,
+                          cfg_.numerics.cfl);
     if (target - t_ <= eps_t && target < opt.t_end - eps_t) {
       snapshot();
       next_output += opt.output_interval;

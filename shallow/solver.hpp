@@ -66,9 +66,10 @@ struct InvariantViolation : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// InvariantViolation when a run at step `steps`, time t, stepping dt, would need more than max_steps steps
-/// to reach t_end.
-void require_step_budget(std::size_t steps, double t, double t_end, double dt, std::size_t max_steps, double cfl);
+/// InvariantViolation when a run at step `steps`, time t, whose steps have averaged mean_dt, would need more
+/// than max_steps steps to reach t_end. The mean, not the last step, so that a brief dip of dt (a front
+/// meeting the wall) is not taken for a run that cannot finish.
+void require_step_budget(std::size_t steps, double t, double t_end, double mean_dt, std::size_t max_steps, double cfl);
 
 /// Result of one time step.
 struct StepInfo {
@@ -88,7 +89,7 @@ struct RunOptions {
   double t_end = 1.0;             // s
   double output_interval = 0.0;   // s between field snapshots; <= 0: final state only
   double dt_max = 1e30;           // s
-  // A run that would need more than max_steps steps at its current dt (a collapsing step, a CFL number
+  // A run that would need more than max_steps steps at its mean dt so far (a collapsing step, a CFL number
   // far too small) throws InvariantViolation rather than run for days; step_limit > 0 instead stops the
   // run quietly after that many steps (benchmarks time a fixed number of steps).
   std::size_t max_steps = 10000000;

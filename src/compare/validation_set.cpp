@@ -14,24 +14,27 @@ void write_validation_set(const std::filesystem::path& path, const ValidationSet
   Hdf5Writer file(path);
   write_provenance(file, provenance);
   file.set_attribute("/", "schema", "wallforce.validation_set");
-  file.set_attribute("/", "schema_version", 1.0);
+  file.set_attribute("/", "schema_version", 2.0);
   file.set_attribute("/", "rheology", set.rheology);
   file.set_attribute("/", "dem_data", set.dem_data);
   std::vector<std::string> names;
   for (const ModelValidation& m : set.models) {
     names.push_back(m.model);
-    std::vector<double> theta, I, error, seconds;
+    std::vector<double> theta, I, error, seconds, uncertainty;
     for (const ValidationPoint& p : m.points) {
       theta.push_back(p.theta_deg);
       I.push_back(p.I);
       error.push_back(p.relative_error);
       seconds.push_back(p.wall_seconds);
+      uncertainty.push_back(p.uncertainty);
     }
     const std::string g = "/models/" + m.model;
     file.write_dataset(g + "/theta_deg", theta, "deg", "slopes where the model answered");
     file.write_dataset(g + "/I", I, "1", "inertial number of the incoming flow");
     file.write_dataset(g + "/relative_error", error, "1", "(Fn_model - Fn_dem) / Fn_dem");
     file.write_dataset(g + "/wall_seconds", seconds, "s", "wall time of the model's run");
+    file.write_dataset(g + "/uncertainty", uncertainty, "1",
+                       "relative 95 % half-width of the error: DEM CI and model band in quadrature");
   }
   file.write_strings("/models/names", names);
   file.commit();
@@ -53,12 +56,22 @@ ValidationSet read_validation_set(const std::filesystem::path& path) {
     ModelValidation m;
     m.model = name;
     const std::string g = "/models/" + name;
+    if (!file.exists(g + "/uncertainty"))
+      throw InputError("validation set '" + path.string() + "' has no uncertainties (made by an older wallforce): "
+                       "record it again with `wallforce cross-validate --record` (docs/cross_validation.md)");
     const std::vector<double> theta = file.read_dataset(g + "/theta_deg"), I = file.read_dataset(g + "/I"),
                               error = file.read_dataset(g + "/relative_error"),
-                              seconds = file.read_dataset(g + "/wall_seconds");
-    if (I.size() != theta.size() || error.size() != theta.size() || seconds.size() != theta.size())
+                              seconds = file.read_dataset(g + "/wall_seconds"),
+                              uncertainty = file.read_dataset(g + "/uncertainty");
+    if (I.size() != theta.size() || error.size() != theta.size() || seconds.size() != theta.size() ||
+        uncertainty.size() != theta.size())
       throw InputError("validation set '" + path.string() + "': the datasets of " + g + " differ in length");
-    for (std::size_t i = 0; i < theta.size(); ++i) m.points.push_back({theta[i], I[i], error[i], seconds[i]});
+    for (std::size_t i = 0; i < theta.size(); ++i) {
+      if (!std::isfinite(error[i]) || !(uncertainty[i] >= 0.0) || !std::isfinite(uncertainty[i]))
+        throw InputError("validation set '" + path.string() + "': " + g + " holds an error or uncertainty that is not a "
+                         "finite number (uncertainty must be >= 0)");
+      m.points.push_back({theta[i], I[i], error[i], seconds[i], uncertainty[i]});
+    }
     std::sort(m.points.begin(), m.points.end(),
               [](const ValidationPoint& a, const ValidationPoint& b) { return a.theta_deg < b.theta_deg; });
     set.models.push_back(std::move(m));
@@ -70,12 +83,18 @@ std::optional<KnownError> known_error(const ModelValidation& m, double theta) {
   const std::vector<ValidationPoint>& p = m.points;
   constexpr double kSame = 1e-9;  // deg
   if (p.empty() || theta < p.front().theta_deg - kSame || theta > p.back().theta_deg + kSame) return std::nullopt;
+  const auto at = [](const ValidationPoint& q) {
+    return KnownError{std::abs(q.relative_error), q.uncertainty, q.theta_deg, q.theta_deg};
+  };
   for (const ValidationPoint& q : p)
-    if (std::abs(q.theta_deg - theta) <= kSame) return KnownError{std::abs(q.relative_error), q.theta_deg, q.theta_deg};
+    if (std::abs(q.theta_deg - theta) <= kSame) return at(q);
   const auto hi = std::upper_bound(p.begin(), p.end(), theta,
                                    [](double t, const ValidationPoint& q) { return t < q.theta_deg; });
   const auto lo = hi - 1;
-  return KnownError{std::max(std::abs(lo->relative_error), std::abs(hi->relative_error)), lo->theta_deg, hi->theta_deg};
+  KnownError e = at(*lo).bound() >= at(*hi).bound() ? at(*lo) : at(*hi);
+  e.theta_lo_deg = lo->theta_deg;
+  e.theta_hi_deg = hi->theta_deg;
+  return e;
 }
 
 double median_wall_seconds(const ModelValidation& m) {
@@ -107,12 +126,15 @@ ModelChoice choose_model(const ValidationSet& set, double theta, double toleranc
     const std::string where = e->theta_lo_deg == e->theta_hi_deg
                                   ? fmt::format("at {:g} deg", e->theta_lo_deg)
                                   : fmt::format("at {:g} and {:g} deg", e->theta_lo_deg, e->theta_hi_deg);
-    if (e->relative_error <= tolerance)
-      return {m->model, fmt::format("{}: known error {:.1f} % against the DEM {} is within the tolerance {:.1f} %, "
-                                    "and it is the cheapest such model (median {:.3g} s){}",
-                                    m->model, 100 * e->relative_error, where, 100 * tolerance, median_wall_seconds(*m),
-                                    rejected)};
-    rejected += fmt::format("; {}: known error {:.1f} % {} exceeds the tolerance", m->model, 100 * e->relative_error, where);
+    // The model must be within the tolerance with its uncertainty: a small recorded error inside a wide
+    // band (or beside a wide DEM interval) is no evidence of accuracy.
+    if (e->bound() <= tolerance)
+      return {m->model, fmt::format("{}: known error {:.1f} % +- {:.1f} % against the DEM {} is within the tolerance "
+                                    "{:.1f} %, and it is the cheapest such model (median {:.3g} s){}",
+                                    m->model, 100 * e->relative_error, 100 * e->uncertainty, where, 100 * tolerance,
+                                    median_wall_seconds(*m), rejected)};
+    rejected += fmt::format("; {}: known error {:.1f} % +- {:.1f} % {} exceeds the tolerance", m->model,
+                            100 * e->relative_error, 100 * e->uncertainty, where);
   }
   if (!any_validated)
     return {std::nullopt, fmt::format("slope {:g} deg is outside every model's validated range{}; no model is chosen "

@@ -20,6 +20,9 @@ struct ValidationPoint {
   double theta_deg = 0, I = 0;
   double relative_error = 0;  // (Fn_model - Fn_dem) / Fn_dem
   double wall_seconds = 0;
+  // Relative 95 % half-width of that error: the DEM's confidence interval and the model's band (where it
+  // was computed) combined in quadrature, sqrt((ci_dem / Fn_dem)^2 + (band / Fn_model)^2).
+  double uncertainty = 0;
 };
 
 struct ModelValidation {
@@ -37,8 +40,11 @@ void write_validation_set(const std::filesystem::path& path, const ValidationSet
 ValidationSet read_validation_set(const std::filesystem::path& path);
 
 struct KnownError {
-  double relative_error = 0;  // |error|, the larger of the bracketing slopes'
+  double relative_error = 0;  // |error|, at the bracketing slope whose bound is the larger
+  double uncertainty = 0;     // that slope's relative 95 % half-width
   double theta_lo_deg = 0, theta_hi_deg = 0;
+  /// What the model may be off by here, at 95 %: |error| + its uncertainty (issue 21, item 8).
+  double bound() const { return relative_error + uncertainty; }
 };
 
 /// Empty outside the model's validated slopes.

@@ -46,9 +46,12 @@ ValidationSet validation_set_from(const ComparisonSweep& sweep, const std::strin
     ModelValidation m;
     m.model = s.model;
     for (std::size_t i = 0; i < s.answers.size(); ++i)
-      if (const ModelAnswer* d = dem_of(*s.slopes[i]))
-        m.points.push_back({s.slopes[i]->theta_deg, s.answers[i]->I, relative_difference(*s.answers[i], *d),
-                            s.answers[i]->wall_seconds});
+      if (const ModelAnswer* d = dem_of(*s.slopes[i])) {
+        const ModelAnswer& a = *s.answers[i];
+        const double dem_part = d->Fn_band ? *d->Fn_band / d->Fn : 0.0, model_part = a.Fn_band ? *a.Fn_band / a.Fn : 0.0;
+        m.points.push_back({s.slopes[i]->theta_deg, a.I, relative_difference(a, *d), a.wall_seconds,
+                            std::hypot(dem_part, model_part)});
+      }
     set.models.push_back(std::move(m));
   }
   return set;

@@ -238,6 +238,27 @@ TEST(ModelSelection, CheapestWithinToleranceInsideTheValidatedRange) {
   EXPECT_NE(c.reason.find("outside every model's validated range"), std::string::npos) << c.reason;
 }
 
+// Issue 21, item 8: at 26 deg the recorded steady-path error was 0.2 %, inside the DEM's +-2.7 % interval
+// and the model's +-7 % band, so `--tolerance 0.05` chose it on a number its uncertainty does not
+// support. The choice is now on |error| + uncertainty (7.7 % here: refused), and a model whose error and
+// uncertainty are both small is still chosen.
+TEST(ModelSelection, AnErrorInsideItsOwnUncertaintyIsNoEvidence) {
+  ValidationSet set;
+  set.dem_data = "synthetic";
+  ModelValidation steady{"steady", {}}, shallow{"shallow", {}};
+  steady.points = {{24, 0.5, 0.43, 1e-3, 0.06}, {26, 0.6, 0.002, 1e-3, std::hypot(0.027, 0.07)}, {28, 0.7, -0.24, 1e-3, 0.06}};
+  shallow.points = {{24, 0.5, 0.01, 1.0, 0.02}, {26, 0.6, 0.015, 1.0, 0.03}, {28, 0.7, 0.01, 1.0, 0.02}};
+  set.models = {steady, shallow};
+  ModelChoice c = choose_model(set, 26.0, 0.05, false);
+  ASSERT_TRUE(c.model.has_value()) << c.reason;
+  EXPECT_EQ(*c.model, "shallow") << c.reason;
+  EXPECT_NE(c.reason.find("steady: known error 0.2 % +- 7.5 % at 26 deg exceeds the tolerance"), std::string::npos) << c.reason;
+  // Between slopes the larger bound of the two brackets counts: shallow at 25 deg is 1.5 % + 3 %.
+  c = choose_model(set, 25.0, 0.05, false);
+  EXPECT_NE(c.reason.find("known error 1.5 % +- 3.0 % against the DEM at 24 and 26 deg"), std::string::npos) << c.reason;
+  EXPECT_FALSE(choose_model(set, 25.0, 0.04, false).model.has_value());
+}
+
 TEST(ModelSelection, ValidationSetRoundTripsAndDrivesTheComparator) {
   const std::filesystem::path set_file = temp_path("validation.h5"), dem_file = temp_path("dem_sel");
   write_validation_set(set_file, synthetic_validation(), Provenance{});
