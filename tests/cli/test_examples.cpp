@@ -50,6 +50,14 @@ TEST(Examples, EverySceneRunsAndEveryExpectedFigureHolds) {
       const double value = toml::find<double>(check, "expected");
       const double tolerance = toml::find<double>(check, "tolerance");
       const std::string reference = toml::find<std::string>(check, "reference");
+      // Every reference says what it is (issue 21): independent (paper, exact solution, by hand),
+      // cross_method (another of our methods), or regression (a recorded output: say how to regenerate it).
+      const std::string kind = toml::find_or<std::string>(check, "kind", "");
+      EXPECT_TRUE(kind == "independent" || kind == "cross_method" || kind == "regression")
+          << expected.filename() << " " << field << ": kind '" << kind << "'";
+      if (kind == "regression") {
+        EXPECT_FALSE(toml::find_or<std::string>(check, "regenerate", "").empty()) << expected.filename() << " " << field;
+      }
       const nlohmann::json& out = run_with(args);
       ASSERT_TRUE(out.contains(field)) << scene.filename() << " " << args << ": no " << field;
       const double got = out.at(field).get<double>();
@@ -59,6 +67,45 @@ TEST(Examples, EverySceneRunsAndEveryExpectedFigureHolds) {
   }
   EXPECT_GT(checks, 0);
   EXPECT_GE(verification_scenes, 11);  // issue 5: every verification case is a scene
+}
+
+// The DEM scenes as written, through the command they are for (issue 21, item 9: only `predict` ran
+// them), each with one physical expectation: the chute flows down the slope (u > 0, 0 < phi_3D < 0.74, the
+// densest packing of spheres), the wall is pushed (Fn > 0; its known answers are in tests/dem/test_dem_wall.cpp).
+// dem_wall_reservoir_tiny.toml and calibration_tiny.toml run as
+// written in Cli.DemWallInThePaperGeometryRunsFromItsReservoirAndResumes and
+// Cli.CalibrateRunsATinySweepEndToEndAndReusesFinishedRuns; calibration_paper.toml is the long
+// calibration (docs/calibration.md).
+TEST(Examples, TheDemScenesRunAsWrittenThroughTheirCommands) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / ("wallforce_examples_dem_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  const auto chute = test::run_tool("dem chute examples/dem_chute_small.toml --json --out '" + (out / "chute").string() + "'");
+  ASSERT_EQ(chute.exit_code, 0) << chute.err;
+  const nlohmann::json c = nlohmann::json::parse(chute.out);
+  EXPECT_GT(c["u_mean"].get<double>(), 0.0);
+  EXPECT_GT(c["phi_3d"].get<double>(), 0.0);
+  EXPECT_LT(c["phi_3d"].get<double>(), 0.7405);
+  const auto wall = test::run_tool("dem wall examples/dem_wall_tiny.toml --json --out '" + (out / "wall").string() + "'");
+  ASSERT_EQ(wall.exit_code, 0) << wall.err;
+  const nlohmann::json w = nlohmann::json::parse(wall.out);
+  EXPECT_GT(w["Fn"].get<double>(), 0.0);
+  std::filesystem::remove_all(out);
+}
+
+// paper_closure_file.toml reads the paper's closure from data/closure_paper.h5; it must give the built-in
+// closure's numbers exactly, at every slope of the paper's range (what its expected file used to claim
+// without checking).
+TEST(Examples, ThePapersClosureFileGivesTheBuiltInClosureBitForBit) {
+  for (int theta = 16; theta <= 32; theta += 2) {
+    const std::string args = " --theta " + std::to_string(theta) + " --json";
+    const auto built_in = test::run_tool("predict examples/paper_default.toml" + args);
+    const auto from_file = test::run_tool("predict examples/paper_closure_file.toml" + args);
+    ASSERT_EQ(built_in.exit_code, 0) << built_in.err;
+    ASSERT_EQ(from_file.exit_code, 0) << from_file.err;
+    const nlohmann::json a = nlohmann::json::parse(built_in.out), b = nlohmann::json::parse(from_file.out);
+    for (const char* field : {"Fn", "F_dyn", "F_pressure", "F_weight_friction", "L", "V0"})
+      EXPECT_EQ(a[field], b[field]) << theta << " deg, " << field;
+  }
 }
 
 }  // namespace
