@@ -68,14 +68,8 @@ void visit(Archive& a, dem::ChuteCheckpoint& c, std::uint64_t& wall_count) {
 // What the runner indexes without checking, for a file from someone else.
 std::string progress_defect(const dem::ChuteCheckpoint& c) {
   const dem::ChuteTimeSeries& s = c.progress.series;
-  if (std::string d = checkpoint_archive::series_defect({&s.time, &s.kinetic_energy, &s.mean_velocity, &s.flow_depth,
-                                                         &s.phi_3d_bulk, &s.basal_shear, &s.basal_normal,
-                                                         &s.contact_count});
-      !d.empty())
-    return d;
+  if (std::string d = checkpoint_archive::chute_series_defect(s); !d.empty()) return d;
   if (c.progress.averaging_first_sample > s.time.size()) return "averaging starts after the last sample";
-  if (s.bulk_shear.size() != s.bulk_normal.size() || s.bulk_shear.size() > s.time.size())  // averaging samples only
-    return "its bulk-stress series do not match its samples";
   const dem::ProfileSums& p = c.progress.profile_sums;
   for (const std::vector<double>* v : {&p.area, &p.mass, &p.mom_x, &p.mom_z, &p.mvv_xx, &p.mvv_zz, &p.mvv_xz,
                                        &p.fr_xx, &p.fr_zz, &p.fr_xz})

@@ -131,6 +131,17 @@ inline std::string series_defect(std::initializer_list<const std::vector<double>
   return {};
 }
 
+/// A chute's per-sample series: one entry per sample, the bulk stresses for the averaging samples only.
+inline std::string chute_series_defect(const dem::ChuteTimeSeries& s) {
+  if (std::string d = series_defect({&s.time, &s.kinetic_energy, &s.mean_velocity, &s.flow_depth, &s.phi_3d_bulk,
+                                     &s.basal_shear, &s.basal_normal, &s.contact_count});
+      !d.empty())
+    return d;
+  if (s.bulk_shear.size() != s.bulk_normal.size() || s.bulk_shear.size() > s.time.size())
+    return "its bulk-stress series do not match its samples";
+  return {};
+}
+
 template <typename Archive>
 void visit(Archive& a, dem::Grains& g, const std::string& at) {
   a.field(at + "/grains/x", g.x);

@@ -127,11 +127,7 @@ std::string progress_defect(const dem::WallCheckpoint& c) {
       !d.empty())
     return d;
   const dem::ChuteTimeSeries& s = p.section.series;
-  if (std::string d = checkpoint_archive::series_defect({&s.time, &s.kinetic_energy, &s.mean_velocity, &s.flow_depth,
-                                                         &s.phi_3d_bulk, &s.basal_shear, &s.basal_normal,
-                                                         &s.contact_count});
-      !d.empty())
-    return d;
+  if (std::string d = checkpoint_archive::chute_series_defect(s); !d.empty()) return d;
   if (p.averaging_first_record > p.series.time.size() || p.section.averaging_first_sample > s.time.size())
     return "averaging starts after the last record";
   const dem::WallFieldSums& f = p.fields;

@@ -39,6 +39,35 @@ WallConfig tiny_wall() {
   return w;
 }
 
+// Runs `run` to its end step by step, keeping the wall's impulse at every step, and checks the scene's Fn:
+// the mean over the averaging records the block average uses (blocks x records per block, the leftovers
+// dropped) of each record's impulse over its interval, per unit width. With records equally spaced it is
+// the wall's impulse over those records divided by their duration and the width.
+WallResult finish_and_check_fn_against_the_walls_impulse(WallRunner& run, std::size_t blocks) {
+  std::map<double, Eigen::Vector2d> impulse_at;
+  while (!run.finished()) {
+    run.run(1);
+    impulse_at[run.channel()->time()] = run.channel()->state().segments.front().impulse;
+  }
+  const WallResult r = run.result();
+  const std::vector<double>& t = r.series.time;
+  std::size_t first = 0;
+  while (first < t.size() && t[first] <= r.steady_time) ++first;
+  const std::size_t used = (t.size() - first) / blocks * blocks;
+  EXPECT_GE(first, 1u);
+  EXPECT_GE(used, blocks);
+  if (first < 1 || used < blocks) return r;
+  const auto at = [&](double time) {
+    const auto it = impulse_at.lower_bound(time - 1e-12);
+    EXPECT_TRUE(it != impulse_at.end() && std::abs(it->first - time) < 1e-12) << time;
+    return it == impulse_at.end() ? Eigen::Vector2d::Zero().eval() : it->second;
+  };
+  const double t0 = t[first - 1], t1 = t[first + used - 1];
+  const double fn = (at(t1) - at(t0)).x() / (t1 - t0) / run.geometry().thickness;
+  EXPECT_NEAR(r.normal_force.mean / fn, 1.0, 1e-9);
+  return r;
+}
+
 }  // namespace
 
 TEST(SegmentWall, FacesAndTopEnd) {
@@ -138,33 +167,7 @@ TEST(WallScene, TinyRunForceMassBalanceAndBitwiseRestart) {
   EXPECT_TRUE(full.checkpoint().channel == resumed.checkpoint().channel);
   EXPECT_TRUE(full.checkpoint().inflow == resumed.checkpoint().inflow);
   EXPECT_TRUE(full.checkpoint().progress == resumed.checkpoint().progress);
-  // From here step by step, keeping the wall's impulse at every step, to recompute Fn from it below.
-  std::map<double, Eigen::Vector2d> impulse_at;
-  while (!full.finished()) {
-    full.run(1);
-    impulse_at[full.channel()->time()] = full.channel()->state().segments.front().impulse;
-  }
-  ASSERT_TRUE(full.finished());
-  const WallResult r = full.result();
-  // Fn is the mean over the averaging records used by the block average (blocks x records per block, the
-  // last leftovers dropped) of each record's impulse over its interval, per unit width; with records
-  // equally spaced it is the wall's impulse over those records divided by their duration and width.
-  {
-    const std::vector<double>& t = r.series.time;
-    std::size_t first = 0;
-    while (first < t.size() && t[first] <= r.steady_time) ++first;
-    const std::size_t used = (t.size() - first) / w.blocks * w.blocks;
-    ASSERT_GE(first, 1u);
-    ASSERT_GE(used, w.blocks);
-    const auto at = [&](double time) {
-      const auto it = impulse_at.lower_bound(time - 1e-12);
-      EXPECT_TRUE(it != impulse_at.end() && std::abs(it->first - time) < 1e-12) << time;
-      return it->second;
-    };
-    const double t0 = t[first - 1], t1 = t[first + used - 1];
-    const double fn = (at(t1) - at(t0)).x() / (t1 - t0) / full.geometry().thickness;
-    EXPECT_NEAR(r.normal_force.mean / fn, 1.0, 1e-9);
-  }
+  const WallResult r = finish_and_check_fn_against_the_walls_impulse(full, w.blocks);
   EXPECT_GT(r.grains_in, 0u);
   EXPECT_GT(r.grains_out, 0u);
   EXPECT_EQ(r.initial_grains + r.grains_in, r.grains_out + r.grains_held);
@@ -239,33 +242,7 @@ TEST(WallScene, ReservoirFeedKeepsItsFillMeasuresS1ThenRunsTheWall) {
   resumed.run(5000);
   EXPECT_TRUE(full.checkpoint().channel == resumed.checkpoint().channel);
   EXPECT_TRUE(full.checkpoint().progress == resumed.checkpoint().progress);
-  // From here step by step, keeping the wall's impulse at every step, to recompute Fn from it below.
-  std::map<double, Eigen::Vector2d> impulse_at;
-  while (!full.finished()) {
-    full.run(1);
-    impulse_at[full.channel()->time()] = full.channel()->state().segments.front().impulse;
-  }
-  ASSERT_TRUE(full.finished());
-  const WallResult r = full.result();
-  // Fn is the mean over the averaging records used by the block average (blocks x records per block, the
-  // last leftovers dropped) of each record's impulse over its interval, per unit width; with records
-  // equally spaced it is the wall's impulse over those records divided by their duration and width.
-  {
-    const std::vector<double>& t = r.series.time;
-    std::size_t first = 0;
-    while (first < t.size() && t[first] <= r.steady_time) ++first;
-    const std::size_t used = (t.size() - first) / w.blocks * w.blocks;
-    ASSERT_GE(first, 1u);
-    ASSERT_GE(used, w.blocks);
-    const auto at = [&](double time) {
-      const auto it = impulse_at.lower_bound(time - 1e-12);
-      EXPECT_TRUE(it != impulse_at.end() && std::abs(it->first - time) < 1e-12) << time;
-      return it->second;
-    };
-    const double t0 = t[first - 1], t1 = t[first + used - 1];
-    const double fn = (at(t1) - at(t0)).x() / (t1 - t0) / full.geometry().thickness;
-    EXPECT_NEAR(r.normal_force.mean / fn, 1.0, 1e-9);
-  }
+  const WallResult r = finish_and_check_fn_against_the_walls_impulse(full, w.blocks);
   EXPECT_EQ(r.initial_grains + r.grains_in, r.grains_out + r.grains_held);
   EXPECT_GT(r.normal_force.mean, 0.0);
   EXPECT_NEAR(r.channel_upstream, 100.0 * d, 1e-12);
