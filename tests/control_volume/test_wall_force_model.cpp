@@ -66,12 +66,22 @@ TEST(WallForceModel, DenseRegimeForceIsAboutFourTimesHydrostatic) {
   }
 }
 
-TEST(WallForceModel, ImplicitClosureGivesTheSameOrderOfForce) {
+TEST(WallForceModel, ImplicitClosureSolvesEqs11And20AndKeepsThePapersFindings) {
   ClosureParameters p;
   p.kind = ClosureKind::implicit_sec3;
   const WallForcePrediction r = predict_wall_force(flow_at(22.0), p);
-  EXPECT_GT(r.Fn, r.F0_hydro);
-  EXPECT_LT(r.Fn, 20 * r.F0_hydro);
+  const ClosureState& c = r.closure;
+  // Eq. 20 in its geometric form (denominator 1 + (h1/H)(delta_h / cos(alpha) - 1), docs/control_volume_model.md)
+  // recomputed from the state's own alpha_sl and delta_h (H = h1): the root is a root.
+  const double alpha = 0.5 * (c.alpha_sl + c.alpha_zm);
+  EXPECT_NEAR(std::tan(c.alpha_zm), std::tan(c.alpha_sl) / (1.0 + (c.delta_h / std::cos(alpha) - 1.0)), 1e-10);
+  // Eq. 11 for L.
+  EXPECT_NEAR(c.L, 0.02 * c.delta_h / (std::cos(c.alpha) * std::tan(c.alpha_sl)), 1e-12);
+  // The paper's findings the final closure rests on (issue 21, item 9: this was Fn < 20 F0): theta - alpha_zm
+  // stays near theta_min = 14 deg (Fig. 6b; 11.6 deg here), and in the dense regime Fn ~ 4 F0_hydro
+  // (Fig. 8b; 3.67 here), read with the +-0.75 of the paper checks.
+  EXPECT_NEAR((22.0 * kDeg - c.alpha_zm) / kDeg, 14.0, 3.0);
+  EXPECT_NEAR(r.Fn / r.F0_hydro, 4.0, 0.75);
 }
 
 std::string input_error(const ApproachFlow& f) {

@@ -8,6 +8,7 @@
 
 #include "calib/rheology_law.hpp"
 #include "shallow/steady_profile_cvode.hpp"
+#include "shallow/reference_solutions.hpp"
 #include "shallow/wall_force.hpp"
 
 using namespace wallforce::shallow;
@@ -84,6 +85,14 @@ TEST(HardCases, StrongImpactOnAWall) {
   // the bore is much deeper than the inflow, and the wall force well above the inflow's hydrostatic one
   EXPECT_GT(r.h.back(), 5 * h);
   const double kg = c.model.k * c.model.g_cos();
+  // The depth at the wall against the reflected bore's Rankine-Hugoniot depth h_RH (Stoker 1957 Sec. 10.6,
+  // shallow/reference_solutions.hpp): gravity along the slope only deepens the layer at rest behind the
+  // bore, by at most tan(theta)/k per metre over the s t the bore has travelled, so
+  // h_RH <= h_wall <= h_RH + tan(theta) s t / k (2 % below for the captured shock's smearing).
+  const double h_rh = wallforce::shallow::reference::reflected_bore_depth(h, u, c.model.beta, kg);
+  const double travelled = h * u / (h_rh - h) * 0.3;
+  EXPECT_GE(r.h.back(), 0.98 * h_rh);
+  EXPECT_LE(r.h.back(), h_rh + std::tan(theta) * travelled / c.model.k);
   EXPECT_GT(r.result.wall_force_right.back(), 10 * 0.5 * kg * h * h);
 }
 
@@ -131,6 +140,11 @@ TEST(HardCases, VeryCoarseAndVeryFineGrids) {
     for (std::size_t i = 0; i < n / 2; ++i) h0[i] = h;
     const Checked r = run_checked(c, h0, q0, n > 1000 ? 0.005 : 1.0);
     EXPECT_GT(r.result.steps, 0u);
+    // The column released at x = 0.5 m spreads down the slope (a dam break under gravity).
+    std::size_t front = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (r.h[i] > 1e-3 * h) front = i;
+    EXPECT_GT(c.grid.x_center(front), 0.5) << n;
   }
 }
 
