@@ -9,6 +9,7 @@
 
 #include "dem/lammps_deck.hpp"
 #include "dem/lammps_dump.hpp"
+#include "core/checksum.hpp"
 #include "core/hdf5_file.hpp"
 
 namespace wallforce::dem {
@@ -24,9 +25,10 @@ void measure(const ChuteConfig& config, const Grains& g, const ProfileGrid& grid
 
 }  // namespace
 
-std::optional<CrossCase> make_cross_case() {
+std::optional<CrossCase> make_cross_case(std::uint64_t seed) {
   CrossCase c;
   ChuteConfig& cfg = c.config;
+  cfg.seed = seed;
   cfg.length_over_d = 20.0;
   cfg.depth_over_d = 10.0;
   cfg.slope_deg = 21.0;
@@ -44,6 +46,14 @@ std::optional<CrossCase> make_cross_case() {
   c.grid = runner.profile_grid();
   c.z_base = 0.5 * cfg.material.diameter;
   return c;
+}
+
+std::string start_checksum(const CrossCase& c) {
+  Checksum sum;
+  const Grains& g = c.start.grains;
+  for (const std::vector<double>* v : {&g.x, &g.z, &g.vx, &g.vz, &g.omega, &g.radius})
+    for (double x : *v) sum.add(x);
+  return sum.hex();
 }
 
 CrossSamples run_ours(const CrossCase& c) {
@@ -83,21 +93,39 @@ std::optional<CrossSamples> run_lammps(const CrossCase& c, std::string& why_not)
   return lammps;
 }
 
-void write_lammps_reference(const std::filesystem::path& path, const CrossSamples& s, const std::string& version) {
+void write_lammps_reference(const std::filesystem::path& path, const std::vector<StoredLammpsRun>& runs,
+                            const std::string& version) {
   Hdf5Writer file(path);
   file.set_attribute("/", "schema", "wallforce.lammps_reference");
-  file.set_attribute("/", "schema_version", 1.0);
+  file.set_attribute("/", "schema_version", 2.0);
   file.set_attribute("/", "lammps_version", version);
-  file.set_attribute("/", "case", "periodic chute L = 20 d, h ~ 10 d, theta = 21 deg, 4 s sampled every 0.01 s "
-                                  "(tests/dem/lammps_cross_case.hpp)");
-  file.write_dataset("/lammps/u_bar", s.u_bar, "m/s", "depth-averaged velocity per sample");
-  file.write_dataset("/lammps/phi_3d", s.phi_3d, "1", "bulk volume fraction per sample");
+  file.set_attribute("/", "case", "periodic chute L = 20 d, h ~ 10 d, theta = 21 deg, 4 s sampled every 0.01 s, one "
+                                  "run per seed (tests/dem/lammps_cross_case.hpp)");
+  std::vector<double> seeds;
+  for (const StoredLammpsRun& r : runs) {
+    const std::string g = "/seed_" + std::to_string(r.seed);
+    file.write_dataset(g + "/u_bar", r.samples.u_bar, "m/s", "depth-averaged velocity per sample");
+    file.write_dataset(g + "/phi_3d", r.samples.phi_3d, "1", "bulk volume fraction per sample");
+    file.set_attribute(g, "start_checksum", r.start_checksum);
+    seeds.push_back(static_cast<double>(r.seed));
+  }
+  file.write_dataset("/seeds", seeds, "1", "the seeds of the ensemble");
   file.commit();
 }
 
-CrossSamples read_lammps_reference(const std::filesystem::path& path) {
+std::vector<StoredLammpsRun> read_lammps_reference(const std::filesystem::path& path) {
   const Hdf5Reader file(path);
-  return {file.read_dataset("/lammps/u_bar"), file.read_dataset("/lammps/phi_3d")};
+  std::vector<StoredLammpsRun> runs;
+  if (!file.exists("/seeds")) return runs;  // the one-run reference of schema 1: no start checksum, not usable
+  for (double seed : file.read_dataset("/seeds")) {
+    StoredLammpsRun r;
+    r.seed = static_cast<std::uint64_t>(seed);
+    const std::string g = "/seed_" + std::to_string(r.seed);
+    r.start_checksum = file.read_string_attribute(g, "start_checksum").value_or("");
+    r.samples = {file.read_dataset(g + "/u_bar"), file.read_dataset(g + "/phi_3d")};
+    runs.push_back(std::move(r));
+  }
+  return runs;
 }
 
 }  // namespace wallforce::dem
