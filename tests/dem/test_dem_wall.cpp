@@ -155,6 +155,62 @@ TEST(GrainExchange, RemovalKeepsSurvivingSprings) {
   EXPECT_EQ(found, before.size());
 }
 
+// The wall scene's momentum balance, as the chute's ChuteMomentum (issue 21, item 2): over any step in
+// which no grain enters or leaves, the free grains' momentum changes by their weight minus the impulse they
+// give the fixed grains (the bed and the inflow's ghosts) and the wall. Velocity Verlet kicks each grain
+// by the trapezoid of its force at the step's ends, the very rule the engine integrates those impulses
+// with, so the balance holds to round-off; a step with an exchange is told by its changed grain counts.
+TEST(WallScene, FreeGrainsMomentumIsWeightMinusTheImpulseOnBedGhostsAndWall) {
+  const WallConfig w = tiny_wall();
+  WallRunner run(w);
+  while (run.phase() == WallPhase::control) run.run(1000);
+  run.run(5000);  // the channel flow against the wall
+  const double theta = w.control.slope_deg * M_PI / 180.0;
+  const Eigen::Vector2d g(w.control.gravity * std::sin(theta), -w.control.gravity * std::cos(theta));
+  struct Tally {
+    std::size_t grains = 0, fixed = 0;
+    double mass = 0.0;
+    Eigen::Vector2d momentum = Eigen::Vector2d::Zero(), on_fixed, on_wall;
+    double time = 0.0;
+  };
+  const auto tally = [&] {
+    const DemState& s = run.channel()->state();
+    Tally t;
+    t.grains = s.grains.size();
+    for (std::size_t i = 0; i < s.grains.size(); ++i) {
+      if (s.grains.fixed[i]) { ++t.fixed; continue; }
+      t.mass += s.grains.mass[i];
+      t.momentum += s.grains.mass[i] * Eigen::Vector2d(s.grains.vx[i], s.grains.vz[i]);
+    }
+    t.on_fixed = s.fixed_impulse;
+    t.on_wall = s.segments.front().impulse;
+    t.time = run.channel()->time();
+    return t;
+  };
+  Tally before = tally();
+  int balanced = 0, checked = 0, with_wall_contact = 0;
+  double worst = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    run.run(1);
+    const Tally after = tally();
+    if (after.grains == before.grains && after.fixed == before.fixed) {
+      const double dt = after.time - before.time;
+      const Eigen::Vector2d expected = before.mass * g * dt - (after.on_fixed - before.on_fixed) - (after.on_wall - before.on_wall);
+      const double residual = (after.momentum - before.momentum - expected).norm() / (before.mass * g.norm() * dt);
+      worst = std::max(worst, residual);
+      balanced += residual < 1e-6;
+      ++checked;
+      with_wall_contact += (after.on_wall - before.on_wall).norm() > 0.0;
+    }
+    before = after;
+  }
+  EXPECT_GT(checked, 2500);
+  EXPECT_GT(with_wall_contact, checked / 2) << "the wall must be loaded for the balance to test it";
+  // Every step without an exchange balances (an exchange that keeps both counts, one grain in and one out
+  // in the same step, is the only exception the count test misses: at most a few).
+  EXPECT_GE(balanced, checked - 5) << "worst residual " << worst << " of the weight's impulse";
+}
+
 TEST(WallScene, TinyRunForceMassBalanceAndBitwiseRestart) {
   const WallConfig w = tiny_wall();
   WallRunner full(w);
