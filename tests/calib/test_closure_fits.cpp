@@ -2,7 +2,8 @@
 // uncertainty. Over 400 noisy sweeps drawn from constants that are not the paper's, the true value lies
 // within one reported standard error at about the Gaussian 68.3 % and within two at about 95.4 %. The
 // reported errors are Birge-scaled (never below the statistical ones), so the rates may sit a little
-// above the Gaussian ones; the bands are three binomial standard errors wide, widened upwards by 8 %.
+// above the Gaussian ones; the bands are three binomial standard errors wide, widened upwards by 8 % at one
+// SE (not at two). The noise is portable (tests/support/portable_normal.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -34,6 +35,9 @@ void expect_coverage(const Rates& r, const char* what, double rate_one = 0.6827,
   EXPECT_GT(one, rate_one - band(rate_one)) << what;
   EXPECT_LT(one, rate_one + band(rate_one) + 0.08) << what;
   EXPECT_GT(two, rate_two - band(rate_two)) << what;
+  // And not too many within 2 SE (issue 21, item 4: SEs 38 % too large passed): a Birge factor of up to
+  // 1.08 raises the Gaussian 95.45 % to 96.9 %, inside this bound; SEs 38 % too large give 99.4 %, outside.
+  EXPECT_LT(two, rate_two + band(rate_two)) << what;
 }
 
 struct AllRates {

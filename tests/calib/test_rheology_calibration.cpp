@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "tests/support/portable_normal.hpp"
 #include "calib/rheology_calibration.hpp"
 #include "calib/rheology_file.hpp"
 #include "core/error.hpp"
@@ -15,14 +16,13 @@ namespace {
 
 std::vector<ChutePointInput> synthetic_runs(const RheologyLaw& law, double I_se) {
   std::vector<ChutePointInput> runs;
-  std::mt19937_64 rng(7);
-  std::normal_distribution<double> noise(0.0, 1.0);
+  test::PortableNormal noise(7);
   for (double theta_deg = 15.0; theta_deg < 23.9; theta_deg += 0.75) {
     ChutePointInput r;
     r.theta_deg = theta_deg;
     r.depth_over_d = 20.0;
     r.steady_reached = true;
-    r.I = *uniform_flow_inertial_number(theta_deg * M_PI / 180.0, law) + I_se * noise(rng);
+    r.I = *uniform_flow_inertial_number(theta_deg * M_PI / 180.0, law) + I_se * noise();
     r.I_se = I_se;
     r.phi = volume_fraction_phi(r.I, law);
     r.phi_se = 0.002;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <random>
 
+#include "tests/support/portable_normal.hpp"
 #include "calib/rheology_fits.hpp"
 #include "core/error.hpp"
 
@@ -28,12 +29,11 @@ Coverage coverage(const std::vector<double>& truth, const std::vector<double>& x
   Coverage c;
   c.within_one.assign(truth.size(), 0);
   c.within_two.assign(truth.size(), 0);
-  std::mt19937_64 rng(2026);
-  std::normal_distribution<double> noise(0.0, sigma);
+  wallforce::test::PortableNormal noise(2026, 0.0, sigma);
   for (int seed = 0; seed < 400; ++seed) {
     std::vector<double> y, se;
     for (double xi : x) {
-      y.push_back(model(xi, truth) + noise(rng));
+      y.push_back(model(xi, truth) + noise());
       se.push_back(give_errors ? sigma : 0.0);
     }
     const FitResult r = fit(x, y, se);
@@ -50,15 +50,20 @@ Coverage coverage(const std::vector<double>& truth, const std::vector<double>& x
 
 constexpr double kGaussianOne = 0.6827, kGaussianTwo = 0.9545;
 
+// Per parameter, the counts of |z| in [0, 1), [1, 2) and [2, inf) against the expected rates by Pearson's
+// chi^2 with 2 degrees of freedom, refused above 13.82 (p = 0.001). Both tails count: SEs 38 % too large put
+// 333 / 65 / 2 where 273 / 109 / 18 are expected (chi^2 = 45), 38 % too small the reverse. The noise is
+// portable (tests/support/portable_normal.hpp), so each verdict is the same on every platform.
 void expect_calibrated(const Coverage& c, const char* law, double rate_one = kGaussianOne, double rate_two = kGaussianTwo) {
-  const auto band = [&](double rate) { return 3.0 * std::sqrt(rate * (1.0 - rate) / c.trials); };
+  const double n = c.trials, expected[3] = {rate_one * n, (rate_two - rate_one) * n, (1.0 - rate_two) * n};
   for (std::size_t k = 0; k < c.within_one.size(); ++k) {
-    const double one = static_cast<double>(c.within_one[k]) / c.trials;
-    const double two = static_cast<double>(c.within_two[k]) / c.trials;
-    std::printf("%s parameter %zu: %.3f within 1 SE (expected %.3f), %.3f within 2 SE (expected %.3f), %d data sets\n",
-                law, k, one, rate_one, two, rate_two, c.trials);
-    EXPECT_NEAR(one, rate_one, band(rate_one)) << law << " parameter " << k;
-    EXPECT_NEAR(two, rate_two, band(rate_two)) << law << " parameter " << k;
+    const double observed[3] = {static_cast<double>(c.within_one[k]), static_cast<double>(c.within_two[k] - c.within_one[k]),
+                                n - c.within_two[k]};
+    double chi2 = 0.0;
+    for (int b = 0; b < 3; ++b) chi2 += (observed[b] - expected[b]) * (observed[b] - expected[b]) / expected[b];
+    std::printf("%s parameter %zu: %.3f within 1 SE (expected %.3f), %.3f within 2 SE (expected %.3f), chi2 %.2f, "
+                "%d data sets\n", law, k, observed[0] / n, rate_one, c.within_two[k] / n, rate_two, chi2, c.trials);
+    EXPECT_LT(chi2, 13.82) << law << " parameter " << k;
   }
 }
 

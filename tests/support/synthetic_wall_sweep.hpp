@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
+
+#include "tests/support/portable_normal.hpp"
 #include <string>
 
 #include "calib/dead_zone_closure.hpp"
@@ -39,8 +41,7 @@ struct SyntheticNoise {
 /// Slopes 16..32 deg by 1 deg; the rows of `unsteady` are marked as not steady.
 inline calib::WallSweep synthetic_wall_sweep(const calib::DeadZoneClosure& truth, const SyntheticNoise& noise,
                                              unsigned seed, std::vector<std::size_t> unsteady = {}) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> n01(0.0, 1.0);
+  PortableNormal n01(seed);
   calib::WallSweep s;
   for (double deg = 16.0; deg <= 32.0 + 1e-9; deg += 1.0) {
     const double theta = deg * kDegree, h1 = 0.02, H = 0.02, u1 = 0.25 + 0.08 * (deg - 16.0), rho1 = 0.55 * 2450.0;
@@ -68,19 +69,19 @@ inline calib::WallSweep synthetic_wall_sweep(const calib::DeadZoneClosure& truth
     s.rho1.push_back(rho1);
     s.I.push_back(0.1 + 0.03 * (deg - 16.0));
     s.Fr.push_back(u1 / std::sqrt(9.81 * h1 * std::cos(theta)));
-    s.alpha_sl.push_back(alpha_sl + noise.alpha_sl * n01(rng));
+    s.alpha_sl.push_back(alpha_sl + noise.alpha_sl * n01());
     s.alpha_sl_se.push_back(e * noise.alpha_sl);
-    s.alpha_zm.push_back(alpha_zm + noise.alpha_zm * n01(rng));
+    s.alpha_zm.push_back(alpha_zm + noise.alpha_zm * n01());
     s.alpha_zm_se.push_back(e * noise.alpha_zm);
     s.alpha.push_back(alpha);
     s.alpha_se.push_back(0.0);
-    s.h2.push_back(h2 * (1.0 + noise.h2_relative * n01(rng)));
+    s.h2.push_back(h2 * (1.0 + noise.h2_relative * n01()));
     s.h2_se.push_back(e * noise.h2_relative * h2);
-    s.L.push_back(L * (1.0 + noise.L_relative * n01(rng)));
+    s.L.push_back(L * (1.0 + noise.L_relative * n01()));
     s.L_se.push_back(e * noise.L_relative * L);
-    s.mu_zm.push_back(truth.mu_zm + noise.mu_zm * n01(rng));
+    s.mu_zm.push_back(truth.mu_zm + noise.mu_zm * n01());
     s.mu_zm_se.push_back(e * noise.mu_zm);
-    s.Fn.push_back(Fn * (1.0 + noise.Fn_relative * n01(rng)));
+    s.Fn.push_back(Fn * (1.0 + noise.Fn_relative * n01()));
     s.Fn_se.push_back(e * noise.Fn_relative * Fn);
     s.Ft.push_back(0.0);
     s.Ft_se.push_back(0.0);
