@@ -37,11 +37,9 @@ void OutputSet::stage(std::filesystem::path temporary, std::filesystem::path fin
 
 void OutputSet::publish() {
   // rename(2) allocates nothing, so once every file is complete this cannot fail for want of space.
-  while (!staged_.empty()) {
-    const auto [temporary, final_path] = staged_.front();
-    staged_.erase(staged_.begin());
-    commit_file(temporary, final_path);
-  }
+  // On a failure the destructor removes the temporaries still there (those renamed are gone already).
+  for (const auto& [temporary, final_path] : staged_) commit_file(temporary, final_path);
+  staged_.clear();
 }
 
 void write_file_atomically(const std::filesystem::path& final_path, std::string_view bytes, OutputSet* set) {

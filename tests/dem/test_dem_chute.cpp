@@ -10,9 +10,9 @@
 
 #include "core/block_average.hpp"
 #include "dem/chute_scene.hpp"
-#include "dem/grain_sizes.hpp"
 #include "dem/wall/wall_config.hpp"
 #include "core/steady_state.hpp"
+#include "tests/support/portable_normal.hpp"
 
 using namespace wallforce::dem;
 using namespace wallforce;
@@ -193,14 +193,11 @@ TEST(ChuteBuild, GeometryAndReportedCollisionTime) {
   EXPECT_GT(res.time_step_limit, 4e-6);
 }
 
-// Issue 21, item 4: statistics tests with power. Ensembles are drawn from SplitMix64 (dem/grain_sizes.hpp),
-// whose stream is the same on every platform, with normal deviates by Box-Muller, so every threshold
-// below is met or missed the same way everywhere; each threshold sits several of its own standard
-// deviations from the correct value and from the wrong values the comments name.
-double normal_deviate(SplitMix64& rng) {
-  const double u1 = 1.0 - rng.uniform(), u2 = rng.uniform();  // u1 in (0, 1]
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
-}
+// Issue 21, item 4: statistics tests with power. Ensembles are drawn from tests/support/portable_normal.hpp,
+// whose stream is the same with every standard library, so every threshold below is met or missed the same
+// way everywhere; each threshold sits several of its own standard deviations from the correct value and from
+// the wrong values the comments name.
+using wallforce::test::PortableNormal;
 
 // Six windows with a linear drift whose halves differ by `relative_step` of their level (and no noise).
 std::vector<double> drifting_windows(double relative_step) {
@@ -241,14 +238,14 @@ TEST(SteadyState, TheDefaultTolerancesSeparateADriftFromASteadyState) {
 //   the within-half variances, hence less than the noise-free edge. With the tolerance doubled only
 //   45.5 % are seen.
 TEST(SteadyState, RatesOfFalseAlarmsAndMissedDriftsOverAnEnsemble) {
-  SplitMix64 rng{20261217};
+  PortableNormal normal_deviate(20261217);
   const double tol = ChuteConfig{}.steady_tolerance, noise = 0.01;
   int steady_when_stationary = 0, drift_seen = 0;
   const int series = 2000;
   for (int k = 0; k < series; ++k) {
     std::vector<double> stationary, drifting = drifting_windows(0.04);
-    for (int i = 0; i < 6; ++i) stationary.push_back(1.0 + noise * normal_deviate(rng));
-    for (double& x : drifting) x += noise * normal_deviate(rng);
+    for (int i = 0; i < 6; ++i) stationary.push_back(1.0 + noise * normal_deviate());
+    for (double& x : drifting) x += noise * normal_deviate();
     steady_when_stationary += steady_verdict(stationary, tol, -1.0) == SteadyVerdict::steady;
     drift_seen += steady_verdict(drifting, tol, -1.0) == SteadyVerdict::not_yet;
   }
@@ -263,14 +260,14 @@ TEST(SteadyState, RatesOfFalseAlarmsAndMissedDriftsOverAnEnsemble) {
 // (+41 %) or by 38 %. The coverage of mean +- t(0.975, 19) SE (t = 2.093) is 95 %, known to
 // sqrt(0.95 0.05 / 400) = 1.1 %: accepted in [91 %, 99 %].
 TEST(BlockAverage, StandardErrorAndCoverageOverAnEnsembleOfIndependentSeries) {
-  SplitMix64 rng{42};
+  PortableNormal normal_deviate(42);
   const std::size_t n = 4000, blocks = 20, members = 400;
   const double true_se = 1.0 / std::sqrt(static_cast<double>(n)), c4 = 0.9869;
   double se_sum = 0.0;
   int covered = 0;
   std::vector<double> v(n);
   for (std::size_t m = 0; m < members; ++m) {
-    for (double& x : v) x = normal_deviate(rng);
+    for (double& x : v) x = normal_deviate();
     const MeanWithError r = block_average(v, blocks);
     se_sum += r.standard_error;
     covered += std::abs(r.mean) <= 2.093 * r.standard_error;
@@ -287,15 +284,15 @@ TEST(BlockAverage, StandardErrorAndCoverageOverAnEnsembleOfIndependentSeries) {
 // within +-6 % (finite-block bias ~ 19/1000 = 2 %, scatter 16 %/sqrt(200) = 1.1 %). An SE 4.5 times too
 // small (the naive one) or sqrt(2) off is refused.
 TEST(BlockAverage, StandardErrorOfACorrelatedSeriesIsTheTrueOne) {
-  SplitMix64 rng{7};
+  PortableNormal normal_deviate(7);
   const double rho = 0.9;
   const std::size_t n = 20000, blocks = 20, members = 200;
   const double true_se = std::sqrt((1.0 + rho) / (1.0 - rho) / static_cast<double>(n)), c4 = 0.9869;
   double se_sum = 0.0;
   std::vector<double> v(n);
   for (std::size_t m = 0; m < members; ++m) {
-    double x = normal_deviate(rng);
-    for (double& y : v) y = x = rho * x + std::sqrt(1.0 - rho * rho) * normal_deviate(rng);
+    double x = normal_deviate();
+    for (double& y : v) y = x = rho * x + std::sqrt(1.0 - rho * rho) * normal_deviate();
     se_sum += block_average(v, blocks).standard_error;
   }
   EXPECT_NEAR(se_sum / members / (c4 * true_se), 1.0, 0.06);
