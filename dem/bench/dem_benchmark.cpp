@@ -116,21 +116,26 @@ ThroughputRow throughput(double length_over_d, std::uint64_t warmup, std::uint64
 }
 
 struct PrecisionRow {
-  double tc_over_dt = 0.0, time_step = 0.0;
+  double tc_over_dt = 0.0, time_step = 0.0, depth_over_d = 0.0;
+  std::uint64_t seed = 0;
   double restitution_mean = 0.0, restitution_min = 0.0, restitution_max = 0.0;
   ChuteResult chute;
   double cpu_seconds_per_simulated_second = 0.0;
 };
 
+// One chute of the study at t_c/dt = tc_over_dt, or at the configuration's own (default) dt when
+// tc_over_dt <= 0.
 PrecisionRow precision(double tc_over_dt, const ChuteConfig& base) {
   ChuteConfig c = base;
   const ContactLaw law = make_contact_law(c.contact);
   const double m = grain_mass(c.material.diameter, c.material.density, c.material.shape);
   const double t_c = collision_figures(law, 0.5 * m).collision_time;
-  c.time_step = t_c / tc_over_dt;
+  if (tc_over_dt > 0.0) c.time_step = t_c / tc_over_dt;
   PrecisionRow row;
-  row.tc_over_dt = tc_over_dt;
+  row.tc_over_dt = t_c / c.time_step;
   row.time_step = c.time_step;
+  row.depth_over_d = c.depth_over_d;
+  row.seed = c.seed;
   BinaryCollisionSetup bc;
   bc.mass_a = bc.mass_b = m;
   bc.radius_a = bc.radius_b = 0.5 * c.material.diameter;
@@ -146,6 +151,21 @@ PrecisionRow precision(double tc_over_dt, const ChuteConfig& base) {
   row.chute = runner.result();
   row.cpu_seconds_per_simulated_second = cpu / (row.chute.steady_time + row.chute.averaging_time);
   return row;
+}
+
+// Mean over seeds and the seed-to-seed standard deviation of one measure (0 for a single seed).
+struct SeedSpread {
+  double mean = 0.0, std = 0.0;
+};
+template <class Measure>
+SeedSpread seed_spread(const std::vector<PrecisionRow>& rows, Measure measure) {
+  SeedSpread s;
+  for (const PrecisionRow& r : rows) s.mean += measure(r);
+  s.mean /= static_cast<double>(rows.size());
+  double ss = 0.0;
+  for (const PrecisionRow& r : rows) ss += (measure(r) - s.mean) * (measure(r) - s.mean);
+  if (rows.size() > 1) s.std = std::sqrt(ss / static_cast<double>(rows.size() - 1));
+  return s;
 }
 
 std::string mwe(const wallforce::MeanWithError& v) { return fmt::format("{{\"mean\": {:.6g}, \"se\": {:.3g}}}", v.mean, v.standard_error); }
@@ -164,7 +184,9 @@ int main(int argc, char** argv) {
   std::vector<std::uint64_t> steps{10000, 4000, 1500};
   std::uint64_t warmup = 10000;
   std::vector<double> resolutions{6.0, 10.0, 20.0, 50.0};
-  double wp_transient = 4.0, wp_average = 4.0;
+  double wp_transient = 4.0, wp_average = 4.0, wp_length = 20.0, wp_slope = 20.0;
+  std::vector<double> wp_depths{12.0};
+  std::vector<std::uint64_t> wp_seeds{1};
   std::string work = "dem_benchmark_work";
   std::vector<double> hstop_angles;
   double hstop_transient = 3.0;
@@ -176,9 +198,13 @@ int main(int argc, char** argv) {
   app.add_option("--lengths", lengths, "chute lengths L/d (depth 20 d; 100, 400, 1600 give N ~ 2e3, 8e3, 3.2e4)");
   app.add_option("--steps", steps, "timed steps per length");
   app.add_option("--warmup", warmup, "steps of our engine before timing (collapse of the initial lattice)");
-  app.add_option("--resolutions", resolutions, "t_c/dt values for --work-precision");
+  app.add_option("--resolutions", resolutions, "t_c/dt values for --work-precision (0: the default dt)");
   app.add_option("--wp-transient", wp_transient, "max transient [s] for --work-precision");
   app.add_option("--wp-average", wp_average, "averaging time [s] for --work-precision");
+  app.add_option("--wp-length", wp_length, "chute length L/d for --work-precision");
+  app.add_option("--wp-slope", wp_slope, "slope [deg] for --work-precision");
+  app.add_option("--wp-depths", wp_depths, "target depths h/d for --work-precision");
+  app.add_option("--wp-seeds", wp_seeds, "seeds for --work-precision (mean and seed spread per resolution)");
   app.add_option("--work-dir", work, "where LAMMPS decks and logs are written");
   app.add_option("--hstop", hstop_angles, "measure h_stop at these slopes [deg] instead (L = 20 d, bracket 1-16 d)");
   app.add_option("--hstop-transient", hstop_transient, "max transient per h_stop trial [s]");
@@ -207,40 +233,61 @@ int main(int argc, char** argv) {
   }
 
   if (work_precision) {
+    // Rows in the order (depth, resolution, seed), each printed as it finishes (JSON: one object per line),
+    // then per (depth, resolution) the mean over seeds and the seed-to-seed standard deviation.
     ChuteConfig c;
-    c.length_over_d = 20.0;
-    c.depth_over_d = 12.0;
-    c.slope_deg = 20.0;
+    c.length_over_d = wp_length;
+    c.slope_deg = wp_slope;
     c.max_transient = wp_transient;
     c.averaging_time = wp_average;
     c.steady_window = 0.5;
-    std::vector<PrecisionRow> rows;
-    for (double r : resolutions) rows.push_back(precision(r, c));
-    if (json) {
-      std::printf("{\"work_precision\": [\n");
-      for (std::size_t k = 0; k < rows.size(); ++k) {
-        const PrecisionRow& r = rows[k];
-        std::printf("  {\"tc_over_dt\": %.4g, \"time_step\": %.4g, \"restitution\": {\"mean\": %.4f, \"min\": %.4f, "
-                    "\"max\": %.4f}, \"steady\": %s, \"mu_star\": %s, \"phi_3d\": %s, \"inertial_number\": %s, "
-                    "\"u_bar\": %s, \"h_over_d\": %.4g, \"cpu_s_per_simulated_s\": %.4g}%s\n",
-                    r.tc_over_dt, r.time_step, r.restitution_mean, r.restitution_min, r.restitution_max,
-                    r.chute.steady_reached ? "true" : "false", mwe(r.chute.basal_friction).c_str(),
-                    mwe(r.chute.phi_3d_bulk).c_str(), mwe(r.chute.inertial_number).c_str(),
-                    mwe(r.chute.mean_velocity).c_str(), r.chute.flow_depth.mean / c.material.diameter,
-                    r.cpu_seconds_per_simulated_second, k + 1 < rows.size() ? "," : "");
+    const double d = c.material.diameter;
+    if (!json)
+      std::printf("%6s %5s %8s %10s %18s %7s %15s %15s %15s %15s %8s %8s\n", "h/d", "seed", "tc/dt", "dt [s]",
+                  "e (mean [min,max])", "steady", "mu*", "phi_3D", "I", "u_bar [m/s]", "h/d", "cpu s/s");
+    for (double depth : wp_depths)
+      for (double r : resolutions) {
+        std::vector<PrecisionRow> rows;
+        for (std::uint64_t seed : wp_seeds) {
+          c.depth_over_d = depth;
+          c.seed = seed;
+          const PrecisionRow p = precision(r, c);
+          rows.push_back(p);
+          const ChuteResult& q = p.chute;
+          if (json)
+            std::printf("{\"depth_over_d\": %.4g, \"seed\": %llu, \"tc_over_dt\": %.4g, \"time_step\": %.4g, "
+                        "\"restitution\": {\"mean\": %.4f, \"min\": %.4f, \"max\": %.4f}, \"steady\": %s, "
+                        "\"mu_star\": %s, \"phi_3d\": %s, \"inertial_number\": %s, \"u_bar\": %s, "
+                        "\"h_over_d\": %.4g, \"cpu_s_per_simulated_s\": %.4g}\n",
+                        depth, static_cast<unsigned long long>(seed), p.tc_over_dt, p.time_step, p.restitution_mean,
+                        p.restitution_min, p.restitution_max, q.steady_reached ? "true" : "false",
+                        mwe(q.basal_friction).c_str(), mwe(q.phi_3d_bulk).c_str(), mwe(q.inertial_number).c_str(),
+                        mwe(q.mean_velocity).c_str(), q.flow_depth.mean / d, p.cpu_seconds_per_simulated_second);
+          else
+            std::printf("%6.3g %5llu %8.3g %10.3g %6.3f [%.3f,%.3f] %7s %7.4f+-%.4f %7.4f+-%.4f %7.4f+-%.4f "
+                        "%7.4f+-%.4f %8.3f %8.3g\n",
+                        depth, static_cast<unsigned long long>(seed), p.tc_over_dt, p.time_step, p.restitution_mean,
+                        p.restitution_min, p.restitution_max, q.steady_reached ? "yes" : "no", q.basal_friction.mean,
+                        q.basal_friction.standard_error, q.phi_3d_bulk.mean, q.phi_3d_bulk.standard_error,
+                        q.inertial_number.mean, q.inertial_number.standard_error, q.mean_velocity.mean,
+                        q.mean_velocity.standard_error, q.flow_depth.mean / d, p.cpu_seconds_per_simulated_second);
+          std::fflush(stdout);
+        }
+        const SeedSpread i = seed_spread(rows, [](const PrecisionRow& p) { return p.chute.inertial_number.mean; });
+        const SeedSpread u = seed_spread(rows, [](const PrecisionRow& p) { return p.chute.mean_velocity.mean; });
+        const SeedSpread phi = seed_spread(rows, [](const PrecisionRow& p) { return p.chute.phi_3d_bulk.mean; });
+        const SeedSpread mu = seed_spread(rows, [](const PrecisionRow& p) { return p.chute.basal_friction.mean; });
+        std::size_t steady = 0;
+        for (const PrecisionRow& p : rows) steady += p.chute.steady_reached ? 1 : 0;
+        std::printf(json ? "{\"summary\": {\"depth_over_d\": %.4g, \"tc_over_dt\": %.4g, \"seeds\": %zu, "
+                           "\"steady\": %zu, \"inertial_number\": [%.5g, %.3g], \"u_bar\": [%.5g, %.3g], "
+                           "\"phi_3d\": [%.5g, %.3g], \"mu_star\": [%.5g, %.3g]}}\n"
+                         : "seed mean (std): h/d %.4g tc/dt %.4g seeds %zu steady %zu  I %.5g (%.3g)  u_bar %.5g "
+                           "(%.3g)  phi_3D %.5g (%.3g)  mu* %.5g (%.3g)\n",
+                    depth, rows.front().tc_over_dt, rows.size(), steady, i.mean, i.std, u.mean, u.std, phi.mean,
+                    phi.std, mu.mean, mu.std);
+        std::fflush(stdout);
       }
-      std::printf("]}\n");
-    } else {
-      std::printf("%8s %10s %18s %7s %15s %15s %15s %8s %10s\n", "tc/dt", "dt [s]", "e (mean [min,max])", "steady",
-                  "mu*", "phi_3D", "I", "h/d", "cpu s/s");
-      for (const PrecisionRow& r : rows)
-        std::printf("%8.3g %10.3g %6.3f [%.3f,%.3f] %7s %7.4f+-%.4f %7.4f+-%.4f %7.4f+-%.4f %8.3f %10.3g\n",
-                    r.tc_over_dt, r.time_step, r.restitution_mean, r.restitution_min, r.restitution_max,
-                    r.chute.steady_reached ? "yes" : "no", r.chute.basal_friction.mean,
-                    r.chute.basal_friction.standard_error, r.chute.phi_3d_bulk.mean, r.chute.phi_3d_bulk.standard_error,
-                    r.chute.inertial_number.mean, r.chute.inertial_number.standard_error,
-                    r.chute.flow_depth.mean / c.material.diameter, r.cpu_seconds_per_simulated_second);
-    }
     return 0;
   }
 
