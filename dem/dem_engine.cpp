@@ -193,12 +193,16 @@ void kick_serial(std::size_t n, double h, double* __restrict vx, double* __restr
 }  // namespace
 
 DemEngine::DemEngine(DemSetup setup, DemState state) : setup_(std::move(setup)), state_(std::move(state)) {
-  const Grains& g = state_.grains;
   if (setup_.threads < 1) throw std::invalid_argument(fmt::format("threads = {} must be >= 1", setup_.threads));
   if (!(setup_.length_x > 0.0)) throw std::invalid_argument("length_x must be in (0, inf) m");
   if (!(setup_.max_overlap_ratio > 0.0 && setup_.max_overlap_ratio < 1.0))
     throw std::invalid_argument(
         fmt::format("max_overlap_ratio = {} must be in (0, 1)", setup_.max_overlap_ratio));
+  prepare_state();
+}
+
+void DemEngine::prepare_state() {
+  const Grains& g = state_.grains;
   if (g.size() > 0) {
     const double m_min = *std::min_element(g.mass.begin(), g.mass.end());
     const double r_min = *std::min_element(g.radius.begin(), g.radius.end());
@@ -211,6 +215,7 @@ DemEngine::DemEngine(DemSetup setup, DemState state) : setup_(std::move(setup)),
   }
   for (PlaneWall& w : state_.walls) w.spring.resize(g.size(), 0.0);
   for (SegmentWall& w : state_.segments) w.spring.resize(g.size(), 0.0);
+  fixed_grains_.clear();
   for (std::size_t i = 0; i < g.size(); ++i)
     if (g.fixed[i]) fixed_grains_.push_back(static_cast<std::uint32_t>(i));
   if (!state_.forces_current) {
@@ -223,9 +228,16 @@ DemEngine::DemEngine(DemSetup setup, DemState state) : setup_(std::move(setup)),
   }
 }
 
-void DemEngine::advance(std::uint64_t steps, bool record_pairs) {
+void DemEngine::grains_changed() {
+  state_.forces_current = false;
+  // The blocks were those of the old grains: balance afresh (with the weights learnt so far).
+  block_start_.clear();
+  prepare_state();
+}
+
+void DemEngine::advance(std::uint64_t steps, bool record_pairs, const StepHooks& hooks) {
   if (setup_.threads > 1) {
-    advance_parallel(steps, record_pairs);
+    advance_parallel(steps, record_pairs, hooks);
     return;
   }
   Grains& g = state_.grains;
@@ -244,6 +256,7 @@ void DemEngine::advance(std::uint64_t steps, bool record_pairs) {
   const double* __restrict inv_mass = g.inv_mass.data();
   const double* __restrict inv_inertia = g.inv_inertia.data();
   for (std::uint64_t s = 0; s < steps; ++s) {
+    if (hooks.before_step) hooks.before_step(s);
     const NeighborList& nl = state_.neighbors;
     const double* __restrict x0 = nl.x_at_build.data();
     const double* __restrict z0 = nl.z_at_build.data();
@@ -255,6 +268,7 @@ void DemEngine::advance(std::uint64_t steps, bool record_pairs) {
                               : kick_drift_serial<2>(n, h, dt, length_x, limit2, x, z, vx, vz, omega, fx, fz, torque,
                                                      inv_mass, inv_inertia, x0, z0);
     for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
+    if (hooks.side) hooks.side(s);
     // Impulses by the trapezoid rule, the same quadrature the two half kicks apply to the grains, so that
     // momentum balances close to round-off.
     const Eigen::Vector2d fixed_before = fixed_force();
@@ -265,6 +279,7 @@ void DemEngine::advance(std::uint64_t steps, bool record_pairs) {
     for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
     for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
     ++state_.step;
+    if (hooks.after_step) hooks.after_step(s);
   }
   // The closing half kick of the last step (the others went into the next step's kick_drift).
   if (steps > 0) kick_serial(n, h, vx, vz, omega, fx, fz, torque, inv_mass, inv_inertia);
@@ -306,7 +321,17 @@ Eigen::Vector2d DemEngine::fixed_force() const {
 }
 
 void DemEngine::compute_forces(double spring_dt, bool rebuild, bool record) {
-  if (rebuild) neighbor_list_build_team(state_.neighbors, state_.grains, setup_.length_x, setup_.skin, build_scratch_);
+  // A region of its own, so that the build's worksharing constructs bind to this thread alone even when this
+  // engine steps as another engine's side task, inside that engine's team.
+  if (rebuild) {
+#ifdef _OPENMP
+    const int team = omp_in_parallel() ? 1 : setup_.threads;
+#else
+    const int team = 1;
+#endif
+#pragma omp parallel num_threads(team)
+    neighbor_list_build_team(state_.neighbors, state_.grains, setup_.length_x, setup_.skin, build_scratch_);
+  }
   if (rebuild || pair_damping_.size() != state_.neighbors.pair_count()) update_pair_damping();
   // Also with several threads: advance_parallel() takes every step, so this runs once, at construction.
   const bool too_deep = record ? pair_loop<true>(spring_dt, true) : pair_loop<false>(spring_dt, true);
@@ -406,32 +431,37 @@ void DemEngine::report_overlap() const {
 }
 
 void DemEngine::balance_blocks(int team) {
-  // A grain's force work is modelled as a distance test per listed pair and the contact law per touching
-  // pair (about kContactCost tests); each thread's measured seconds since the last balance then correct the
-  // model over the grains it held, so that the blocks converge to equal times whatever the model misses
-  // (cache misses differ between the dense bottom and the free surface). Moving halfway to the new split
-  // each time damps the timing noise. Any split gives the same numbers.
-  constexpr double kContactCost = 6.0;
+  // A grain's work is modelled as its kick-drift (about kKickCost distance tests), a distance test per listed
+  // pair and the contact law per touching pair (about kContactCost tests). Each thread's measured seconds
+  // since the last balance then correct the model over the grains it held, so that the blocks converge to
+  // equal times whatever the model misses (cache misses differ between the dense bottom and the free surface).
+  // A side task (StepHooks::side) is a fixed load on the last thread, timed apart and taken off that thread's
+  // share of the grains. Moving halfway to the new split each time damps the timing noise.
+  // Without timings of its own (the grains just changed) the split uses the weights learnt before
+  // over the model's own split. Any split gives the same numbers.
+  constexpr double kKickCost = 2.0, kContactCost = 6.0;
   const Grains& g = state_.grains;
   const NeighborList& nl = state_.neighbors;
   const std::size_t n = g.size(), threads = static_cast<std::size_t>(team);
-  const bool measured = block_start_.size() == threads + 1 && block_work_.size() == threads &&
-                        thread_busy_.size() >= threads * kBusyStride;
-  std::vector<double> seconds_per_work(threads, 1.0);
-  if (measured) {
+  const bool had_blocks = block_start_.size() == threads + 1 && block_work_.size() == threads &&
+                          thread_busy_.size() >= threads * kBusyStride;
+  bool timed = had_blocks;
+  for (std::size_t t = 0; timed && t < threads; ++t)
+    timed = thread_busy_[t * kBusyStride] > 0.0 && block_work_[t] > 0.0;
+  if (timed) {
+    double mean = 0.0;
+    seconds_per_work_.assign(threads, 0.0);
     for (std::size_t t = 0; t < threads; ++t) {
-      const double busy = thread_busy_[t * kBusyStride];
-      if (!(busy > 0.0 && block_work_[t] > 0.0)) {
-        std::fill(seconds_per_work.begin(), seconds_per_work.end(), 1.0);
-        break;
-      }
-      seconds_per_work[t] = busy / block_work_[t];
+      seconds_per_work_[t] = thread_busy_[t * kBusyStride] / block_work_[t];
+      mean += seconds_per_work_[t] / static_cast<double>(threads);
     }
+    // The side task's seconds in the last thread's units of work: a fixed load on that thread, not a cost
+    // of its grains.
+    side_work_ = thread_busy_[(threads - 1) * kBusyStride + 1] / seconds_per_work_[threads - 1];
+    for (double& w : seconds_per_work_) w /= mean;
   }
-  std::vector<double>& cost = block_cost_;  // prefix sums
-  cost.assign(n + 1, 0.0);
-  std::vector<double> work(n);
-  std::size_t owner = 0;
+  const bool weighted = seconds_per_work_.size() == threads;
+  const double side_cost = weighted ? side_work_ * seconds_per_work_[threads - 1] : 0.0;
   // The touching pairs per row: counted by the list build, or here when the list came from a checkpoint.
   const bool counted = build_scratch_.touching_of_build == nl.builds && build_scratch_.row_touching.size() == n;
   auto touching_in_row = [&](std::size_t a) -> std::uint32_t {
@@ -445,20 +475,39 @@ void DemEngine::balance_blocks(int team) {
     }
     return touching;
   };
-  for (std::size_t a = 0; a < n; ++a) {
-    work[a] = static_cast<double>(nl.row_start[a + 1] - nl.row_start[a]) +
+  std::vector<double> work(n);
+  for (std::size_t a = 0; a < n; ++a)
+    work[a] = kKickCost + static_cast<double>(nl.row_start[a + 1] - nl.row_start[a]) +
               kContactCost * static_cast<double>(touching_in_row(a));
-    if (measured)
-      while (a >= block_start_[owner + 1]) ++owner;
-    cost[a + 1] = cost[a] + work[a] * seconds_per_work[owner];
+  // Equal shares of the work, each grain's work weighted by the weight of the thread that held it in `owners`.
+  std::vector<double>& cost = block_cost_;  // prefix sums
+  auto split_by = [&](const std::vector<std::size_t>* owners) {
+    cost.assign(n + 1, 0.0);
+    std::size_t owner = 0;
+    for (std::size_t a = 0; a < n; ++a) {
+      if (owners)
+        while (a >= (*owners)[owner + 1]) ++owner;
+      cost[a + 1] = cost[a] + work[a] * (owners && weighted ? seconds_per_work_[owner] : 1.0);
+    }
+    std::vector<std::size_t> split(threads + 1, n);
+    split[0] = 0;
+    for (std::size_t t = 1; t < threads; ++t) {
+      const double target =
+          std::min(cost[n], (cost[n] + side_cost) * static_cast<double>(t) / static_cast<double>(threads));
+      split[t] = static_cast<std::size_t>(std::lower_bound(cost.begin(), cost.end(), target) - cost.begin());
+    }
+    return split;
+  };
+  std::vector<std::size_t> split;
+  if (had_blocks) {
+    split = split_by(&block_start_);
+  } else {
+    split = split_by(nullptr);
+    if (weighted) split = split_by(&split);
   }
-  std::vector<std::size_t> split(threads + 1, n);
-  split[0] = 0;
   for (std::size_t t = 1; t < threads; ++t) {
-    const double target = cost[n] * static_cast<double>(t) / static_cast<double>(threads);
-    std::size_t at = static_cast<std::size_t>(std::lower_bound(cost.begin(), cost.end(), target) - cost.begin());
-    if (measured) at = (at + block_start_[t]) / 2;
-    split[t] = std::clamp(at, split[t - 1], n);
+    if (timed) split[t] = (split[t] + block_start_[t]) / 2;
+    split[t] = std::clamp(split[t], split[t - 1], n);
   }
   block_start_ = split;
   block_work_.assign(threads, 0.0);
@@ -506,20 +555,22 @@ bool DemEngine::thread_pair_forces(ThreadContacts& mine, std::size_t g0, std::si
   return too_deep;
 }
 
-// Several threads, one parallel region per call, so that a step costs four barriers and no thread start-up
-// (entering a region wakes the team; at 2000 grains a step takes some 40 us). Per step:
-//   kick-drift of the thread's share of the grains | list rebuild by the whole team when some grain moved
-//   more than skin/2 | phase A: pair forces of the rows of the thread's block of grains, the serial path's
-//   two passes | phase B: the thread's grains summed in the serial scatter's order | walls, impulses, step
-//   count (single).
-// Blocks for phases A and B hold equal shares of the pair work (balance_blocks()) rather than of grains or of
-// listed pairs: rows differ in length and in contacts (the dense bottom of a chute against its loose free
-// surface), and an even split by grains, or by listed pairs, left one thread a third more work (measured).
-// Any split gives the same numbers: it only decides which thread computes what. The arithmetic and the order
-// of every sum are the serial path's, so the state is bitwise the same for any thread count. Exceptions (a deep overlap, a bad list) cannot leave an
-// OpenMP region: the single blocks catch them, every thread stops at the next barrier, and the call rethrows
-// after the region.
-void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs) {
+// Several threads, one parallel region per call, so that a step costs three or four barriers and no thread
+// start-up (entering a region wakes the team; at 2000 grains a step takes some 40 us). Per step:
+//   kick-drift of the thread's block of grains | list rebuild by the whole team when some grain moved more
+//   than skin/2 | phase A: pair forces of the rows of the thread's block, the serial path's two passes |
+//   phase B: the thread's grains summed in the serial scatter's order | walls, impulses, step count.
+// Every phase runs on the same blocks of grains, so a thread's kick-drift updates the grains whose forces it
+// summed and whose rows it reads next: positions and forces stay in its core's cache. Blocks hold equal shares
+// of the modelled work, corrected by measured times (balance_blocks()): rows differ in length and in contacts
+// (the dense bottom of a chute against its loose free surface), and an even split by grains, or by listed
+// pairs, left one thread a third more work (measured). Any split gives the same numbers: it only decides
+// which thread computes what. The arithmetic and the order of every sum are the serial path's, so the state
+// is bitwise the same for any thread count. Without walls the last phase is thread 0's bookkeeping (fixed-grain
+// impulse, step count), which no other thread reads before the next barrier, so it needs none of its own.
+// Exceptions (a deep overlap, a bad list) cannot leave an OpenMP region: they are caught, every thread stops
+// at the same step (they all read the same flags), and the call rethrows after the region.
+void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const StepHooks& hooks) {
   Grains& g = state_.grains;
   NeighborList& nl = state_.neighbors;
   const double dt = setup_.time_step, h = 0.5 * dt, length_x = setup_.length_x;
@@ -529,8 +580,12 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs) {
   std::vector<std::uint8_t> moved(static_cast<std::size_t>(threads) * kPad, 0), deep(moved.size(), 0);
   thread_contacts_.resize(static_cast<std::size_t>(threads));
   if (pair_damping_.size() != nl.pair_count()) update_pair_damping();
+  // Walls add to the grains' forces, and the hooks may set grains: then the step ends with a serial block and
+  // its barrier.
+  const bool serial_end =
+      !state_.walls.empty() || !state_.segments.empty() || hooks.before_step || hooks.after_step || hooks.side;
   bool failed = false;
-  std::exception_ptr error;
+  std::exception_ptr error, side_error;
   // Total force on the fixed grains at the previous evaluation, for the trapezoid rule of their impulse.
   Eigen::Vector2d fixed_before = fixed_force();
   PairRecord record_arrays{};
@@ -545,6 +600,7 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs) {
   const double* inv_mass = g.inv_mass.data();
   const double* inv_inertia = g.inv_inertia.data();
   const double gx = setup_.gravity.x(), gz = setup_.gravity.y();
+  if (hooks.before_step && steps > 0) hooks.before_step(0);
 #pragma omp parallel num_threads(threads)
   {
 #ifdef _OPENMP
@@ -559,24 +615,25 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs) {
       balance_blocks(team);
     double busy = 0.0;  // seconds of this thread's own work since the last balance
     double* busy_slot = &thread_busy_[static_cast<std::size_t>(tid) * kBusyStride];
-    // The kick-drift costs the same per grain, so it is split evenly rather than on the force blocks: every
-    // phase ends at a barrier, and one balanced on the sum of the phases still waits at each.
-    const std::size_t k0 = g.size() * static_cast<std::size_t>(tid) / static_cast<std::size_t>(team);
-    const std::size_t k1 = g.size() * static_cast<std::size_t>(tid + 1) / static_cast<std::size_t>(team);
-    for (std::uint64_t s = 0; s < steps; ++s) {
-      double started = 0.0;
+    bool stop = false;  // the same for every thread: read from flags all of them see
+    for (std::uint64_t s = 0; s < steps && !stop; ++s) {
+      // The blocks change only at a list build, between barriers: every thread reads the same ones.
+      const std::size_t g0 = block_start_[static_cast<std::size_t>(tid)];
+      const std::size_t g1 = block_start_[static_cast<std::size_t>(tid) + 1];
+      double started = clock_seconds();
       {
-        const double* x0 = nl.x_at_build.data() + k0;
-        const double* z0 = nl.z_at_build.data() + k0;
+        const double* x0 = nl.x_at_build.data() + g0;
+        const double* z0 = nl.z_at_build.data() + g0;
         const double limit2 = 0.25 * nl.skin * nl.skin;
-        const std::size_t m = k1 - k0;
+        const std::size_t m = g1 - g0;
         const bool my_moved =
-            s == 0 ? kick_drift_serial<1>(m, h, dt, length_x, limit2, x + k0, z + k0, vx + k0, vz + k0, omega + k0,
-                                          fx + k0, fz + k0, torque + k0, inv_mass + k0, inv_inertia + k0, x0, z0)
-                   : kick_drift_serial<2>(m, h, dt, length_x, limit2, x + k0, z + k0, vx + k0, vz + k0, omega + k0,
-                                          fx + k0, fz + k0, torque + k0, inv_mass + k0, inv_inertia + k0, x0, z0);
+            s == 0 ? kick_drift_serial<1>(m, h, dt, length_x, limit2, x + g0, z + g0, vx + g0, vz + g0, omega + g0,
+                                          fx + g0, fz + g0, torque + g0, inv_mass + g0, inv_inertia + g0, x0, z0)
+                   : kick_drift_serial<2>(m, h, dt, length_x, limit2, x + g0, z + g0, vx + g0, vz + g0, omega + g0,
+                                          fx + g0, fz + g0, torque + g0, inv_mass + g0, inv_inertia + g0, x0, z0);
         moved[static_cast<std::size_t>(tid) * kPad] = my_moved ? 1 : 0;
       }
+      busy += clock_seconds() - started;
 #pragma omp barrier
       // Every thread reads the same flags (they are rewritten only after two more barriers).
       bool stale = false;
@@ -601,23 +658,32 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs) {
 #pragma omp single
         record_arrays = pair_record();
       }
-      // Thread t owns the grains [g0, g1) and so the rows of the list [row_start[g0], row_start[g1]). Phase A: the
+      // Thread t owns the grains [b0, b1) and so the rows of the list [row_start[b0], row_start[b1]). Phase A: the
       // serial two passes on its rows, the touching pairs' forces kept in its compact list, and those whose b a
       // higher thread owns also in its outgoing list. Phase B: each grain's sum in the serial scatter's order,
       // which is increasing pair index: first the outgoing pairs of lower threads whose b it owns (their rows
       // come first), then its own rows in order.
-      const std::size_t g0 = block_start_[static_cast<std::size_t>(tid)];
-      const std::size_t g1 = block_start_[static_cast<std::size_t>(tid) + 1];
+      const std::size_t b0 = block_start_[static_cast<std::size_t>(tid)];
+      const std::size_t b1 = block_start_[static_cast<std::size_t>(tid) + 1];
       const std::uint32_t* first = nl.first.data();
       const std::uint32_t* second = nl.second.data();
+      if (hooks.side && tid == team - 1 && !side_error) {
+        started = clock_seconds();
+        try {
+          hooks.side(s);
+        } catch (...) {
+          side_error = std::current_exception();
+        }
+        busy_slot[1] += clock_seconds() - started;  // the side task's own account
+      }
       started = clock_seconds();
-      const bool my_deep = record ? thread_pair_forces<true>(mine, g0, g1, record_arrays)
-                                  : thread_pair_forces<false>(mine, g0, g1, record_arrays);
+      const bool my_deep = record ? thread_pair_forces<true>(mine, b0, b1, record_arrays)
+                                  : thread_pair_forces<false>(mine, b0, b1, record_arrays);
       deep[static_cast<std::size_t>(tid) * kPad] = my_deep ? 1 : 0;
       busy += clock_seconds() - started;
 #pragma omp barrier
       started = clock_seconds();
-      for (std::size_t i = g0; i < g1; ++i) {
+      for (std::size_t i = b0; i < b1; ++i) {
         const double m = g.fixed[i] ? 0.0 : g.mass[i];
         fx[i] = m * gx;
         fz[i] = m * gz;
@@ -627,7 +693,7 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs) {
         const ThreadContacts& lower = thread_contacts_[static_cast<std::size_t>(u)];
         for (std::uint32_t c = 0; c < lower.out_count; ++c) {
           const std::uint32_t b = lower.out_grain[c];
-          if (b < g0 || b >= g1) continue;
+          if (b < b0 || b >= b1) continue;
           const std::uint32_t k = lower.out_contact[c];
           fx[b] += lower.fx[k];
           fz[b] += lower.fz[k];
@@ -637,7 +703,7 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs) {
       for (std::uint32_t c = 0; c < mine.count; ++c) {
         const std::uint32_t p = mine.pair[c];
         const std::uint32_t a = first[p], b = second[p];
-        if (b < g1) {
+        if (b < b1) {
           fx[b] += mine.fx[c];
           fz[b] += mine.fz[c];
           torque[b] += mine.torque_b[c];
@@ -648,13 +714,13 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs) {
       }
       busy += clock_seconds() - started;
 #pragma omp barrier
-#pragma omp single
-      {
+      bool any_deep = false;
+      for (int t = 0; t < team; ++t) any_deep |= deep[static_cast<std::size_t>(t) * kPad] != 0;
+      // Walls move and their impulses take the old force first, as in advance(); the pair forces do not
+      // depend on the walls, so doing it here rather than before phase A changes no number.
+      auto bookkeeping = [&] {
         try {
-          for (int t = 0; t < team; ++t)
-            if (deep[static_cast<std::size_t>(t) * kPad]) report_overlap();
-          // Walls move and their impulses take the old force first, as in advance(); the pair forces do not
-          // depend on the walls, so doing it here rather than before phase A changes no number.
+          if (any_deep) report_overlap();
           for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
           for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
           for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
@@ -666,19 +732,39 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs) {
           for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
           for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
           ++state_.step;
+          if (side_error) std::rethrow_exception(side_error);
+          if (hooks.after_step) hooks.after_step(s);
+          if (hooks.before_step && s + 1 < steps) hooks.before_step(s + 1);
         } catch (...) {
           error = std::current_exception();
           failed = true;
         }
+      };
+      if (serial_end) {
+#pragma omp single
+        bookkeeping();
+        stop = failed;  // read after the single's barrier: the same for every thread
+      } else {
+        // No wall adds to the grains' forces: thread 0 keeps the books while the others go on; what it reads
+        // (fixed grains' forces) and writes (impulse, step) no other thread touches before the next barrier.
+        if (tid == 0) {
+          started = clock_seconds();
+          bookkeeping();
+          busy += clock_seconds() - started;
+        }
+        stop = any_deep;
       }
-      if (failed) break;  // read after the single's barrier: the same for every thread
     }
     *busy_slot += busy;
-    if (!failed && steps > 0)  // the closing half kick of the last step
-      kick_serial(k1 - k0, h, vx + k0, vz + k0, omega + k0, fx + k0, fz + k0, torque + k0, inv_mass + k0,
-                  inv_inertia + k0);
+    if (!stop && steps > 0) {  // the closing half kick of the last step
+      const std::size_t g0 = block_start_[static_cast<std::size_t>(tid)];
+      const std::size_t g1 = block_start_[static_cast<std::size_t>(tid) + 1];
+      kick_serial(g1 - g0, h, vx + g0, vz + g0, omega + g0, fx + g0, fz + g0, torque + g0, inv_mass + g0,
+                  inv_inertia + g0);
+    }
   }
   if (error) std::rethrow_exception(error);
+  if (side_error) std::rethrow_exception(side_error);
 }
 
 Eigen::Vector2d DemEngine::wall_contact(std::size_t i, double overlap, double nx, double nz,

@@ -15,6 +15,7 @@
 // In-run invariant: any overlap above max_overlap_ratio (r_a + r_b) stops the run with the offending pair,
 // overlap and step (std::runtime_error), since it means dt or kn no longer resolve the contacts.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -41,6 +42,21 @@ struct DemSetup {
   double max_overlap_ratio = 0.1;                         // delta / (r_a + r_b) that aborts the run
   GrainShape shape = GrainShape::sphere;
   int threads = 1;                                        // OpenMP threads; results are identical for any count
+};
+
+/// What a scene does at every step k (0, 1, ... within one advance() call): for scenes that prescribe the motion
+/// of some grains step by step, or step another engine beside this one. Each may be empty; an exception thrown
+/// by one ends the call, at the latest after that step, and is rethrown.
+struct StepHooks {
+  /// Serial, before step k's kick-drift: may set prescribed grains' positions and velocities (prescribed_state()).
+  std::function<void(std::uint64_t)> before_step;
+  /// Serial, after step k (forces, walls, impulses and the step count done; the velocities are the mid-step
+  /// ones, as the closing half kick is fused into the next step's).
+  std::function<void(std::uint64_t)> after_step;
+  /// Independent work that touches none of this engine's data (another engine's step): on several threads it
+  /// runs on the team's last thread during step k's pair forces, its time counted in that thread's share so
+  /// that the balance gives the thread fewer grains; on one thread, before step k's forces.
+  std::function<void(std::uint64_t)> side;
 };
 
 /// What changes each step: everything a bitwise restart needs.
@@ -72,14 +88,23 @@ class DemEngine {
 
   /// Takes `steps` velocity-Verlet steps; pair_forces() then holds the forces of the last one, unless
   /// `record_pairs` is false (it then keeps what it held: a scene that never reads it saves the stores).
-  void advance(std::uint64_t steps, bool record_pairs = true);
+  /// `hooks`: what a scene does at every step of the call (StepHooks).
+  void advance(std::uint64_t steps, bool record_pairs = true, const StepHooks& hooks = {});
+
+  /// Each thread's measured seconds per unit of modelled work (advance_parallel()), relative to their mean;
+  /// kept through grains_changed(). They only decide which thread computes what, never a number.
+  const std::vector<double>& balance_weights() const { return seconds_per_work_; }
 
   const DemSetup& setup() const { return setup_; }
   const DemState& state() const { return state_; }
   /// For scenes that prescribe the motion of some grains (inv_mass = inv_inertia = 0) between steps: their
   /// positions and velocities may be set here; the next step notices moves beyond the skin and rebuilds the
-  /// list. Adding or removing grains needs a new engine (grain_exchange.hpp).
+  /// list. Grains may also be added or removed here (grain_exchange.hpp), followed by grains_changed().
   DemState& prescribed_state() { return state_; }
+  /// After grains were added or removed in prescribed_state(): checks the state as the constructor does and
+  /// evaluates the forces on a fresh list, keeping the engine's buffers and balance weights (a scene that
+  /// exchanges grains every few steps would otherwise reallocate them all each time).
+  void grains_changed();
   const PairForces& pair_forces() const { return pairs_; }
   double time() const { return state_.time(setup_.time_step); }
   /// Heap bytes held by the state and the per-pair scratch (capacities).
@@ -88,6 +113,8 @@ class DemEngine {
   Eigen::Vector2d fixed_force() const;
 
  private:
+  /// The constructor's checks and set-up of the state, and its forces when they are not current.
+  void prepare_state();
   void compute_forces(double spring_dt, bool rebuild, bool record);
   /// The pair forces on one thread, added to the grains' forces when `scatter`; true when some touching pair
   /// overlaps by more than max_overlap_ratio (r_a + r_b).
@@ -96,7 +123,7 @@ class DemEngine {
   /// pairs_ and the pair torques sized to the list, as the kernels' record.
   PairRecord pair_record();
   /// advance() on several threads: one OpenMP region for all the steps (dem_engine.cpp explains the order).
-  void advance_parallel(std::uint64_t steps, bool record_pairs);
+  void advance_parallel(std::uint64_t steps, bool record_pairs, const StepHooks& hooks);
   void record_pair_forces();
   void update_pair_damping();
   [[noreturn]] void report_overlap() const;
@@ -132,7 +159,10 @@ class DemEngine {
   std::vector<std::size_t> block_start_;  // team + 1 grain indices
   std::uint64_t blocks_at_build_ = 0;     // the list build block_start_ was balanced for
   std::vector<double> block_work_;   // modelled work of each block at the last balance
-  std::vector<double> thread_busy_;  // seconds each thread worked since then, kBusyStride doubles apart
+  std::vector<double> seconds_per_work_;  // per thread, relative to their mean (balance_weights())
+  double side_work_ = 0.0;  // the side task's measured load on the last thread, in its units of work
+  std::vector<double> thread_busy_;  // seconds each thread worked since then, kBusyStride doubles apart (the
+                                     // second of a thread's: its side task's seconds)
   static constexpr std::size_t kBusyStride = 8;  // one cache line
   std::vector<double> block_cost_;   // prefix sums of the grains' corrected work (scratch)
   NeighborBuildScratch build_scratch_;

@@ -51,23 +51,34 @@ std::uint32_t build_row(std::size_t a, const Grains& g, const CellGrid& grid, do
   const int dx_lo = grid.nx == 1 ? 0 : -1, dx_hi = grid.nx == 1 ? 0 : 1;
   const int cx = grid.index_x(g.x[a]), cz = grid.index_z(g.z[a]);
   std::uint32_t touching = 0;
+  const bool a_fixed = g.fixed[a] != 0;
+  const double xa = g.x[a], za = g.z[a], ra = g.radius[a];
+  std::size_t m = 0;
   for (int oz = -1; oz <= 1; ++oz) {
     const int jz = cz + oz;
     if (jz < 0 || jz >= grid.nz) continue;
     for (int ox = dx_lo; ox <= dx_hi; ++ox) {
       const int jx = (cx + ox + grid.nx) % grid.nx;
       const std::size_t c = static_cast<std::size_t>(jz) * grid.nx + jx;
-      for (std::uint32_t k = grid.start[c]; k < grid.start[c + 1]; ++k) {
-        const std::uint32_t b = grid.items[k];
-        if (b <= a || (g.fixed[a] && g.fixed[b])) continue;
-        const double dx = periodic_difference(g.x[b] - g.x[a], length_x);
-        const double dz = g.z[b] - g.z[a];
-        const double r_sum = g.radius[a] + g.radius[b], reach = r_sum + skin, r2 = dx * dx + dz * dz;
-        if (r2 < reach * reach) row.push_back(b);
-        touching += r2 < r_sum * r_sum ? 1 : 0;
+      // A cell lists its grains in increasing order (bin_grains()), so the partners b > a are its last ones:
+      // walking down from the end skips the others without a test each (an unpredictable branch per grain).
+      // Within reach is appended without a branch either.
+      const std::uint32_t lo = grid.start[c];
+      std::uint32_t k = grid.start[c + 1];
+      row.resize(m + (k - lo));
+      while (k > lo && grid.items[k - 1] > a) {
+        const std::uint32_t b = grid.items[--k];
+        const double dx = periodic_difference(g.x[b] - xa, length_x);
+        const double dz = g.z[b] - za;
+        const double r_sum = ra + g.radius[b], reach = r_sum + skin, r2 = dx * dx + dz * dz;
+        const bool listed = r2 < reach * reach && !(a_fixed && g.fixed[b]);
+        row[m] = b;
+        m += listed ? 1 : 0;
+        touching += listed && r2 < r_sum * r_sum ? 1 : 0;
       }
     }
   }
+  row.resize(m);
   std::sort(row.begin(), row.end());
   // Carry springs: the old and new rows of a are both sorted by partner.
   const std::size_t old_n = s.old_row_start.empty() ? 0 : s.old_row_start.size() - 1;

@@ -2,6 +2,7 @@
 // the channel as ghosts and become free grains at the inlet (layout: wall_runner.hpp, docs/dem_wall.md).
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 #include "dem/wall/wall_runner.hpp"
@@ -81,40 +82,69 @@ void WallRunner::start_wall_phase() {
   progress_.crossed.assign(flowing, 0);
   progress_.phase = WallPhase::transient;
   set_step_counts();
-  inflow_.emplace(chute_setup(config_.control), std::move(cp.dem));
+  inflow_.emplace(inflow_setup(), std::move(cp.dem));
   channel_.emplace(wall_channel_setup(config_, geometry_), std::move(channel));
 }
 
-void WallRunner::step_with_inflow() {
+// The cell and the channel take turns step by step: channel step s needs the cell's grains at step s + 1 (the
+// ghosts' new positions). So the cell runs one step ahead: its step s + 2 runs concurrently with the channel's
+// step s + 1 (a side task of the channel's engine, DemEngine::advance), while the channel reads the ghosts from
+// a copy of the cell's grains at step s + 1. The numbers are those of taking the steps in turn; only the order
+// in time changes. The channel takes the steps up to the next exchange (which reads the cell: hand-over) or
+// sample, or `at_most` steps, in one call, and the call ends with the cell and the channel at the same step
+// again, as a checkpoint needs them.
+std::uint64_t WallRunner::step_with_inflow(std::uint64_t at_most) {
   const double dt = config_.control.time_step;
   const WallGeometry& g = geometry_;
-  inflow_->advance(1, false);
-  const Grains& pg = inflow_->state().grains;
-  Grains& cg = channel_->prescribed_state().grains;
   const std::size_t nb = g.inflow_base_grains, cb = g.base_grains;
+  const std::uint64_t now = channel_->state().step;
+  auto to_next = [now](std::uint64_t every) { return every - now % every; };
+  const std::uint64_t n = std::min({to_next(steps_per_exchange_), to_next(steps_per_sample_), at_most});
+  std::vector<double>& gx = ghost_scratch_.x;
+  std::vector<double>& gz = ghost_scratch_.z;
+  std::vector<double>& gomega = ghost_scratch_.omega;
+  auto take_copy = [&] {
+    const Grains& pg = inflow_->state().grains;
+    gx.assign(pg.x.begin() + static_cast<std::ptrdiff_t>(nb), pg.x.end());
+    gz.assign(pg.z.begin() + static_cast<std::ptrdiff_t>(nb), pg.z.end());
+    gomega.assign(pg.omega.begin() + static_cast<std::ptrdiff_t>(nb), pg.omega.end());
+  };
+  inflow_->advance(1, false);
+  take_copy();
+  StepHooks hooks;
   // Ghost velocities: the periodic grains' displacement over this step, so that the channel's drift brings
   // each ghost onto its grain's new position; the channel's forces then see the same half-step velocity.
-  for (std::size_t j = 0; j < g.ghost_grains; ++j) {
-    const std::size_t i = nb + j, c = cb + j;
-    const double x_old = cg.x[c] - g.x0 - progress_.crossed[j] * g.cell_length;
-    if (pg.x[i] < x_old - 0.5 * g.cell_length) ++progress_.crossed[j];  // left the cell at x = L_p
-    if (pg.x[i] > x_old + 0.5 * g.cell_length) --progress_.crossed[j];  // stepped back across x = 0
-    const double x_new = g.x0 + pg.x[i] + progress_.crossed[j] * g.cell_length;
-    cg.vx[c] = (x_new - cg.x[c]) / dt;
-    cg.vz[c] = (pg.z[i] - cg.z[c]) / dt;
-    cg.omega[c] = pg.omega[i];
-  }
-  channel_->advance(1, false);
-  Grains& cg2 = channel_->prescribed_state().grains;
-  for (std::size_t j = 0; j < g.ghost_grains; ++j) {
-    const std::size_t i = nb + j, c = cb + j;
-    cg2.x[c] = g.x0 + pg.x[i] + progress_.crossed[j] * g.cell_length;
-    cg2.z[c] = pg.z[i];
-  }
+  hooks.before_step = [&](std::uint64_t) {
+    Grains& cg = channel_->prescribed_state().grains;
+    for (std::size_t j = 0; j < g.ghost_grains; ++j) {
+      const std::size_t c = cb + j;
+      const double x_old = cg.x[c] - g.x0 - progress_.crossed[j] * g.cell_length;
+      if (gx[j] < x_old - 0.5 * g.cell_length) ++progress_.crossed[j];  // left the cell at x = L_p
+      if (gx[j] > x_old + 0.5 * g.cell_length) --progress_.crossed[j];  // stepped back across x = 0
+      const double x_new = g.x0 + gx[j] + progress_.crossed[j] * g.cell_length;
+      cg.vx[c] = (x_new - cg.x[c]) / dt;
+      cg.vz[c] = (gz[j] - cg.z[c]) / dt;
+      cg.omega[c] = gomega[j];
+    }
+  };
+  hooks.side = [&](std::uint64_t k) {
+    if (k + 1 < n) inflow_->advance(1, false);
+  };
+  hooks.after_step = [&](std::uint64_t k) {
+    Grains& cg = channel_->prescribed_state().grains;
+    for (std::size_t j = 0; j < g.ghost_grains; ++j) {
+      const std::size_t c = cb + j;
+      cg.x[c] = g.x0 + gx[j] + progress_.crossed[j] * g.cell_length;
+      cg.z[c] = gz[j];
+    }
+    if (k + 1 < n) take_copy();
+    if (channel_->state().step % steps_per_record_ == 0) record_force();
+  };
+  channel_->advance(n, false, hooks);
   const std::uint64_t step = channel_->state().step;
-  if (step % steps_per_record_ == 0) record_force();
   if (step % steps_per_sample_ == 0) sample();
   if (step % steps_per_exchange_ == 0) exchange();
+  return n;
 }
 
 void WallRunner::hand_over_ghosts(DemState& state, bool& changed) {

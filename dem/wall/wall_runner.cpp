@@ -52,7 +52,7 @@ WallRunner::WallRunner(const WallConfig& config, ChuteCheckpoint control) : conf
 WallRunner::WallRunner(WallCheckpoint cp)
     : config_(cp.config), geometry_(cp.geometry), progress_(std::move(cp.progress)) {
   wall_validate(config_);
-  if (config_.feed == WallFeed::periodic_cell) inflow_.emplace(chute_setup(config_.control), std::move(cp.inflow));
+  if (config_.feed == WallFeed::periodic_cell) inflow_.emplace(inflow_setup(), std::move(cp.inflow));
   channel_.emplace(wall_channel_setup(config_, geometry_), std::move(cp.channel));
   const double dt = config_.control.time_step;
   set_step_counts();
@@ -153,13 +153,19 @@ std::uint64_t WallRunner::step_wall(std::uint64_t at_most) {
     if (step % steps_per_exchange_ == 0) exchange();
     return n;
   }
-  step_with_inflow();
-  return 1;
+  return step_with_inflow(at_most);
+}
+
+DemSetup WallRunner::inflow_setup() const {
+  DemSetup s = chute_setup(config_.control);
+  s.threads = 1;
+  return s;
 }
 
 void WallRunner::exchange() {
   const WallGeometry& g = geometry_;
-  DemState state = channel_->state();
+  // In place: a copy of the state, or a new engine, at every exchange would reallocate every array each time.
+  DemState& state = channel_->prescribed_state();
   Grains& cg = state.grains;
   const std::size_t first_free = g.base_grains + g.ghost_grains;
   bool changed = false;
@@ -176,10 +182,7 @@ void WallRunner::exchange() {
     changed = true;
   }
   if (config_.feed == WallFeed::reservoir) refill_reservoir(state, changed);
-  if (changed) {
-    state.forces_current = false;  // grains were added: a fresh force evaluation on the new list
-    channel_.emplace(wall_channel_setup(config_, geometry_), std::move(state));
-  }
+  if (changed) channel_->grains_changed();  // a fresh force evaluation on a new list
   const std::uint64_t held = grains_held();
   if (progress_.initial_grains + progress_.grains_in != progress_.grains_out + held)
     throw std::runtime_error(fmt::format("wall: mass balance broken at step {}: initial {} + in {} != out {} + held {}",

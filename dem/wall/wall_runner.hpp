@@ -157,8 +157,11 @@ class WallRunner {
   void sample();
   // Periodic-cell feed (feed_periodic_cell.cpp).
   void start_wall_phase();
-  /// One step of the periodic cell and of the channel with the cell's ghosts moved along.
-  void step_with_inflow();
+  /// Steps of the periodic cell and of the channel, the cell's ghosts moved along, up to `at_most` steps to
+  /// the next event; returns how many.
+  std::uint64_t step_with_inflow(std::uint64_t at_most);
+  /// The cell's engine in the wall phase: one thread, since it steps beside the channel's (a side task).
+  DemSetup inflow_setup() const;
   void hand_over_ghosts(DemState& state, bool& changed);
   // Reservoir feed (feed_reservoir.cpp).
   void build_reservoir();
@@ -172,6 +175,9 @@ class WallRunner {
   WallProgress progress_;
   std::uint64_t steps_per_exchange_ = 1, steps_per_record_ = 1, steps_per_sample_ = 1;
   double speed_ = 0.0;
+  struct {
+    std::vector<double> x, z, omega;  // the cell's flowing grains at the step the channel takes (scratch)
+  } ghost_scratch_;
 };
 
 }  // namespace wallforce::dem

@@ -352,6 +352,32 @@ TEST(WallScene, ReservoirFeedOnTwoThreadsGivesTheOneThreadState) {
   EXPECT_TRUE(one.checkpoint().progress == two.checkpoint().progress);
 }
 
+TEST(WallScene, PeriodicCellFeedOnTwoThreadsGivesTheOneThreadStateInAnyBatching) {
+  // On several threads the cell steps one step ahead of the channel, concurrently with it (a side task of the
+  // channel's engine), and the channel's grains change at every exchange (DemEngine::grains_changed()).
+  // The states must be the one-thread run's, bitwise, whether the wall phase is taken in odd batches or one
+  // step per call (a batch then ends, with cell and channel at the same step, mid-way between exchanges).
+  WallConfig w = tiny_wall();
+  WallRunner one(w);
+  w.control.threads = 2;
+  WallRunner two(w), two_by_one(w);
+  for (WallRunner* r : {&one, &two, &two_by_one})
+    while (r->phase() == WallPhase::control) r->run(1000);
+  for (std::uint64_t steps : {1u, 37u, 4000u, 123u}) {
+    one.run(steps);
+    two.run(steps);
+    for (std::uint64_t k = 0; k < steps; ++k) two_by_one.run(1);
+    for (const WallRunner* r : {&two, &two_by_one}) {
+      EXPECT_TRUE(one.checkpoint().channel == r->checkpoint().channel) << steps;
+      EXPECT_TRUE(one.checkpoint().inflow == r->checkpoint().inflow) << steps;
+      EXPECT_TRUE(one.checkpoint().progress == r->checkpoint().progress) << steps;
+    }
+  }
+  EXPECT_GT(one.checkpoint().progress.grains_in, 0u);
+  EXPECT_EQ(two.channel()->setup().threads, 2);
+  EXPECT_EQ(two.channel()->balance_weights().size(), 2u);
+}
+
 TEST(WallScene, ReservoirFeedRejectsAnApertureAboveItsFill) {
   WallConfig w = tiny_reservoir();
   w.reservoir.aperture_over_d = 20.0;
