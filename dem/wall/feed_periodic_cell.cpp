@@ -90,16 +90,12 @@ void WallRunner::start_wall_phase() {
 // ghosts' new positions). So the cell runs one step ahead: its step s + 2 runs concurrently with the channel's
 // step s + 1 (a side task of the channel's engine, DemEngine::advance), while the channel reads the ghosts from
 // a copy of the cell's grains at step s + 1. The numbers are those of taking the steps in turn; only the order
-// in time changes. The channel takes the steps up to the next exchange (which reads the cell: hand-over) or
-// sample, or `at_most` steps, in one call, and the call ends with the cell and the channel at the same step
-// again, as a checkpoint needs them.
-std::uint64_t WallRunner::step_with_inflow(std::uint64_t at_most) {
+// in time changes. The `n` steps end with the cell and the channel at the same step again, as the hand-over
+// and a checkpoint need them.
+void WallRunner::step_with_inflow(std::uint64_t n) {
   const double dt = config_.control.time_step;
   const WallGeometry& g = geometry_;
   const std::size_t nb = g.inflow_base_grains, cb = g.base_grains;
-  const std::uint64_t now = channel_->state().step;
-  auto to_next = [now](std::uint64_t every) { return every - now % every; };
-  const std::uint64_t n = std::min({to_next(steps_per_exchange_), to_next(steps_per_sample_), at_most});
   std::vector<double>& gx = ghost_scratch_.x;
   std::vector<double>& gz = ghost_scratch_.z;
   std::vector<double>& gomega = ghost_scratch_.omega;
@@ -138,13 +134,8 @@ std::uint64_t WallRunner::step_with_inflow(std::uint64_t at_most) {
       cg.z[c] = gz[j];
     }
     if (k + 1 < n) take_copy();
-    if (channel_->state().step % steps_per_record_ == 0) record_force();
   };
   channel_->advance(n, false, hooks);
-  const std::uint64_t step = channel_->state().step;
-  if (step % steps_per_sample_ == 0) sample();
-  if (step % steps_per_exchange_ == 0) exchange();
-  return n;
 }
 
 void WallRunner::hand_over_ghosts(DemState& state, bool& changed) {

@@ -133,27 +133,28 @@ void WallRunner::run(std::uint64_t max_steps, const WallProgressCallback& callba
 }
 
 std::uint64_t WallRunner::step_wall(std::uint64_t at_most) {
-  if (!inflow_) {
-    // Without a periodic inflow nothing happens between the sample, force-record and exchange steps, so the
-    // channel takes the steps up to the next of them in one call: the same numbers as one step at a time
-    // (the engine fuses each step's closing half kick into the next step's, in the same operations), with one
-    // pass over the grains less per step. No scene reads the per-pair forces, so none are recorded.
-    const std::uint64_t now = channel_->state().step;
-    auto to_next = [now](std::uint64_t every) { return every - now % every; };
-    const std::uint64_t n =
-        std::min({to_next(steps_per_sample_), to_next(steps_per_record_), to_next(steps_per_exchange_), at_most});
+  // Nothing the scene does reads the channel between the sample, force-record and exchange steps, so the
+  // channel takes the steps up to the next of them in one call: the same numbers as one step at a time (the
+  // engine fuses each step's closing half kick into the next step's, in the same operations), with one pass
+  // over the grains less per step. With the periodic inflow the ghosts follow the cell step by step inside
+  // the call (step_with_inflow()). No scene reads the per-pair forces, so none are recorded.
+  const std::uint64_t now = channel_->state().step;
+  auto to_next = [now](std::uint64_t every) { return every - now % every; };
+  const std::uint64_t n =
+      std::min({to_next(steps_per_sample_), to_next(steps_per_record_), to_next(steps_per_exchange_), at_most});
+  if (inflow_)
+    step_with_inflow(n);
+  else
     channel_->advance(n, false);
-    const std::uint64_t step = channel_->state().step;
-    if (progress_.phase == WallPhase::control) {
-      if (step % steps_per_sample_ == 0) sample_section();
-    } else {
-      if (step % steps_per_record_ == 0) record_force();
-      if (step % steps_per_sample_ == 0) sample();
-    }
-    if (step % steps_per_exchange_ == 0) exchange();
-    return n;
+  const std::uint64_t step = channel_->state().step;
+  if (progress_.phase == WallPhase::control) {
+    if (step % steps_per_sample_ == 0) sample_section();
+  } else {
+    if (step % steps_per_record_ == 0) record_force();
+    if (step % steps_per_sample_ == 0) sample();
   }
-  return step_with_inflow(at_most);
+  if (step % steps_per_exchange_ == 0) exchange();
+  return n;
 }
 
 DemSetup WallRunner::inflow_setup() const {

@@ -150,16 +150,15 @@ class WallRunner {
  private:
   // Orchestration (wall_runner.cpp).
   void set_step_counts();
-  /// One wall-phase step, or without a periodic inflow up to `at_most` steps to the next event; returns how many.
+  /// The wall-phase steps up to the next sample, force record or exchange, at most `at_most`; returns how many.
   std::uint64_t step_wall(std::uint64_t at_most);
   void exchange();
   void record_force();
   void sample();
   // Periodic-cell feed (feed_periodic_cell.cpp).
   void start_wall_phase();
-  /// Steps of the periodic cell and of the channel, the cell's ghosts moved along, up to `at_most` steps to
-  /// the next event; returns how many.
-  std::uint64_t step_with_inflow(std::uint64_t at_most);
+  /// `n` steps of the periodic cell and of the channel, the cell's ghosts moved along.
+  void step_with_inflow(std::uint64_t n);
   /// The cell's engine in the wall phase: one thread, since it steps beside the channel's (a side task).
   DemSetup inflow_setup() const;
   void hand_over_ghosts(DemState& state, bool& changed);
