@@ -3,50 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dem/coarse_graining.hpp"
 #include "dem/dem_engine.hpp"
 
 namespace wallforce::dem {
 
 namespace {
 
-// Area of a disk of radius r below the level s measured from its centre.
-double disk_area_below(double s, double r) {
-  if (s <= -r) return 0.0;
-  if (s >= r) return M_PI * r * r;
-  return r * r * (0.5 * M_PI + std::asin(s / r)) + s * std::sqrt(r * r - s * s);
-}
+using coarse_graining::disk_area_below;
 
-// Calls f(bin, weight) for each bin that the interval [lo, hi] crosses, weight = fraction inside.
-template <class F>
-void for_bins_of_interval(const ProfileGrid& grid, double lo, double hi, F&& f) {
-  const double span = hi - lo;
-  const double b0 = std::floor((lo - grid.z_min) / grid.bin_width);
-  const double b1 = std::floor((hi - grid.z_min) / grid.bin_width);
-  const auto last = static_cast<long>(grid.bins) - 1;
-  if (span <= 1e-12 * grid.bin_width) {
-    const auto b = static_cast<long>(b0);
-    if (b >= 0 && b <= last) f(static_cast<std::size_t>(b), 1.0);
-    return;
-  }
-  for (long b = std::max(0L, static_cast<long>(b0)); b <= std::min(last, static_cast<long>(b1)); ++b) {
-    const double z0 = grid.z_min + b * grid.bin_width;
-    const double inside = std::min(hi, z0 + grid.bin_width) - std::max(lo, z0);
-    if (inside > 0.0) f(static_cast<std::size_t>(b), inside / span);
-  }
-}
-
-template <class F>
-void for_bins_of_grain(const ProfileGrid& grid, double z, double r, F&& f) {
-  const double area = M_PI * r * r;
-  const double b0 = std::floor((z - r - grid.z_min) / grid.bin_width);
-  const double b1 = std::floor((z + r - grid.z_min) / grid.bin_width);
-  const auto last = static_cast<long>(grid.bins) - 1;
-  for (long b = std::max(0L, static_cast<long>(b0)); b <= std::min(last, static_cast<long>(b1)); ++b) {
-    const double z0 = grid.z_min + b * grid.bin_width;
-    const double a = disk_area_in_slab(z, r, z0, z0 + grid.bin_width);
-    if (a > 0.0) f(static_cast<std::size_t>(b), a, a / area);
-  }
-}
+Bins z_bins(const ProfileGrid& grid) { return {grid.z_min, grid.bin_width, grid.bins}; }
 
 }  // namespace
 
@@ -65,24 +31,16 @@ void profile_accumulate(ProfileSums& s, const ProfileGrid& grid, const Grains& g
   for (std::size_t i = 0; i < g.size(); ++i) {
     if (g.fixed[i]) continue;
     const double m = g.mass[i], vx = g.vx[i], vz = g.vz[i];
-    for_bins_of_grain(grid, g.z[i], g.radius[i], [&](std::size_t b, double a, double w) {
-      s.area[b] += a;
-      s.mass[b] += w * m;
-      s.mom_x[b] += w * m * vx;
-      s.mom_z[b] += w * m * vz;
-      s.mvv_xx[b] += w * m * vx * vx;
-      s.mvv_zz[b] += w * m * vz * vz;
-      s.mvv_xz[b] += w * m * vx * vz;
+    coarse_graining::for_bins_of_grain(z_bins(grid), g.z[i], g.radius[i], [&](std::size_t b, double a, double w) {
+      coarse_graining::add_grain_share(s, b, a, w, m, vx, vz);
     });
   }
   for (std::size_t p = 0; p < nl.pair_count(); ++p) {
     if (!pf.touching[p]) continue;
     const double za = g.z[nl.first[p]], zb = za + pf.branch_z[p];
     const double fx = pf.fx[p], fz = pf.fz[p], rx = pf.branch_x[p], rz = pf.branch_z[p];
-    for_bins_of_interval(grid, std::min(za, zb), std::max(za, zb), [&](std::size_t b, double w) {
-      s.fr_xx[b] += w * fx * rx;
-      s.fr_zz[b] += w * fz * rz;
-      s.fr_xz[b] += w * fx * rz;
+    coarse_graining::for_bins_of_interval(z_bins(grid), std::min(za, zb), std::max(za, zb), [&](std::size_t b, double w) {
+      coarse_graining::add_contact_share(s, b, w, fx, fz, rx, rz);
     });
   }
   ++s.samples;
@@ -92,7 +50,7 @@ std::vector<double> phi_2d_instant(const ProfileGrid& grid, const Grains& g) {
   std::vector<double> area(grid.bins, 0.0);
   for (std::size_t i = 0; i < g.size(); ++i) {
     if (g.fixed[i]) continue;
-    for_bins_of_grain(grid, g.z[i], g.radius[i], [&](std::size_t b, double a, double) { area[b] += a; });
+    coarse_graining::for_bins_of_grain(z_bins(grid), g.z[i], g.radius[i], [&](std::size_t b, double a, double) { area[b] += a; });
   }
   for (double& a : area) a /= grid.length_x * grid.bin_width;
   return area;
