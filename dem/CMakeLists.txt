@@ -17,6 +17,8 @@ add_library(wallforce_dem
   wall/feed_periodic_cell.cpp
   wall/feed_reservoir.cpp
   wall/wall_measures.cpp
+  wall/momentum_budget.cpp
+  grid_fields.cpp
 )
 target_include_directories(wallforce_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wallforce_dem PUBLIC Eigen3::Eigen wallforce_core PRIVATE fmt::fmt)

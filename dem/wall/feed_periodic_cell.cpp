@@ -92,7 +92,7 @@ void WallRunner::start_wall_phase() {
 // a copy of the cell's grains at step s + 1. The numbers are those of taking the steps in turn; only the order
 // in time changes. The `n` steps end with the cell and the channel at the same step again, as the hand-over
 // and a checkpoint need them.
-void WallRunner::step_with_inflow(std::uint64_t n) {
+void WallRunner::step_with_inflow(std::uint64_t n, bool record_pairs) {
   const double dt = config_.control.time_step;
   const WallGeometry& g = geometry_;
   const std::size_t nb = g.inflow_base_grains, cb = g.base_grains;
@@ -135,7 +135,7 @@ void WallRunner::step_with_inflow(std::uint64_t n) {
     }
     if (k + 1 < n) take_copy();
   };
-  channel_->advance(n, false, hooks);
+  channel_->advance(n, record_pairs, hooks);
 }
 
 void WallRunner::hand_over_ghosts(DemState& state, bool& changed) {

@@ -157,4 +157,79 @@ double surface_height_near_inlet(const WallFields& out, std::size_t nx_up, doubl
   return columns > 0 ? height / static_cast<double>(columns) : 0.0;
 }
 
+std::vector<double> column_surface_heights(const GridFields& f, const FieldGrid& grid, double z_base) {
+  const std::size_t nx = grid.x.count, nz = grid.z.count;
+  ProfileGrid column;
+  column.z_min = grid.z.min;
+  column.bin_width = grid.z.width;
+  column.bins = nz;
+  std::vector<double> h(nx, 0.0), phi(nz);
+  if (f.phi_2d.size() != grid.cells()) return h;
+  for (std::size_t ix = 0; ix < nx; ++ix) {
+    for (std::size_t iz = 0; iz < nz; ++iz) phi[iz] = f.phi_2d[iz * nx + ix];
+    h[ix] = flow_depth(phi, column, z_base);
+  }
+  return h;
+}
+
+InfluenceZone measure_influence_zone(const std::vector<double>& surface, std::size_t nx_up, double cell, double h1,
+                                     std::size_t margin, std::size_t inlet_columns) {
+  InfluenceZone r;
+  nx_up = std::min(nx_up, surface.size());
+  auto smoothed = [&](std::size_t ix) {
+    const std::size_t lo = ix >= 4 ? ix - 4 : 0, hi = std::min(nx_up, ix + 5);
+    double sum = 0.0;
+    for (std::size_t k = lo; k < hi; ++k) sum += surface[k];
+    return sum / static_cast<double>(hi - lo);
+  };
+  std::size_t undisturbed = 0;  // first undisturbed column from the wall; 0: none found
+  bool found = false;
+  for (std::size_t ix = nx_up; ix-- > 0;)
+    if (smoothed(ix) <= 1.02 * h1) {
+      undisturbed = ix, found = true;
+      break;
+    }
+  r.length = static_cast<double>(nx_up - (found ? undisturbed + 1 : 0)) * cell;
+  const std::size_t wanted = found && undisturbed + 1 >= margin ? undisturbed + 1 - margin : 0;
+  r.inlet_reached = !found || wanted < inlet_columns;
+  r.line_in = std::min(std::max(wanted, inlet_columns), nx_up > 0 ? nx_up - 1 : 0);
+  return r;
+}
+
+ChannelFlow measure_channel_flow(const GridFieldSums& s, const FieldGrid& grid, const std::vector<double>& surface,
+                                 std::size_t b, std::size_t e) {
+  ChannelFlow r;
+  const std::size_t nx = grid.x.count, nz = grid.z.count;
+  e = std::min(e, nx);
+  if (b >= e || s.samples == 0 || s.mass.size() != grid.cells()) return r;
+  double mass = 0.0, mom = 0.0, h = 0.0;
+  for (std::size_t ix = b; ix < e; ++ix) {
+    for (std::size_t iz = 0; iz < nz; ++iz) mass += s.mass[iz * nx + ix], mom += s.mom_x[iz * nx + ix];
+    h += ix < surface.size() ? surface[ix] : 0.0;
+  }
+  const double per_column = static_cast<double>(s.samples) * static_cast<double>(e - b) * grid.x.width * grid.thickness;
+  r.h = h / static_cast<double>(e - b);
+  r.mass_flux = mom / per_column;
+  r.u = mass > 0.0 ? mom / mass : 0.0;
+  return r;
+}
+
+double load_weighted_friction(const GridFieldSums& s, std::size_t b, std::size_t e) {
+  double fx = 0.0, fz = 0.0;
+  for (std::size_t ix = b; ix < e && ix < s.base_fx.size(); ++ix) fx += s.base_fx[ix], fz += s.base_fz[ix];
+  return fz > 0.0 ? -fx / fz : 0.0;
+}
+
+BlockInterval block_interval(const std::vector<double>& v) {
+  BlockInterval r;
+  if (v.empty()) return r;
+  const double n = static_cast<double>(v.size());
+  r.mean = std::accumulate(v.begin(), v.end(), 0.0) / n;
+  if (v.size() < 2) return r;
+  double var = 0.0;
+  for (double x : v) var += (x - r.mean) * (x - r.mean);
+  r.ci = student_t_975(v.size() - 1) * std::sqrt(var / (n - 1.0) / n);
+  return r;
+}
+
 }  // namespace wallforce::dem

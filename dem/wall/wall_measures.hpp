@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/block_average.hpp"
+#include "dem/grid_fields.hpp"
 #include "dem/wall/wall_records.hpp"
 
 namespace wallforce::dem {
@@ -78,5 +79,39 @@ BasalFriction measure_basal_friction(const WallFieldSums& sums, double bin, std:
 /// column lies there. The inflow pins h1 at the inlet itself, so the obstacle's reach shows further in.
 double surface_height_near_inlet(const WallFields& fields, std::size_t columns_upstream, double channel_upstream,
                                  double d);
+
+/// Each column's free-surface height above the bed from the grid's phi_2D (flow_depth's definition).
+std::vector<double> column_surface_heights(const GridFields& fields, const FieldGrid& grid, double z_base);
+
+/// The influence zone (the paper's, Sec. IV B: where the obstacle raises the free surface): from the wall
+/// upstream, the first column where the surface, in a running mean over 9 columns, is back within 2 % of the
+/// control h1. S1 of the measured budget is the grid line `margin_columns` further upstream, in undisturbed
+/// flow; if that would come within `inlet_columns` of the inlet (column 0), the influence reached the inlet
+/// and S1 stays at that distance from it.
+struct InfluenceZone {
+  double length = 0.0;          // L_infl [m], wall to the first undisturbed column's downstream edge
+  std::size_t line_in = 0;      // grid line of S1
+  bool inlet_reached = false;
+};
+InfluenceZone measure_influence_zone(const std::vector<double>& surface, std::size_t columns_upstream, double cell,
+                                     double h1, std::size_t margin_columns, std::size_t inlet_columns);
+
+/// The flow reaching the wall, measured in the channel over the columns [col_begin, col_end): depth (mean
+/// surface), mass flux per unit width int rho v_x dz, and u = flux / int rho dz.
+struct ChannelFlow {
+  double h = 0.0, mass_flux = 0.0, u = 0.0;  // m, kg/(m s), m/s
+};
+ChannelFlow measure_channel_flow(const GridFieldSums& sums, const FieldGrid& grid, const std::vector<double>& surface,
+                                 std::size_t col_begin, std::size_t col_end);
+
+/// The load-weighted basal friction over the columns [col_begin, col_end): -int base_fx / int base_fz (the
+/// base's resistance over its normal load), 0 without load.
+double load_weighted_friction(const GridFieldSums& sums, std::size_t col_begin, std::size_t col_end);
+
+/// Mean and 95 % Student half-width of per-block values (B - 1 degrees of freedom; 0 width below 2 blocks).
+struct BlockInterval {
+  double mean = 0.0, ci = 0.0;
+};
+BlockInterval block_interval(const std::vector<double>& per_block);
 
 }  // namespace wallforce::dem

@@ -137,15 +137,16 @@ std::uint64_t WallRunner::step_wall(std::uint64_t at_most) {
   // channel takes the steps up to the next of them in one call: the same numbers as one step at a time (the
   // engine fuses each step's closing half kick into the next step's, in the same operations), with one pass
   // over the grains less per step. With the periodic inflow the ghosts follow the cell step by step inside
-  // the call (step_with_inflow()). No scene reads the per-pair forces, so none are recorded.
+  // the call (step_with_inflow()). Only the stress fields read the per-pair forces, at the averaging's samples.
   const std::uint64_t now = channel_->state().step;
   auto to_next = [now](std::uint64_t every) { return every - now % every; };
   const std::uint64_t n =
       std::min({to_next(steps_per_sample_), to_next(steps_per_record_), to_next(steps_per_exchange_), at_most});
+  const bool record = progress_.phase == WallPhase::averaging && (now + n) % steps_per_sample_ == 0;
   if (inflow_)
-    step_with_inflow(n);
+    step_with_inflow(n, record);
   else
-    channel_->advance(n, false);
+    channel_->advance(n, record);
   const std::uint64_t step = channel_->state().step;
   if (progress_.phase == WallPhase::control) {
     if (step % steps_per_sample_ == 0) sample_section();
@@ -258,6 +259,8 @@ void WallRunner::sample() {
                      static_cast<std::size_t>(std::ceil((g.x_outlet - g.x_wall) / bin));
       f.basal_fx.assign(f.basal_bins, 0.0);
       f.basal_fz.assign(f.basal_bins, 0.0);
+      progress_.grid_blocks.clear();
+      progress_.grid_block_time = config_.averaging_time / static_cast<double>(config_.blocks);
     }
     return;
   }
@@ -285,6 +288,15 @@ void WallRunner::sample() {
     f.basal_fz[static_cast<std::size_t>(ib)] += cg.fz[i];
   }
   ++f.samples;
+  // The stress fields, in blocks of grid_block_time (a resumed run that averages longer adds blocks).
+  const FieldGrid grid = field_grid();
+  const auto block = static_cast<std::size_t>(
+      std::max(0.0, std::floor((t - progress_.steady_time - 0.5 * config_.control.time_step) / progress_.grid_block_time)));
+  while (progress_.grid_blocks.size() <= block) progress_.grid_blocks.emplace_back().resize(grid);
+  GridFieldSums& sums = progress_.grid_blocks[block];
+  grid_accumulate(sums, grid, cg, g.base_grains, first_free, channel_->state().neighbors, channel_->pair_forces(), t);
+  for (const SegmentContactRecord& c : channel_->state().segments.front().contacts)
+    if (cg.x[c.grain] < g.x_wall) sums.wall_fx += c.force_x;
   if (t >= progress_.steady_time + config_.averaging_time - 0.5 * config_.control.time_step)
     progress_.phase = WallPhase::finished;
 }
@@ -356,6 +368,7 @@ WallResult WallRunner::result() const {
   out.basal_shear_stress = std::move(basal.shear_stress);
   out.friction_fit = std::move(basal.fit);
   r.mu_zm = basal.mu_zm;
+  measure_budget(r);
   // Did the obstacle's influence reach the inlet? A surface raised more than 5 % above h1 near it, or the
   // dead zone within 5 d of it. The reservoir's outflow thins from H_r to h1 over the first hundreds of d,
   // so there only the dead zone's reach counts (within 50 d of the gate).
@@ -366,6 +379,78 @@ WallResult WallRunner::result() const {
           : L >= r.channel_upstream - 5.0 * d ||
                 surface_height_near_inlet(out, nx_up, r.channel_upstream, d) > 1.05 * progress_.incoming.h1;
   return r;
+}
+
+FieldGrid WallRunner::field_grid() const {
+  const WallGeometry& g = geometry_;
+  const double cell = config_.cell_over_d * config_.control.material.diameter;
+  FieldGrid grid;
+  grid.x = {g.x_wall - std::floor((g.x_wall - g.x_inlet) / cell) * cell, cell, progress_.fields.nx};
+  grid.z = {0.0, cell, progress_.fields.nz};
+  grid.thickness = g.thickness;
+  return grid;
+}
+
+void WallRunner::measure_budget(WallResult& r) const {
+  const WallConfig& c = config_;
+  const WallGeometry& g = geometry_;
+  const std::vector<GridFieldSums>& blocks = progress_.grid_blocks;
+  if (blocks.empty()) return;
+  const double d = c.control.material.diameter, theta = c.control.slope_deg * M_PI / 180.0;
+  r.grid = field_grid();
+  const FieldGrid& grid = r.grid;
+  const double cell = grid.x.width;
+  const std::size_t nx_up = static_cast<std::size_t>(std::llround((g.x_wall - grid.x.min) / cell));
+  const GridFieldSums all = grid_sum(blocks);
+  r.grid_fields = grid_means(all, grid);
+  r.grid_surface = column_surface_heights(r.grid_fields, grid, g.z_base);
+  const double h1 = progress_.incoming.h1;
+  // S1: 5 d upstream of the influence zone, at least 10 d from the inlet (the inflow pins the depth there).
+  const auto margin = static_cast<std::size_t>(std::ceil(5.0 * d / cell));
+  const auto inlet = static_cast<std::size_t>(std::ceil(10.0 * d / cell));
+  r.influence = measure_influence_zone(r.grid_surface, nx_up, cell, h1, margin, inlet);
+  const auto dead_columns = static_cast<std::size_t>(std::llround(r.dead_zone_length / cell));
+  const std::size_t paper_line = nx_up > dead_columns ? nx_up - dead_columns : 0;
+  r.s1_x = (static_cast<double>(r.influence.line_in) - static_cast<double>(nx_up)) * cell;
+  r.s1_paper_x = (static_cast<double>(paper_line) - static_cast<double>(nx_up)) * cell;
+  const double z_top = g.z_base + g.wall_height, gravity = c.control.gravity;
+  r.budget = momentum_budget(all, grid, r.influence.line_in, nx_up, z_top, gravity, theta);
+  r.budget_paper = momentum_budget(all, grid, paper_line, nx_up, z_top, gravity, theta);
+  // Intervals over the blocks (the last one counts only when it is whole).
+  std::vector<double> fn, fn_paper, fn_sampled;
+  std::vector<GridFields> means;
+  for (const GridFieldSums& b : blocks) {
+    if (b.samples + 1 < blocks.front().samples) continue;
+    fn.push_back(momentum_budget(b, grid, r.influence.line_in, nx_up, z_top, gravity, theta).wall_force);
+    fn_paper.push_back(momentum_budget(b, grid, paper_line, nx_up, z_top, gravity, theta).wall_force);
+    fn_sampled.push_back(b.samples > 0 ? b.wall_fx / (static_cast<double>(b.samples) * grid.thickness) : 0.0);
+    means.push_back(grid_means(b, grid));
+  }
+  r.budget_blocks = fn.size();
+  r.budget_ci = block_interval(fn).ci;
+  r.budget_paper_ci = block_interval(fn_paper).ci;
+  r.budget_sampled_ci = block_interval(fn_sampled).ci;
+  GridFields& ci = r.grid_fields_ci;
+  const std::size_t n = grid.cells();
+  using Member = std::vector<double> GridFields::*;
+  for (Member m : {&GridFields::sigma_xx, &GridFields::sigma_zz, &GridFields::tau_xz, &GridFields::momentum_flux_xx,
+                   &GridFields::momentum_flux_xz}) {
+    (ci.*m).assign(n, 0.0);
+    std::vector<double> v(means.size());
+    for (std::size_t k = 0; k < n; ++k) {
+      for (std::size_t b = 0; b < means.size(); ++b) v[b] = (means[b].*m)[k];
+      (ci.*m)[k] = block_interval(v).ci;
+    }
+  }
+  // The flow reaching the wall: the 10 d upstream of S1 (not within 5 d of the inlet).
+  const auto window = static_cast<std::size_t>(std::ceil(10.0 * d / cell));
+  const std::size_t first = std::max(r.influence.line_in > window ? r.influence.line_in - window : 0, margin);
+  r.channel_flow = measure_channel_flow(all, grid, r.grid_surface, std::min(first, r.influence.line_in),
+                                        r.influence.line_in);
+  r.mu_dead_zone = load_weighted_friction(all, paper_line, nx_up);
+  const auto infl_columns = static_cast<std::size_t>(std::llround(r.influence.length / cell));
+  r.mu_influence_zone = load_weighted_friction(all, nx_up > infl_columns ? nx_up - infl_columns : 0, nx_up);
+  r.h2_normal = r.h2 * std::cos(r.alpha_deg * M_PI / 180.0);
 }
 
 }  // namespace wallforce::dem

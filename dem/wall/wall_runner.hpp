@@ -48,6 +48,7 @@
 #include "dem/chute_scene.hpp"
 #include "dem/dem_engine.hpp"
 #include "dem/wall/wall_geometry.hpp"
+#include "dem/wall/momentum_budget.hpp"
 #include "dem/wall/wall_measures.hpp"
 #include "dem/wall/wall_records.hpp"
 #include "dem/wall/wall_config.hpp"
@@ -73,6 +74,11 @@ struct WallProgress {
   WallSeries series;
   WallSamples samples;
   WallFieldSums fields;
+  // The coarse-grained stress fields of the averaging phase (grid_fields.hpp), one sum per block of
+  // grid_block_time seconds (averaging_time / blocks when it began), for the intervals of every field and
+  // every integral of them (the momentum budget).
+  std::vector<GridFieldSums> grid_blocks;
+  double grid_block_time = 0.0;
   // Reservoir feed, control phase: S1 frame measures (time, kinetic energy, u, h, phi, basal stresses).
   ChuteProgress section;
   std::uint64_t rng_state = 0;             // sizes of the grains dropped into the reservoir
@@ -116,6 +122,21 @@ struct WallResult {
   WallSeries series;
   WallSamples samples;
   double particle_steps_per_second = 0.0;
+
+  // The measured momentum budget (issue 15, momentum_budget.hpp) and the geometry the models need.
+  FieldGrid grid;                           // the stress grid (engine coordinates)
+  GridFields grid_fields;                   // means over the averaging
+  GridFields grid_fields_ci;                // 95 % half-widths over the blocks (sigma, tau, momentum fluxes)
+  std::vector<double> grid_surface;         // per column, m above the bed, from grid_fields.phi_2d
+  InfluenceZone influence;                  // L_infl and S1 (grid line)
+  double s1_x = 0.0, s1_paper_x = 0.0;      // m, S1 of the two control volumes, relative to the wall
+  MomentumBudget budget, budget_paper;      // S1 in undisturbed flow; S1 = -L (the paper's)
+  double budget_ci = 0.0, budget_paper_ci = 0.0;      // 95 % half-widths of their wall_force over the blocks
+  double budget_sampled_ci = 0.0;           // of wall_force_sampled
+  std::size_t budget_blocks = 0;
+  ChannelFlow channel_flow;                 // measured over the 10 d upstream of S1 in the wall phase
+  double mu_dead_zone = 0.0, mu_influence_zone = 0.0;  // load-weighted basal friction over [-L, 0), [-L_infl, 0)
+  double h2_normal = 0.0;                   // m, width of S2 normal to u2: h2 cos(alpha)
 };
 
 /// The incoming flow from the control flow's block averages (steady_reached: its own steady test).
@@ -158,7 +179,10 @@ class WallRunner {
   // Periodic-cell feed (feed_periodic_cell.cpp).
   void start_wall_phase();
   /// `n` steps of the periodic cell and of the channel, the cell's ghosts moved along.
-  void step_with_inflow(std::uint64_t n);
+  void step_with_inflow(std::uint64_t n, bool record_pairs);
+  /// The stress grid of the averaging phase: the field grid's cells (wall on a line), engine coordinates.
+  FieldGrid field_grid() const;
+  void measure_budget(WallResult& r) const;
   /// The cell's engine in the wall phase: one thread, since it steps beside the channel's (a side task).
   DemSetup inflow_setup() const;
   void hand_over_ghosts(DemState& state, bool& changed);

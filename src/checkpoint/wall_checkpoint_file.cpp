@@ -97,6 +97,26 @@ void visit(Archive& a, dem::WallProgress& p) {
   a.field("/progress/fields/mom_z", f.mom_z);
   a.field("/progress/fields/basal_fx", f.basal_fx);
   a.field("/progress/fields/basal_fz", f.basal_fz);
+  a.field("/progress/grid_block_time", p.grid_block_time);
+  std::uint64_t grid_blocks = p.grid_blocks.size();
+  a.field("/progress/grid_block_count", grid_blocks);
+  if (grid_blocks > 4096) throw InputError("checkpoint: /progress/grid_block_count exceeds 4096");
+  p.grid_blocks.resize(grid_blocks);
+  for (std::size_t k = 0; k < grid_blocks; ++k) {
+    dem::GridFieldSums& b = p.grid_blocks[k];
+    const std::string at = "/progress/grid_blocks/" + std::to_string(k) + "/";
+    a.field(at + "samples", b.samples);
+    a.field(at + "first_time", b.first_time);
+    a.field(at + "last_time", b.last_time);
+    a.field(at + "wall_fx", b.wall_fx);
+    const std::pair<const char*, std::vector<double>*> arrays[] = {
+        {"area", &b.area},     {"mass", &b.mass},       {"mom_x", &b.mom_x},     {"mom_z", &b.mom_z},
+        {"mvv_xx", &b.mvv_xx}, {"mvv_zz", &b.mvv_zz},   {"mvv_xz", &b.mvv_xz},   {"fr_xx", &b.fr_xx},
+        {"fr_zz", &b.fr_zz},   {"fr_xz", &b.fr_xz},     {"line_fx", &b.line_fx}, {"line_fz", &b.line_fz},
+        {"base_fx", &b.base_fx}, {"base_fz", &b.base_fz}, {"column_px_first", &b.column_px_first},
+        {"column_px_last", &b.column_px_last}};
+    for (const auto& [name, v] : arrays) a.field(at + name, *v);
+  }
 }
 
 template <typename Archive>
@@ -135,6 +155,16 @@ std::string progress_defect(const dem::WallCheckpoint& c) {
   for (const std::vector<double>* v : {&f.area, &f.mass, &f.mom_x, &f.mom_z})
     if (v->size() != f.nx * f.nz) return "field sums do not match the field grid";
   if (f.basal_fx.size() != f.basal_bins || f.basal_fz.size() != f.basal_bins) return "basal sums do not match their bins";
+  const std::size_t cells = f.nx * f.nz, lines = (f.nx + 1) * f.nz;
+  for (const dem::GridFieldSums& b : p.grid_blocks) {
+    for (const std::vector<double>* v : {&b.area, &b.mass, &b.mom_x, &b.mom_z, &b.mvv_xx, &b.mvv_zz, &b.mvv_xz, &b.fr_xx,
+                                         &b.fr_zz, &b.fr_xz})
+      if (v->size() != cells) return "stress-field sums do not match the field grid";
+    if (b.line_fx.size() != lines || b.line_fz.size() != lines) return "line-force sums do not match the field grid";
+    for (const std::vector<double>* v : {&b.base_fx, &b.base_fz, &b.column_px_first, &b.column_px_last})
+      if (v->size() != f.nx) return "column sums do not match the field grid";
+  }
+  if (!p.grid_blocks.empty() && !(p.grid_block_time > 0.0)) return "the stress-field block time is not positive";
   return {};
 }
 
@@ -145,7 +175,7 @@ void write_wall_checkpoint(const std::filesystem::path& path, const dem::WallChe
   Hdf5Writer file(path);
   write_provenance(file, provenance);
   file.set_attribute("/", "schema", "wallforce.dem_wall_checkpoint");
-  file.set_attribute("/", "schema_version", 2.0);
+  file.set_attribute("/", "schema_version", 3.0);
   CheckpointWriter writer{file, {}};
   dem::WallCheckpoint copy = checkpoint;  // the visitor takes references for both directions
   visit(writer, copy);

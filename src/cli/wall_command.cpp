@@ -37,7 +37,7 @@ int run_dem_wall(const SceneInput& input, const std::optional<std::string>& out_
   progress.finish();
   const WallSummary& s = run.summary;
   if (json) {
-    std::cout << wall_summary_json(s) << "\n";
+    std::cout << wall_run_json(s, run.result) << "\n";
   } else {
     std::cout << fmt::format(
         "theta = {:g} deg, H = {:.2f} d: Fn = {:.4g} +- {:.2g} N/m, Ft = {:.3g} +- {:.2g} N/m (95 % CI); "

@@ -1,6 +1,7 @@
 #include "src/report/wall_output.hpp"
 
 #include <cmath>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -36,6 +37,30 @@ const std::vector<WallSummaryField>& wall_summary_fields() {
       {"averaging_time_s", "s", &WallSummary::averaging_time_s},
       {"grains", "1", &WallSummary::grains},
       {"wall_seconds", "s", &WallSummary::wall_seconds},
+      {"Fn_budget", "N/m", &WallSummary::Fn_budget, false},
+      {"Fn_budget_ci", "N/m", &WallSummary::Fn_budget_ci, false},
+      {"budget_residual", "1", &WallSummary::budget_residual, false},
+      {"Fn_budget_paper", "N/m", &WallSummary::Fn_budget_paper, false},
+      {"Fn_budget_paper_ci", "N/m", &WallSummary::Fn_budget_paper_ci, false},
+      {"budget_residual_paper", "1", &WallSummary::budget_residual_paper, false},
+      {"S1_x", "m", &WallSummary::S1_x, false},
+      {"L_influence", "m", &WallSummary::L_influence, false},
+      {"L_dead_zone", "m", &WallSummary::L_dead_zone, false},
+      {"dead_zone_area", "m^2", &WallSummary::dead_zone_area, false},
+      {"beta_in", "1", &WallSummary::beta_in, false},
+      {"k_in", "1", &WallSummary::k_in, false},
+      {"beta_out", "1", &WallSummary::beta_out, false},
+      {"k_out", "1", &WallSummary::k_out, false},
+      {"mu_dead_zone", "1", &WallSummary::mu_dead_zone, false},
+      {"mu_influence_zone", "1", &WallSummary::mu_influence_zone, false},
+      {"h2_normal", "m", &WallSummary::h2_normal, false},
+      {"h1_channel", "m", &WallSummary::h1_channel, false},
+      {"u1_channel", "m/s", &WallSummary::u1_channel, false},
+      {"q_channel", "kg/(m s)", &WallSummary::q_channel, false},
+      {"q_control", "kg/(m s)", &WallSummary::q_control, false},
+      {"inlet_reached", "1", &WallSummary::inlet_reached, false},
+      {"seeds", "1", &WallSummary::seeds, false},
+      {"L_channel", "m", &WallSummary::L_channel, false},
   };
   return fields;
 }
@@ -66,6 +91,28 @@ WallSummary wall_summary(const dem::WallConfig& config, const dem::WallResult& r
   s.grains = static_cast<double>(r.grains_held + r.inflow_grains);
   s.domain = config.feed == dem::WallFeed::reservoir ? "paper_reservoir" : "minimal";
   s.wall_seconds = wall_seconds;
+  const dem::MomentumBudget& b = r.budget;
+  s.Fn_budget = b.wall_force;
+  s.Fn_budget_ci = r.budget_ci;
+  s.budget_residual = s.Fn != 0.0 ? (s.Fn - s.Fn_budget) / s.Fn : 0.0;
+  s.Fn_budget_paper = r.budget_paper.wall_force;
+  s.Fn_budget_paper_ci = r.budget_paper_ci;
+  s.budget_residual_paper = s.Fn != 0.0 ? (s.Fn - s.Fn_budget_paper) / s.Fn : 0.0;
+  s.S1_x = r.s1_x;
+  s.L_influence = r.influence.length;
+  s.L_dead_zone = r.dead_zone_length;
+  s.dead_zone_area = r.dead_zone_area;
+  s.beta_in = b.beta_in, s.k_in = b.k_in, s.beta_out = b.beta_out, s.k_out = b.k_out;
+  s.mu_dead_zone = r.mu_dead_zone;
+  s.mu_influence_zone = r.mu_influence_zone;
+  s.h2_normal = r.h2_normal;
+  s.h1_channel = r.channel_flow.h;
+  s.u1_channel = r.channel_flow.u;
+  s.q_channel = r.channel_flow.mass_flux;
+  s.q_control = s.rho1 * s.u1 * s.h1;
+  s.inlet_reached = r.influence_reached_inlet || r.influence.inlet_reached ? 1.0 : 0.0;
+  s.seeds = 1.0;
+  s.L_channel = r.channel_upstream;
   return s;
 }
 
@@ -80,6 +127,59 @@ std::vector<double> moving_average(const std::vector<double>& t, const std::vect
   }
   return out;
 }
+
+namespace {
+
+// The measured momentum budget term by term (/budget, /budget_paper) and the stress fields (/stress).
+void write_budget(Hdf5Writer& h5, const dem::WallResult& r) {
+  if (r.grid.x.count == 0) return;
+  for (int paper = 0; paper < 2; ++paper) {
+    const dem::MomentumBudget& b = paper ? r.budget_paper : r.budget;
+    const std::string g = paper ? "/budget_paper" : "/budget";
+    const std::pair<const char*, double> terms[] = {
+        {"flux_in", b.flux_in},       {"stress_in", b.stress_in},         {"flux_out", b.flux_out},
+        {"stress_out", b.stress_out}, {"weight", b.weight},               {"basal_shear", b.basal_shear},
+        {"momentum_change", b.momentum_change}, {"bed_normal_load", b.bed_normal_load},
+        {"weight_normal", b.weight_normal},     {"wall_force", b.wall_force},
+        {"wall_force_sampled", b.wall_force_sampled}};
+    for (const auto& [name, v] : terms) {
+      h5.set_attribute(g, name, v);
+      h5.set_attribute(g, std::string(name) + "_unit", "N/m");
+    }
+    h5.set_attribute(g, "wall_force_ci", paper ? r.budget_paper_ci : r.budget_ci);
+    h5.set_attribute(g, "wall_force_sampled_ci", r.budget_sampled_ci);
+    h5.set_attribute(g, "mass_kg_m", b.mass);
+    h5.set_attribute(g, "k_in", b.k_in);
+    h5.set_attribute(g, "beta_in", b.beta_in);
+    h5.set_attribute(g, "k_out", b.k_out);
+    h5.set_attribute(g, "beta_out", b.beta_out);
+    h5.set_attribute(g, "S1_x_m", paper ? r.s1_paper_x : r.s1_x);
+    h5.set_attribute(g, "blocks", static_cast<long long>(r.budget_blocks));
+  }
+  const std::size_t nx = r.grid.x.count, nz = r.grid.z.count;
+  std::vector<double> x, z;
+  for (std::size_t ix = 0; ix < nx; ++ix) x.push_back(r.fields.x.size() == nx ? r.fields.x[ix] : 0.0);
+  for (std::size_t iz = 0; iz < nz; ++iz) z.push_back(r.fields.z.size() == nz ? r.fields.z[iz] : 0.0);
+  h5.write_dataset("/stress/x", x, "m", "cell centres, relative to the wall (the /fields grid)");
+  h5.write_dataset("/stress/z", z, "m", "cell centres above the bed");
+  const dem::GridFields& f = r.grid_fields;
+  const dem::GridFields& ci = r.grid_fields_ci;
+  h5.write_matrix("/stress/phi_2d", nz, nx, f.phi_2d, "1", "[iz][ix] area-weighted 2D volume fraction");
+  h5.write_matrix("/stress/density", nz, nx, f.density, "kg/m^3", "[iz][ix]");
+  const std::tuple<const char*, const std::vector<double>*, const std::vector<double>*, const char*> stresses[] = {
+      {"sigma_xx", &f.sigma_xx, &ci.sigma_xx, "[iz][ix] contact + kinetic, compressive positive"},
+      {"sigma_zz", &f.sigma_zz, &ci.sigma_zz, "[iz][ix] contact + kinetic, compressive positive"},
+      {"tau_xz", &f.tau_xz, &ci.tau_xz, "[iz][ix] downslope shear, contact + kinetic"},
+      {"rho_ux_ux", &f.momentum_flux_xx, &ci.momentum_flux_xx, "[iz][ix] <rho v_x v_x>"},
+      {"rho_ux_uz", &f.momentum_flux_xz, &ci.momentum_flux_xz, "[iz][ix] <rho v_x v_z>"}};
+  for (const auto& [name, mean, half_width, what] : stresses) {
+    h5.write_matrix(std::string("/stress/") + name, nz, nx, *mean, "Pa", what);
+    h5.write_matrix(std::string("/stress/") + name + "_ci", nz, nx, *half_width, "Pa", "95 % half-width over the blocks");
+  }
+  h5.write_dataset("/stress/surface_height", r.grid_surface, "m", "free surface above the bed, per column");
+}
+
+}  // namespace
 
 WallFiles write_wall_outputs(const dem::WallConfig& config, const dem::WallResult& r, const dem::Grains& grains,
                              double time, double wall_seconds, const std::filesystem::path& folder, bool particles,
@@ -157,6 +257,7 @@ WallFiles write_wall_outputs(const dem::WallConfig& config, const dem::WallResul
   h5.write_dataset("/basal/normal_stress", f.basal_normal_stress, "Pa");
   h5.write_dataset("/basal/friction_fit", f.friction_fit, "1",
                    "P_mu coefficients, lowest power first, in xi = x / L over [-L, 0); mu_zm = P_mu(-1/3)");
+  write_budget(h5, r);
   h5.commit();
   if (particles) {
     const ParticleFiles p = write_particle_snapshot(grains, time, folder, "along the flow (channel engine coordinate)",
@@ -166,6 +267,69 @@ WallFiles write_wall_outputs(const dem::WallConfig& config, const dem::WallResul
   }
   return files;
 }
+
+namespace {
+
+// Cf. Figs. 3 and 5: the time-averaged free surface over the whole channel, the dead zone's outline as
+// measured, the wall, and the two control volumes' upstream sections (S1 in undisturbed flow, S1 = -L).
+Figure wall_geometry_figure(const dem::WallResult& r, const std::filesystem::path& folder) {
+  const double H = r.wall_height;
+  const std::string theta = fmt::format("{:g}", r.theta_deg);
+  const double unit = r.grid.x.width;  // the grid's cell: one grain diameter by default
+  Figure f{folder / "flow_geometry.png",
+           "Free surface, dead zone and control volumes, theta = " + theta + " deg (cf. Figs. 3, 5)",
+           "x / cell (wall at 0)", "height above the bed / cell", false, false, {r.s1_x / unit, r.s1_paper_x / unit},
+           {}, "below"};
+  std::vector<double> x, surface, dead;
+  for (std::size_t ix = 0; ix < r.grid_surface.size() && ix < r.fields.x.size(); ++ix) {
+    x.push_back(r.fields.x[ix] / unit);
+    surface.push_back(r.grid_surface[ix] / unit);
+    dead.push_back(ix < r.fields.dead_height.size() ? r.fields.dead_height[ix] / unit : 0.0);
+  }
+  f.series.emplace_back("free surface (phi_2D at half its bulk value)", x, surface, "lines lw 2");
+  f.series.emplace_back("dead zone top (|<v>| < 0.05 u_1)", x, dead, "steps lw 2");
+  if (!x.empty())
+    f.series.emplace_back("h_1 of the control flow", std::vector<double>{x.front(), x.back()},
+                          std::vector<double>(2, r.incoming.h1 / unit), "lines dashtype 2");
+  f.series.emplace_back("wall", std::vector<double>{0.0, 0.0}, std::vector<double>{0.0, H / unit}, "lines lw 4 lc rgb 'black'");
+  f.series.emplace_back("S2 (above the wall)", std::vector<double>{0.0, 0.0},
+                        std::vector<double>{H / unit, (H + r.h2) / unit}, "lines lw 2 dashtype 3");
+  // The dashed verticals: S1 in undisturbed flow (the budget's) and S1 = -L (the paper's control volume).
+  return f;
+}
+
+// The measured budget of the control volume from S1 in undisturbed flow to the wall, term by term (N/m):
+// Fn = flux_in + stress_in - flux_out - stress_out + weight + basal_shear - momentum_change.
+Figure wall_budget_figure(const dem::WallResult& r, const std::filesystem::path& folder) {
+  const dem::MomentumBudget& b = r.budget;
+  const std::string theta = fmt::format("{:g}", r.theta_deg);
+  Figure f{folder / "budget.png", "Momentum budget, S1 in undisturbed flow to the wall, theta = " + theta + " deg",
+           "term", "contribution to F_n (N/m)", false, false, {}, {}, "outside right top"};
+  const std::pair<const char*, double> terms[] = {{"momentum flux in at S1", b.flux_in},
+                                                  {"normal stress at S1", b.stress_in},
+                                                  {"momentum flux out at S2 (minus)", -b.flux_out},
+                                                  {"normal stress at S2 (minus)", -b.stress_out},
+                                                  {"weight along the slope", b.weight},
+                                                  {"basal shear", b.basal_shear},
+                                                  {"momentum change (minus)", -b.momentum_change}};
+  double k = 1.0;
+  for (const auto& [name, v] : terms) {
+    f.series.emplace_back(name, std::vector<double>{k}, std::vector<double>{v}, "impulses lw 14");
+    k += 1.0;
+  }
+  FigureSeries sum("sum: F_n of the budget (95 % CI)", std::vector<double>{k + 0.5}, std::vector<double>{b.wall_force},
+                   "yerrorbars pt 7 ps 2");
+  sum.y_error = {r.budget_ci};
+  f.series.push_back(sum);
+  FigureSeries fn("F_n measured on the wall (95 % CI)", std::vector<double>{k + 1.5},
+                  std::vector<double>{r.normal_force.mean}, "yerrorbars pt 5 ps 2");
+  fn.y_error = {r.normal_force_ci};
+  f.series.push_back(fn);
+  f.series.emplace_back("", std::vector<double>{0.0, k + 2.5}, std::vector<double>{0.0, 0.0}, "lines lc rgb 'black'");
+  return f;
+}
+
+}  // namespace
 
 std::vector<std::filesystem::path> write_wall_run_plots(const dem::WallResult& r, const std::filesystem::path& folder,
                                                         std::string& warning) {
@@ -199,8 +363,15 @@ std::vector<std::filesystem::path> write_wall_run_plots(const dem::WallResult& r
   Figure share{folder / "max_ratio.png", "Largest contact's share of F_n, theta = " + theta + " deg (cf. Fig. 4b)",
                "time (s)", "f_n^{max} / F_n(t)", false, false, {}, {}, "inside right top"};
   share.series.emplace_back("at each record", t, ratio, "lines");
-  if (!render_figures({force, share}, warning)) return {};
-  return {force.png, share.png};
+  std::vector<Figure> figures{force, share};
+  if (r.grid.x.count > 0) {
+    figures.push_back(wall_geometry_figure(r, folder));
+    figures.push_back(wall_budget_figure(r, folder));
+  }
+  if (!render_figures(figures, warning)) return {};
+  std::vector<std::filesystem::path> pngs;
+  for (const Figure& f : figures) pngs.push_back(f.png);
+  return pngs;
 }
 
 WallSummary read_wall_summary(const std::filesystem::path& path) {
@@ -210,12 +381,32 @@ WallSummary read_wall_summary(const std::filesystem::path& path) {
   WallSummary s;
   for (const WallSummaryField& f : wall_summary_fields()) {
     const std::optional<double> v = h5.read_double_attribute("/result", f.name);
+    if (!v && !f.required) continue;
     if (!v) throw InputError("wall result '" + path.string() + "' lacks /result attribute " + f.name);
     s.*f.member = *v;
   }
   s.steady_reached = h5.read_double_attribute("/result", "steady_reached").value_or(0.0) != 0.0;
   s.domain = h5.read_string_attribute("/result", "domain").value_or("minimal");
   return s;
+}
+
+std::string wall_run_json(const WallSummary& s, const dem::WallResult& r) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(wall_summary_json(s));
+  if (r.grid.x.count == 0) return j.dump(2);
+  for (int paper = 0; paper < 2; ++paper) {
+    const dem::MomentumBudget& b = paper ? r.budget_paper : r.budget;
+    nlohmann::ordered_json t;
+    t["S1_x"] = paper ? r.s1_paper_x : r.s1_x;
+    t["flux_in"] = b.flux_in, t["stress_in"] = b.stress_in;
+    t["flux_out"] = b.flux_out, t["stress_out"] = b.stress_out;
+    t["weight"] = b.weight, t["basal_shear"] = b.basal_shear, t["momentum_change"] = b.momentum_change;
+    t["wall_force"] = b.wall_force, t["wall_force_ci"] = paper ? r.budget_paper_ci : r.budget_ci;
+    t["wall_force_sampled"] = b.wall_force_sampled, t["wall_force_sampled_ci"] = r.budget_sampled_ci;
+    t["bed_normal_load"] = b.bed_normal_load, t["weight_normal"] = b.weight_normal, t["mass"] = b.mass;
+    t["k_in"] = b.k_in, t["beta_in"] = b.beta_in, t["k_out"] = b.k_out, t["beta_out"] = b.beta_out;
+    j[paper ? "budget_paper" : "budget"] = t;
+  }
+  return j.dump(2);
 }
 
 std::string wall_summary_json(const WallSummary& s) {

@@ -25,6 +25,17 @@ struct WallSummary {
   double grains = 0.0;
   std::string domain = "minimal";  // or "paper_reservoir" (wall_dem.feed = "reservoir")
   double wall_seconds = 0.0;
+  // The measured momentum budget (issue 15; 0 in files written before it): Fn as the control volume from S1 in
+  // undisturbed flow to the wall gives it, its 95 % CI, the relative residual (Fn - Fn_budget) / Fn; the same
+  // with S1 = -L (the paper's control volume, Eqs. 9-16); the geometry the models need.
+  double Fn_budget = 0.0, Fn_budget_ci = 0.0, budget_residual = 0.0;
+  double Fn_budget_paper = 0.0, Fn_budget_paper_ci = 0.0, budget_residual_paper = 0.0;
+  double S1_x = 0.0, L_influence = 0.0, L_dead_zone = 0.0, dead_zone_area = 0.0;
+  double beta_in = 0.0, k_in = 0.0, beta_out = 0.0, k_out = 0.0;
+  double mu_dead_zone = 0.0, mu_influence_zone = 0.0, h2_normal = 0.0;
+  double h1_channel = 0.0, u1_channel = 0.0, q_channel = 0.0, q_control = 0.0;
+  double inlet_reached = 0.0, seeds = 1.0;
+  double L_channel = 0.0;  // m, the channel upstream of the wall
 };
 
 /// The numeric fields of WallSummary in JSON order with their units (steady_reached as 0/1; domain apart).
@@ -32,6 +43,7 @@ struct WallSummaryField {
   const char* name;
   const char* unit;
   double WallSummary::*member;
+  bool required = true;  // false: absent from files written before it (read as 0)
 };
 const std::vector<WallSummaryField>& wall_summary_fields();
 
@@ -56,6 +68,8 @@ std::vector<std::filesystem::path> write_wall_run_plots(const dem::WallResult& r
 WallSummary read_wall_summary(const std::filesystem::path& results_file);
 
 std::string wall_summary_json(const WallSummary& summary);
+/// `wallforce dem wall --json`: the summary and the two budgets term by term (objects "budget", "budget_paper").
+std::string wall_run_json(const WallSummary& summary, const dem::WallResult& result);
 
 /// Trailing moving average over `window` seconds of a series sampled at times t.
 std::vector<double> moving_average(const std::vector<double>& t, const std::vector<double>& y, double window);

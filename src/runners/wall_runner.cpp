@@ -145,6 +145,20 @@ WallRunOutcome run_wall_in_folder(const dem::WallConfig& config, const WallRunOp
                                "channel of {:.0f} d): raise wall_dem.upstream_factor or upstream_max_over_d",
                                out.result.dead_zone_length / config.control.material.diameter,
                                out.result.channel_upstream / config.control.material.diameter));
+  const WallSummary& s = out.summary;
+  if (options.notice && s.Fn_budget != 0.0) {
+    if (s.inlet_reached != 0.0 && !out.result.influence_reached_inlet)
+      options.notice(fmt::format("warning: the raised free surface (influence zone, L_infl = {:.0f} d) reaches to "
+                                 "within 15 d of the inlet: S1 of the budget is not in undisturbed flow",
+                                 s.L_influence / config.control.material.diameter));
+    // The flow that reaches the wall against the control flow's (issue 15, item 4).
+    const double dh = s.h1 > 0.0 ? s.h1_channel / s.h1 - 1.0 : 0.0;
+    const double dq = s.q_control > 0.0 ? s.q_channel / s.q_control - 1.0 : 0.0;
+    if (std::abs(dh) > 0.02 || std::abs(dq) > 0.02)
+      options.notice(fmt::format("warning: the channel's flow upstream of the influence zone differs from the "
+                                 "control flow by more than 2 %: h {:+.1f} %, mass flux {:+.1f} %",
+                                 100.0 * dh, 100.0 * dq));
+  }
   out.files = write_wall_outputs(config, out.result, runner->channel()->state().grains, runner->channel()->time(),
                                  out.wall_seconds, options.folder, options.particles, options.provenance);
   std::string warning;

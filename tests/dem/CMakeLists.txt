@@ -39,4 +39,5 @@ gtest_discover_tests(test_dem_lammps_cross DISCOVERY_TIMEOUT 60 PROPERTIES TIMEO
 wallforce_dem_test(test_dem_hstop)
 wallforce_dem_test(test_dem_wall)
 wallforce_dem_test(test_dem_wall_measures)
+wallforce_dem_test(test_dem_grid_fields)
 wallforce_dem_long_test(test_dem_wall_long)

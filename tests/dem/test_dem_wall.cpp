@@ -14,30 +14,13 @@
 #include "dem/grain_shape.hpp"
 #include "dem/segment_wall.hpp"
 #include "dem/wall/wall_runner.hpp"
+#include "tests/dem/tiny_wall_config.hpp"
 
 using namespace wallforce::dem;
 
 namespace {
 
-WallConfig tiny_wall() {
-  WallConfig w;
-  ChuteConfig& c = w.control;
-  c.length_over_d = 20.0;
-  c.depth_over_d = 6.0;
-  c.slope_deg = 24.0;
-  c.sample_interval = 0.005;
-  c.steady_window = 0.02;
-  c.max_transient = 0.1;
-  c.averaging_time = 0.05;
-  w.upstream_min_over_d = 20.0;
-  w.upstream_max_over_d = 25.0;
-  w.downstream_over_d = 5.0;
-  w.sample_interval = 0.002;
-  w.steady_window = 0.01;
-  w.max_transient = 0.15;
-  w.averaging_time = 0.1;
-  return w;
-}
+WallConfig tiny_wall() { return test::tiny_wall_config(); }
 
 // Runs `run` to its end step by step, keeping the wall's impulse at every step, and checks the scene's Fn:
 // the mean over the averaging records the block average uses (blocks x records per block, the leftovers
