@@ -62,11 +62,13 @@ ModelAnswer answer_from(const DemWallRecord& r, const ClosureParameters& closure
   a.Fn = r.Fn;
   a.Ft = r.Ft;
   const double theta = r.theta_deg * kDeg, alpha = r.alpha_deg * kDeg;
-  // The DEM's measured geometry in the paper's steady balance: mass conservation gives u2 = u1 h1 / h2.
-  const double q1 = r.u1 * r.h1;
-  const double V0 = control_volume_area(r.L, r.h1, r.H, r.h2, alpha);
+  // The DEM's measured geometry in the paper's steady balance. The DEM measures h2 along the wall (normal to
+  // the bed); Eqs. 10 and 14 need the width of S2 normal to u2, h2 cos(alpha) (issue 15); mass conservation
+  // then gives u2 = u1 h1 / (h2 cos alpha).
+  const double q1 = r.u1 * r.h1, h2_normal = r.h2 * std::cos(alpha);
+  const double V0 = control_volume_area(r.L, r.h1, r.H, h2_normal, alpha);
   const MomentumBalance balance = control_volume_momentum_balance(
-      {r.rho1, g, theta, r.h1, q1, r.u1, q1, q1 / r.h2, alpha, V0}, {closure.beta, closure.k, r.mu_zm});
+      {r.rho1, g, theta, r.h1, q1, r.u1, q1, q1 / h2_normal, alpha, V0}, {closure.beta, closure.k, r.mu_zm});
   a.F_dyn = balance.F_dyn;
   a.F_pressure = balance.F_pressure;
   a.F_weight_friction = balance.F_weight_friction;

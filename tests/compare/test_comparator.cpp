@@ -56,7 +56,9 @@ DemWallRecord record_from_closure(double theta_deg, double h1, double u1, double
   r.alpha_zm_deg = p.closure.alpha_zm / kDeg;
   r.alpha_sl_deg = p.closure.alpha_sl / kDeg;
   r.alpha_deg = p.closure.alpha / kDeg;
-  r.h2 = p.closure.delta_h * h1;
+  // The DEM measures h2 along the wall (normal to the bed); the model's S2 width delta_h h1 is normal to u2,
+  // at alpha to the bed (issue 15): h2 = delta_h h1 / cos(alpha).
+  r.h2 = p.closure.delta_h * h1 / std::cos(p.closure.alpha);
   r.mu_zm = w.closure.mu_zm;
   r.steady_reached = true;
   r.averaging_time_s = 2.0;
