@@ -22,28 +22,44 @@ WallSweep run_wall_sweep(const std::function<Scene(const std::vector<std::string
   WallSweep out;
   std::vector<std::optional<WallSummary>> results(slopes.size());
   std::mutex lock;
+  const Scene scene = load_scene({});
+  const double growth = scene.real("wall_dem.upstream_growth");
+  if (growth > 0.0 && growth < 1.2)
+    throw InputError(fmt::format("wall_dem.upstream_growth = {} must be 0 or in [1.2, 4]", growth));
   const auto job = [&](std::size_t k) {
     const double theta = slopes[k];
     WallSweepEvent event{k, slopes.size(), theta, "", 0.0};
     const std::filesystem::path run_folder = wall_sweep_run_folder(folder, theta);
     try {
-      const std::filesystem::path result_file = run_folder / "wall.h5";
-      if (std::filesystem::exists(result_file)) {
-        results[k] = read_wall_summary(result_file);
-        event.what = "reused";
-      } else {
-        const Scene one = load_scene({fmt::format("slope.theta_deg={:.17g}", theta), "dem.threads=1"});
+      // Attempt k runs in a channel `growth` times longer than attempt k - 1's (its upstream_min raised),
+      // while the influence zone reached the inlet and the cap upstream_max_over_d allows.
+      std::vector<std::string> extra{fmt::format("slope.theta_deg={:.17g}", theta), "dem.threads=1"};
+      std::filesystem::path attempt_folder = run_folder;
+      bool any_ran = false;
+      for (int attempt = 0;; ++attempt) {
+        const Scene one = load_scene(extra);
         const dem::WallConfig config = build_wall_dem_config(one);
-        WallRunOptions options;
-        options.folder = run_folder;
-        options.checkpoint_interval = dem_checkpoint_interval(one);
-        options.resume = true;
-        options.particles = one.boolean("wall_dem.particles");
-        options.provenance = make_provenance(command_line, one.resolved_toml());
-        const WallRunOutcome run = run_wall_in_folder(config, options);
-        results[k] = run.summary;
-        event.what = "finished";
+        const std::filesystem::path result_file = attempt_folder / "wall.h5";
+        if (std::filesystem::exists(result_file)) {
+          results[k] = read_wall_summary(result_file);
+        } else {
+          WallRunOptions options;
+          options.folder = attempt_folder;
+          options.checkpoint_interval = dem_checkpoint_interval(one);
+          options.resume = true;
+          options.particles = one.boolean("wall_dem.particles");
+          options.provenance = make_provenance(command_line, one.resolved_toml());
+          results[k] = run_wall_in_folder(config, options).summary;
+          any_ran = true;
+        }
+        const double d = config.control.material.diameter;
+        const double channel = std::round(results[k]->L_channel / d);
+        const double longer = std::ceil(growth * channel);
+        if (growth == 0.0 || results[k]->inlet_reached == 0.0 || channel >= config.upstream_max_over_d) break;
+        extra.push_back(fmt::format("wall_dem.upstream_min_over_d={:.17g}", std::min(longer, config.upstream_max_over_d)));
+        attempt_folder = run_folder / fmt::format("channel_{}", attempt + 1);
       }
+      event.what = any_ran ? "finished" : "reused";
       event.wall_seconds = results[k]->wall_seconds;
     } catch (const std::exception& e) {
       event.what = std::string("failed: ") + e.what();
@@ -55,7 +71,6 @@ WallSweep run_wall_sweep(const std::function<Scene(const std::vector<std::string
     if (event.what == "finished") ++out.ran;
     if (on_event) on_event(event);
   };
-  const Scene scene = load_scene({});
   for (double theta : slopes)  // every slope's scene is checked before any run starts
     build_wall_dem_config(load_scene({fmt::format("slope.theta_deg={:.17g}", theta)}));
   run_job_pool(slopes.size(), static_cast<std::size_t>(scene.integer("wall_dem.workers")), job);

@@ -17,7 +17,11 @@ void declare_dem_scene_keys(SceneSchema& s) {
   s.real("dem.checkpoint_interval_s", "s", 60.0, Range::positive(), "wall-clock seconds between checkpoints");
   dem::wall_parameters().declare(s);
   s.integer("wall_dem.workers", 0, Range::closed(0, 256), "slopes run at once by wall-sweep; 0: one per core")
-      .boolean("wall_dem.particles", true, "write the final particle snapshot (particles.h5 + .xdmf)");
+      .boolean("wall_dem.particles", true, "write the final particle snapshot (particles.h5 + .xdmf)")
+      .real("wall_dem.upstream_growth", "1", 0.0, Range::closed(0.0, 4.0),
+            "wall-sweep: a slope whose influence zone reached the inlet runs again in a channel this many times "
+            "longer (folder theta_<deg>/channel_<k>), until it does not or the channel is upstream_max_over_d; "
+            "0: no growth (values in (0, 1.2) are refused)");
   dem::reservoir_feed_parameters().declare(s);
   s.optional_real_list("calibrate.slopes_deg", "deg", Range::open(0.0, 90.0),
                        "slopes of the calibration's chute flows (wallforce calibrate)")

@@ -559,6 +559,36 @@ TEST(Cli, DemWallSweepWritesOneValuePerSlopeAndReusesFinishedSlopes) {
   std::filesystem::remove_all(out);
 }
 
+TEST(Cli, DemWallSweepGrowsTheChannelWhileTheInfluenceZoneReachesTheInlet) {
+  // A 20 d channel (H / tan(24 - 4 deg) = 17 d, raised to upstream_min) is too short for the tiny scene's
+  // influence zone (issue 15, item 5): with growth 1.5 the slope runs again in channel_1 (30 d), then at the
+  // 45 d cap if need be, and the sweep keeps the last.
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("wallforce_test_wall_growth_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  const std::string args = "dem wall-sweep examples/dem_wall_tiny.toml --theta 24:24:1 --out '" + out.string() +
+                           "' --json --set wall_dem.upstream_growth=1.5 --set wall_dem.upstream_max_over_d=45 "
+                           "--set wall_dem.upstream_factor=1 --set wall_dem.upstream_margin_over_d=0 "
+                           "--set wall_dem.theta_min_deg=4";
+  const auto run = run_tool(args);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const WallSummary first = read_wall_summary(out / "theta_24" / "wall.h5");
+  ASSERT_EQ(first.inlet_reached, 1.0) << "the test needs a first channel too short";
+  EXPECT_NEAR(first.L_channel / 1e-3, 20.0, 0.5);
+  const WallSummary second = read_wall_summary(out / "theta_24" / "channel_1" / "wall.h5");
+  EXPECT_NEAR(second.L_channel / 1e-3, 30.0, 0.5);
+  const std::filesystem::path third = out / "theta_24" / "channel_2" / "wall.h5";
+  EXPECT_EQ(std::filesystem::exists(third), second.inlet_reached == 1.0);
+  const WallSummary last = std::filesystem::exists(third) ? read_wall_summary(third) : second;
+  const Hdf5Reader h5(out / "wall_sweep.h5");
+  EXPECT_EQ(h5.read_dataset("/sweep/L_channel"), (std::vector<double>{last.L_channel}));
+  EXPECT_EQ(h5.read_dataset("/sweep/Fn_budget"), (std::vector<double>{last.Fn_budget}));
+  const auto refused = run_tool(args + " --set wall_dem.upstream_growth=1.1");
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.err.find("wall_dem.upstream_growth"), std::string::npos) << refused.err;
+  std::filesystem::remove_all(out);
+}
+
 TEST(Cli, CalibrateRunsATinySweepEndToEndAndReusesFinishedRuns) {
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "wallforce_test_calibration";
   std::filesystem::remove_all(out);
