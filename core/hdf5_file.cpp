@@ -242,8 +242,18 @@ void Hdf5Writer::write_numeric(const std::string& path, const std::vector<unsign
   Handle group{static_cast<hid_t>(open_or_create_group(parent_of(path))), H5Gclose};
   const std::vector<hsize_t> dims(shape.begin(), shape.end());
   Handle space{H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose};
+  // Large datasets (fields, series, checkpointed sums) are stored shuffled and deflated (zlib level 1: fast,
+  // and the wall runs' fields shrink several-fold), in one chunk; small ones stay contiguous.
+  Handle dcpl{H5Pcreate(H5P_DATASET_CREATE), H5Pclose};
+  constexpr std::size_t kCompressFrom = 4096, kChunkMax = std::size_t{1} << 26;  // values
+  if (count >= kCompressFrom && count <= kChunkMax && H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0 &&
+      H5Zfilter_avail(H5Z_FILTER_SHUFFLE) > 0) {
+    H5Pset_chunk(dcpl.id, static_cast<int>(dims.size()), dims.data());
+    H5Pset_shuffle(dcpl.id);
+    H5Pset_deflate(dcpl.id, 1);
+  }
   Handle set{H5Dcreate2(group.id, leaf_of(path).c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT,
-                        H5P_DEFAULT, H5P_DEFAULT),
+                        dcpl.id, H5P_DEFAULT),
              H5Dclose};
   if (set.id < 0 || (count > 0 && H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
                                            values.data()) < 0))
