@@ -492,7 +492,12 @@ TEST(Cli, DemWallPrintsTheAgreedJsonFieldsAndWritesTheSameSummary) {
   const std::vector<std::string> fields = {
       "theta_deg", "H", "h1", "u1", "phi1", "rho1", "I", "Fr", "Fn", "Fn_ci", "Ft", "Ft_ci", "L", "alpha_zm_deg",
       "alpha_sl_deg", "alpha_deg", "h2", "mu_zm", "steady_reached", "averaging_time_s", "grains", "domain",
-      "wall_seconds"};
+      "wall_seconds",
+      // the measured budget and the geometry the models need (issue 15), then its terms
+      "Fn_budget", "Fn_budget_ci", "budget_residual", "Fn_budget_paper", "Fn_budget_paper_ci", "budget_residual_paper",
+      "S1_x", "L_influence", "L_dead_zone", "dead_zone_area", "beta_in", "k_in", "beta_out", "k_out", "mu_dead_zone",
+      "mu_influence_zone", "h2_normal", "h1_channel", "u1_channel", "q_channel", "q_control", "inlet_reached",
+      "seeds", "L_channel", "budget", "budget_paper"};
   std::vector<std::string> got;
   for (auto it = j.begin(); it != j.end(); ++it) got.push_back(it.key());
   EXPECT_EQ(got, fields);
@@ -504,6 +509,9 @@ TEST(Cli, DemWallPrintsTheAgreedJsonFieldsAndWritesTheSameSummary) {
   const WallSummary s = read_wall_summary(out / "wall.h5");
   EXPECT_EQ(s.Fn, j["Fn"].get<double>());
   EXPECT_EQ(s.mu_zm, j["mu_zm"].get<double>());
+  EXPECT_EQ(s.Fn_budget, j["Fn_budget"].get<double>());
+  EXPECT_EQ(j["budget"]["wall_force"].get<double>(), j["Fn_budget"].get<double>());
+  for (const char* file : {"flow_geometry.png", "budget.png"}) EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
   // A finished run resumed reproduces its result; other physics is refused.
   const auto again = run_tool("dem wall " + scene + " --resume --json");
   ASSERT_EQ(again.exit_code, 0) << again.err;
