@@ -1,5 +1,6 @@
 #pragma once
 // The subcommands of the `wallforce` tool; each returns the process exit status.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,8 +35,8 @@ int run_calibrate(const SceneInput& input, const std::string& out_file, const st
 int run_dem_hstop(const SceneInput& input, const std::optional<std::string>& out_dir, bool json);
 int run_verify(const SceneInput& input, bool json);
 int run_dem_wall(const SceneInput& input, const std::optional<std::string>& out_dir, bool resume, bool json);
-int run_dem_wall_sweep(const SceneInput& input, const std::string& theta_range, const std::optional<std::string>& out_dir,
-                       bool json);
+int run_dem_wall_sweep(const SceneInput& input, const std::string& theta_range, const std::vector<std::uint64_t>& seeds,
+                       const std::optional<std::string>& out_dir, bool json);
 int run_keys();
 
 /// `calibrate-closure`: a DEM wall sweep in, a closure file out (or the paper's closure with --paper).

@@ -121,6 +121,10 @@ int main(int argc, char** argv) {
   std::string wall_theta_range = "16:32:2";
   wall_sweep->add_option("--theta", wall_theta_range, "slopes start:stop:step in degrees")->capture_default_str();
   wall_sweep->add_option("--out", out_dir, "output folder (default: out/dem_wall_sweep)");
+  std::vector<std::uint64_t> wall_seeds;
+  wall_sweep->add_option("--seeds", wall_seeds,
+                         "more seeds (dem.seed) to run at every slope, each in theta_<deg>/seed_<s>; the sweep file "
+                         "merges each slope's seeds (mean, interval widened to their spread)");
 
   CLI::App* calibrate = scene_command(app, "calibrate", "rheology mu*(I), phi(I) from a sweep of DEM chute flows, fitted",
                                       "scene file (TOML) with a [calibrate] table", true);
@@ -185,7 +189,7 @@ int main(int argc, char** argv) {
     if (chute->parsed()) return cli::run_dem_chute(input, out_dir, resume, json);
     if (hstop->parsed()) return cli::run_dem_hstop(input, out_dir, json);
     if (wall->parsed()) return cli::run_dem_wall(input, out_dir, resume, json);
-    if (wall_sweep->parsed()) return cli::run_dem_wall_sweep(input, wall_theta_range, out_dir, json);
+    if (wall_sweep->parsed()) return cli::run_dem_wall_sweep(input, wall_theta_range, wall_seeds, out_dir, json);
     if (calibrate->parsed()) return cli::run_calibrate(input, rheology_out, runs_dir, json);
     if (calibrate_closure->parsed()) {
       closure_input.command_line = input.command_line;

@@ -52,8 +52,8 @@ int run_dem_wall(const SceneInput& input, const std::optional<std::string>& out_
   return 0;
 }
 
-int run_dem_wall_sweep(const SceneInput& input, const std::string& theta_range, const std::optional<std::string>& out_dir,
-                       bool json) {
+int run_dem_wall_sweep(const SceneInput& input, const std::string& theta_range, const std::vector<std::uint64_t>& seeds,
+                       const std::optional<std::string>& out_dir, bool json) {
   const auto load = [&](const std::vector<std::string>& extra) {
     std::vector<std::string> overrides = input.overrides;
     overrides.insert(overrides.end(), extra.begin(), extra.end());
@@ -64,7 +64,7 @@ int run_dem_wall_sweep(const SceneInput& input, const std::string& theta_range, 
   std::vector<double> slopes;  // parse_slope_range gives radians; the scene and the run folders use degrees
   for (double theta : parse_slope_range(theta_range)) slopes.push_back(degrees_as_written(theta));
   std::mutex lock;
-  const WallSweep sweep = run_wall_sweep(load, slopes, folder, input.command_line, [&](const WallSweepEvent& e) {
+  const WallSweep sweep = run_wall_sweep(load, slopes, seeds, folder, input.command_line, [&](const WallSweepEvent& e) {
     std::lock_guard<std::mutex> guard(lock);
     std::cerr << fmt::format("dem wall-sweep: [{}/{}] theta = {:g} deg {} ({:.0f} s)\n", e.index + 1, e.total,
                              e.theta_deg, e.what, e.wall_seconds);

@@ -61,6 +61,7 @@ const std::vector<WallSummaryField>& wall_summary_fields() {
       {"inlet_reached", "1", &WallSummary::inlet_reached, false},
       {"seeds", "1", &WallSummary::seeds, false},
       {"L_channel", "m", &WallSummary::L_channel, false},
+      {"Fn_seed_spread", "N/m", &WallSummary::Fn_seed_spread, false},
   };
   return fields;
 }

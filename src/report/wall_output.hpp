@@ -36,6 +36,7 @@ struct WallSummary {
   double h1_channel = 0.0, u1_channel = 0.0, q_channel = 0.0, q_control = 0.0;
   double inlet_reached = 0.0, seeds = 1.0;
   double L_channel = 0.0;  // m, the channel upstream of the wall
+  double Fn_seed_spread = 0.0;  // N/m, half the range of Fn over the seeds merged (0 for one run)
 };
 
 /// The numeric fields of WallSummary in JSON order with their units (steady_reached as 0/1; domain apart).

@@ -3,6 +3,7 @@
 // of workers (independent slopes in parallel, one thread each). A slope whose wall.h5 exists is reused, one
 // with a checkpoint resumed, so a sweep interrupted or spread over sessions picks up where it stopped.
 #include <filesystem>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -27,10 +28,18 @@ struct WallSweep {
 
 std::filesystem::path wall_sweep_run_folder(const std::filesystem::path& folder, double theta_deg);
 
-/// `on_event` is called (from worker threads, serialised) as each slope is reused, finishes or fails.
+/// The runs of one slope with different seeds as one: every field averaged; Fn_ci (and Ft's, the budgets')
+/// the root sum of squares of the runs' intervals over their number, widened to half the seed-to-seed range
+/// where that is larger; Fn_seed_spread = that half range; steady only if all are, inlet reached if any is.
+WallSummary merge_seed_runs(const std::vector<WallSummary>& runs);
+
+/// `on_event` is called (from worker threads, serialised) as each run is reused, finishes or fails.
 /// `load_scene(extra)` resolves the sweep's scene with `extra` overrides applied last (the slope, one thread).
+/// Each slope runs with the scene's dem.seed in theta_<deg>/ and with each of `extra_seeds` in
+/// theta_<deg>/seed_<s>/; its entry in the result merges those and any other seed_<s>/ that holds a result.
 WallSweep run_wall_sweep(const std::function<Scene(const std::vector<std::string>&)>& load_scene,
-                         const std::vector<double>& slopes_deg, const std::filesystem::path& folder,
-                         const std::string& command_line, const std::function<void(const WallSweepEvent&)>& on_event);
+                         const std::vector<double>& slopes_deg, const std::vector<std::uint64_t>& extra_seeds,
+                         const std::filesystem::path& folder, const std::string& command_line,
+                         const std::function<void(const WallSweepEvent&)>& on_event);
 
 }  // namespace wallforce

@@ -12,6 +12,7 @@
 #include "core/folder_lock.hpp"
 #include "core/hdf5_file.hpp"
 #include "src/report/wall_output.hpp"
+#include "src/runners/wall_sweep.hpp"
 #include "tests/cli/run_tool.hpp"
 
 namespace wallforce {
@@ -497,7 +498,7 @@ TEST(Cli, DemWallPrintsTheAgreedJsonFieldsAndWritesTheSameSummary) {
       "Fn_budget", "Fn_budget_ci", "budget_residual", "Fn_budget_paper", "Fn_budget_paper_ci", "budget_residual_paper",
       "S1_x", "L_influence", "L_dead_zone", "dead_zone_area", "beta_in", "k_in", "beta_out", "k_out", "mu_dead_zone",
       "mu_influence_zone", "h2_normal", "h1_channel", "u1_channel", "q_channel", "q_control", "inlet_reached",
-      "seeds", "L_channel", "budget", "budget_paper"};
+      "seeds", "L_channel", "Fn_seed_spread", "budget", "budget_paper"};
   std::vector<std::string> got;
   for (auto it = j.begin(); it != j.end(); ++it) got.push_back(it.key());
   EXPECT_EQ(got, fields);
@@ -594,6 +595,52 @@ TEST(Cli, DemWallSweepGrowsTheChannelWhileTheInfluenceZoneReachesTheInlet) {
   const auto refused = run_tool(args + " --set wall_dem.upstream_growth=1.1");
   EXPECT_NE(refused.exit_code, 0);
   EXPECT_NE(refused.err.find("wall_dem.upstream_growth"), std::string::npos) << refused.err;
+  std::filesystem::remove_all(out);
+}
+
+TEST(WallSweep, MergesTheSeedsOfASlopeAndWidensTheIntervalToTheirSpread) {
+  WallSummary a, b;
+  a.Fn = 5.0, a.Fn_ci = 0.3, a.Fn_budget = 5.2, a.Fn_budget_ci = 0.4, a.steady_reached = true, a.wall_seconds = 10;
+  b.Fn = 6.0, b.Fn_ci = 0.4, b.Fn_budget = 5.6, b.Fn_budget_ci = 0.3, b.steady_reached = false, b.wall_seconds = 20;
+  b.inlet_reached = 1.0;
+  const WallSummary m = merge_seed_runs({a, b});
+  EXPECT_DOUBLE_EQ(m.Fn, 5.5);
+  EXPECT_DOUBLE_EQ(m.Fn_seed_spread, 0.5);
+  // Block intervals alone: sqrt(0.3^2 + 0.4^2) / 2 = 0.25, below half the seeds' range (0.5), which wins.
+  EXPECT_DOUBLE_EQ(m.Fn_ci, 0.5);
+  EXPECT_DOUBLE_EQ(m.Fn_budget, 5.4);
+  EXPECT_DOUBLE_EQ(m.Fn_budget_ci, 0.25);  // sqrt(0.4^2 + 0.3^2) / 2 = 0.25 above half the range, 0.2
+  EXPECT_DOUBLE_EQ(m.budget_residual, (5.5 - 5.4) / 5.5);
+  EXPECT_EQ(m.seeds, 2.0);
+  EXPECT_FALSE(m.steady_reached);
+  EXPECT_EQ(m.inlet_reached, 1.0);
+  EXPECT_DOUBLE_EQ(m.wall_seconds, 30.0);
+  EXPECT_DOUBLE_EQ(merge_seed_runs({a}).Fn_ci, 0.3);
+}
+
+TEST(Cli, DemWallSweepRunsMoreSeedsAndMergesThem) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("wallforce_test_wall_seeds_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  const std::string args = "dem wall-sweep examples/dem_wall_tiny.toml --theta 24:24:1 --out '" + out.string() + "' --json";
+  const auto run = run_tool(args + " --seeds 4");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(nlohmann::json::parse(run.out)["ran"], 2);
+  const WallSummary base = read_wall_summary(out / "theta_24" / "wall.h5");
+  const WallSummary other = read_wall_summary(out / "theta_24" / "seed_4" / "wall.h5");
+  EXPECT_NE(base.Fn, other.Fn);  // another seed is another flow
+  {
+    const Hdf5Reader h5(out / "wall_sweep.h5");
+    EXPECT_EQ(h5.read_dataset("/sweep/seeds"), std::vector<double>{2.0});
+    EXPECT_DOUBLE_EQ(h5.read_dataset("/sweep/Fn").at(0), 0.5 * (base.Fn + other.Fn));
+    EXPECT_GE(h5.read_dataset("/sweep/Fn_ci").at(0), 0.5 * std::abs(base.Fn - other.Fn));
+  }
+  // A later call without --seeds still finds the seed's folder and merges it.
+  const auto again = run_tool(args);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(nlohmann::json::parse(again.out)["reused"], 1);
+  const Hdf5Reader h5b(out / "wall_sweep.h5");
+  EXPECT_EQ(h5b.read_dataset("/sweep/seeds"), std::vector<double>{2.0});
   std::filesystem::remove_all(out);
 }
 
