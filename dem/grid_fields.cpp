@@ -12,7 +12,19 @@ void GridFieldSums::resize(const FieldGrid& grid) {
     v->assign(cells, 0.0);
   line_fx.assign(lines, 0.0);
   line_fz.assign(lines, 0.0);
-  for (std::vector<double>* v : {&base_fx, &base_fz, &column_px_first, &column_px_last}) v->assign(grid.x.count, 0.0);
+  for (std::vector<double>* v : {&base_fx, &base_fz, &column_px_first, &column_px_last, &bed_fx, &bed_fz})
+    v->assign(grid.x.count, 0.0);
+}
+
+void grid_add_bed_forces(GridFieldSums& s, const FieldGrid& grid, const Grains& g, std::size_t base_end) {
+  if (s.area.size() != grid.cells()) s.resize(grid);
+  for (std::size_t i = 0; i < base_end && i < g.size(); ++i) {
+    const long ix = grid.x.index(g.x[i]);
+    if (ix < 0) continue;
+    s.bed_fx[static_cast<std::size_t>(ix)] -= g.fx[i];
+    s.bed_fz[static_cast<std::size_t>(ix)] -= g.fz[i];
+  }
+  ++s.bed_records;
 }
 
 void grid_accumulate(GridFieldSums& s, const FieldGrid& grid, const Grains& g, std::size_t base_end,
@@ -109,7 +121,9 @@ GridFieldSums grid_sum(const std::vector<GridFieldSums>& blocks) {
     add(t.mvv_xx, s.mvv_xx), add(t.mvv_zz, s.mvv_zz), add(t.mvv_xz, s.mvv_xz);
     add(t.fr_xx, s.fr_xx), add(t.fr_zz, s.fr_zz), add(t.fr_xz, s.fr_xz);
     add(t.line_fx, s.line_fx), add(t.line_fz, s.line_fz), add(t.base_fx, s.base_fx), add(t.base_fz, s.base_fz);
+    add(t.bed_fx, s.bed_fx), add(t.bed_fz, s.bed_fz);
     t.samples += s.samples;
+    t.bed_records += s.bed_records;
     t.wall_fx += s.wall_fx;
     t.last_time = s.last_time;
     t.column_px_last = s.column_px_last;

@@ -14,6 +14,7 @@
 //                                     integral of the compressive normal stress P_xx over the line
 // and per column, from the contacts of free grains with the base (fixed grains), at the free grain's column:
 //   base_fx, base_fz                  the force of the base on the flow (base_fx < 0 resists a downslope flow)
+//   bed_fx, bed_fz                    the same at many more instants, by the base grain's column
 // A control volume made of whole columns, the grains with their centre in it, then balances exactly at each
 // sampled instant: its momentum changes by the forces across its two lines, the base's, gravity's, any wall's
 // and the momentum the grains crossing its lines carry (the latter estimated from mvv_xx next to the line).
@@ -43,6 +44,11 @@ struct GridFieldSums {
   std::vector<double> line_fx, line_fz;                   // [iz * (nx + 1) + j]
   std::vector<double> base_fx, base_fz;                   // [ix]
   std::vector<double> column_px_first, column_px_last;    // [ix], sum of m v_x at the first and last sample
+  // The base's force on the flow summed over `bed_records` instants far denser than the samples (the scene's
+  // force records: grid_add_bed_forces), by the base grain's column: the budget's basal term, whose
+  // instantaneous fluctuations would otherwise dominate its interval.
+  std::uint64_t bed_records = 0;
+  std::vector<double> bed_fx, bed_fz;                     // [ix]
   double wall_fx = 0.0;  // sum over samples of the x force of a wall on the grains (the scene adds it)
   void resize(const FieldGrid& grid);
   bool operator==(const GridFieldSums&) const = default;
@@ -52,6 +58,10 @@ struct GridFieldSums {
 /// contacts with grains below `base_end` count as the base's). `pairs` are the forces of the current step.
 void grid_accumulate(GridFieldSums& sums, const FieldGrid& grid, const Grains& grains, std::size_t base_end,
                      std::size_t first_free, const NeighborList& neighbors, const PairForces& pairs, double time);
+
+/// Adds the base's force on the flow at one instant: minus the force on each base grain [0, base_end), in
+/// the column of its centre.
+void grid_add_bed_forces(GridFieldSums& sums, const FieldGrid& grid, const Grains& grains, std::size_t base_end);
 
 /// Means over samples (the sums of several blocks added first, if wanted), per unit volume or width.
 struct GridFields {

@@ -10,7 +10,8 @@
 //              m v_x^2 in the columns on either side, per unit length: the flux of grains crossing it)
 //   stress_*   the force across the line by the contacts crossing it (the integral of P_xx, compressive positive)
 //   weight     g sin(theta) times the mass between the lines
-//   basal_shear the force of the base on that mass along x (negative: it resists)
+//   basal_shear the force of the base on that mass along x (negative: it resists), from the dense bed records
+//              where the sums have them (by the base grain's column), else from the samples' contacts
 //   momentum_change  d/dt of the mass's x momentum over the sampled time (0 in a steady state)
 // and Fn the force of the grains on the wall. Beside them: the bed-normal load (base force along z) against
 // g cos(theta) times the mass, and at each line k = int P_xx dz / int P_zz dz and beta = <u^2>/u_bar^2 (the
@@ -28,6 +29,7 @@ struct MomentumBudget {
   double mass = 0.0;                                                       // kg/m between the lines
   double wall_force = 0.0;          // N/m: Fn as the budget gives it (the sum above)
   double wall_force_sampled = 0.0;  // N/m: the wall's force from the grains between the lines at the same samples
+  double basal_shear_sampled = 0.0; // N/m: the base's force on them from the samples' contacts (by their column)
   double k_in = 0.0, beta_in = 0.0, k_out = 0.0, beta_out = 0.0;
 };
 
@@ -35,5 +37,11 @@ struct MomentumBudget {
 /// at S2 only the rows whose centre lies above z_top count for the flux and for k, beta (the wall is below).
 MomentumBudget momentum_budget(const GridFieldSums& sums, const FieldGrid& grid, std::size_t line_in,
                                std::size_t line_out, double z_top, double gravity, double theta);
+
+/// The budget averaged over every S1 on lines [first_in, last_in] (same S2): each is a whole balance of its
+/// own control volume, and their mean has less of the noise of a single section's few crossing contacts.
+MomentumBudget momentum_budget_over_lines(const GridFieldSums& sums, const FieldGrid& grid, std::size_t first_in,
+                                          std::size_t last_in, std::size_t line_out, double z_top, double gravity,
+                                          double theta);
 
 }  // namespace wallforce::dem

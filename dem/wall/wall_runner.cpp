@@ -214,6 +214,18 @@ void WallRunner::record_force() {
     progress_.window_force_sum += fn;
     ++progress_.window_records;
   }
+  // The base's force for the budget, at every record of the averaging (25 times the samples by default).
+  if (progress_.phase == WallPhase::averaging) {
+    const FieldGrid grid = field_grid();
+    grid_add_bed_forces(grid_block(t), grid, channel_->state().grains, geometry_.base_grains);
+  }
+}
+
+GridFieldSums& WallRunner::grid_block(double t) {
+  const auto block = static_cast<std::size_t>(
+      std::max(0.0, std::floor((t - progress_.steady_time - 0.5 * config_.control.time_step) / progress_.grid_block_time)));
+  while (progress_.grid_blocks.size() <= block) progress_.grid_blocks.emplace_back().resize(field_grid());
+  return progress_.grid_blocks[block];
 }
 
 void WallRunner::sample() {
@@ -290,10 +302,7 @@ void WallRunner::sample() {
   ++f.samples;
   // The stress fields, in blocks of grid_block_time (a resumed run that averages longer adds blocks).
   const FieldGrid grid = field_grid();
-  const auto block = static_cast<std::size_t>(
-      std::max(0.0, std::floor((t - progress_.steady_time - 0.5 * config_.control.time_step) / progress_.grid_block_time)));
-  while (progress_.grid_blocks.size() <= block) progress_.grid_blocks.emplace_back().resize(grid);
-  GridFieldSums& sums = progress_.grid_blocks[block];
+  GridFieldSums& sums = grid_block(t);
   grid_accumulate(sums, grid, cg, g.base_grains, first_free, channel_->state().neighbors, channel_->pair_forces(), t);
   for (const SegmentContactRecord& c : channel_->state().segments.front().contacts)
     if (cg.x[c.grain] < g.x_wall) sums.wall_fx += c.force_x;
@@ -414,14 +423,22 @@ void WallRunner::measure_budget(WallResult& r) const {
   r.s1_x = (static_cast<double>(r.influence.line_in) - static_cast<double>(nx_up)) * cell;
   r.s1_paper_x = (static_cast<double>(paper_line) - static_cast<double>(nx_up)) * cell;
   const double z_top = g.z_base + g.wall_height, gravity = c.control.gravity;
-  r.budget = momentum_budget(all, grid, r.influence.line_in, nx_up, z_top, gravity, theta);
+  // S1 over the 10 d of undisturbed flow upstream of line_in (not within 10 d of the inlet): see
+  // momentum_budget_over_lines().
+  const auto window = static_cast<std::size_t>(std::ceil(10.0 * d / cell));
+  const std::size_t first_in = std::max(r.influence.line_in >= window - 1 ? r.influence.line_in - (window - 1) : 0, inlet);
+  const std::size_t last_in = std::max(r.influence.line_in, first_in);
+  r.s1_first_x = (static_cast<double>(first_in) - static_cast<double>(nx_up)) * cell;
+  r.budget = momentum_budget_over_lines(all, grid, first_in, last_in, nx_up, z_top, gravity, theta);
   r.budget_paper = momentum_budget(all, grid, paper_line, nx_up, z_top, gravity, theta);
   // Intervals over the blocks (the last one counts only when it is whole).
   std::vector<double> fn, fn_paper, fn_sampled;
+  std::vector<MomentumBudget> per_block;
   std::vector<GridFields> means;
   for (const GridFieldSums& b : blocks) {
     if (b.samples + 1 < blocks.front().samples) continue;
-    fn.push_back(momentum_budget(b, grid, r.influence.line_in, nx_up, z_top, gravity, theta).wall_force);
+    per_block.push_back(momentum_budget_over_lines(b, grid, first_in, last_in, nx_up, z_top, gravity, theta));
+    fn.push_back(per_block.back().wall_force);
     fn_paper.push_back(momentum_budget(b, grid, paper_line, nx_up, z_top, gravity, theta).wall_force);
     fn_sampled.push_back(b.samples > 0 ? b.wall_fx / (static_cast<double>(b.samples) * grid.thickness) : 0.0);
     means.push_back(grid_means(b, grid));
@@ -430,6 +447,15 @@ void WallRunner::measure_budget(WallResult& r) const {
   r.budget_ci = block_interval(fn).ci;
   r.budget_paper_ci = block_interval(fn_paper).ci;
   r.budget_sampled_ci = block_interval(fn_sampled).ci;
+  using Term = double MomentumBudget::*;
+  for (Term t : {&MomentumBudget::flux_in, &MomentumBudget::stress_in, &MomentumBudget::flux_out,
+                 &MomentumBudget::stress_out, &MomentumBudget::weight, &MomentumBudget::basal_shear,
+                 &MomentumBudget::momentum_change, &MomentumBudget::bed_normal_load, &MomentumBudget::weight_normal,
+                 &MomentumBudget::wall_force, &MomentumBudget::wall_force_sampled}) {
+    std::vector<double> v;
+    for (const MomentumBudget& b : per_block) v.push_back(b.*t);
+    r.budget_term_ci.*t = block_interval(v).ci;
+  }
   GridFields& ci = r.grid_fields_ci;
   const std::size_t n = grid.cells();
   using Member = std::vector<double> GridFields::*;
@@ -442,11 +468,9 @@ void WallRunner::measure_budget(WallResult& r) const {
       (ci.*m)[k] = block_interval(v).ci;
     }
   }
-  // The flow reaching the wall: the 10 d upstream of S1 (not within 5 d of the inlet).
-  const auto window = static_cast<std::size_t>(std::ceil(10.0 * d / cell));
-  const std::size_t first = std::max(r.influence.line_in > window ? r.influence.line_in - window : 0, margin);
-  r.channel_flow = measure_channel_flow(all, grid, r.grid_surface, std::min(first, r.influence.line_in),
-                                        r.influence.line_in);
+  // The flow reaching the wall: the same 10 d upstream of S1.
+  r.channel_flow = measure_channel_flow(all, grid, r.grid_surface, std::min(first_in, r.influence.line_in),
+                                        std::max(r.influence.line_in, first_in + 1));
   r.mu_dead_zone = load_weighted_friction(all, paper_line, nx_up);
   const auto infl_columns = static_cast<std::size_t>(std::llround(r.influence.length / cell));
   r.mu_influence_zone = load_weighted_friction(all, nx_up > infl_columns ? nx_up - infl_columns : 0, nx_up);

@@ -109,12 +109,13 @@ void visit(Archive& a, dem::WallProgress& p) {
     a.field(at + "first_time", b.first_time);
     a.field(at + "last_time", b.last_time);
     a.field(at + "wall_fx", b.wall_fx);
+    a.field(at + "bed_records", b.bed_records);
     const std::pair<const char*, std::vector<double>*> arrays[] = {
         {"area", &b.area},     {"mass", &b.mass},       {"mom_x", &b.mom_x},     {"mom_z", &b.mom_z},
         {"mvv_xx", &b.mvv_xx}, {"mvv_zz", &b.mvv_zz},   {"mvv_xz", &b.mvv_xz},   {"fr_xx", &b.fr_xx},
         {"fr_zz", &b.fr_zz},   {"fr_xz", &b.fr_xz},     {"line_fx", &b.line_fx}, {"line_fz", &b.line_fz},
         {"base_fx", &b.base_fx}, {"base_fz", &b.base_fz}, {"column_px_first", &b.column_px_first},
-        {"column_px_last", &b.column_px_last}};
+        {"column_px_last", &b.column_px_last}, {"bed_fx", &b.bed_fx}, {"bed_fz", &b.bed_fz}};
     for (const auto& [name, v] : arrays) a.field(at + name, *v);
   }
 }
@@ -161,7 +162,7 @@ std::string progress_defect(const dem::WallCheckpoint& c) {
                                          &b.fr_zz, &b.fr_xz})
       if (v->size() != cells) return "stress-field sums do not match the field grid";
     if (b.line_fx.size() != lines || b.line_fz.size() != lines) return "line-force sums do not match the field grid";
-    for (const std::vector<double>* v : {&b.base_fx, &b.base_fz, &b.column_px_first, &b.column_px_last})
+    for (const std::vector<double>* v : {&b.base_fx, &b.base_fz, &b.column_px_first, &b.column_px_last, &b.bed_fx, &b.bed_fz})
       if (v->size() != f.nx) return "column sums do not match the field grid";
   }
   if (!p.grid_blocks.empty() && !(p.grid_block_time > 0.0)) return "the stress-field block time is not positive";
@@ -175,7 +176,7 @@ void write_wall_checkpoint(const std::filesystem::path& path, const dem::WallChe
   Hdf5Writer file(path);
   write_provenance(file, provenance);
   file.set_attribute("/", "schema", "wallforce.dem_wall_checkpoint");
-  file.set_attribute("/", "schema_version", 3.0);
+  file.set_attribute("/", "schema_version", 4.0);
   CheckpointWriter writer{file, {}};
   dem::WallCheckpoint copy = checkpoint;  // the visitor takes references for both directions
   visit(writer, copy);

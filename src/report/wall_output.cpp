@@ -147,6 +147,14 @@ void write_budget(Hdf5Writer& h5, const dem::WallResult& r) {
       h5.set_attribute(g, name, v);
       h5.set_attribute(g, std::string(name) + "_unit", "N/m");
     }
+    if (!paper) {
+      const dem::MomentumBudget& c = r.budget_term_ci;
+      const std::pair<const char*, double> cis[] = {
+          {"flux_in_ci", c.flux_in},       {"stress_in_ci", c.stress_in}, {"flux_out_ci", c.flux_out},
+          {"stress_out_ci", c.stress_out}, {"weight_ci", c.weight},       {"basal_shear_ci", c.basal_shear},
+          {"momentum_change_ci", c.momentum_change}, {"bed_normal_load_ci", c.bed_normal_load}};
+      for (const auto& [name, v] : cis) h5.set_attribute(g, name, v);
+    }
     h5.set_attribute(g, "wall_force_ci", paper ? r.budget_paper_ci : r.budget_ci);
     h5.set_attribute(g, "wall_force_sampled_ci", r.budget_sampled_ci);
     h5.set_attribute(g, "mass_kg_m", b.mass);
@@ -155,6 +163,7 @@ void write_budget(Hdf5Writer& h5, const dem::WallResult& r) {
     h5.set_attribute(g, "k_out", b.k_out);
     h5.set_attribute(g, "beta_out", b.beta_out);
     h5.set_attribute(g, "S1_x_m", paper ? r.s1_paper_x : r.s1_x);
+    if (!paper) h5.set_attribute(g, "S1_first_x_m", r.s1_first_x);
     h5.set_attribute(g, "blocks", static_cast<long long>(r.budget_blocks));
   }
   const std::size_t nx = r.grid.x.count, nz = r.grid.z.count;
@@ -398,6 +407,7 @@ std::string wall_run_json(const WallSummary& s, const dem::WallResult& r) {
     const dem::MomentumBudget& b = paper ? r.budget_paper : r.budget;
     nlohmann::ordered_json t;
     t["S1_x"] = paper ? r.s1_paper_x : r.s1_x;
+    if (!paper) t["S1_first_x"] = r.s1_first_x;
     t["flux_in"] = b.flux_in, t["stress_in"] = b.stress_in;
     t["flux_out"] = b.flux_out, t["stress_out"] = b.stress_out;
     t["weight"] = b.weight, t["basal_shear"] = b.basal_shear, t["momentum_change"] = b.momentum_change;
@@ -405,6 +415,12 @@ std::string wall_run_json(const WallSummary& s, const dem::WallResult& r) {
     t["wall_force_sampled"] = b.wall_force_sampled, t["wall_force_sampled_ci"] = r.budget_sampled_ci;
     t["bed_normal_load"] = b.bed_normal_load, t["weight_normal"] = b.weight_normal, t["mass"] = b.mass;
     t["k_in"] = b.k_in, t["beta_in"] = b.beta_in, t["k_out"] = b.k_out, t["beta_out"] = b.beta_out;
+    if (!paper) {
+      const dem::MomentumBudget& c = r.budget_term_ci;
+      t["ci"] = {{"flux_in", c.flux_in}, {"stress_in", c.stress_in}, {"flux_out", c.flux_out},
+                 {"stress_out", c.stress_out}, {"weight", c.weight}, {"basal_shear", c.basal_shear},
+                 {"momentum_change", c.momentum_change}, {"bed_normal_load", c.bed_normal_load}};
+    }
     j[paper ? "budget_paper" : "budget"] = t;
   }
   return j.dump(2);

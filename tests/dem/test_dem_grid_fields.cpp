@@ -93,7 +93,7 @@ TEST(MomentumBudget, OneSampleIsTheEnginesForceOnTheControlVolume) {
     stressed += b.stress_in != 0.0;
     // Everything the control volume's grains feel, from the budget's terms: across S1 and S2, the base's,
     // gravity's and the wall's; the pairs inside cancel. The engine's sum of the same forces (per unit width).
-    const double terms = b.stress_in - b.stress_out + b.weight + b.basal_shear - b.wall_force_sampled;
+    const double terms = b.stress_in - b.stress_out + b.weight + b.basal_shear_sampled - b.wall_force_sampled;
     EXPECT_NEAR(terms, force_x / grid.thickness, 1e-9 * b.weight) << "S1 on line " << line_in;
     // The weight is the members' own, whatever the rows' area split.
     EXPECT_NEAR(b.mass, mass / grid.thickness, 1e-12 * b.mass);
@@ -136,6 +136,37 @@ TEST(MomentumBudget, PlugFlowFluxKAndBeta) {
   }
   const MomentumBudget c = momentum_budget(shear, grid, 1, 3, 1.0, gravity, theta);
   EXPECT_NEAR(c.beta_in, (0.0 + 4.0 + 1.0) * 3.0 / 9.0, 1e-14);  // sum m v^2 * sum m / (sum m v)^2
+}
+
+TEST(MomentumBudget, AveragedOverLinesIsTheMeanOfTheirBudgetsAndTheBedRecordsGiveTheBasalTerm) {
+  FieldGrid grid{{0.0, 1.0, 4}, {0.0, 1.0, 3}, 2.0};
+  GridFieldSums s;
+  s.resize(grid);
+  s.samples = 2;
+  for (std::size_t k = 0; k < grid.cells(); ++k) s.mass[k] = 1.0 + 0.1 * k, s.mom_x[k] = 0.5, s.mvv_xx[k] = 0.3 + 0.01 * k;
+  for (std::size_t j = 0; j <= 4; ++j) s.line_fx[j] = 1.0 + j;
+  // Base grains (fixed, first) with known forces on them: the base's force on the flow is minus those.
+  Grains g;
+  g.add(0.5, 0.0, 0.5, 1.0, 1.0, true);
+  g.add(1.5, 0.0, 0.5, 1.0, 1.0, true);
+  g.add(1.7, 0.0, 0.5, 1.0, 1.0, true);
+  g.fx = {0.2, 0.3, 0.4};
+  g.fz = {-1.0, -2.0, -3.0};
+  grid_add_bed_forces(s, grid, g, 3);
+  grid_add_bed_forces(s, grid, g, 3);
+  EXPECT_EQ(s.bed_records, 2u);
+  EXPECT_DOUBLE_EQ(s.bed_fx[1], -2 * 0.7);
+  EXPECT_DOUBLE_EQ(s.bed_fz[0], 2 * 1.0);
+  const MomentumBudget one = momentum_budget(s, grid, 1, 3, 1.0, 9.81, 0.3);
+  EXPECT_DOUBLE_EQ(one.basal_shear, -0.7 / 2.0);  // per record, per unit width (2)
+  EXPECT_DOUBLE_EQ(one.bed_normal_load, 5.0 / 2.0);
+  const MomentumBudget a = momentum_budget(s, grid, 0, 3, 1.0, 9.81, 0.3), b = momentum_budget(s, grid, 1, 3, 1.0, 9.81, 0.3),
+                       c = momentum_budget(s, grid, 2, 3, 1.0, 9.81, 0.3);
+  const MomentumBudget m = momentum_budget_over_lines(s, grid, 0, 2, 3, 1.0, 9.81, 0.3);
+  EXPECT_NEAR(m.wall_force, (a.wall_force + b.wall_force + c.wall_force) / 3.0, 1e-14);
+  EXPECT_NEAR(m.stress_in, (a.stress_in + b.stress_in + c.stress_in) / 3.0, 1e-14);
+  EXPECT_NEAR(m.mass, (a.mass + b.mass + c.mass) / 3.0, 1e-14);
+  EXPECT_NEAR(m.k_in, (a.k_in + b.k_in + c.k_in) / 3.0, 1e-14);
 }
 
 TEST(WallMeasures, InfluenceZoneOfAnExponentiallyRelaxingSurface) {
