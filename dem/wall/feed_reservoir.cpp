@@ -162,10 +162,10 @@ void WallRunner::sample_section() {
     ++progress_.window_records;
     progress_.window_held_sum += static_cast<double>(grains_held());
     ++progress_.window_samples;
-    // The chute's window (default 0.5 s): the inflow settles on the scale of the channel's filling, slower
-    // than the wall's force.
+    // Its own window (default 0.5 s): the inflow settles on the scale of the channel's filling and of the
+    // release's surge draining, far slower than the wall's force.
     const auto per_window = static_cast<std::uint64_t>(
-        std::max(1LL, std::llround(cc.steady_window / config_.sample_interval)));
+        std::max(1LL, std::llround(rc.control_steady_window / config_.sample_interval)));
     if (progress_.window_samples < per_window) return;
     progress_.window_force.push_back(progress_.window_force_sum / static_cast<double>(progress_.window_records));
     progress_.window_held.push_back(progress_.window_held_sum / static_cast<double>(progress_.window_samples));

@@ -19,6 +19,7 @@ struct ReservoirFeedConfig {
   double channel_over_d = 1700.0;          // L_c / d from the gate, > wall_at_over_d + downstream_over_d
   double wall_at_over_d = 900.0;           // wall position from the gate / d, >= 50
   double section_width_over_d = 20.0;      // S1 measuring window / d, >= 4
+  double control_steady_window = 0.5;      // s, > 0: window of the control phase's steady test at S1
   double control_max_transient = 10.0;     // s, >= 0: control phase gives up waiting for steady state
   double control_averaging_time = 0.5;     // s, >= sample_interval: S1 averages
 };

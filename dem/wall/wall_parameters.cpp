@@ -21,6 +21,11 @@ const ParameterTable<ReservoirFeedConfig>& reservoir_feed_parameters() {
               "wall position from the gate, in d (paper: 900); S1 is measured there before the wall is put in")
         .real("wall_reservoir.section_width_over_d", "1", [](auto& r) -> auto& { return r.section_width_over_d; },
               Range::at_least(4.0), "width of the S1 measuring window, in d")
+        .real("wall_reservoir.control_steady_window_s", "s", [](auto& r) -> auto& { return r.control_steady_window; },
+              Range::positive(),
+              "window of the control phase's steady test at S1 (six of them must agree): long against the "
+              "draining of the release's surge, which a short window takes for steady (issue 15: 0.1 s windows at "
+              "28 deg passed 1.3 s after the release, and the flow then thinned from 12.6 d to 9.6 d)")
         .real("wall_reservoir.control_max_transient_s", "s", [](auto& r) -> auto& { return r.control_max_transient; },
               Range::at_least(0.0),
               "control phase (no wall): give up waiting for a steady flow at S1 after this simulated time")

@@ -32,7 +32,7 @@
 //   [X_gate, X_end] the channel, L_c = 1700 d, bed of fixed grains throughout; grains beyond X_end removed.
 //   X_wall          the wall at 900 d from the gate. S1 is the section there.
 // Run: (1) control: no wall yet; the flow fills the channel and, once the flux h u through S1 and the held
-// grain count pass the steady test in windows of chute.steady_window (or after control_max_transient), S1's u1, h1, phi1, I are block averaged
+// grain count pass the steady test in windows of control_steady_window (or after control_max_transient), S1's u1, h1, phi1, I are block averaged
 // over control_averaging_time from a window section_width_over_d wide (the chute's own frame measures):
 // the incoming flow "without obstacle" of the paper, measured where the wall will stand. (2) wall: the wall
 // (H = h1 by default) is inserted, grains it cuts are removed (counted out), and the run goes on exactly as

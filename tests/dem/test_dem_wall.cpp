@@ -230,6 +230,7 @@ WallConfig tiny_reservoir() {
   r.channel_over_d = 160.0;
   r.wall_at_over_d = 100.0;
   r.section_width_over_d = 10.0;
+  r.control_steady_window = 0.05;
   r.control_max_transient = 1.0;
   r.control_averaging_time = 0.1;
   return w;
