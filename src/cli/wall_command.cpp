@@ -72,14 +72,17 @@ int run_dem_wall_sweep(const SceneInput& input, const std::string& theta_range, 
   const double gravity = scene.real("slope.gravity_m_s2");
   const double theta_min = scene.real("wall_dem.theta_min_deg");
   const Provenance provenance = make_provenance(input.command_line, scene.resolved_toml());
+  if (sweep.found > 0)
+    std::cerr << fmt::format("dem wall-sweep: the sweep file also holds {} finished slope(s) found in {}\n", sweep.found,
+                             folder.string());
   const std::filesystem::path file = write_wall_sweep(sweep.runs, gravity, theta_min, folder, provenance);
   std::string warning;
   const std::vector<std::filesystem::path> pngs = write_wall_sweep_plots(sweep.runs, gravity, theta_min, folder, warning);
   if (pngs.empty()) std::cerr << "dem wall-sweep: no figures: " << warning << "\n";
   if (json) {
     std::cout << "{\"file\": \"" << file.string() << "\", \"slopes\": " << sweep.runs.size()
-              << ", \"ran\": " << sweep.ran << ", \"reused\": " << sweep.reused << ", \"failed\": " << sweep.failures.size()
-              << "}\n";
+              << ", \"ran\": " << sweep.ran << ", \"reused\": " << sweep.reused << ", \"found\": " << sweep.found
+              << ", \"failed\": " << sweep.failures.size() << "}\n";
   } else {
     std::cout << file.string() << "\n";
     for (const auto& p : pngs) std::cout << "  " << p.string() << "\n";

@@ -28,6 +28,16 @@ std::optional<WallSummary> last_finished_attempt(const std::filesystem::path& fo
   return last;
 }
 
+// Adds to `seeds` the last finished attempt of every seed_<s>/ folder of a slope not already `counted`.
+void add_other_seeds(const std::filesystem::path& slope_folder, const std::map<std::string, bool>& counted,
+                     std::vector<WallSummary>& seeds) {
+  for (const auto& entry : std::filesystem::directory_iterator(slope_folder)) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_directory() || name.rfind("seed_", 0) != 0 || counted.count(name)) continue;
+    if (std::optional<WallSummary> r = last_finished_attempt(entry.path())) seeds.push_back(*r);
+  }
+}
+
 }  // namespace
 
 std::filesystem::path wall_sweep_run_folder(const std::filesystem::path& folder, double theta_deg) {
@@ -142,7 +152,8 @@ WallSweep run_wall_sweep(const std::function<Scene(const std::vector<std::string
   for (double theta : slopes)  // every slope's scene is checked before any run starts
     build_wall_dem_config(load_scene({fmt::format("slope.theta_deg={:.17g}", theta)}));
   run_job_pool(slopes.size() * per_slope, static_cast<std::size_t>(scene.integer("wall_dem.workers")), job);
-  // Each slope: its seeds' results, those of this call and any other seed_<s> folder that holds one.
+  // Each slope of this call: its seeds' results, those of this call and any other seed_<s> folder that holds one.
+  std::vector<double> listed;
   for (std::size_t s = 0; s < slopes.size(); ++s) {
     if (!results[s * per_slope]) continue;
     std::vector<WallSummary> seeds{*results[s * per_slope]};
@@ -151,14 +162,27 @@ WallSweep run_wall_sweep(const std::function<Scene(const std::vector<std::string
       counted[fmt::format("seed_{}", extra_seeds[e])] = true;
       if (results[s * per_slope + 1 + e]) seeds.push_back(*results[s * per_slope + 1 + e]);
     }
-    const std::filesystem::path slope_folder = wall_sweep_run_folder(folder, slopes[s]);
-    for (const auto& entry : std::filesystem::directory_iterator(slope_folder)) {
-      const std::string name = entry.path().filename().string();
-      if (!entry.is_directory() || name.rfind("seed_", 0) != 0 || counted.count(name)) continue;
-      if (std::optional<WallSummary> r = last_finished_attempt(entry.path())) seeds.push_back(*r);
-    }
+    add_other_seeds(wall_sweep_run_folder(folder, slopes[s]), counted, seeds);
     out.runs.push_back(merge_seed_runs(seeds));
+    listed.push_back(slopes[s]);
   }
+  // And every other slope folder of the sweep that holds a finished run, whichever call and scene made it
+  // (each wall.h5 carries its own resolved scene): one sweep file over, e.g., the minimal domain's slopes and
+  // the reservoir feed's.
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_directory() || name.rfind("theta_", 0) != 0) continue;
+    const std::optional<WallSummary> first = last_finished_attempt(entry.path());
+    if (!first) continue;
+    if (std::find(listed.begin(), listed.end(), first->theta_deg) != listed.end()) continue;
+    if (wall_sweep_run_folder(folder, first->theta_deg) != entry.path()) continue;  // not a sweep's run folder
+    std::vector<WallSummary> seeds{*first};
+    add_other_seeds(entry.path(), {}, seeds);
+    out.runs.push_back(merge_seed_runs(seeds));
+    ++out.found;
+  }
+  std::sort(out.runs.begin(), out.runs.end(),
+            [](const WallSummary& a, const WallSummary& b) { return a.theta_deg < b.theta_deg; });
   return out;
 }
 

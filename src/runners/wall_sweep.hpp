@@ -24,6 +24,7 @@ struct WallSweep {
   std::vector<WallSummary> runs;  // in slope order, those that produced a result
   std::vector<std::pair<double, std::string>> failures;
   std::size_t reused = 0, ran = 0;
+  std::size_t found = 0;  // slopes not asked for whose finished runs were found in the sweep's folder
 };
 
 std::filesystem::path wall_sweep_run_folder(const std::filesystem::path& folder, double theta_deg);
@@ -37,6 +38,8 @@ WallSummary merge_seed_runs(const std::vector<WallSummary>& runs);
 /// `load_scene(extra)` resolves the sweep's scene with `extra` overrides applied last (the slope, one thread).
 /// Each slope runs with the scene's dem.seed in theta_<deg>/ and with each of `extra_seeds` in
 /// theta_<deg>/seed_<s>/; its entry in the result merges those and any other seed_<s>/ that holds a result.
+/// The result also holds every other theta_<deg>/ of `folder` with a finished run (seeds merged the same
+/// way), so a sweep spread over calls and scenes ends in one file; runs are in slope order.
 WallSweep run_wall_sweep(const std::function<Scene(const std::vector<std::string>&)>& load_scene,
                          const std::vector<double>& slopes_deg, const std::vector<std::uint64_t>& extra_seeds,
                          const std::filesystem::path& folder, const std::string& command_line,

@@ -565,6 +565,12 @@ TEST(Cli, DemWallSweepWritesOneValuePerSlopeAndReusesFinishedSlopes) {
   const auto second = run_tool(args);
   ASSERT_EQ(second.exit_code, 0) << second.err;
   EXPECT_EQ(nlohmann::json::parse(second.out)["reused"], 2);
+  // A call for one slope still writes the whole sweep: the other slope's finished run is found on disk.
+  const auto one = run_tool("dem wall-sweep examples/dem_wall_tiny.toml --theta 24:24:1 --out '" + out.string() + "' --json");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(nlohmann::json::parse(one.out)["reused"], 1);
+  EXPECT_EQ(nlohmann::json::parse(one.out)["found"], 1);
+  EXPECT_EQ(Hdf5Reader(out / "wall_sweep.h5").read_dataset("/sweep/theta_deg"), (std::vector<double>{23.0, 24.0}));
   std::filesystem::remove_all(out);
 }
 
