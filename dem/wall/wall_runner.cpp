@@ -432,21 +432,17 @@ void WallRunner::measure_budget(WallResult& r) const {
   r.budget = momentum_budget_over_lines(all, grid, first_in, last_in, nx_up, z_top, gravity, theta);
   r.budget_paper = momentum_budget(all, grid, paper_line, nx_up, z_top, gravity, theta);
   // Intervals over the blocks (the last one counts only when it is whole).
-  std::vector<double> fn, fn_paper, fn_sampled;
+  std::vector<double> fn_paper;
   std::vector<MomentumBudget> per_block;
   std::vector<GridFields> means;
   for (const GridFieldSums& b : blocks) {
     if (b.samples + 1 < blocks.front().samples) continue;
     per_block.push_back(momentum_budget_over_lines(b, grid, first_in, last_in, nx_up, z_top, gravity, theta));
-    fn.push_back(per_block.back().wall_force);
     fn_paper.push_back(momentum_budget(b, grid, paper_line, nx_up, z_top, gravity, theta).wall_force);
-    fn_sampled.push_back(b.samples > 0 ? b.wall_fx / (static_cast<double>(b.samples) * grid.thickness) : 0.0);
     means.push_back(grid_means(b, grid));
   }
-  r.budget_blocks = fn.size();
-  r.budget_ci = block_interval(fn).ci;
+  r.budget_blocks = per_block.size();
   r.budget_paper_ci = block_interval(fn_paper).ci;
-  r.budget_sampled_ci = block_interval(fn_sampled).ci;
   using Term = double MomentumBudget::*;
   for (Term t : {&MomentumBudget::flux_in, &MomentumBudget::stress_in, &MomentumBudget::flux_out,
                  &MomentumBudget::stress_out, &MomentumBudget::weight, &MomentumBudget::basal_shear,

@@ -132,9 +132,8 @@ struct WallResult {
   double s1_x = 0.0, s1_paper_x = 0.0;      // m, S1 of the two control volumes, relative to the wall
   double s1_first_x = 0.0;                  // m: the budget averages S1 over the lines from here to s1_x
   MomentumBudget budget, budget_paper;      // S1 in undisturbed flow (averaged over 10 d of lines); S1 = -L
-  double budget_ci = 0.0, budget_paper_ci = 0.0;      // 95 % half-widths of their wall_force over the blocks
-  double budget_sampled_ci = 0.0;           // of wall_force_sampled
   MomentumBudget budget_term_ci;            // 95 % half-width of each of budget's terms over the blocks
+  double budget_paper_ci = 0.0;             // 95 % half-width of budget_paper's wall_force over the blocks
   std::size_t budget_blocks = 0;
   ChannelFlow channel_flow;                 // measured over the 10 d upstream of S1 in the wall phase
   double mu_dead_zone = 0.0, mu_influence_zone = 0.0;  // load-weighted basal friction over [-L, 0), [-L_infl, 0)

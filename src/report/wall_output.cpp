@@ -94,7 +94,7 @@ WallSummary wall_summary(const dem::WallConfig& config, const dem::WallResult& r
   s.wall_seconds = wall_seconds;
   const dem::MomentumBudget& b = r.budget;
   s.Fn_budget = b.wall_force;
-  s.Fn_budget_ci = r.budget_ci;
+  s.Fn_budget_ci = r.budget_term_ci.wall_force;
   s.budget_residual = s.Fn != 0.0 ? (s.Fn - s.Fn_budget) / s.Fn : 0.0;
   s.Fn_budget_paper = r.budget_paper.wall_force;
   s.Fn_budget_paper_ci = r.budget_paper_ci;
@@ -155,8 +155,8 @@ void write_budget(Hdf5Writer& h5, const dem::WallResult& r) {
           {"momentum_change_ci", c.momentum_change}, {"bed_normal_load_ci", c.bed_normal_load}};
       for (const auto& [name, v] : cis) h5.set_attribute(g, name, v);
     }
-    h5.set_attribute(g, "wall_force_ci", paper ? r.budget_paper_ci : r.budget_ci);
-    h5.set_attribute(g, "wall_force_sampled_ci", r.budget_sampled_ci);
+    h5.set_attribute(g, "wall_force_ci", paper ? r.budget_paper_ci : r.budget_term_ci.wall_force);
+    h5.set_attribute(g, "wall_force_sampled_ci", r.budget_term_ci.wall_force_sampled);
     h5.set_attribute(g, "mass_kg_m", b.mass);
     h5.set_attribute(g, "k_in", b.k_in);
     h5.set_attribute(g, "beta_in", b.beta_in);
@@ -329,7 +329,7 @@ Figure wall_budget_figure(const dem::WallResult& r, const std::filesystem::path&
   }
   FigureSeries sum("sum: F_n of the budget (95 % CI)", std::vector<double>{k + 0.5}, std::vector<double>{b.wall_force},
                    "yerrorbars pt 7 ps 2");
-  sum.y_error = {r.budget_ci};
+  sum.y_error = {r.budget_term_ci.wall_force};
   f.series.push_back(sum);
   FigureSeries fn("F_n measured on the wall (95 % CI)", std::vector<double>{k + 1.5},
                   std::vector<double>{r.normal_force.mean}, "yerrorbars pt 5 ps 2");
@@ -411,8 +411,8 @@ std::string wall_run_json(const WallSummary& s, const dem::WallResult& r) {
     t["flux_in"] = b.flux_in, t["stress_in"] = b.stress_in;
     t["flux_out"] = b.flux_out, t["stress_out"] = b.stress_out;
     t["weight"] = b.weight, t["basal_shear"] = b.basal_shear, t["momentum_change"] = b.momentum_change;
-    t["wall_force"] = b.wall_force, t["wall_force_ci"] = paper ? r.budget_paper_ci : r.budget_ci;
-    t["wall_force_sampled"] = b.wall_force_sampled, t["wall_force_sampled_ci"] = r.budget_sampled_ci;
+    t["wall_force"] = b.wall_force, t["wall_force_ci"] = paper ? r.budget_paper_ci : r.budget_term_ci.wall_force;
+    t["wall_force_sampled"] = b.wall_force_sampled, t["wall_force_sampled_ci"] = r.budget_term_ci.wall_force_sampled;
     t["bed_normal_load"] = b.bed_normal_load, t["weight_normal"] = b.weight_normal, t["mass"] = b.mass;
     t["k_in"] = b.k_in, t["beta_in"] = b.beta_in, t["k_out"] = b.k_out, t["beta_out"] = b.beta_out;
     if (!paper) {

@@ -215,13 +215,13 @@ TEST(MomentumBudget, ATinyWallRunClosesItsBudgetWithinItsInterval) {
   const WallResult r = run.result();
   ASSERT_TRUE(r.finished);
   ASSERT_GE(r.budget_blocks, 5u);
-  const double fn = r.normal_force.mean, ci = std::hypot(r.normal_force_ci, r.budget_ci);
+  const double fn = r.normal_force.mean, ci = std::hypot(r.normal_force_ci, r.budget_term_ci.wall_force);
   EXPECT_GT(r.budget.flux_out, 0.0);
   EXPECT_GT(r.budget.stress_in, 0.0);
   EXPECT_LT(r.budget.basal_shear, 0.0);
   EXPECT_LT(std::abs(fn - r.budget.wall_force), ci) << "Fn " << fn << " budget " << r.budget.wall_force;
   // The sampled wall force on the same grains estimates the same mean as the impulse's Fn.
-  EXPECT_LT(std::abs(fn - r.budget.wall_force_sampled), std::hypot(r.normal_force_ci, r.budget_sampled_ci));
+  EXPECT_LT(std::abs(fn - r.budget.wall_force_sampled), std::hypot(r.normal_force_ci, r.budget_term_ci.wall_force_sampled));
   // The bed carries the weight normal to it, within the dynamic load of the flow's curvature.
   EXPECT_NEAR(r.budget.bed_normal_load / r.budget.weight_normal, 1.0, 0.15);
 }
