@@ -56,7 +56,7 @@ class SweepColumns {
 
 }  // namespace
 
-WallSweep read_wall_sweep_file(const std::filesystem::path& path) {
+WallSweep read_wall_sweep_file(const std::filesystem::path& path, const std::vector<std::string>& more) {
   if (!std::filesystem::exists(path)) throw InputError("wall sweep file '" + path.string() + "' does not exist");
   const Hdf5Reader file(path);
   file.require_schema("wallforce.dem_wall_sweep", 1.0, "DEM wall sweep file");
@@ -110,6 +110,7 @@ WallSweep read_wall_sweep_file(const std::filesystem::path& path) {
   s.averaging_time_s = c.optional("averaging_time_s");
   s.grains = c.optional("grains");
   s.wall_seconds = c.optional("wall_seconds");
+  for (const std::string& name : more) s.more[name] = c.optional(name);
   return s;
 }
 

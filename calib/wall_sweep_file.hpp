@@ -6,6 +6,7 @@
 // field gives its standard error ci / 1.96 (normal quantile); without it the standard error is 0, which
 // the fits read as "unknown" and replace by the scatter about the fit (docs/closure.md).
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -30,11 +31,15 @@ struct WallSweep {
   std::vector<double> mu_zm, mu_zm_se;        // 1, basal stress ratio at -L/3
   std::vector<bool> steady_reached;
   std::vector<double> averaging_time_s, grains, wall_seconds;
+  // Further columns the caller asked for by name (read_wall_sweep_file's `more`): one value per slope, NaN
+  // where the file lacks the column (written before it existed).
+  std::map<std::string, std::vector<double>> more;
   std::size_t size() const { return theta.size(); }
 };
 
 /// Throws InputError naming the file and the object at fault (schema, missing or mis-sized dataset).
-WallSweep read_wall_sweep_file(const std::filesystem::path& path);
+/// `more`: further optional columns of /sweep to read into WallSweep::more.
+WallSweep read_wall_sweep_file(const std::filesystem::path& path, const std::vector<std::string>& more = {});
 
 /// Standard error from the half-width of a 95 % confidence interval.
 inline double standard_error_from_ci95(double half_width) { return half_width / 1.959963984540054; }

@@ -83,6 +83,7 @@ WallForcePrediction predict_wall_force(const ApproachFlow& f, const ClosureParam
   p.F_weight_friction = balance.F_weight_friction;
   p.Fn = balance.Fn;
   p.Ft = 0.0;
+  p.mass = f.rho1 * p.V0;
   p.P_y = -f.rho1 * f.g * p.V0 * cos_theta;
   p.momentum_y = -momentum * c.delta_u * std::sin(c.alpha);
   p.R_y = p.Ft - p.momentum_y - p.P_y;

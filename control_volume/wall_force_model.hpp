@@ -45,6 +45,7 @@ void require_dense_approach_flow(const ApproachFlow& flow);
 struct WallForcePrediction {
   ClosureState closure;
   double V0 = 0;                 // m^2 (per unit width)
+  double mass = 0;               // kg/m, rho1 V0: the control volume's material
   double F_dyn = 0;              // N/m
   double F_pressure = 0;         // N/m
   double F_weight_friction = 0;  // N/m

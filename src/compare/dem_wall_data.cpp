@@ -22,7 +22,12 @@ DemWallData read_dem_wall_data(const std::filesystem::path& path) {
                      "' does not exist (made by `wallforce dem wall-sweep`, see docs/dem_wall.md)");
   // The one reader of the file kind (schema, shapes, ranges); here its columns become per-slope records
   // in the units of a run's own summary (degrees, 95 % half-widths).
-  const calib::WallSweep s = calib::read_wall_sweep_file(data.file);
+  // The summary's fields that came after the reader's own columns (the measured budget and geometry, issue
+  // 15) are read by name, as WallSummary lists them.
+  std::vector<std::string> later;
+  for (const WallSummaryField& f : wall_summary_fields())
+    if (!f.required) later.push_back(f.name);
+  const calib::WallSweep s = calib::read_wall_sweep_file(data.file, later);
   constexpr double kDeg = M_PI / 180.0;
   const auto ci = [](double se) { return calib::ci95_from_standard_error(se); };
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -49,6 +54,11 @@ DemWallData read_dem_wall_data(const std::filesystem::path& path) {
     r.averaging_time_s = s.averaging_time_s[i];
     r.grains = s.grains[i];
     r.wall_seconds = s.wall_seconds[i];
+    for (const WallSummaryField& f : wall_summary_fields())
+      if (!f.required) {
+        const double v = s.more.at(f.name)[i];
+        if (std::isfinite(v)) r.*f.member = v;  // else the default, as read_wall_summary leaves a field the file lacks
+      }
     data.records.push_back(r);
   }
   std::sort(data.records.begin(), data.records.end(),

@@ -17,6 +17,11 @@ struct ModelAnswer {
   std::optional<double> Ft;             // N/m
   double F_dyn = 0.0, F_pressure = 0.0, F_weight_friction = 0.0;  // N/m
   double L = 0.0;                       // m
+  // The control volume whose balance gives the contributions: its length along the bed from S1 to the wall
+  // and its material (the analytic model's [-L, 0]; the shallow paths' [-L, 0] of their profile; the DEM's
+  // measured budget from S1 in undisturbed flow, issue 15). Empty where not known.
+  std::optional<double> cv_length;      // m
+  std::optional<double> cv_mass;        // kg/m
   double alpha_zm_deg = 0.0;            // deg
   double F0_hydro = 0.0;                // N/m, of the scene's incoming flow
   double I = 0.0;                       // inertial number of the incoming flow the model saw
@@ -35,9 +40,11 @@ ModelAnswer answer_from(const ShallowCase& scene, const ShallowWallRun& run);
 ModelAnswer answer_from(const ShallowCase& scene, const SteadyWallRun& run);
 ModelAnswer answer_from(const ShallowCase& scene, const std::string& model, const shallow::WallForce& force,
                         double wall_seconds);
-/// A recorded DEM wall run. Fn and Ft are measured; the contributions are the control-volume balance
-/// (Eqs. 12-16) evaluated with the DEM's measured L, alpha, h2 and mu_zm (delta_u = h1/h2 by mass
-/// conservation at equal density), so each model's terms can be set against the DEM's.
+/// A recorded DEM wall run. Fn and Ft are measured; the contributions are the run's measured momentum budget
+/// from S1 in undisturbed flow to the wall (issue 15): F_dyn = momentum fluxes in minus out (less the momentum
+/// change), F_pressure = normal-stress forces in minus out, F_weight-friction = weight plus basal shear. A
+/// record made before the budget (no budget_mass) gets the control-volume balance (Eqs. 12-16) evaluated with
+/// its measured L, alpha, h2 and mu_zm instead. Either way each model's terms can be set against the DEM's.
 ModelAnswer answer_from(const DemWallRecord& record, const ClosureParameters& closure, double g,
                         const std::string& source);
 

@@ -249,6 +249,8 @@ std::string comparison_json(const ModelComparison& c) {
     m["F_pressure"] = a.F_pressure;
     m["F_weight_friction"] = a.F_weight_friction;
     m["L"] = a.L;
+    m["cv_length"] = optional(a.cv_length);
+    m["cv_mass"] = optional(a.cv_mass);
     m["alpha_zm_deg"] = a.alpha_zm_deg;
     m["I"] = a.I;
     m["Fn_over_F0hydro"] = a.Fn / a.F0_hydro;
@@ -284,8 +286,7 @@ std::string comparison_table(const ModelComparison& c) {
     if (!a.note.empty()) notes += fmt::format("  {}: {}\n", a.model, a.note);
     if (!a.band_note.empty()) notes += fmt::format("  {}: {}\n", a.model, a.band_note);
     if (a.recorded_cost)
-      notes += fmt::format("  {}: read from {}; * = wall time the recorded run cost; contributions from the control-volume "
-                           "balance with the DEM's measured L, alpha, h2, mu_zm\n", a.model, a.source);
+      notes += fmt::format("  {}: read from {}; * = wall time the recorded run cost\n", a.model, a.source);
   }
   return s + notes;
 }

@@ -28,6 +28,8 @@ const std::vector<AnswerField>& answer_fields() {
       {"F_pressure", "N/m", [](const ModelAnswer& a, const ModelComparison&) { return a.F_pressure; }},
       {"F_weight_friction", "N/m", [](const ModelAnswer& a, const ModelComparison&) { return a.F_weight_friction; }},
       {"L", "m", [](const ModelAnswer& a, const ModelComparison&) { return a.L; }},
+      {"cv_length", "m", [](const ModelAnswer& a, const ModelComparison&) { return a.cv_length.value_or(NAN); }},
+      {"cv_mass", "kg/m", [](const ModelAnswer& a, const ModelComparison&) { return a.cv_mass.value_or(NAN); }},
       {"alpha_zm_deg", "deg", [](const ModelAnswer& a, const ModelComparison&) { return a.alpha_zm_deg; }},
       {"F0_hydro", "N/m", [](const ModelAnswer& a, const ModelComparison&) { return a.F0_hydro; }},
       {"Fn_over_F0hydro", "1", [](const ModelAnswer& a, const ModelComparison&) { return a.Fn / a.F0_hydro; }},

@@ -99,9 +99,11 @@ std::string cross_validation_markdown(const ComparisonSweep& sweep, const std::s
   md += "Every model sees the same incoming flow and rheology at each slope; the reference is our DEM wall scene "
         "(`wallforce dem wall`), read from its recorded data set. Bands are 95 %: the DEM's block-average confidence "
         "interval, and each continuum model's band propagated from the rheology fit covariance "
-        "(src/compare/prediction_band.hpp) where it was computed. The DEM's contributions are the control-volume balance "
-        "(Eqs. 12-16) evaluated with the DEM's measured L, alpha, h2 and mu_zm; their sum differs from the measured Fn "
-        "by the balance residual listed below.\n\n";
+        "(src/compare/prediction_band.hpp) where it was computed. The DEM's contributions are its measured momentum "
+        "budget from S1 in undisturbed flow to the wall (docs/dem_wall.md; a record without one: the control-volume "
+        "balance, Eqs. 12-16, with the DEM's measured L, alpha, h2 and mu_zm); their sum differs from the measured Fn "
+        "by the residual listed below. Each model's contributions are those of its own control volume, whose length "
+        "and mass stand beside them.\n\n";
   if (!sweep.slopes.empty()) md += "Incoming flow at the first slope: " + sweep.slopes.front().inflow + ".\n\n";
 
   md += "## Fn by slope\n\n| theta (deg) | I (DEM) | DEM Fn (N/m) |";
@@ -131,17 +133,22 @@ std::string cross_validation_markdown(const ComparisonSweep& sweep, const std::s
   }
 
   md += "\n## Contribution by contribution (model minus DEM, N/m)\n\n"
-        "| model | theta (deg) | ΔF_dyn | ΔF_pressure | ΔF_weight-friction | departs? | responsible | wall s |\n"
-        "|---|---|---|---|---|---|---|---|\n";
+        "| model | theta (deg) | ΔF_dyn | ΔF_pressure | ΔF_weight-friction | CV length m (model / DEM) | "
+        "CV mass kg/m (model / DEM) | departs? | responsible | wall s |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ModelComparison& c : sweep.slopes) {
     const ModelAnswer* d = dem_of(c);
     if (!d) continue;
     for (const ModelAnswer& a : c.answers) {
       if (a.no_answer || a.model == "dem") continue;
       const ContributionVerdict v = contribution_verdict(a, *d);
-      md += fmt::format("| {} | {:g} | {:+.3g} | {:+.3g} | {:+.3g} | {} | {} | {:.3g} |\n", a.model, c.theta_deg,
+      const auto pair = [](const std::optional<double>& m, const std::optional<double>& dem) {
+        return fmt::format("{} / {}", m ? fmt::format("{:.3g}", *m) : "-", dem ? fmt::format("{:.3g}", *dem) : "-");
+      };
+      md += fmt::format("| {} | {:g} | {:+.3g} | {:+.3g} | {:+.3g} | {} | {} | {} | {} | {:.3g} |\n", a.model, c.theta_deg,
                         a.F_dyn - d->F_dyn, a.F_pressure - d->F_pressure, a.F_weight_friction - d->F_weight_friction,
-                        v.departs ? "yes" : "no", v.departs ? v.responsible : "-", a.wall_seconds);
+                        pair(a.cv_length, d->cv_length), pair(a.cv_mass, d->cv_mass), v.departs ? "yes" : "no",
+                        v.departs ? v.responsible : "-", a.wall_seconds);
     }
   }
   md += "\nSummary: ";
@@ -167,9 +174,10 @@ std::string cross_validation_markdown(const ComparisonSweep& sweep, const std::s
                       compared, why.empty() ? "" : "; responsible: " + why);
   }
   md += "\n";
-  md += "\n## DEM control-volume balance residual\n\n"
-        "Measured Fn minus the balance with the DEM's own measured geometry: what the control-volume model cannot "
-        "explain even with a perfect closure.\n\n| theta (deg) | Fn measured | balance | residual |\n|---|---|---|---|\n";
+  md += "\n## DEM momentum budget residual\n\n"
+        "Measured Fn minus the sum of the DEM's contributions: how well the DEM's own measured budget closes (a record "
+        "without one: what the control-volume balance with the DEM's measured geometry cannot explain even with a "
+        "perfect closure).\n\n| theta (deg) | Fn measured | balance | residual |\n|---|---|---|---|\n";
   for (const ModelComparison& c : sweep.slopes)
     if (const ModelAnswer* d = dem_of(c)) {
       const double balance = d->F_dyn + d->F_pressure + d->F_weight_friction;

@@ -62,6 +62,16 @@ const std::vector<WallSummaryField>& wall_summary_fields() {
       {"seeds", "1", &WallSummary::seeds, false},
       {"L_channel", "m", &WallSummary::L_channel, false},
       {"Fn_seed_spread", "N/m", &WallSummary::Fn_seed_spread, false},
+      {"budget_flux_in", "N/m", &WallSummary::budget_flux_in, false, "flux_in"},
+      {"budget_stress_in", "N/m", &WallSummary::budget_stress_in, false, "stress_in"},
+      {"budget_flux_out", "N/m", &WallSummary::budget_flux_out, false, "flux_out"},
+      {"budget_stress_out", "N/m", &WallSummary::budget_stress_out, false, "stress_out"},
+      {"budget_weight", "N/m", &WallSummary::budget_weight, false, "weight"},
+      {"budget_basal_shear", "N/m", &WallSummary::budget_basal_shear, false, "basal_shear"},
+      {"budget_momentum_change", "N/m", &WallSummary::budget_momentum_change, false, "momentum_change"},
+      {"budget_bed_normal_load", "N/m", &WallSummary::budget_bed_normal_load, false, "bed_normal_load"},
+      {"budget_weight_normal", "N/m", &WallSummary::budget_weight_normal, false, "weight_normal"},
+      {"budget_mass", "kg/m", &WallSummary::budget_mass, false, "mass_kg_m"},
   };
   return fields;
 }
@@ -114,6 +124,10 @@ WallSummary wall_summary(const dem::WallConfig& config, const dem::WallResult& r
   s.inlet_reached = r.influence_reached_inlet || r.influence.inlet_reached ? 1.0 : 0.0;
   s.seeds = 1.0;
   s.L_channel = r.channel_upstream;
+  s.budget_flux_in = b.flux_in, s.budget_stress_in = b.stress_in;
+  s.budget_flux_out = b.flux_out, s.budget_stress_out = b.stress_out;
+  s.budget_weight = b.weight, s.budget_basal_shear = b.basal_shear, s.budget_momentum_change = b.momentum_change;
+  s.budget_bed_normal_load = b.bed_normal_load, s.budget_weight_normal = b.weight_normal, s.budget_mass = b.mass;
   return s;
 }
 
@@ -390,7 +404,8 @@ WallSummary read_wall_summary(const std::filesystem::path& path) {
     throw InputError("file '" + path.string() + "' is not a wallforce DEM wall result");
   WallSummary s;
   for (const WallSummaryField& f : wall_summary_fields()) {
-    const std::optional<double> v = h5.read_double_attribute("/result", f.name);
+    std::optional<double> v = h5.read_double_attribute("/result", f.name);
+    if (!v && *f.budget_attribute && h5.exists("/budget")) v = h5.read_double_attribute("/budget", f.budget_attribute);
     if (!v && !f.required) continue;
     if (!v) throw InputError("wall result '" + path.string() + "' lacks /result attribute " + f.name);
     s.*f.member = *v;

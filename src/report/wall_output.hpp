@@ -37,6 +37,12 @@ struct WallSummary {
   double inlet_reached = 0.0, seeds = 1.0;
   double L_channel = 0.0;  // m, the channel upstream of the wall
   double Fn_seed_spread = 0.0;  // N/m, half the range of Fn over the seeds merged (0 for one run)
+  // The measured budget's terms (dem/wall/momentum_budget.hpp; N/m, mass kg/m), so that a sweep file and the
+  // comparator carry them: Fn_budget = flux_in + stress_in - flux_out - stress_out + weight + basal_shear
+  // - momentum_change.
+  double budget_flux_in = 0.0, budget_stress_in = 0.0, budget_flux_out = 0.0, budget_stress_out = 0.0;
+  double budget_weight = 0.0, budget_basal_shear = 0.0, budget_momentum_change = 0.0;
+  double budget_bed_normal_load = 0.0, budget_weight_normal = 0.0, budget_mass = 0.0;
 };
 
 /// The numeric fields of WallSummary in JSON order with their units (steady_reached as 0/1; domain apart).
@@ -45,6 +51,8 @@ struct WallSummaryField {
   const char* unit;
   double WallSummary::*member;
   bool required = true;  // false: absent from files written before it (read as 0)
+  // Where a file written before the field was in /result holds it: this attribute of /budget (empty: none).
+  const char* budget_attribute = "";
 };
 const std::vector<WallSummaryField>& wall_summary_fields();
 

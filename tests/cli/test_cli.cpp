@@ -344,13 +344,13 @@ TEST(Cli, ShallowFiniteAvalancheGivesTheWallForceHistory) {
 }
 
 TEST(Cli, CompareReadsTheCommittedDemSweepAndChoosesByTolerance) {
-  // The default scene against the committed DEM wall sweep (data/dem_wall): the DEM answer is the record,
+  // The default scene against the committed DEM wall reference (data/dem_wall_reference): the DEM answer is the record,
   // bit for bit, it is the reference, and the continuum models see its control flow.
   const auto run = run_tool("compare examples/calibrated_default.toml --set slope.theta_deg=20 --models analytic,dem --json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j["reference"], "dem");
-  const Hdf5Reader data(std::filesystem::path(WALLFORCE_SOURCE_DIR) / "data/dem_wall/wall_sweep.h5");
+  const Hdf5Reader data(std::filesystem::path(WALLFORCE_SOURCE_DIR) / "data/dem_wall_reference/wall_sweep.h5");
   const std::vector<double> theta = data.read_dataset("/sweep/theta_deg"), Fn = data.read_dataset("/sweep/Fn");
   std::size_t k = 0;
   while (k < theta.size() && theta[k] != 20.0) ++k;
@@ -498,7 +498,9 @@ TEST(Cli, DemWallPrintsTheAgreedJsonFieldsAndWritesTheSameSummary) {
       "Fn_budget", "Fn_budget_ci", "budget_residual", "Fn_budget_paper", "Fn_budget_paper_ci", "budget_residual_paper",
       "S1_x", "L_influence", "L_dead_zone", "dead_zone_area", "beta_in", "k_in", "beta_out", "k_out", "mu_dead_zone",
       "mu_influence_zone", "h2_normal", "h1_channel", "u1_channel", "q_channel", "q_control", "inlet_reached",
-      "seeds", "L_channel", "Fn_seed_spread", "budget", "budget_paper"};
+      "seeds", "L_channel", "Fn_seed_spread", "budget_flux_in", "budget_stress_in", "budget_flux_out",
+      "budget_stress_out", "budget_weight", "budget_basal_shear", "budget_momentum_change", "budget_bed_normal_load",
+      "budget_weight_normal", "budget_mass", "budget", "budget_paper"};
   std::vector<std::string> got;
   for (auto it = j.begin(); it != j.end(); ++it) got.push_back(it.key());
   EXPECT_EQ(got, fields);

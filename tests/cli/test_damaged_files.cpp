@@ -117,7 +117,7 @@ TEST(DamagedFiles, ClosureFile) {
 }
 
 TEST(DamagedFiles, WallSweepFile) {
-  expect_refused_or_correct("data/dem_wall/wall_sweep.h5",
+  expect_refused_or_correct("data/dem_wall_reference/wall_sweep.h5",
                             "calibrate-closure FILE --out " + (fs::temp_directory_path() /
                                                                ("wallforce_damaged_closure_" + std::to_string(::getpid()) + ".h5")).string());
 }

@@ -99,6 +99,36 @@ TEST(DemAnswer, ContributionsOfClosureGeometryEqualTheControlVolumeModel) {
   EXPECT_TRUE(a.recorded_cost);
 }
 
+TEST(DemAnswer, ContributionsOfAMeasuredBudgetAreItsTerms) {
+  // A record with a measured budget (issue 15): the DEM's contributions are its terms, read back through the
+  // sweep file, and its control volume is the budget's, from S1 to the wall.
+  DemWallRecord r = record_from_closure(24.0, 0.012, 0.35, 0.52, 0.0);
+  r.budget_flux_in = 1.5, r.budget_flux_out = 0.4, r.budget_momentum_change = 0.1;
+  r.budget_stress_in = 2.0, r.budget_stress_out = 0.25;
+  r.budget_weight = 6.0, r.budget_basal_shear = -3.5;
+  r.budget_mass = 0.9, r.S1_x = -0.15;
+  r.Fn_budget = 1.5 - 0.4 - 0.1 + 2.0 - 0.25 + 6.0 - 3.5;
+  const std::filesystem::path file = temp_path("dem_budget");
+  write_dem_data(file, {r});
+  const DemWallRecord back = *read_dem_wall_data(file).at(24.0);
+  const ControlVolumeScene w = build_control_volume_scene(
+      Scene::load(scene_keys(), std::nullopt, {"slope.theta_deg=24", "inflow.h1_m=0.01", "inflow.u1_m_s=0.2"}));
+  const ModelAnswer a = answer_from(back, w.closure, 9.81, "synthetic");
+  EXPECT_DOUBLE_EQ(a.F_dyn, 1.0);
+  EXPECT_DOUBLE_EQ(a.F_pressure, 1.75);
+  EXPECT_DOUBLE_EQ(a.F_weight_friction, 2.5);
+  EXPECT_DOUBLE_EQ(a.F_dyn + a.F_pressure + a.F_weight_friction, r.Fn_budget);
+  EXPECT_EQ(a.cv_length, 0.15);
+  EXPECT_EQ(a.cv_mass, 0.9);
+  EXPECT_EQ(a.Fn, r.Fn);
+  EXPECT_NE(a.note.find("measured momentum budget"), std::string::npos) << a.note;
+  // Without one (budget_mass = 0, a record made before the budget): the balance with its geometry.
+  const ModelAnswer old = answer_from(record_from_closure(24.0, 0.012, 0.35, 0.52, 0.0), w.closure, 9.81, "synthetic");
+  EXPECT_NE(old.F_dyn, 1.0);
+  EXPECT_FALSE(old.cv_length.has_value());
+  std::filesystem::remove_all(file);
+}
+
 TEST(DemData, ReadsRecordsAndRefusesOtherFiles) {
   const std::filesystem::path file = temp_path("dem_set");
   write_dem_data(file, {record_from_closure(24, 0.01, 0.3, 0.5, 0), record_from_closure(20, 0.01, 0.2, 0.52, 0)});

@@ -1,6 +1,6 @@
 // The paper's findings on the wall scene (Faug et al. 2009, Sec. II B 2 and IV): a long run (label "long")
 // at theta = 20 deg, in the dense regime (theta_min < theta < theta_max), with the data set's sizes
-// (data/dem_wall/dem_wall_sweep.toml: h1 ~ 12 d, cell 40 d, channel 2 H/tan(theta - theta_min) + 20 d).
+// (the first DEM wall data set, h1 ~ 12 d, cell 40 d, channel 2 H/tan(theta - theta_min) + 20 d, 1 s averages).
 // Expected figures and their tolerances are set from our sweep (docs/dem_wall.md) and the paper's
 // statements; each tolerance is explained where it is checked. About 3 min on one free core.
 #include <cmath>
@@ -44,7 +44,7 @@ TEST(WallSceneLong, PaperFindingsInTheDenseRegime) {
                                   std::tan(theta_min * M_PI / 180.0))
                           .c_str());
   EXPECT_EQ(r.initial_grains + r.grains_in, r.grains_out + r.grains_held);
-  // Measured (this run is bitwise the 20 deg run of the committed sweep, docs/dem_wall.md): Fn = 4.654 +- 0.27
+  // Measured (this run was bitwise the 20 deg run of the first data set, docs/dem_wall.md): Fn = 4.654 +- 0.27
   // N/m, Fn/F0_hydro = 5.24, Ft = 0.016 N/m, L/H = 9.21, theta - alpha_zm = 13.69 deg, mu_zm = 0.251.
   // Paper, Fig. 8b: in the dense regime Fn scales like F0_hydro "but it is four times greater". Our dense-range
   // ratios are 4.0-7.3 (16-24 deg, h1 ~ 12 d, 1 s averages); the band [2.5, 8] is that spread with the
