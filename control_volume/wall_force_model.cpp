@@ -59,7 +59,7 @@ void require_dense_approach_flow(const ApproachFlow& f) {
   if (!(I <= kDenseFlowMaxInertialNumber))
     throw ModelDomainError(fmt::format(
         "the incoming flow at theta = {:.4g} deg (h1 = {:.4g} m, u1 = {:.4g} m/s) has I = {:.4g}: the wall-force "
-        "models describe dense flows, I <= {:g} (their rheology and closure were measured at 16-32 deg, I <= 1.22 "
+        "models describe dense flows, I <= {:g} (their rheology and closure were measured at 16-32 deg, I <= 2.28 "
         "in our DEM reference; far above, the flow turns collisional)", f.theta * 180.0 / M_PI, f.h1, f.u1, I, kDenseFlowMaxInertialNumber));
 }
 

@@ -30,13 +30,14 @@ struct ApproachFlow {
 /// The largest inertial number (Eq. 1) of an incoming flow the wall-force models describe. They are models
 /// of dense flows (Sec. I: the "granular liquid" regime between quasistatic and dilute); their rheology
 /// mu*(I) (Eqs. 2, 3) and closure were measured over the paper's 16-32 deg (Fig. 8), which our DEM
-/// reference covers up to I = 1.22 (data/dem_wall at 32 deg, docs/dem_wall.md). I is the ratio of the
+/// reference covers up to I = 2.28 (data/dem_wall_reference at 32 deg, the paper's reservoir feed: a flow
+/// 7.6 d deep at 1.5 m/s; docs/dem_wall.md). I is the ratio of the
 /// confinement time d sqrt(rho/P) to the shear time 1/gamma_dot: well past 1, grains are sheared apart
 /// faster than pressure rearranges them and the flow turns collisional, which the dense balance
 /// (lithostatic k, Bagnold beta) is not made for. The bound is ours: a margin above the measured range,
 /// not a measured transition. Beyond it every model refuses (issue 18: I = 1145 at 89.9 deg gave
 /// Fn = 3.7e5 N/m for a 2 cm flow).
-inline constexpr double kDenseFlowMaxInertialNumber = 2.0;
+inline constexpr double kDenseFlowMaxInertialNumber = 2.5;
 
 /// ModelDomainError unless the incoming flow is a dense flow (I <= kDenseFlowMaxInertialNumber), naming I,
 /// u1 and h1.

@@ -176,11 +176,11 @@ TEST(WallForceModel, RefusesWhatNoGranularFlowCanDo) {
   // theta = 80 deg: the final closure gives alpha = 72 deg, the section S2 overhangs V0 (V0 < 0).
   EXPECT_NE(domain_error(flow_at(80.0)).find("no positive area"), std::string::npos) << domain_error(flow_at(80.0));
   // theta = 89.9 deg: g cos(theta) is so small that u1 = 0.3 m/s in h1 = 2 cm is I = 2.8, no dense flow.
-  EXPECT_NE(domain_error(flow_at(89.9)).find("describe dense flows, I <= 2"), std::string::npos) << domain_error(flow_at(89.9));
-  // At 30 deg, h1 = 2 cm: I = 5/sqrt(2) u1 d / (h1 sqrt(g h1 cos theta)) (Eq. 1) = 0.4289 u1 s/m, so u1 = 4.6 m/s
-  // is I = 1.973 and answers, u1 = 4.7 m/s is I = 2.016 and is refused.
-  EXPECT_NO_THROW(predict_wall_force(flow_at(30.0, 0.02, 4.6), ClosureParameters{}));
-  EXPECT_NE(domain_error(flow_at(30.0, 0.02, 4.7)).find("has I = 2.016"), std::string::npos) << domain_error(flow_at(30.0, 0.02, 4.7));
+  EXPECT_NE(domain_error(flow_at(89.9)).find("describe dense flows, I <= 2.5"), std::string::npos) << domain_error(flow_at(89.9));
+  // At 30 deg, h1 = 2 cm: I = 5/sqrt(2) u1 d / (h1 sqrt(g h1 cos theta)) (Eq. 1) = 0.4289 u1 s/m, so u1 = 5.8 m/s
+  // is I = 2.488 and answers, u1 = 5.9 m/s is I = 2.531 and is refused.
+  EXPECT_NO_THROW(predict_wall_force(flow_at(30.0, 0.02, 5.8), ClosureParameters{}));
+  EXPECT_NE(domain_error(flow_at(30.0, 0.02, 5.9)).find("has I = 2.53:"), std::string::npos) << domain_error(flow_at(30.0, 0.02, 5.9));
   // u1 = 1e-300 m/s: F0_dyn = rho u1^2 h1 / 2 underflows to 0 and Fn / F0_dyn would be infinite.
   EXPECT_NE(domain_error(flow_at(20.0, 0.02, 1e-300)).find("non-finite"), std::string::npos);
   // The slopes the model is for still answer, with V0 > 0 and Fn > 0.
