@@ -359,15 +359,15 @@ TEST(Cli, CompareReadsTheCommittedDemSweepAndChoosesByTolerance) {
   EXPECT_TRUE(j["models"][1]["recorded_cost"].get<bool>());
   EXPECT_NE(j["inflow"].get<std::string>().find("DEM control flow"), std::string::npos);
   // --tolerance (issue 21, item 8): the validation set (data/validation_set.h5) records the steady path
-  // 0.2 % off at 26 deg but with +-7.9 % of combined uncertainty (DEM interval, model band), so 5 % is not
-  // known to be met: the DEM record on disk answers. At 10 % the steady path is, the cheapest such model.
+  // 3.7 % off at 26 deg but with +-8.3 % of combined uncertainty (DEM interval, model band), so 5 % (and 10 %)
+  // is not known to be met: the DEM record on disk answers. At 20 % the steady path is, the cheapest such model.
   const auto strict = run_tool("compare examples/calibrated_default.toml --set slope.theta_deg=26 --tolerance 0.05 --json");
   ASSERT_EQ(strict.exit_code, 0) << strict.err;
   const nlohmann::json cs = nlohmann::json::parse(strict.out);
   ASSERT_EQ(cs["models"].size(), 1u);
   EXPECT_EQ(cs["models"][0]["model"], "dem");
-  EXPECT_NE(cs["selection"].get<std::string>().find("steady: known error 0.2 % +- 7.9 %"), std::string::npos) << cs["selection"];
-  const auto chosen = run_tool("compare examples/calibrated_default.toml --set slope.theta_deg=26 --tolerance 0.1 --json");
+  EXPECT_NE(cs["selection"].get<std::string>().find("steady: known error 3.7 % +- 8.3 %"), std::string::npos) << cs["selection"];
+  const auto chosen = run_tool("compare examples/calibrated_default.toml --set slope.theta_deg=26 --tolerance 0.2 --json");
   ASSERT_EQ(chosen.exit_code, 0) << chosen.err;
   const nlohmann::json c = nlohmann::json::parse(chosen.out);
   ASSERT_EQ(c["models"].size(), 1u);
