@@ -31,7 +31,7 @@ struct ApproachFlow {
 /// of dense flows (Sec. I: the "granular liquid" regime between quasistatic and dilute); their rheology
 /// mu*(I) (Eqs. 2, 3) and closure were measured over the paper's 16-32 deg (Fig. 8), which our DEM
 /// reference covers up to I = 2.28 (data/dem_wall_reference at 32 deg, the paper's reservoir feed: a flow
-/// 7.6 d deep at 1.5 m/s; docs/dem_wall.md). I is the ratio of the
+/// 7.6 d deep at 1.23 m/s; docs/dem_wall.md). I is the ratio of the
 /// confinement time d sqrt(rho/P) to the shear time 1/gamma_dot: well past 1, grains are sheared apart
 /// faster than pressure rearranges them and the flow turns collisional, which the dense balance
 /// (lithostatic k, Bagnold beta) is not made for. The bound is ours: a margin above the measured range,
