@@ -1,12 +1,14 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <toml.hpp>
 
 #include "core/error.hpp"
 #include "core/folder_lock.hpp"
 #include "src/cli/commands.hpp"
 #include "src/cli/progress_line.hpp"
 #include "src/compare/comparison_sweep.hpp"
+#include "src/compare/dem_wall_data.hpp"
 #include "src/report/comparison_output.hpp"
 #include "src/report/cross_validation_report.hpp"
 #include "core/atomic_file.hpp"
@@ -105,6 +107,16 @@ int run_cross_validate(const SceneInput& input, const CrossValidateOptions& o, b
   progress.finish();
   if (sweep.slopes.empty())
     throw ModelDomainError("no slope of " + o.sweep + " has an answer; first reason: " + sweep.skipped.front().second);
+  ComparisonSweep heldout;
+  if (const std::optional<std::filesystem::path> held = build_compare_settings(scene).dem_heldout) {
+    // Every slope of the held-out set, each compared with its own record: the scene re-read with
+    // compare.dem_data naming the held-out set (as written, so it resolves against the same scene file).
+    std::vector<double> thetas;
+    for (const DemWallRecord& r : read_dem_wall_data(*held).records) thetas.push_back(r.theta_deg);
+    SceneInput held_input = input;
+    held_input.overrides.push_back("compare.dem_data=" + toml::format(toml::value(scene.text("compare.dem_heldout"))));
+    heldout = compare_sweep(scene_at(held_input), thetas, [&](const Scene& s) { return compare_models(s, request); });
+  }
   const ControlVolumeScene wall = build_control_volume_scene(scene);
   const Provenance provenance = make_provenance(input.command_line, scene.resolved_toml());
   const ComparisonFiles files = write_comparison_outputs(sweep, figures_dir, wall.name, provenance);
@@ -112,7 +124,7 @@ int run_cross_validate(const SceneInput& input, const CrossValidateOptions& o, b
   std::vector<std::string> figures;
   for (const auto& p : files.figures) figures.push_back((report.stem() / p.filename()).string());
   const std::string rheology = wall.rheology.describe() + (wall.rheology_file.empty() ? "" : " from " + wall.rheology_file.string());
-  write_text_file_atomically(report, cross_validation_markdown(sweep, wall.name, input.command_line, figures));
+  write_text_file_atomically(report, cross_validation_markdown(sweep, heldout, wall.name, input.command_line, figures));
   std::vector<std::string> written = {report.string(), files.h5.string()};
   for (const auto& p : files.figures) written.push_back(p.string());
   if (o.record) {
@@ -120,7 +132,7 @@ int run_cross_validate(const SceneInput& input, const CrossValidateOptions& o, b
     written.push_back(*o.record);
   }
   if (json) {
-    std::cout << cross_validation_json(sweep, written) << "\n";
+    std::cout << cross_validation_json(sweep, heldout, written) << "\n";
   } else {
     for (const std::string& w : written) std::cout << "  " << w << "\n";
   }

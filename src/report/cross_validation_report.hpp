@@ -27,12 +27,16 @@ ValidationSet validation_set_from(const ComparisonSweep& sweep, const std::strin
 
 /// One JSON object: per continuum model its mean and largest |relative error| against the DEM, how many
 /// slopes its 95 % band (with the DEM's CI) covers the DEM, and per slope theta_deg, Fn, Fn_dem,
-/// relative_error and wall_seconds; `files` lists what the run wrote. Held-out slopes are not yet part of
-/// the reference sweep: heldout_mean_abs_error is null.
-std::string cross_validation_json(const ComparisonSweep& sweep, const std::vector<std::string>& files);
+/// relative_error, wall_seconds and heldout; `files` lists what the run wrote. The held-out sweep (slopes
+/// no fit has seen, issue 16 item 5) gives heldout_mean_abs_error, heldout_max_abs_error and its own band
+/// count; an empty one gives nulls.
+std::string cross_validation_json(const ComparisonSweep& sweep, const ComparisonSweep& heldout,
+                                  const std::vector<std::string>& files);
 
-/// Markdown; `figures` are the PNG paths relative to the Markdown file, `command` how it was made.
-std::string cross_validation_markdown(const ComparisonSweep& sweep, const std::string& title, const std::string& command,
+/// Markdown, with a section for the held-out slopes when there are any; `figures` are the PNG paths
+/// relative to the Markdown file, `command` how it was made.
+std::string cross_validation_markdown(const ComparisonSweep& sweep, const ComparisonSweep& heldout,
+                                      const std::string& title, const std::string& command,
                                       const std::vector<std::string>& figures);
 
 }  // namespace wallforce

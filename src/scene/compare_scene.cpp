@@ -6,6 +6,9 @@ void declare_compare_scene_keys(SceneSchema& s) {
   s.optional_text("compare.dem_data",
                   "DEM wall data set (wall_sweep.h5 or its folder, `wallforce dem wall-sweep`), relative to the scene "
                   "file; the comparator reads the DEM answer there instead of re-running the DEM")
+      .optional_text("compare.dem_heldout",
+                     "DEM wall data set of slopes no fit has seen (same form as compare.dem_data), relative to the "
+                     "scene file; `cross-validate` reports every model's error at each of its slopes apart")
       .optional_text("compare.validation_set",
                      "validation set (`wallforce cross-validate --record`), relative to the scene file; "
                      "`compare --tolerance` chooses a model from it")
@@ -31,6 +34,7 @@ CompareSettings build_compare_settings(const Scene& scene) {
     return p.is_relative() ? scene.folder() / p : p;
   };
   c.dem_data = path("compare.dem_data");
+  c.dem_heldout = path("compare.dem_heldout");
   c.validation_set = path("compare.validation_set");
   c.inflow = scene.text("compare.inflow") == "dem" ? InflowSource::dem : InflowSource::scene;
   const std::string bands = scene.text("compare.bands");

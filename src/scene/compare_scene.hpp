@@ -13,6 +13,7 @@ enum class BandPolicy { none, cheap, all };
 
 struct CompareSettings {
   std::optional<std::filesystem::path> dem_data;        // wall_sweep.h5 or its folder
+  std::optional<std::filesystem::path> dem_heldout;     // slopes no fit has seen (cross-validate)
   std::optional<std::filesystem::path> validation_set;  // validation_set.h5 (cross-validate --record)
   InflowSource inflow = InflowSource::dem;
   BandPolicy bands = BandPolicy::cheap;

@@ -217,20 +217,29 @@ TEST(Cli, CrossValidateJsonIsOneObjectOfErrorsPerModel) {
   ASSERT_TRUE(j["models"].contains("steady"));
   EXPECT_FALSE(j["models"].contains("dem"));  // the reference
   for (const auto& [name, m] : j["models"].items()) {
-    const auto& slopes = m["slopes"];
-    ASSERT_EQ(slopes.size(), 9u) << name;  // the committed DEM sweep, 16-32 deg
-    double sum = 0, worst = 0;
-    for (const auto& s : slopes) {
-      const double e = (s["Fn"].get<double>() - s["Fn_dem"].get<double>()) / s["Fn_dem"].get<double>();
-      EXPECT_NEAR(s["relative_error"].get<double>(), e, 1e-12) << name;
-      sum += std::abs(e);
-      worst = std::max(worst, std::abs(e));
+    // The committed reference (16-32 deg) and, flagged, the held-out set (17, 21, 25, 29 deg), each
+    // summarised apart.
+    for (const bool heldout : {false, true}) {
+      double sum = 0, worst = 0;
+      std::size_t n = 0;
+      for (const auto& s : m["slopes"]) {
+        if (s["heldout"].get<bool>() != heldout) continue;
+        const double e = (s["Fn"].get<double>() - s["Fn_dem"].get<double>()) / s["Fn_dem"].get<double>();
+        EXPECT_NEAR(s["relative_error"].get<double>(), e, 1e-12) << name;
+        sum += std::abs(e);
+        worst = std::max(worst, std::abs(e));
+        ++n;
+      }
+      ASSERT_EQ(n, heldout ? 4u : 9u) << name;
+      const std::string prefix = heldout ? "heldout_" : "";
+      EXPECT_NEAR(m[prefix + "mean_abs_error"].get<double>(), sum / static_cast<double>(n), 1e-12) << name;
+      EXPECT_NEAR(m[prefix + "max_abs_error"].get<double>(), worst, 1e-12) << name;
+      EXPECT_LE(m[prefix + "band_covers_dem"].get<std::size_t>(), n) << name;
     }
-    EXPECT_NEAR(m["mean_abs_error"].get<double>(), sum / 9.0, 1e-12) << name;
-    EXPECT_NEAR(m["max_abs_error"].get<double>(), worst, 1e-12) << name;
-    EXPECT_LE(m["band_covers_dem"].get<int>(), 9) << name;
-    EXPECT_TRUE(m["heldout_mean_abs_error"].is_null());
   }
+  std::ifstream md(dir / "cv.md");
+  const std::string report((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find("## Held-out slopes"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(j["files"][0].get<std::string>()));
   std::filesystem::remove_all(dir);
 }

@@ -1,6 +1,7 @@
 // The comparator (issue 7): DEM records read from disk, the DEM's control-volume contributions,
 // prediction bands from the rheology covariance, model selection from the validation set.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include <cmath>
@@ -365,7 +366,24 @@ TEST(ComparisonSweep, ReportAndValidationSetFromASyntheticDemDataSet) {
   ASSERT_EQ(set.models[0].points.size(), 3u);  // where both answered
   for (std::size_t i = 0; i < 3; ++i)
     EXPECT_NEAR(set.models[0].points[i].relative_error, -0.3 / records[i].Fn, 1e-12);
-  const std::string md = cross_validation_markdown(sweep, "synthetic", "wallforce cross-validate ...", {});
+  // A held-out set at 22 deg is summarised apart.
+  const std::filesystem::path held_file = temp_path("dem_heldout");
+  const DemWallRecord held = record_from_closure(22, 0.012, 0.6, 0.52, 0.3);
+  write_dem_data(held_file, {held});
+  const ComparisonSweep heldout = compare_sweep([&](double theta) { return comparison_scene(held_file, theta); }, {22.0},
+                                                [&](const Scene& s) { return compare_models(s, request); });
+  const nlohmann::json j = nlohmann::json::parse(cross_validation_json(sweep, heldout, {}));
+  EXPECT_NEAR(j["models"]["analytic"]["heldout_mean_abs_error"].get<double>(), 0.3 / held.Fn, 1e-12);
+  EXPECT_NEAR(j["models"]["analytic"]["mean_abs_error"].get<double>(),
+              (0.3 / records[0].Fn + 0.3 / records[1].Fn + 0.3 / records[2].Fn) / 3.0, 1e-12);
+  EXPECT_EQ(j["models"]["analytic"]["heldout_slopes_compared"].get<int>(), 1);
+  EXPECT_TRUE(j["models"]["analytic"]["slopes"].back()["heldout"].get<bool>());
+  EXPECT_TRUE(nlohmann::json::parse(cross_validation_json(sweep, ComparisonSweep{}, {}))["models"]["analytic"]
+                  ["heldout_mean_abs_error"].is_null());
+  const std::string md = cross_validation_markdown(sweep, heldout, "synthetic", "wallforce cross-validate ...", {});
+  EXPECT_NE(md.find("## Held-out slopes"), std::string::npos);
+  EXPECT_EQ(cross_validation_markdown(sweep, ComparisonSweep{}, "s", "c", {}).find("## Held-out"), std::string::npos);
+  std::filesystem::remove_all(held_file);
   EXPECT_NE(md.find("| 24 |"), std::string::npos);
   EXPECT_NE(md.find("| 16 | - | no DEM |"), std::string::npos);
   EXPECT_NE(md.find("- 12 deg:"), std::string::npos);  // the slope without any answer, with its reason
