@@ -57,6 +57,19 @@ const ConstantSpec kConstants[] = {
     {"mu_zm_se", &DeadZoneClosure::mu_zm_se, 0.0, kHugeError, false},
 };
 
+// The influence-zone law, present only in a file calibrated with a measured budget (absent: the reader
+// leaves influence_zone_determined false).
+const ConstantSpec kInfluenceConstants[] = {
+    {"influence_factor", &DeadZoneClosure::influence_factor, -100.0, 100.0, false},
+    {"influence_factor_se", &DeadZoneClosure::influence_factor_se, 0.0, kHugeError, false},
+    {"influence_factor_per_I", &DeadZoneClosure::influence_factor_per_I, -1e4, 1e4, false},
+    {"influence_factor_per_I_se", &DeadZoneClosure::influence_factor_per_I_se, 0.0, kHugeError, false},
+    {"beta_0", &DeadZoneClosure::beta_0, 1.0, 2.0, false},
+    {"beta_0_se", &DeadZoneClosure::beta_0_se, 0.0, kHugeError, false},
+    {"beta_I", &DeadZoneClosure::beta_I, 0.0, 1e3, false},
+    {"beta_I_se", &DeadZoneClosure::beta_I_se, 0.0, kHugeError, false},
+};
+
 void write_constants(Hdf5Writer& file, const DeadZoneClosure& c) {
   file.set_attribute("/", "schema", "wallforce.closure");
   file.set_attribute("/", "schema_version", 1.0);
@@ -64,6 +77,8 @@ void write_constants(Hdf5Writer& file, const DeadZoneClosure& c) {
   file.set_attribute(g, "source", c.source);
   for (const ConstantSpec& k : kConstants) file.set_attribute(g, k.name, c.*k.member);
   file.set_attribute(g, "theta_c_determined", static_cast<long long>(c.theta_c_determined));
+  if (c.influence_zone_determined)
+    for (const ConstantSpec& k : kInfluenceConstants) file.set_attribute(g, k.name, c.*k.member);
   file.set_attribute(g, "summary",
                      fmt::format("theta_min = {:.4f} deg, theta_max = {:.4f} deg, alpha_sl_c = {:.4f} deg, theta_c = "
                                  "{:.4f} deg, theta - alpha_zm = {:.4f} deg, kappa = {:.5f}, mu_zm = {:.5f}, valid for "
@@ -99,6 +114,9 @@ DeadZoneClosure read_closure_file(const std::filesystem::path& path) {
   if (!(c.theta_c > c.theta_max)) a.fail("theta_c_rad", "must exceed /closure/theta_max_rad");
   if (!(c.theta_valid_max >= c.theta_valid_min)) a.fail("theta_valid_max_rad", "must not be below theta_valid_min_rad");
   c.theta_c_determined = a.get("theta_c_determined", 0.0, 1.0) != 0.0;
+  c.influence_zone_determined = file.read_double_attribute("/closure", "influence_factor").has_value();
+  if (c.influence_zone_determined)
+    for (const ConstantSpec& k : kInfluenceConstants) c.*k.member = a.get(k.name, k.lo, k.hi, k.open_lo);
   return c;
 }
 
@@ -159,6 +177,13 @@ void write_calibrated_closure_file(const std::filesystem::path& path, const Clos
     write_fit_group(file, "/fits/kappa_measured_alpha", c.kappa_measured_alpha->fit,
                     "kappa (1 - h1/h2 = kappa alpha, alpha as the DEM measured it)");
   write_fit_group(file, "/fits/mu_zm_mean", c.friction.mean_fit, "mean mu_zm");
+  if (c.momentum_flux) write_fit_group(file, "/fits/beta", c.momentum_flux->fit, "beta_0, I_beta (beta = 1 + (beta_0 - 1)/(1 + I/I_beta))");
+  if (c.influence_fit) {
+    write_fit_group(file, "/fits/influence_factor", *c.influence_fit,
+                    "Pi_0, Pi_1 (Pi = Pi_0 + Pi_1 I, I of the incoming flow)");
+    file.write_dataset("/points/influence_factor", c.influence_factor_measured, "1",
+                       "influence zone's weight less friction over Eq. 16's of V0, as the DEM budget measured it");
+  }
   if (c.friction.line) write_fit_group(file, "/fits/mu_zm_line", *c.friction.line, "m0, m1 (mu_zm = m0 + m1 I)");
   if (c.influence.fit) write_fit_group(file, "/fits/dead_zone_angle_from_L", *c.influence.fit, "angle (L/H = 1/tan(theta - angle))", "rad");
 

@@ -215,6 +215,21 @@ InfluenceLengthCheck check_influence_length(const std::vector<double>& theta, co
   return r;
 }
 
+MomentumFluxFactorFit fit_momentum_flux_factor(const std::vector<double>& I, const std::vector<double>& beta) {
+  if (I.size() < 3) throw InputError("beta fit: needs at least 3 slopes with a measured beta_in");
+  MomentumFluxFactorFit r;
+  r.points = I.size();
+  r.fit = fit_least_squares([](double x, const std::vector<double>& a) { return momentum_flux_factor_law(x, a[0], a[1]); },
+                            I, beta, std::vector<double>(I.size(), 0.0), {1.3, 0.5},
+                            "beta fit, beta = 1 + (beta_0 - 1) / (1 + I / I_beta)");
+  r.beta_0 = parameter_estimate(r.fit, 0);
+  r.I_beta = parameter_estimate(r.fit, 1);
+  if (!(r.I_beta.value > 0.0))
+    throw InputError(fmt::format("beta fit: I_beta = {:.4g} is not positive; the measured beta_in does not fall with I",
+                                 r.I_beta.value));
+  return r;
+}
+
 ClosureCalibration calibrate_closure(const WallSweep& s, const ClosureFitSettings& settings) {
   if (!(settings.theta_max > settings.theta_min && settings.theta_min > 0.0 && settings.theta_max < kRightAngle))
     throw InputError(fmt::format("closure calibration: need 0 < theta_min < theta_max < 90 deg (got {:.4g}, {:.4g} deg)",
@@ -270,6 +285,17 @@ ClosureCalibration calibrate_closure(const WallSweep& s, const ClosureFitSetting
   k.kappa_se = c.kappa.kappa.se;
   k.mu_zm = c.friction.mean.value;
   k.mu_zm_se = c.friction.mean.se;
+  if (const auto it = s.more.find("beta_in"); it != s.more.end()) {
+    const std::vector<double> beta = column(it->second);
+    if (std::all_of(beta.begin(), beta.end(), [](double b) { return std::isfinite(b) && b > 0.0; }))
+      c.momentum_flux = fit_momentum_flux_factor(column(s.I), beta);
+  }
+  if (c.momentum_flux) {
+    k.beta_0 = c.momentum_flux->beta_0.value;
+    k.beta_0_se = c.momentum_flux->beta_0.se;
+    k.beta_I = c.momentum_flux->I_beta.value;
+    k.beta_I_se = c.momentum_flux->I_beta.se;
+  }
   k.theta_valid_min = *std::min_element(theta.begin(), theta.end());
   k.theta_valid_max = *std::max_element(theta.begin(), theta.end());
   return c;

@@ -80,6 +80,20 @@ struct InfluenceLengthCheck {
   Estimate angle_from_L;         // rad
 };
 
+// The momentum-flux shape factor beta = <u^2>/u^2 of the undisturbed flow at S1, as the DEM budget
+// measures it (beta_in), against the incoming I: beta = 1 + (beta_0 - 1) / (1 + I / I_beta). It falls from
+// about Bagnold's 5/4 of a dense sheared flow towards the plug flow's 1 as the flow turns rapid; the
+// influence-zone closure uses it in Eqs. (13)-(14) (the paper's closures keep beta = 5/4).
+struct MomentumFluxFactorFit {
+  FitResult fit;  // parameters (beta_0, I_beta)
+  Estimate beta_0, I_beta;
+  std::size_t points = 0;
+};
+
+inline double momentum_flux_factor_law(double I, double beta_0, double I_beta) {
+  return 1.0 + (beta_0 - 1.0) / (1.0 + I / I_beta);
+}
+
 struct ClosureFitSettings {
   double theta_min = 14.0 * (M_PI / 180.0);  // rad: Eq. 17's zero, the paper's dead-zone angle and tan(theta_min) = mu_zm
   double theta_max = 24.0 * (M_PI / 180.0);  // rad: dense (<=) / dilute (>) boundary
@@ -103,6 +117,11 @@ struct ClosureCalibration {
   DeadZoneFrictionFit friction;
   InfluenceLengthCheck influence;
   DeadZoneClosure closure;  // what the closure file carries
+  // The influence-zone factor's fit (control_volume/influence_zone_fit.hpp), set by the caller where the
+  // sweep has a measured budget; Pi per calibration row as measured.
+  std::optional<MomentumFluxFactorFit> momentum_flux;  // where the sweep has beta_in at every row
+  std::optional<FitResult> influence_fit;
+  std::vector<double> influence_factor_measured;
 };
 
 FreeSurfaceFit fit_free_surface_angle(const std::vector<double>& theta, const std::vector<double>& alpha_sl,
@@ -114,6 +133,8 @@ KappaFit fit_kappa(const std::vector<double>& alpha, const std::vector<double>& 
                    const std::vector<double>& h2, const std::vector<double>& h2_se, double restitution);
 DeadZoneFrictionFit fit_dead_zone_friction(const std::vector<double>& I, const std::vector<double>& mu_zm,
                                            const std::vector<double>& mu_zm_se, double theta_min);
+/// Throws InputError with fewer than 3 points.
+MomentumFluxFactorFit fit_momentum_flux_factor(const std::vector<double>& I, const std::vector<double>& beta);
 InfluenceLengthCheck check_influence_length(const std::vector<double>& theta, const std::vector<double>& I,
                                             const std::vector<double>& L_over_H, const std::vector<double>& L_over_H_se,
                                             double dead_zone_angle, double theta_min);

@@ -6,6 +6,10 @@
 //   Fig. 6(b):      theta - alpha_zm = dead_zone_angle (paper: theta_min), so L = H / tan(theta - dead_zone_angle)
 //   Eqs. (21)-(22): delta_u = 1/delta_h = 1 - kappa alpha (paper: kappa_e = (1 - e)/(pi/2), e = 0.5)
 //   Fig. 7(b):      mu_zm, the basal friction in the dead zone (paper: tan(theta_min))
+//   influence zone: Pi = influence_factor + influence_factor_per_I I, the weight less
+//                   friction of the whole influence zone in units of Eq. (16)'s over V0 (issue 16; not
+//                   in the paper: a calibrated file has it, control_volume/influence_zone_fit.hpp), and
+//                   beta(I) measured at S1 (closure_fits.hpp)
 // Angles in rad. Standard errors are 0 for constants that were not measured (the paper's, or fixed).
 #include <cmath>
 #include <string>
@@ -26,6 +30,11 @@ struct DeadZoneClosure {
   double theta_valid_max = M_PI / 2.0;  // rad
   bool theta_c_determined = true;       // false: no dilute points, theta_c kept at Eq. (24)'s pi/2
   double alpha_sl_c_se = 0.0, theta_c_se = 0.0, dead_zone_angle_se = 0.0, kappa_se = 0.0, mu_zm_se = 0.0;
+  bool influence_zone_determined = false;  // false: no influence-zone law (the paper's file, older files)
+  double influence_factor = 1.0, influence_factor_se = 0.0;
+  double influence_factor_per_I = 0.0, influence_factor_per_I_se = 0.0;  // per unit of the incoming I
+  // beta(I) = 1 + (beta_0 - 1)/(1 + I/beta_I) of the influence-zone closure (closure_fits.hpp); beta_I = 0: none
+  double beta_0 = 1.25, beta_0_se = 0.0, beta_I = 0.0, beta_I_se = 0.0;
 
   bool covers(double theta) const { return theta >= theta_valid_min && theta <= theta_valid_max; }
 };

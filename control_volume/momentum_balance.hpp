@@ -6,6 +6,11 @@
 //   F_dyn             = beta rho1 (q1 u1 - q2 u2 cos(alpha))                       (14)
 //   F_pressure        = k rho1 g h1^2 cos(theta) / 2                               (15)
 //   F_weight-friction = rho1 g V0 (sin(theta) - mu_zm cos(theta))                  (16)
+// The influence-zone closure (docs/control_volume_model.md, issue 16) generalises Eq. (16) to
+//   F_weight-friction = Pi rho1 g V0 (sin(theta) - mu_zm cos(theta)) - mu_zm N_jet
+// with Pi the weight less friction of the whole influence zone (S1 in undisturbed flow) in units of the
+// dead-zone volume's, and N_jet the bed-normal momentum flux of the outgoing jet, which Eq. (13) adds to the
+// bed-normal load R_y that the friction acts on (Pi = 1, N_jet = 0: the paper's Eq. 16).
 // with q = u h the volume flux through a section. Eq. (14) is written here with both fluxes so that an
 // unsteady field (the shallow solver's time average) keeps its own q2; a steady section has q2 = q1 and
 // u2 = delta_u u1, which is the paper's F_dyn = beta rho1 u1^2 h1 (1 - delta_u cos(alpha)). No stress acts
@@ -37,6 +42,8 @@ struct MomentumBalanceCoefficients {
   double beta = 1.0;
   double k = 1.0;
   double mu_zm = 0.0;
+  double influence_factor = 1.0;  // Pi (influence-zone closure); 1: Eq. (16)
+  double jet_normal_momentum = 0.0;  // N/m, N_jet (influence-zone closure); 0: Eq. (16)
 };
 
 /// Eqs. (12), (14)-(16), N/m.

@@ -57,7 +57,7 @@ ClosureState solve_closure(double theta, double h1, double H, const ClosureParam
   ClosureState s;
   s.extrapolated = closure_extrapolates(theta, p);
   s.alpha_sl = free_surface_angle(theta, p);
-  if (p.kind == ClosureKind::final_sec4) {
+  if (p.kind != ClosureKind::implicit_sec3) {  // final and influence-zone closures
     const double dead_zone = dead_zone_angle_to_horizontal(p);  // (theta - alpha_zm) ~ theta_min, Fig. 6(b)
     if (!(theta > dead_zone))
       throw ModelDomainError(fmt::format(

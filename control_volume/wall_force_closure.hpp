@@ -11,12 +11,17 @@
 //                   from theta_min, and the slopes it was calibrated on
 //   implicit closure (Sec. III B): alpha_zm solves Eq. (20) and L follows Eq. (11), both generalised
 //   to H != h1 (docs/control_volume_model.md).
+//   influence-zone closure (issue 16, docs/control_volume_model.md): the final closure's angles, L and
+//   V0, with S1 moved upstream into undisturbed flow: the weight less friction of the whole influence
+//   zone is Pi(I) times Eq. (16)'s over V0, Pi = Pi_0 + Pi_1 I (I of the incoming flow) fitted to the
+//   DEM wall reference (calibrate-closure), the friction acts on the bed-normal load R_y of Eq. (13), and
+//   beta is the DEM's measured beta(I) at S1 in place of Bagnold's 5/4.
 #include <cmath>
 #include <optional>
 
 namespace wallforce {
 
-enum class ClosureKind { final_sec4, implicit_sec3 };
+enum class ClosureKind { final_sec4, implicit_sec3, influence_zone };
 
 /// Eq. (20) as it follows from the geometry of Eqs. (10)-(11) (denominator 1 + (h1/H)(delta_h/cos(alpha) - 1)),
 /// or as printed in the paper (+ 1 in place of - 1; see docs/control_volume_model.md).
@@ -40,7 +45,33 @@ struct ClosureParameters {
   double theta_valid_min = 0.0;             // rad
   double theta_valid_max = M_PI / 2.0;      // rad
   bool extrapolate = false;
+  // Pi = influence_factor + influence_factor_per_I I, I the incoming flow's (influence-zone closure only)
+  double influence_factor = 1.0;
+  double influence_factor_per_I = 0.0;
+  // beta(I) = 1 + (beta_law_0 - 1) / (1 + I / beta_law_I) in place of beta (influence-zone closure with a
+  // measured law; beta_law_I = 0: none, beta stays)
+  double beta_law_0 = 1.25;
+  double beta_law_I = 0.0;
 };
+
+/// The momentum-flux factor the balance uses for an incoming flow of inertial number I: beta, or the
+/// influence-zone closure's measured beta(I).
+inline double momentum_flux_factor(double I, const ClosureParameters& p) {
+  if (p.kind != ClosureKind::influence_zone || !(p.beta_law_I > 0.0)) return p.beta;
+  return 1.0 + (p.beta_law_0 - 1.0) / (1.0 + I / p.beta_law_I);
+}
+
+/// The scene's word for a kind: "final", "implicit", "influence_zone".
+inline const char* closure_kind_name(ClosureKind kind) {
+  return kind == ClosureKind::final_sec4 ? "final" : kind == ClosureKind::implicit_sec3 ? "implicit" : "influence_zone";
+}
+
+/// Pi(I) of the influence-zone closure at the incoming flow's inertial number I; 1 (Eq. 16 as printed)
+/// for the paper's closures.
+inline double influence_zone_factor(double I, const ClosureParameters& p) {
+  if (p.kind != ClosureKind::influence_zone) return 1.0;
+  return p.influence_factor + p.influence_factor_per_I * I;
+}
 
 /// The dead zone's surface angle to the horizontal, theta - alpha_zm, of the final closure.
 inline double dead_zone_angle_to_horizontal(const ClosureParameters& p) { return p.theta_dead_zone.value_or(p.theta_min); }

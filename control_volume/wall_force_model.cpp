@@ -71,13 +71,20 @@ WallForcePrediction predict_wall_force(const ApproachFlow& f, const ClosureParam
   const ClosureState& c = p.closure;
   const double h2 = c.delta_h * f.h1;
   const double cos_theta = std::cos(f.theta);
-  const double momentum = closure.beta * f.rho1 * f.u1 * f.u1 * f.h1;  // beta Q_m u1
+  p.I = inertial_number(f.u1, f.h1, f.d, f.g * cos_theta, f.inertial_number);
+  const double beta = momentum_flux_factor(p.I, closure);
+  const double momentum = beta * f.rho1 * f.u1 * f.u1 * f.h1;  // beta Q_m u1
 
   p.V0 = control_volume_area(c.L, f.h1, f.wall_height, h2, c.alpha);
   const double q1 = f.u1 * f.h1;  // steady: the same flux leaves through S2 at u2 = delta_u u1
+  p.momentum_y = -momentum * c.delta_u * std::sin(c.alpha);
+  MomentumBalanceCoefficients coefficients{beta, closure.k, closure.mu_zm};
+  if (closure.kind == ClosureKind::influence_zone) {
+    coefficients.influence_factor = influence_zone_factor(p.I, closure);
+    coefficients.jet_normal_momentum = -p.momentum_y;  // the jet's share of R_y (Eq. 13)
+  }
   const MomentumBalance balance = control_volume_momentum_balance(
-      {f.rho1, f.g, f.theta, f.h1, q1, f.u1, q1, c.delta_u * f.u1, c.alpha, p.V0},
-      {closure.beta, closure.k, closure.mu_zm});
+      {f.rho1, f.g, f.theta, f.h1, q1, f.u1, q1, c.delta_u * f.u1, c.alpha, p.V0}, coefficients);
   p.F_dyn = balance.F_dyn;
   p.F_pressure = balance.F_pressure;
   p.F_weight_friction = balance.F_weight_friction;
@@ -85,11 +92,9 @@ WallForcePrediction predict_wall_force(const ApproachFlow& f, const ClosureParam
   p.Ft = 0.0;
   p.mass = f.rho1 * p.V0;
   p.P_y = -f.rho1 * f.g * p.V0 * cos_theta;
-  p.momentum_y = -momentum * c.delta_u * std::sin(c.alpha);
   p.R_y = p.Ft - p.momentum_y - p.P_y;
   p.F0_hydro = hydrostatic_force(f.rho1, f.g, f.h1, f.theta);
   p.F0_dyn = 0.5 * f.rho1 * f.u1 * f.u1 * f.h1;
-  p.I = inertial_number(f.u1, f.h1, f.d, f.g * cos_theta, f.inertial_number);
   p.Fr = f.u1 / std::sqrt(f.g * f.h1 * cos_theta);
   check_finite(p);
   check_physical(f, p);

@@ -2,6 +2,11 @@
 // sweep, written as a closure file with plots; or the paper's closure as a closure file (--paper).
 #include <fmt/format.h>
 
+#include <cmath>
+
+#include "control_volume/influence_zone_fit.hpp"
+#include "src/scene/control_volume_scene.hpp"
+
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -44,6 +49,38 @@ std::string settings_toml(const ClosureCalibrationInput& in, const calib::Closur
                      s.restitution);
 }
 
+// The influence-zone factor (issue 16), where every calibration row has a measured budget: fitted with the
+// closure's own new constants, as the influence-zone closure will use them.
+void fit_influence_zone_law(const calib::WallSweep& sweep, calib::ClosureCalibration& calibration) {
+  const std::vector<double>& weight = sweep.more.at("budget_weight");
+  const std::vector<double>& shear = sweep.more.at("budget_basal_shear");
+  const std::vector<double>& mass = sweep.more.at("budget_mass");
+  std::vector<InfluenceZoneSlope> slopes;
+  for (std::size_t i : calibration.rows) {
+    if (!(mass[i] > 0.0) || !std::isfinite(weight[i]) || !std::isfinite(shear[i])) return;  // no budget
+    InfluenceZoneSlope s;
+    s.flow.theta = sweep.theta[i];
+    s.flow.h1 = sweep.h1[i];
+    s.flow.u1 = sweep.u1[i];
+    s.flow.rho1 = sweep.rho1[i];
+    s.flow.wall_height = sweep.H[i];
+    s.F_weight_friction = weight[i] + shear[i];
+    s.Fn = sweep.Fn[i];
+    slopes.push_back(s);
+  }
+  ClosureParameters closure;  // beta = 5/4, k = 1: the analytic model's defaults
+  apply_closure_file(calibration.closure, closure);
+  const InfluenceZoneFit fit = fit_influence_zone(slopes, closure);
+  calib::DeadZoneClosure& c = calibration.closure;
+  c.influence_zone_determined = true;
+  c.influence_factor = fit.factor;
+  c.influence_factor_se = fit.factor_se;
+  c.influence_factor_per_I = fit.slope;
+  c.influence_factor_per_I_se = fit.slope_se;
+  calibration.influence_fit = fit.fit;
+  calibration.influence_factor_measured = fit.Pi_measured;
+}
+
 }  // namespace
 
 int run_calibrate_closure(const ClosureCalibrationInput& in, bool json) {
@@ -58,8 +95,10 @@ int run_calibrate_closure(const ClosureCalibrationInput& in, bool json) {
   }
   if (!in.wall_sweep) throw InputError("give a DEM wall sweep file (wallforce.dem_wall_sweep), or --paper");
   const calib::ClosureFitSettings settings = fit_settings(in);
-  const calib::WallSweep sweep = calib::read_wall_sweep_file(*in.wall_sweep);
-  const calib::ClosureCalibration calibration = calib::calibrate_closure(sweep, settings);
+  const calib::WallSweep sweep =
+      calib::read_wall_sweep_file(*in.wall_sweep, {"budget_weight", "budget_basal_shear", "budget_mass", "beta_in"});
+  calib::ClosureCalibration calibration = calib::calibrate_closure(sweep, settings);
+  fit_influence_zone_law(sweep, calibration);
   const ClosureForceComparison forces =
       compare_closure_forces(sweep, calibration.rows, calib::paper_dead_zone_closure(), calibration.closure);
   calib::write_calibrated_closure_file(out, calibration, sweep,

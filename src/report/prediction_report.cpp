@@ -9,7 +9,12 @@
 namespace wallforce {
 namespace {
 const char* closure_name(const ClosureParameters& c) {
-  return c.kind == ClosureKind::final_sec4 ? "final (Sec. IV)" : "implicit (Sec. III, Eq. 20)";
+  switch (c.kind) {
+    case ClosureKind::final_sec4: return "final (Sec. IV)";
+    case ClosureKind::implicit_sec3: return "implicit (Sec. III, Eq. 20)";
+    case ClosureKind::influence_zone: return "influence zone (final geometry, S1 in undisturbed flow, Pi(I))";
+  }
+  return "";
 }
 }  // namespace
 
@@ -17,7 +22,7 @@ std::string prediction_json(const ApproachFlow& flow, const WallForcePrediction&
                             double wall_seconds) {
   nlohmann::ordered_json j;
   j["model"] = "control_volume";
-  j["closure"] = c.kind == ClosureKind::final_sec4 ? "final" : "implicit";
+  j["closure"] = closure_kind_name(c.kind);
   nlohmann::ordered_json units;
   for (const PredictionField& field : prediction_fields()) {
     j[field.name] = field.value(flow, p);
@@ -29,6 +34,10 @@ std::string prediction_json(const ApproachFlow& flow, const WallForcePrediction&
   j["mu_zm"] = c.mu_zm;
   j["closure_dead_zone_angle_deg"] = dead_zone_angle_to_horizontal(c) * 180.0 / M_PI;
   j["closure_extrapolated"] = p.closure.extrapolated;
+  if (c.kind == ClosureKind::influence_zone) {
+    j["influence_factor"] = influence_zone_factor(p.I, c);
+    j["beta_used"] = momentum_flux_factor(p.I, c);
+  }
   if (c.kind == ClosureKind::implicit_sec3) {
     j["eq20_residual"] = p.closure.eq20_residual;
     j["eq20_iterations"] = p.closure.iterations;

@@ -25,7 +25,7 @@ std::vector<Figure> sweep_figures(const SlopeSweep& sweep, const ControlVolumeSc
   const std::vector<double> I = column(sweep, "I");
   const double theta_max_deg = scene.rheology.law().theta_max * 180.0 / M_PI;
   const std::string who = gnuplot_plain_text(scene.name) + ": control-volume model, closure " +
-                          (scene.closure.kind == ClosureKind::final_sec4 ? "final" : "implicit");
+                          closure_kind_name(scene.closure.kind);
   Figure a{folder / "fn_vs_theta.png", "Normal force on the wall (cf. Fig. 8a) - " + who, "slope {/Symbol q} (deg)",
            "force per unit width (N/m)", false, false, {theta_max_deg}, {}, "inside left top"};
   a.series = {{"F_n", theta, column(sweep, "Fn"), "linespoints pt 7 ps 0.8"},

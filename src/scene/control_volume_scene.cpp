@@ -59,9 +59,11 @@ void declare_control_volume_scene_keys(SceneSchema& s) {
       .optional_text("closure.file", "closure HDF5 file (wallforce calibrate-closure), relative to the scene file")
       .text("closure.outside_range", "refuse", {"refuse", "extrapolate"},
             "a slope outside the closure file's calibrated slopes: refused, or computed and flagged as extrapolation");
-  s.text("closure.kind", "final", {"final", "implicit"},
-         "final closure of Sec. IV (alpha_zm = theta - theta_min, L = H/tan(theta - theta_min)) or the implicit "
-         "closure of Sec. III (Eqs. 11, 20)")
+  s.text("closure.kind", "final", {"final", "implicit", "influence_zone"},
+         "final closure of Sec. IV (alpha_zm = theta - theta_min, L = H/tan(theta - theta_min)), the implicit "
+         "closure of Sec. III (Eqs. 11, 20), or the influence-zone closure (the final closure's geometry, S1 in "
+         "undisturbed flow: Eq. 16 times the closure file's influence factor Pi(I), friction on R_y; needs "
+         "closure.source = 'file' with a file calibrated from a measured budget)")
       .real("closure.beta", "1", 1.25, Range::closed(1.0, 2.0), "momentum-flux profile factor beta (Bagnold: 5/4)")
       .real("closure.k", "1", 1.0, Range::left_open(0.0, 10.0), "earth-pressure coefficient k = sigma_xx/sigma_yy")
       .optional_real("closure.kappa", "1", Range{0.0, 1.0, false, true},
@@ -199,7 +201,9 @@ ControlVolumeScene build_control_volume_scene(const Scene& scene, const ControlV
 
   const calib::RheologyLaw& law = w.rheology.law();
   ClosureParameters& c = w.closure;
-  c.kind = scene.text("closure.kind") == "final" ? ClosureKind::final_sec4 : ClosureKind::implicit_sec3;
+  const std::string kind = scene.text("closure.kind");
+  c.kind = kind == "final" ? ClosureKind::final_sec4 : kind == "implicit" ? ClosureKind::implicit_sec3
+                                                                           : ClosureKind::influence_zone;
   c.theta_min = law.theta_min;
   c.theta_max = law.theta_max;
   c.alpha_sl_c = scene.has("closure.alpha_sl_c_deg") ? scene.real("closure.alpha_sl_c_deg") * kDeg : law.theta_min;
@@ -217,9 +221,15 @@ ControlVolumeScene build_control_volume_scene(const Scene& scene, const ControlV
     std::filesystem::path file = scene.text("closure.file");
     if (file.is_relative()) file = scene.folder() / file;
     w.closure_file = file;
-    apply_closure_file(calib::read_closure_file(file), c);
+    const calib::DeadZoneClosure constants = calib::read_closure_file(file);
+    if (c.kind == ClosureKind::influence_zone && !constants.influence_zone_determined)
+      scene.fail("closure.kind", "'influence_zone' needs a closure file with the influence-zone law (calibrate-closure "
+                                 "of a sweep with a measured budget); " + file.string() + " has none");
+    apply_closure_file(constants, c);
     c.extrapolate = scene.text("closure.outside_range") == "extrapolate";
   } else {
+    if (c.kind == ClosureKind::influence_zone)
+      scene.fail("closure.kind", "'influence_zone' takes its law from a calibrated closure file: set closure.source = 'file'");
     for (const char* key : {"closure.file", "closure.outside_range"})
       if (scene.given(key)) scene.fail(key, "used only with closure.source = 'file'; remove it");
   }
@@ -234,6 +244,10 @@ void apply_closure_file(const calib::DeadZoneClosure& file, ClosureParameters& c
   c.theta_dead_zone = file.dead_zone_angle;
   c.kappa = file.kappa;
   c.mu_zm = file.mu_zm;
+  c.influence_factor = file.influence_factor;
+  c.influence_factor_per_I = file.influence_factor_per_I;
+  c.beta_law_0 = file.beta_0;
+  c.beta_law_I = file.beta_I;
   c.theta_valid_min = file.theta_valid_min;
   c.theta_valid_max = file.theta_valid_max;
 }

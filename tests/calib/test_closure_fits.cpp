@@ -151,3 +151,23 @@ TEST(ClosureFits, TooFewPointsAndBadSettingsAreRefused) {
 
 }  // namespace
 }  // namespace wallforce::calib
+
+namespace wallforce::calib {
+namespace {
+
+// beta(I) = 1 + (beta_0 - 1)/(1 + I/I_beta): exact points give the constants back; too few are refused.
+TEST(MomentumFluxFactorFit, RecoversTheLawOfExactPoints) {
+  std::vector<double> I, beta;
+  for (double x : {0.1, 0.2, 0.35, 0.5, 0.7, 1.1, 1.7, 2.3}) {
+    I.push_back(x);
+    beta.push_back(momentum_flux_factor_law(x, 1.35, 0.4));
+  }
+  const MomentumFluxFactorFit fit = fit_momentum_flux_factor(I, beta);
+  EXPECT_NEAR(fit.beta_0.value, 1.35, 1e-7);
+  EXPECT_NEAR(fit.I_beta.value, 0.4, 1e-7);
+  EXPECT_EQ(fit.points, 8u);
+  EXPECT_THROW(fit_momentum_flux_factor({0.1, 0.2}, {1.3, 1.2}), InputError);
+}
+
+}  // namespace
+}  // namespace wallforce::calib

@@ -117,6 +117,37 @@ TEST(ClosureScene, KeysThatWouldBeIgnoredAreRefused) {
   std::filesystem::remove(path);
 }
 
+// The influence-zone closure (issue 16) reads its law from a calibrated file, which carries it bit for bit;
+// without one it is refused, naming closure.kind.
+TEST(ClosureScene, InfluenceZoneLawReachesTheModelAndIsRefusedWithoutOne) {
+  calib::DeadZoneClosure with_law = calibrated();
+  with_law.influence_zone_determined = true;
+  with_law.influence_factor = 1.65003;
+  with_law.influence_factor_se = 0.13;
+  with_law.influence_factor_per_I = -2.73261;
+  with_law.influence_factor_per_I_se = 1.5;
+  with_law.beta_0 = 1.4;
+  with_law.beta_I = 0.28;
+  const auto path = closure_file("influence.h5", with_law);
+  const calib::DeadZoneClosure back = calib::read_closure_file(path);
+  EXPECT_TRUE(back.influence_zone_determined);
+  EXPECT_EQ(back.influence_factor, with_law.influence_factor);
+  EXPECT_EQ(back.influence_factor_per_I, with_law.influence_factor_per_I);
+  EXPECT_EQ(back.beta_I, with_law.beta_I);
+  const ControlVolumeScene w = build_control_volume_scene(scene(from_file(path, {"closure.kind=\"influence_zone\""})));
+  EXPECT_EQ(w.closure.kind, ClosureKind::influence_zone);
+  EXPECT_EQ(momentum_flux_factor(0.5, w.closure), 1.0 + 0.4 / (1.0 + 0.5 / 0.28));
+  EXPECT_EQ(influence_zone_factor(0.4, w.closure), 1.65003 - 2.73261 * 0.4);
+  const auto no_law = closure_file("no_law.h5", calibrated());
+  EXPECT_FALSE(calib::read_closure_file(no_law).influence_zone_determined);
+  const auto build = [&](std::vector<std::string> o) { return error_of([&] { build_control_volume_scene(scene(o)); }); };
+  EXPECT_NE(build(from_file(no_law, {"closure.kind=\"influence_zone\""})).find("key 'closure.kind': 'influence_zone' needs"),
+            std::string::npos);
+  EXPECT_NE(build({"closure.kind=\"influence_zone\""}).find("set closure.source = 'file'"), std::string::npos);
+  std::filesystem::remove(path);
+  std::filesystem::remove(no_law);
+}
+
 TEST(ClosureScene, ShallowDeadZoneFollowsTheClosureFile) {
   const calib::DeadZoneClosure truth = calibrated();
   const auto path = closure_file("shallow.h5", truth);

@@ -1,0 +1,36 @@
+#pragma once
+// The influence-zone factor Pi(I) = Pi_0 + Pi_1 I of the influence-zone closure
+// (wall_force_closure.hpp), fitted to a DEM wall reference whose measured momentum budget starts in
+// undisturbed flow (issue 15): at each slope the DEM's weight less basal shear of the whole influence zone,
+// F_wf = weight + basal shear, against the model's
+//   F_wf = Pi rho1 g V0 (sin(theta) - mu_zm cos(theta)) - mu_zm N_jet          (Eq. 16 generalised)
+// with V0, mu_zm and N_jet from the closure's own constants and the DEM's incoming flow. Linear in
+// (Pi_0, Pi_1), fitted by weighted least squares with GSL (calib/least_squares_fit.hpp), each residual
+// weighted by 1/Fn^2 so that the fit minimises the relative error of the wall force it feeds, not the
+// absolute error of the slopes with the largest forces; the covariance is scaled by the scatter (the
+// relative weights are not measurement errors).
+#include <vector>
+
+#include "calib/least_squares_fit.hpp"
+#include "control_volume/wall_force_model.hpp"
+
+namespace wallforce {
+
+struct InfluenceZoneSlope {
+  ApproachFlow flow;           // the DEM's control flow and wall
+  double F_weight_friction = 0;  // N/m, measured: weight along the slope plus basal shear over S1..wall
+  double Fn = 0;                 // N/m, the DEM's measured wall force: the scale each residual is judged by
+};
+
+struct InfluenceZoneFit {
+  calib::FitResult fit;           // parameters (Pi_0, Pi_1)
+  double factor = 1.0, factor_se = 0.0;
+  double slope = 0.0, slope_se = 0.0;  // Pi_1, per unit I
+  std::vector<double> Pi_measured;     // per slope: (F_wf + mu_zm N_jet) / (rho1 g V0 (sin - mu_zm cos))
+};
+
+/// `closure` gives the angles, L, V0 and mu_zm (its kind is taken as the influence-zone closure's);
+/// InputError with fewer than 2 slopes or a slope the closure refuses.
+InfluenceZoneFit fit_influence_zone(const std::vector<InfluenceZoneSlope>& slopes, ClosureParameters closure);
+
+}  // namespace wallforce

@@ -1,0 +1,90 @@
+// The influence-zone closure (issue 16): Eq. (16) scaled by Pi(I) with friction on the jet's share of
+// R_y (Eq. 13), and the fit of Pi to measured budgets.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "control_volume/influence_zone_fit.hpp"
+#include "control_volume/wall_force_model.hpp"
+
+namespace wallforce {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+ApproachFlow flow_at(double theta_deg, double h1 = 0.012, double u1 = 0.4) {
+  ApproachFlow f;
+  f.theta = theta_deg * kDeg;
+  f.h1 = h1;
+  f.u1 = u1;
+  f.rho1 = 0.52 * 2450.0;
+  f.wall_height = h1;
+  return f;
+}
+
+ClosureParameters influence_closure(double Pi0, double Pi1) {
+  ClosureParameters p;
+  p.kind = ClosureKind::influence_zone;
+  p.influence_factor = Pi0;
+  p.influence_factor_per_I = Pi1;
+  return p;
+}
+
+TEST(InfluenceZoneClosure, IsTheFinalClosureWithEq16ScaledAndFrictionOnTheJet) {
+  ClosureParameters final_closure;
+  const ClosureParameters p = influence_closure(1.7, -2.5);
+  for (double theta : {17.0, 21.0, 27.0, 31.0}) {
+    const ApproachFlow f = flow_at(theta);
+    const WallForcePrediction a = predict_wall_force(f, final_closure), b = predict_wall_force(f, p);
+    const double Pi = 1.7 - 2.5 * b.I;
+    EXPECT_DOUBLE_EQ(influence_zone_factor(b.I, p), Pi);
+    EXPECT_EQ(b.closure.L, a.closure.L);  // the final closure's geometry
+    EXPECT_EQ(b.V0, a.V0);
+    EXPECT_EQ(b.F_dyn, a.F_dyn);          // Eqs. (14), (15) unchanged: S1 in undisturbed flow has h1
+    EXPECT_EQ(b.F_pressure, a.F_pressure);
+    const double jet = p.beta * f.rho1 * f.u1 * f.u1 * f.h1 * a.closure.delta_u * std::sin(a.closure.alpha);
+    EXPECT_NEAR(b.F_weight_friction, Pi * a.F_weight_friction - p.mu_zm * jet, 1e-12) << theta;
+    EXPECT_DOUBLE_EQ(b.Fn, b.F_dyn + b.F_pressure + b.F_weight_friction);
+  }
+  EXPECT_EQ(influence_zone_factor(0.3, final_closure), 1.0);  // the paper's closures: Eq. (16) as printed
+}
+
+TEST(InfluenceZoneClosure, MeasuredBetaOfIReplacesBagnoldsInEqs13And14) {
+  ClosureParameters p = influence_closure(1.0, 0.0);
+  p.beta_law_0 = 1.4;
+  p.beta_law_I = 0.3;
+  ClosureParameters same = p;
+  same.kind = ClosureKind::final_sec4;  // the paper's closures keep beta (5/4) whatever the law
+  const ApproachFlow f = flow_at(28.0, 0.009, 0.8);
+  const WallForcePrediction a = predict_wall_force(f, same), b = predict_wall_force(f, p);
+  const double beta = 1.0 + 0.4 / (1.0 + b.I / 0.3);
+  EXPECT_DOUBLE_EQ(momentum_flux_factor(b.I, p), beta);
+  EXPECT_EQ(momentum_flux_factor(b.I, same), 1.25);
+  EXPECT_NEAR(b.F_dyn, a.F_dyn * beta / 1.25, 1e-12);
+  EXPECT_NEAR(b.momentum_y, a.momentum_y * beta / 1.25, 1e-12);
+}
+
+TEST(InfluenceZoneFit, RecoversTheFactorOfBudgetsMadeWithIt) {
+  const ClosureParameters truth = influence_closure(1.6, -0.3);
+  std::vector<InfluenceZoneSlope> slopes;
+  for (double theta : {16.0, 18.0, 20.0, 22.0, 24.0, 26.0, 28.0}) {
+    InfluenceZoneSlope s;
+    s.flow = flow_at(theta, 0.012, 0.05 + 0.04 * (theta - 16.0));
+    const WallForcePrediction p = predict_wall_force(s.flow, truth);
+    s.F_weight_friction = p.F_weight_friction;
+    s.Fn = p.Fn;
+    slopes.push_back(s);
+  }
+  const InfluenceZoneFit fit = fit_influence_zone(slopes, ClosureParameters{});
+  EXPECT_NEAR(fit.factor, 1.6, 1e-8);
+  EXPECT_NEAR(fit.slope, -0.3, 1e-7);
+  EXPECT_NEAR(fit.Pi_measured[2], 1.6 - 0.3 * predict_wall_force(slopes[2].flow, truth).I, 1e-10);
+  // A different truth gives a different answer: the fit reads the budgets.
+  slopes[0].F_weight_friction *= 1.5;
+  EXPECT_GT(std::abs(fit_influence_zone(slopes, ClosureParameters{}).factor - 1.6), 1e-3);
+  EXPECT_THROW(fit_influence_zone({slopes[0]}, ClosureParameters{}), InputError);
+}
+
+}  // namespace
+}  // namespace wallforce
