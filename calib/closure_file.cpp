@@ -68,6 +68,12 @@ const ConstantSpec kInfluenceConstants[] = {
     {"beta_0_se", &DeadZoneClosure::beta_0_se, 0.0, kHugeError, false},
     {"beta_I", &DeadZoneClosure::beta_I, 0.0, 1e3, false},
     {"beta_I_se", &DeadZoneClosure::beta_I_se, 0.0, kHugeError, false},
+    {"influence_cov_00", &DeadZoneClosure::influence_cov_00, 0.0, kHugeError, false},
+    {"influence_cov_01", &DeadZoneClosure::influence_cov_01, -kHugeError, kHugeError, false},
+    {"influence_cov_11", &DeadZoneClosure::influence_cov_11, 0.0, kHugeError, false},
+    {"beta_cov_00", &DeadZoneClosure::beta_cov_00, 0.0, kHugeError, false},
+    {"beta_cov_01", &DeadZoneClosure::beta_cov_01, -kHugeError, kHugeError, false},
+    {"beta_cov_11", &DeadZoneClosure::beta_cov_11, 0.0, kHugeError, false},
 };
 
 void write_constants(Hdf5Writer& file, const DeadZoneClosure& c) {

@@ -295,6 +295,8 @@ ClosureCalibration calibrate_closure(const WallSweep& s, const ClosureFitSetting
     k.beta_0_se = c.momentum_flux->beta_0.se;
     k.beta_I = c.momentum_flux->I_beta.value;
     k.beta_I_se = c.momentum_flux->I_beta.se;
+    const std::vector<double>& C = c.momentum_flux->fit.covariance;  // scaled by chi^2/dof (no given errors)
+    k.beta_cov_00 = C[0], k.beta_cov_01 = C[1], k.beta_cov_11 = C[3];
   }
   k.theta_valid_min = *std::min_element(theta.begin(), theta.end());
   k.theta_valid_max = *std::max_element(theta.begin(), theta.end());

@@ -35,6 +35,10 @@ struct DeadZoneClosure {
   double influence_factor_per_I = 0.0, influence_factor_per_I_se = 0.0;  // per unit of the incoming I
   // beta(I) = 1 + (beta_0 - 1)/(1 + I/beta_I) of the influence-zone closure (closure_fits.hpp); beta_I = 0: none
   double beta_0 = 1.25, beta_0_se = 0.0, beta_I = 0.0, beta_I_se = 0.0;
+  // Covariances (00, 01, 11) of (Pi_0, Pi_1) and (beta_0, beta_I) as the fits estimate them: the analytic
+  // model's prediction band over the influence-zone laws (src/compare/prediction_band.hpp)
+  double influence_cov_00 = 0.0, influence_cov_01 = 0.0, influence_cov_11 = 0.0;
+  double beta_cov_00 = 0.0, beta_cov_01 = 0.0, beta_cov_11 = 0.0;
 
   bool covers(double theta) const { return theta >= theta_valid_min && theta <= theta_valid_max; }
 };

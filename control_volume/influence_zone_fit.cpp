@@ -51,6 +51,7 @@ InfluenceZoneFit fit_influence_zone(const std::vector<InfluenceZoneSlope>& slope
   const double scale = out.fit.dof > 0 ? std::sqrt(out.fit.chi2 / out.fit.dof) : 0.0;
   out.factor = out.fit.parameters[0];
   out.slope = out.fit.parameters[1];
+  for (int k = 0; k < 3; ++k) out.covariance[k] = scale * scale * out.fit.covariance[k == 2 ? 3 : k];
   out.factor_se = scale * out.fit.standard_error(0);
   out.slope_se = scale * out.fit.standard_error(1);
   return out;

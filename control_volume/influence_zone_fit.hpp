@@ -26,6 +26,7 @@ struct InfluenceZoneFit {
   calib::FitResult fit;           // parameters (Pi_0, Pi_1)
   double factor = 1.0, factor_se = 0.0;
   double slope = 0.0, slope_se = 0.0;  // Pi_1, per unit I
+  double covariance[3] = {0, 0, 0};    // (00, 01, 11) of (Pi_0, Pi_1), scaled by the scatter
   std::vector<double> Pi_measured;     // per slope: (F_wf + mu_zm N_jet) / (rho1 g V0 (sin - mu_zm cos))
 };
 

@@ -10,6 +10,7 @@
 #include "calib/rheology_file.hpp"
 #include "core/error.hpp"
 #include "src/compare/dem_wall_data.hpp"
+#include "calib/closure_file.hpp"
 #include "src/compare/prediction_band.hpp"
 #include "src/compare/validation_set.hpp"
 #include "src/runners/shallow_runner.hpp"
@@ -79,6 +80,21 @@ DemLookup look_up_dem(const CompareSettings& settings, double theta_deg) {
   return out;
 }
 
+// The influence-zone laws' band (the analytic model alone reads them), as a half-width; empty with the note
+// where there is none.
+std::optional<double> closure_law_band(ModelKind kind, const Scene& scene, const ControlVolumeSceneOverrides& overrides,
+                                       const ControlVolumeScene& nominal, std::string& note) {
+  if (kind != ModelKind::analytic || nominal.closure.kind != ClosureKind::influence_zone) return 0.0;
+  const PredictionBand band = influence_zone_law_band(calib::read_closure_file(nominal.closure_file), nominal.closure,
+                                                      [&](const ClosureParameters& c) {
+                                                        ControlVolumeSceneOverrides perturbed = overrides;
+                                                        perturbed.closure = c;
+                                                        return run_continuum(kind, scene, perturbed).Fn;
+                                                      });
+  note = band.note;
+  return band.half_width;
+}
+
 void add_band(ModelAnswer& answer, ModelKind kind, const Scene& scene, const ControlVolumeSceneOverrides& overrides,
               const ControlVolumeScene& nominal, const CompareSettings& settings, BandPolicy policy) {
   if (policy == BandPolicy::none) {
@@ -105,8 +121,14 @@ void add_band(ModelAnswer& answer, ModelKind kind, const Scene& scene, const Con
     perturbed.rheology = r;
     return run_continuum(kind, scene, perturbed).Fn;
   });
-  answer.Fn_band = band.half_width;
-  answer.band_note = band.note;
+  std::string closure_note;
+  const std::optional<double> closure_band = closure_law_band(kind, scene, overrides, nominal, closure_note);
+  if (band.half_width && closure_band) {
+    answer.Fn_band = std::hypot(*band.half_width, *closure_band);  // independent fits: variances add
+    answer.band_note = closure_note.empty() ? band.note : band.note + " and the " + closure_note;
+  } else {
+    answer.band_note = band.half_width ? closure_note : band.note;
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #pragma once
-// A continuum model's prediction band from the rheology fit covariance (issue 7): Fn is evaluated at
+// A continuum model's prediction band from the rheology fit covariance (issue 7) and, for the analytic
+// model with the influence-zone closure, from its laws' fit covariance (issue 16): Fn is evaluated at
 // the 2p points x0 +- sqrt(lambda_k) v_k on the principal axes of the parameter covariance
 // (lambda_k, v_k its eigenpairs), and
 //   var(Fn) = sum_k ((Fn(x0 + s_k) - Fn(x0 - s_k)) / 2)^2,
@@ -11,7 +12,9 @@
 #include <optional>
 #include <string>
 
+#include "calib/dead_zone_closure.hpp"
 #include "calib/rheology_uncertainty.hpp"
+#include "control_volume/wall_force_closure.hpp"
 
 namespace wallforce {
 
@@ -24,5 +27,11 @@ struct PredictionBand {
 /// `fn` maps a rheology to Fn and throws ModelDomainError where the model has no answer.
 PredictionBand prediction_band(const calib::RheologyUncertainty& uncertainty, const calib::Rheology& nominal,
                                const std::function<double(const calib::Rheology&)>& fn);
+
+/// The same over the influence-zone closure's two fitted laws, Pi(I) and beta(I), from the closure file's
+/// covariances (two independent fits, so their variances add); `fn` maps the closure to Fn. The constants
+/// of the angle laws are held: Pi was fitted with them and absorbs their errors.
+PredictionBand influence_zone_law_band(const calib::DeadZoneClosure& file, const ClosureParameters& nominal,
+                                       const std::function<double(const ClosureParameters&)>& fn);
 
 }  // namespace wallforce

@@ -200,6 +200,14 @@ std::string closure_summary_table(const calib::ClosureCalibration& c, const Clos
   row("theta - alpha_zm (deg), Fig. 6b", pm(c.dead_zone.dead_zone_angle, kDeg, 2), "14");
   row("kappa, Eq. 22", pm(c.kappa.kappa, 1.0, 4), fmt::format("{:.4f}", c.kappa.kappa_e));
   row("mu_zm, Fig. 7b", pm(c.friction.mean, 1.0, 4), fmt::format("{:.4f}", std::tan(14 * kDeg)));
+  if (k.influence_zone_determined) {
+    row("influence zone Pi_0 (Pi = Pi_0 + Pi_1 I)", fmt::format("{:.4f} ± {:.4f}", k.influence_factor, k.influence_factor_se), "-");
+    row("influence zone Pi_1", fmt::format("{:.4f} ± {:.4f}", k.influence_factor_per_I, k.influence_factor_per_I_se), "-");
+  }
+  if (c.momentum_flux) {
+    row("beta_0 (beta(I) at S1)", pm(c.momentum_flux->beta_0, 1.0, 4), "1.25 (beta)");
+    row("I_beta", pm(c.momentum_flux->I_beta, 1.0, 4), "-");
+  }
   out += "  checks of the paper's laws:\n";
   out += fmt::format("    dense line ({} pts): zero at {} deg (Eq. 17: theta_min), alpha_sl(theta_max) = {} deg\n",
                      f.dense_points, pm(f.dense_zero, kDeg, 2), pm(f.dense_at_theta_max, kDeg, 2));
@@ -246,6 +254,14 @@ std::string closure_summary_json(const calib::ClosureCalibration& c, const Closu
       {"dead_zone_angle_deg", estimate_json(c.dead_zone.dead_zone_angle, kDeg)},
       {"kappa", estimate_json(c.kappa.kappa)},
       {"mu_zm", estimate_json(c.friction.mean)}};
+  if (k.influence_zone_determined) {
+    j["constants"]["influence_factor"] = {{"value", k.influence_factor}, {"se", k.influence_factor_se}};
+    j["constants"]["influence_factor_per_I"] = {{"value", k.influence_factor_per_I}, {"se", k.influence_factor_per_I_se}};
+  }
+  if (c.momentum_flux) {
+    j["constants"]["beta_0"] = estimate_json(c.momentum_flux->beta_0);
+    j["constants"]["I_beta"] = estimate_json(c.momentum_flux->I_beta);
+  }
   j["paper"] = {{"alpha_sl_c_deg", paper.alpha_sl_c / kDeg}, {"theta_c_deg", paper.theta_c / kDeg},
                 {"dead_zone_angle_deg", paper.dead_zone_angle / kDeg}, {"kappa", paper.kappa}, {"mu_zm", paper.mu_zm}};
   j["checks"] = {{"dense_points", f.dense_points},

@@ -233,6 +233,7 @@ ControlVolumeScene build_control_volume_scene(const Scene& scene, const ControlV
     for (const char* key : {"closure.file", "closure.outside_range"})
       if (scene.given(key)) scene.fail(key, "used only with closure.source = 'file'; remove it");
   }
+  if (overrides.closure) c = *overrides.closure;
   return w;
 }
 

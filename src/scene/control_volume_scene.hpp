@@ -60,6 +60,7 @@ struct ControlVolumeSceneOverrides {
     double h1 = 0, u1 = 0, phi = 0, wall_height = 0;  // m, m/s, 1, m
   };
   std::optional<Inflow> inflow;  // replaces the inflow rule by h1, u1, phi and H given
+  std::optional<ClosureParameters> closure;  // replaces the closure the scene and its file give (bands)
 };
 
 /// Builds the typed scene; InputError names the key at fault.

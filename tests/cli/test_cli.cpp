@@ -367,20 +367,21 @@ TEST(Cli, CompareReadsTheCommittedDemSweepAndChoosesByTolerance) {
   EXPECT_EQ(j["models"][1]["Fn"].get<double>(), Fn[k]);
   EXPECT_TRUE(j["models"][1]["recorded_cost"].get<bool>());
   EXPECT_NE(j["inflow"].get<std::string>().find("DEM control flow"), std::string::npos);
-  // --tolerance (issue 21, item 8): the validation set (data/validation_set.h5) records the steady path
-  // 3.7 % off at 26 deg but with +-8.3 % of combined uncertainty (DEM interval, model band), so 5 % (and 10 %)
-  // is not known to be met: the DEM record on disk answers. At 20 % the steady path is, the cheapest such model.
-  const auto strict = run_tool("compare examples/calibrated_default.toml --set slope.theta_deg=26 --tolerance 0.05 --json");
+  // --tolerance (issue 21, item 8): the validation set (data/validation_set.h5) records the analytic model
+  // (influence-zone closure) 0.6 % off at 28 deg but with +-9.9 % of combined uncertainty (DEM interval, model
+  // band), so 5 % is not known to be met: the DEM record on disk answers. At 15 % the analytic model is, the
+  // cheapest model of all.
+  const auto strict = run_tool("compare examples/calibrated_default.toml --set slope.theta_deg=28 --tolerance 0.05 --json");
   ASSERT_EQ(strict.exit_code, 0) << strict.err;
   const nlohmann::json cs = nlohmann::json::parse(strict.out);
   ASSERT_EQ(cs["models"].size(), 1u);
   EXPECT_EQ(cs["models"][0]["model"], "dem");
-  EXPECT_NE(cs["selection"].get<std::string>().find("steady: known error 3.7 % +- 8.3 %"), std::string::npos) << cs["selection"];
-  const auto chosen = run_tool("compare examples/calibrated_default.toml --set slope.theta_deg=26 --tolerance 0.2 --json");
+  EXPECT_NE(cs["selection"].get<std::string>().find("analytic: known error 0.6 % +- 9.9 %"), std::string::npos) << cs["selection"];
+  const auto chosen = run_tool("compare examples/calibrated_default.toml --set slope.theta_deg=28 --tolerance 0.15 --json");
   ASSERT_EQ(chosen.exit_code, 0) << chosen.err;
   const nlohmann::json c = nlohmann::json::parse(chosen.out);
   ASSERT_EQ(c["models"].size(), 1u);
-  EXPECT_EQ(c["models"][0]["model"], "steady");
+  EXPECT_EQ(c["models"][0]["model"], "analytic");
   EXPECT_NE(c["selection"].get<std::string>().find("within the tolerance"), std::string::npos);
   // Outside every validated slope: said, exit status 3, no guess.
   const auto outside = run_tool("compare examples/calibrated_default.toml --set slope.theta_deg=34 --tolerance 0.3");

@@ -7,21 +7,13 @@
 #include "core/error.hpp"
 #include "control_volume/influence_zone_fit.hpp"
 #include "control_volume/wall_force_model.hpp"
+#include "tests/support/approach_flow.hpp"
 
 namespace wallforce {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
-ApproachFlow flow_at(double theta_deg, double h1 = 0.012, double u1 = 0.4) {
-  ApproachFlow f;
-  f.theta = theta_deg * kDeg;
-  f.h1 = h1;
-  f.u1 = u1;
-  f.rho1 = 0.52 * 2450.0;
-  f.wall_height = h1;
-  return f;
-}
+ApproachFlow flow_at(double theta_deg, double h1 = 0.012, double u1 = 0.4) { return test::flow_at(theta_deg, h1, u1, 0.52); }
 
 ClosureParameters influence_closure(double Pi0, double Pi1) {
   ClosureParameters p;

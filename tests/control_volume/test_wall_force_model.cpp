@@ -8,21 +8,14 @@
 #include "core/error.hpp"
 #include "control_volume/momentum_balance.hpp"
 #include "control_volume/wall_force_model.hpp"
+#include "tests/support/approach_flow.hpp"
 
 namespace wallforce {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-ApproachFlow flow_at(double theta_deg, double h1 = 0.02, double u1 = 0.3) {
-  ApproachFlow f;
-  f.theta = theta_deg * kDeg;
-  f.h1 = h1;
-  f.u1 = u1;
-  f.rho1 = 0.55 * 2450.0;
-  f.wall_height = h1;
-  return f;
-}
+using test::flow_at;
 
 TEST(WallForceModel, ContributionsFollowEquations12To16) {
   const ClosureParameters p;
