@@ -419,7 +419,7 @@ void DemEngine::report_overlap() const {
     const double ratio = (r_sum - std::hypot(dx, dz)) / r_sum;
     if (ratio > bad_ratio) bad_ratio = ratio, bad = p;
   }
-  throw std::runtime_error(fmt::format(
+  throw OverlapExploded(fmt::format(
       "overlap exploded at step {}: grains {} and {} overlap by {:.3g} of r_a + r_b, above "
       "max_overlap_ratio = {} (allowed range (0, 1)); reduce time_step (now {:.4g} s) or raise "
       "normal_stiffness (now {:.4g} N/m); the pair: x = ({:.6g}, {:.6g}) m, z = ({:.6g}, {:.6g}) m, "
@@ -427,7 +427,7 @@ void DemEngine::report_overlap() const {
       state_.step, nl.first[bad], nl.second[bad], bad_ratio, setup_.max_overlap_ratio, setup_.time_step,
       setup_.law.kn, g.x[nl.first[bad]], g.x[nl.second[bad]], g.z[nl.first[bad]], g.z[nl.second[bad]],
       g.vx[nl.first[bad]], g.vz[nl.first[bad]], g.vx[nl.second[bad]], g.vz[nl.second[bad]], g.fixed[nl.first[bad]],
-      g.fixed[nl.second[bad]]));
+      g.fixed[nl.second[bad]]), nl.first[bad], nl.second[bad]);
 }
 
 void DemEngine::balance_blocks(int team) {

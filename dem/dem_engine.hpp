@@ -16,6 +16,8 @@
 // overlap and step (std::runtime_error), since it means dt or kn no longer resolve the contacts.
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -79,6 +81,14 @@ struct PairForces {
   std::vector<double> fx, fz;           // force on the pair's second grain, N
   std::vector<double> branch_x, branch_z;  // centre of second minus centre of first (minimum image), m
   std::vector<std::uint8_t> touching;
+};
+
+/// Two grains overlap beyond max_overlap_ratio (r_a + r_b): the step is unstable or something forces grains
+/// into each other. Carries the pair so a scene can tell which grains they were.
+class OverlapExploded : public std::runtime_error {
+ public:
+  OverlapExploded(const std::string& what, std::size_t a, std::size_t b) : std::runtime_error(what), a(a), b(b) {}
+  std::size_t a, b;
 };
 
 class DemEngine {

@@ -135,7 +135,15 @@ void WallRunner::step_with_inflow(std::uint64_t n, bool record_pairs) {
     }
     if (k + 1 < n) take_copy();
   };
-  channel_->advance(n, record_pairs, hooks);
+  try {
+    channel_->advance(n, record_pairs, hooks);
+  } catch (const OverlapExploded& e) {
+    const auto ghost = [&](std::size_t i) { return i >= cb && i < cb + g.ghost_grains; };
+    if (!ghost(e.a) && !ghost(e.b)) throw;
+    throw InletJam(std::string(e.what()) + "; one of them is an inflow ghost: the flow the wall holds back has reached "
+                   "the inlet and jams against the feed, so the channel is too short for this slope",
+                   g.x_wall - g.x_inlet);
+  }
 }
 
 void WallRunner::hand_over_ghosts(DemState& state, bool& changed) {

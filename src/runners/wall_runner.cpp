@@ -131,6 +131,9 @@ WallRunOutcome run_wall_in_folder(const dem::WallConfig& config, const WallRunOp
         }
       }
     }
+  } catch (const dem::InletJam& e) {
+    throw InletJamFailure(std::string(e.what()) + "; the checkpoint is kept in '" + options.folder.string() + "'",
+                          e.channel_upstream / config.control.material.diameter);
   } catch (const std::runtime_error& e) {
     const bool kept = std::filesystem::exists(out.checkpoint) || std::filesystem::exists(control_cp);
     throw RunFailure(std::string(e.what()) + (kept ? "; the last checkpoint is kept in '" + options.folder.string() + "'"

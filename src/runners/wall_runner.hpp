@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dem/wall/wall_runner.hpp"
+#include "core/error.hpp"
 #include "core/provenance.hpp"
 #include "src/report/wall_output.hpp"
 
@@ -34,5 +35,13 @@ struct WallRunOutcome {
 /// InputError for bad parameters or a checkpoint of another scene; RunFailure, with the last checkpoint kept,
 /// when the run breaks an invariant (overlaps, mass balance).
 WallRunOutcome run_wall_in_folder(const dem::WallConfig& config, const WallRunOptions& options);
+
+/// The run stopped because the held-back flow jammed at the periodic feed's inlet (dem::InletJam): a
+/// channel longer than `channel_over_d` (inlet to wall, grain diameters) is needed. A sweep grows it.
+class InletJamFailure : public RunFailure {
+ public:
+  InletJamFailure(const std::string& what, double channel_over_d) : RunFailure(what), channel_over_d(channel_over_d) {}
+  double channel_over_d;
+};
 
 }  // namespace wallforce

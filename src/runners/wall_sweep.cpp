@@ -126,8 +126,18 @@ WallSweep run_wall_sweep(const std::function<Scene(const std::vector<std::string
           options.resume = true;
           options.particles = one.boolean("wall_dem.particles");
           options.provenance = make_provenance(command_line, one.resolved_toml());
-          results[k] = run_wall_in_folder(config, options).summary;
           any_ran = true;
+          try {
+            results[k] = run_wall_in_folder(config, options).summary;
+          } catch (const InletJamFailure& e) {
+            // The held-back flow jammed at the inlet: as "inlet reached", but without a result to keep.
+            const double channel = std::round(e.channel_over_d);
+            if (growth == 0.0 || channel >= config.upstream_max_over_d) throw;
+            extra.push_back(fmt::format("wall_dem.upstream_min_over_d={:.17g}",
+                                        std::min(std::ceil(growth * channel), config.upstream_max_over_d)));
+            attempt_folder = run_folder / fmt::format("channel_{}", attempt + 1);
+            continue;
+          }
         }
         const double d = config.control.material.diameter;
         const double channel = std::round(results[k]->L_channel / d);

@@ -100,11 +100,13 @@ TEST(InRunChecks, ExplodingOverlapNamesParameterAndRange) {
   try {
     engine.advance(2000);
     FAIL() << "no error";
-  } catch (const std::runtime_error& e) {
+  } catch (const OverlapExploded& e) {  // typed, with the pair: the wall scene tells an inlet jam by it
     const std::string msg = e.what();
     EXPECT_NE(msg.find("max_overlap_ratio"), std::string::npos) << msg;
     EXPECT_NE(msg.find("(0, 1)"), std::string::npos) << msg;
     EXPECT_NE(msg.find("grains 3 and 4"), std::string::npos) << msg;
+    EXPECT_EQ(e.a, 3u);
+    EXPECT_EQ(e.b, 4u);
   }
 }
 
