@@ -368,7 +368,7 @@ TEST(Cli, CompareReadsTheCommittedDemSweepAndChoosesByTolerance) {
   EXPECT_TRUE(j["models"][1]["recorded_cost"].get<bool>());
   EXPECT_NE(j["inflow"].get<std::string>().find("DEM control flow"), std::string::npos);
   // --tolerance (issue 21, item 8): the validation set (data/validation_set.h5) records the analytic model
-  // (influence-zone closure) 0.6 % off at 28 deg but with +-9.9 % of combined uncertainty (DEM interval, model
+  // (influence-zone closure) 1.1 % off at 28 deg but with +-9.0 % of combined uncertainty (DEM interval, model
   // band), so 5 % is not known to be met: the DEM record on disk answers. At 15 % the analytic model is, the
   // cheapest model of all.
   const auto strict = run_tool("compare examples/calibrated_default.toml --set slope.theta_deg=28 --tolerance 0.05 --json");
@@ -376,7 +376,7 @@ TEST(Cli, CompareReadsTheCommittedDemSweepAndChoosesByTolerance) {
   const nlohmann::json cs = nlohmann::json::parse(strict.out);
   ASSERT_EQ(cs["models"].size(), 1u);
   EXPECT_EQ(cs["models"][0]["model"], "dem");
-  EXPECT_NE(cs["selection"].get<std::string>().find("analytic: known error 0.6 % +- 9.9 %"), std::string::npos) << cs["selection"];
+  EXPECT_NE(cs["selection"].get<std::string>().find("analytic: known error 1.1 % +- 9.0 %"), std::string::npos) << cs["selection"];
   const auto chosen = run_tool("compare examples/calibrated_default.toml --set slope.theta_deg=28 --tolerance 0.15 --json");
   ASSERT_EQ(chosen.exit_code, 0) << chosen.err;
   const nlohmann::json c = nlohmann::json::parse(chosen.out);
