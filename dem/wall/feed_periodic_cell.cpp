@@ -140,8 +140,10 @@ void WallRunner::step_with_inflow(std::uint64_t n, bool record_pairs) {
   } catch (const OverlapExploded& e) {
     const auto ghost = [&](std::size_t i) { return i >= cb && i < cb + g.ghost_grains; };
     if (!ghost(e.a) && !ghost(e.b)) throw;
-    throw InletJam(std::string(e.what()) + "; one of them is an inflow ghost: the flow the wall holds back has reached "
-                   "the inlet and jams against the feed, so the channel is too short for this slope",
+    throw InletJam(std::string(e.what()) + "; one of them is an inflow ghost: the channel's flow at the inlet is slower "
+                   "than the feed's and jams against it, because the flow the wall holds back has reached the inlet "
+                   "(a longer channel helps) or, near theta_min, because the open channel does not carry the periodic "
+                   "cell's flow (docs/dem_wall.md)",
                    g.x_wall - g.x_inlet);
   }
 }

@@ -146,9 +146,10 @@ IncomingFlow incoming_flow(const ChuteResult& control, bool steady_reached);
 using WallProgressCallback = std::function<void(double fraction_done, double particle_steps_per_second)>;
 
 /// The periodic-cell feed's ghosts (moved by the cell alone, so infinitely heavy to the channel) ploughed into
-/// a channel grain at the inlet: the flow the wall holds back has reached the inlet and jams there, so the
-/// channel is too short for this slope (docs/dem_wall.md, the held-out 17 deg). `channel_upstream` is the
-/// inlet-to-wall length of the run, m.
+/// a channel grain at the inlet: the channel's flow there is slower than the feed's, because the flow the wall
+/// holds back has reached the inlet (the channel is too short) or, near theta_min, because the open channel
+/// does not carry the cell's flow (docs/dem_wall.md, 16 and 17 deg). `channel_upstream` is the inlet-to-wall
+/// length of the run, m.
 class InletJam : public std::runtime_error {
  public:
   InletJam(const std::string& what, double channel_upstream) : std::runtime_error(what), channel_upstream(channel_upstream) {}
