@@ -36,8 +36,9 @@ struct WallRunOutcome {
 /// when the run breaks an invariant (overlaps, mass balance).
 WallRunOutcome run_wall_in_folder(const dem::WallConfig& config, const WallRunOptions& options);
 
-/// The run stopped because the held-back flow jammed at the periodic feed's inlet (dem::InletJam): a
-/// channel longer than `channel_over_d` (inlet to wall, grain diameters) is needed. A sweep grows it.
+/// The run stopped because the channel's flow jammed against the periodic feed's ghosts at the inlet
+/// (dem::InletJam): as "inlet reached", a channel longer than `channel_over_d` (inlet to wall, grain
+/// diameters) may be needed. A sweep grows it, up to its cap.
 class InletJamFailure : public RunFailure {
  public:
   InletJamFailure(const std::string& what, double channel_over_d) : RunFailure(what), channel_over_d(channel_over_d) {}

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <exception>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -117,6 +119,10 @@ WallSweep run_wall_sweep(const std::function<Scene(const std::vector<std::string
         const Scene one = load_scene(extra);
         const dem::WallConfig config = build_wall_dem_config(one);
         const std::filesystem::path result_file = attempt_folder / "wall.h5";
+        // The channel (d) of an attempt that found the inlet reached: by its surface test, or by a jam of the
+        // channel's flow against the feed's ghosts at the inlet, which leaves no result to keep.
+        std::optional<double> reached;
+        std::exception_ptr jam;
         if (std::filesystem::exists(result_file)) {
           results[k] = read_wall_summary(result_file);
         } else {
@@ -130,20 +136,18 @@ WallSweep run_wall_sweep(const std::function<Scene(const std::vector<std::string
           try {
             results[k] = run_wall_in_folder(config, options).summary;
           } catch (const InletJamFailure& e) {
-            // The held-back flow jammed at the inlet: as "inlet reached", but without a result to keep.
-            const double channel = std::round(e.channel_over_d);
-            if (growth == 0.0 || channel >= config.upstream_max_over_d) throw;
-            extra.push_back(fmt::format("wall_dem.upstream_min_over_d={:.17g}",
-                                        std::min(std::ceil(growth * channel), config.upstream_max_over_d)));
-            attempt_folder = run_folder / fmt::format("channel_{}", attempt + 1);
-            continue;
+            reached = std::round(e.channel_over_d);
+            jam = std::current_exception();
           }
         }
-        const double d = config.control.material.diameter;
-        const double channel = std::round(results[k]->L_channel / d);
-        const double longer = std::ceil(growth * channel);
-        if (growth == 0.0 || results[k]->inlet_reached == 0.0 || channel >= config.upstream_max_over_d) break;
-        extra.push_back(fmt::format("wall_dem.upstream_min_over_d={:.17g}", std::min(longer, config.upstream_max_over_d)));
+        if (!jam && results[k]->inlet_reached != 0.0)
+          reached = std::round(results[k]->L_channel / config.control.material.diameter);
+        if (!reached || growth == 0.0 || *reached >= config.upstream_max_over_d) {
+          if (jam) std::rethrow_exception(jam);
+          break;
+        }
+        extra.push_back(fmt::format("wall_dem.upstream_min_over_d={:.17g}",
+                                    std::min(std::ceil(growth * *reached), config.upstream_max_over_d)));
         attempt_folder = run_folder / fmt::format("channel_{}", attempt + 1);
       }
       event.what = any_ran ? "finished" : "reused";
