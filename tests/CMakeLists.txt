@@ -18,7 +18,7 @@ wallforce_unit_test(test_control_volume control_volume/test_geometry.cpp control
                     control_volume/test_wall_force_model.cpp)
 wallforce_unit_test(test_scene scene/test_control_volume_scene.cpp scene/test_closure_scene.cpp scene/test_dem_parameters.cpp)
 wallforce_unit_test(test_checkpoint checkpoint/test_chute_checkpoint_file.cpp checkpoint/test_wall_checkpoint_file.cpp)
-wallforce_unit_test(test_compare compare/test_comparator.cpp)
+wallforce_unit_test(test_compare compare/test_comparator.cpp compare/test_bed_profile.cpp)
 wallforce_unit_test(test_report report/test_gnuplot_figure.cpp)
 
 add_executable(test_cli cli/test_cli.cpp cli/test_examples.cpp cli/test_calibrate_closure.cpp cli/test_damaged_files.cpp cli/test_interrupt.cpp)

@@ -10,6 +10,7 @@
 #include "src/compare/comparison_sweep.hpp"
 #include "src/compare/dem_wall_data.hpp"
 #include "src/report/comparison_output.hpp"
+#include "src/report/bed_profile_figures.hpp"
 #include "src/report/cross_validation_report.hpp"
 #include "core/atomic_file.hpp"
 #include "src/scene/scene_keys.hpp"
@@ -121,12 +122,21 @@ int run_cross_validate(const SceneInput& input, const CrossValidateOptions& o, b
   const Provenance provenance = make_provenance(input.command_line, scene.resolved_toml());
   const ComparisonFiles files = write_comparison_outputs(sweep, figures_dir, wall.name, provenance);
   if (!files.figure_error.empty()) std::cerr << "warning: " << files.figure_error << "\n";
+  std::vector<std::filesystem::path> drawn = files.figures;
+  std::string held_error;  // the held-out slopes' profiles beside the reference slopes'
+  const std::vector<Figure> held_figures = bed_profile_figures(heldout, figures_dir);
+  if (!held_figures.empty()) {
+    if (render_figures(held_figures, held_error))
+      for (const Figure& f : held_figures) drawn.push_back(f.png);
+    else
+      std::cerr << "warning: " << held_error << "\n";
+  }
   std::vector<std::string> figures;
-  for (const auto& p : files.figures) figures.push_back((report.stem() / p.filename()).string());
+  for (const auto& p : drawn) figures.push_back((report.stem() / p.filename()).string());
   const std::string rheology = wall.rheology.describe() + (wall.rheology_file.empty() ? "" : " from " + wall.rheology_file.string());
   write_text_file_atomically(report, cross_validation_markdown(sweep, heldout, wall.name, input.command_line, figures));
   std::vector<std::string> written = {report.string(), files.h5.string()};
-  for (const auto& p : files.figures) written.push_back(p.string());
+  for (const auto& p : drawn) written.push_back(p.string());
   if (o.record) {
     write_validation_set(*o.record, validation_set_from(sweep, rheology, scene.text("compare.dem_data")), provenance);
     written.push_back(*o.record);

@@ -7,6 +7,7 @@
 
 #include "control_volume/wall_force_model.hpp"
 #include "src/compare/dem_wall_data.hpp"
+#include "src/compare/bed_profile.hpp"
 #include "src/runners/shallow_runner.hpp"
 
 namespace wallforce {
@@ -33,6 +34,7 @@ struct ModelAnswer {
   std::string source;                   // where a recorded answer was read from
   std::string note;                     // what the model found on the way (the steady path's regime and jump)
   std::optional<std::string> no_answer;  // why the model has no answer for this scene (then no figures)
+  std::optional<BedProfile> profile;     // surface, dead zone and basal friction along the bed (figures)
 };
 
 ModelAnswer answer_from(const WallForcePrediction& prediction, double wall_seconds);

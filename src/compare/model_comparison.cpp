@@ -15,6 +15,7 @@
 #include "src/compare/validation_set.hpp"
 #include "src/runners/shallow_runner.hpp"
 #include "src/runners/wall_runner.hpp"
+#include "src/runners/wall_sweep.hpp"
 #include "src/scene/dem_scene.hpp"
 #include "src/scene/shallow_scene.hpp"
 #include "src/scene/control_volume_scene.hpp"
@@ -33,11 +34,23 @@ ModelAnswer run_continuum(ModelKind kind, const Scene& scene, const ControlVolum
   if (kind == ModelKind::analytic) {
     const ControlVolumeScene wall = build_control_volume_scene(scene, overrides);  // not timed, as the shallow cases' set-up
     const auto start = std::chrono::steady_clock::now();
-    const WallForcePrediction p = predict_wall_force(approach_flow_at(wall, wall.theta), wall.closure);
-    return answer_from(p, seconds_since(start));
+    const ApproachFlow flow = approach_flow_at(wall, wall.theta);
+    const WallForcePrediction p = predict_wall_force(flow, wall.closure);
+    ModelAnswer a = answer_from(p, seconds_since(start));
+    a.profile = analytic_bed_profile(flow, p, wall.closure.mu_zm);
+    return a;
   }
   const ShallowCase c = build_shallow_case(scene, overrides);
-  return kind == ModelKind::shallow ? answer_from(c, run_shallow_case(c)) : answer_from(c, run_steady_case(c));
+  if (kind == ModelKind::shallow) {
+    const ShallowWallRun run = run_shallow_case(c);
+    ModelAnswer a = answer_from(c, run);
+    a.profile = shallow_bed_profile(c, run);
+    return a;
+  }
+  const SteadyWallRun run = run_steady_case(c);
+  ModelAnswer a = answer_from(c, run);
+  a.profile = steady_bed_profile(c, run);
+  return a;
 }
 
 /// The DEM data set's record at the scene's slope, if the scene names a data set holding it.
@@ -45,6 +58,7 @@ struct DemLookup {
   std::optional<DemWallRecord> record;
   std::string source;
   std::string missing;  // why there is no record
+  std::filesystem::path run_file;  // the record's own run (its fields: the profile figures)
 };
 
 /// The DEM wall scene run here, in the scene's output folder (resumed when a run is already there).
@@ -58,6 +72,7 @@ DemLookup run_dem_here(const Scene& scene, double theta_deg) {
   options.provenance = make_provenance("wallforce compare (compare.run_dem)", scene.resolved_toml());
   out.record = run_wall_in_folder(build_wall_dem_config(scene), options).summary;
   out.source = (options.folder / "wall.h5").string();
+  out.run_file = options.folder / "wall.h5";
   return out;
 }
 
@@ -70,6 +85,8 @@ DemLookup look_up_dem(const CompareSettings& settings, double theta_deg) {
   const DemWallData data = read_dem_wall_data(*settings.dem_data);
   out.source = data.file.string();
   out.record = data.at(theta_deg, settings.dem_theta_tolerance_deg);
+  // a slope run on several seeds keeps the first seed's run here (docs/dem_wall.md): its fields stand for the slope
+  if (out.record) out.run_file = wall_sweep_run_folder(data.file.parent_path(), out.record->theta_deg) / "wall.h5";
   if (!out.record) {
     std::string slopes;
     for (const DemWallRecord& r : data.records) slopes += fmt::format("{}{:g}", slopes.empty() ? "" : ", ", r.theta_deg);
@@ -199,6 +216,8 @@ ModelComparison compare_models(const Scene& scene, const CompareRequest& request
         if (!dem.record) throw ModelDomainError(dem.missing);
         ModelAnswer a = answer_from(*dem.record, nominal->closure, nominal->g, dem.source);
         a.recorded_cost = !ran_dem;
+        std::string why;
+        a.profile = read_dem_bed_profile(dem.run_file, why);
         out.answers.push_back(a);
       } else {
         ModelAnswer a = run_continuum(kind, scene, overrides);

@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/hdf5_file.hpp"
+#include "src/report/bed_profile_figures.hpp"
 
 namespace wallforce {
 namespace {
@@ -122,6 +123,7 @@ std::vector<Figure> comparison_figures(const ComparisonSweep& sweep, const std::
   }
   std::vector<Figure> figures = {ratio, force};
   if (!speed.series.empty()) figures.push_back(speed);
+  for (Figure& f : bed_profile_figures(sweep, folder)) figures.push_back(std::move(f));
   return figures;
 }
 

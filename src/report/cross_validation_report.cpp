@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 namespace wallforce {
 namespace {
@@ -256,9 +257,31 @@ std::string cross_validation_markdown(const ComparisonSweep& sweep, const Compar
     md += "\n## Slopes without any answer\n\n";
     for (const auto& [theta, reason] : sweep.skipped) md += fmt::format("- {:g} deg: {}\n", theta, reason);
   }
-  if (!figures.empty()) {
+  std::vector<std::string> summary_figures, profile_rows;
+  for (const std::string& f : figures) {
+    const std::string name = std::filesystem::path(f).filename().string();
+    const std::string surface_prefix = "surface_theta_";
+    if (name.rfind("basal_friction_theta_", 0) == 0) continue;  // listed beside its surface figure
+    if (name.rfind(surface_prefix, 0) != 0) {
+      summary_figures.push_back(f);
+      continue;
+    }
+    const std::string slope = name.substr(surface_prefix.size(), name.size() - surface_prefix.size() - 4);
+    const std::string friction = (std::filesystem::path(f).parent_path() / ("basal_friction_theta_" + slope + ".png")).string();
+    profile_rows.push_back(fmt::format("| {} | [free surface and dead zone]({}) | [basal friction]({}) |\n", slope, f, friction));
+  }
+  if (!summary_figures.empty()) {
     md += "\n## Figures\n\n";
-    for (const std::string& f : figures) md += "![" + f + "](" + f + ")\n\n";
+    for (const std::string& f : summary_figures) md += "![" + f + "](" + f + ")\n\n";
+  }
+  if (!profile_rows.empty()) {
+    md += "\n## Profiles along the bed\n\nPer slope, the DEM's time-averaged free surface, dead zone and basal friction "
+          "(its /fields and /basal; a slope run on several seeds: the first seed's run) against each model's: the steady and "
+          "shallow paths' depth over their dead-zone bed, with their rheology's mu(I) of the local flow upstream of the dead "
+          "zone and the closure's mu_zm on it (what their balance, Eq. 16, uses); the analytic model's control volume "
+          "(Eq. 10). The dashed vertical line is the DEM budget's S1 (undisturbed flow).\n\n"
+          "| theta (deg) | surface | basal friction |\n|---|---|---|\n";
+    for (const std::string& row : profile_rows) md += row;
   }
   return md;
 }
