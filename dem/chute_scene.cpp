@@ -48,6 +48,7 @@ const ParameterTable<ChuteConfig>& chute_parameters() {
   static const ParameterTable<ChuteConfig> table = [] {
     ParameterTable<ChuteConfig> t;
     t.include(grain_material_parameters(), [](auto& c) -> auto& { return c.material; })
+        .include(base_roughness_parameters(), [](auto& c) -> auto& { return c.base; })
         .include(contact_target_parameters(), [](auto& c) -> auto& { return c.contact; })
         .external_real("slope.theta_deg", [](auto& c) -> auto& { return c.slope_deg; })
         .external_real("slope.gravity_m_s2", [](auto& c) -> auto& { return c.gravity; })
@@ -96,6 +97,16 @@ void chute_validate(const ChuteConfig& c) {
           "[chute.sample_interval_s, inf)");
   require(c.averaging_time >= c.sample_interval, "chute.averaging_time_s", c.averaging_time,
           "[chute.sample_interval_s, inf)");
+  // A grain of d (1 - p) falls between two base grains of that size once the pitch exceeds 2 d (1 - p); a
+  // second row closes the gaps. 0.95 leaves room for the pitch's rounding to whole grains per period.
+  if (c.base.arrangement == BaseArrangement::spaced && c.base.rows == 1) {
+    const double limit = 0.95 * 2.0 * (1.0 - c.material.polydispersity);
+    require(c.base.spacing_over_d < limit, "base.spacing_over_d", c.base.spacing_over_d,
+            fmt::format("[1, {:.3g}) with one row and material.polydispersity = {:g} (grains fall through a wider "
+                        "row; base.rows = 2 closes it)",
+                        limit, c.material.polydispersity)
+                .c_str());
+  }
 }
 
 DemSetup chute_setup(const ChuteConfig& c) {
@@ -119,7 +130,7 @@ ChuteCheckpoint chute_build(const ChuteConfig& c) {
   SplitMix64 rng{c.seed};
   ChuteCheckpoint cp;
   cp.config = c;
-  cp.base_grains = rough_base_build(cp.dem.grains, length, mat, rng);
+  cp.base_grains = rough_base_build(cp.dem.grains, length, mat, c.base, rng);
   const double p = mat.polydispersity;
   cp.flowing_grains = c.grain_count > 0
                           ? c.grain_count

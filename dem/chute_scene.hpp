@@ -32,6 +32,7 @@ namespace wallforce::dem {
 /// A periodic chute run; each member is a scene key of chute_parameters(), which gives its unit and range.
 struct ChuteConfig {
   GrainMaterial material;                 // see rough_base.hpp
+  BaseRoughness base;                     // the rough base's arrangement (rough_base.hpp)
   ContactTargets contact;                 // see contact_parameters.hpp
   double time_step = 4e-6;                // s, (0, stability limit]
   double slope_deg = 22.0;                // theta [deg], (0, 90)

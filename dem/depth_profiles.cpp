@@ -85,6 +85,18 @@ DepthProfiles profile_finish(const ProfileSums& s, const ProfileGrid& grid, Grai
   return p;
 }
 
+double profile_at(const std::vector<double>& z, const std::vector<double>& v, double z0) {
+  const std::size_t n = std::min(z.size(), v.size());
+  if (n == 0) return 0.0;
+  if (z0 <= z[0]) return v[0];
+  for (std::size_t b = 1; b < n; ++b)
+    if (z0 <= z[b]) {
+      const double f = (z0 - z[b - 1]) / (z[b] - z[b - 1]);
+      return (1.0 - f) * v[b - 1] + f * v[b];
+    }
+  return v[n - 1];
+}
+
 double flow_depth(const std::vector<double>& phi, const ProfileGrid& grid, double z_base) {
   const std::size_t n = phi.size();
   if (n < 3) return 0.0;

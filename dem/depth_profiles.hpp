@@ -67,4 +67,7 @@ DepthProfiles profile_finish(const ProfileSums& sums, const ProfileGrid& grid, G
 /// highest level where phi crosses phi_ref / 2 (linear interpolation); h = top - z_base. 0 if no grains.
 double flow_depth(const std::vector<double>& phi_2d, const ProfileGrid& grid, double z_base);
 
+/// A profile's value at height z0: linear between the bin centres z (increasing), the end value beyond them.
+double profile_at(const std::vector<double>& z, const std::vector<double>& values, double z0);
+
 }  // namespace wallforce::dem

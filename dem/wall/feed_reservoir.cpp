@@ -56,7 +56,7 @@ void WallRunner::build_reservoir() {
   DemState state;
   Grains& gr = state.grains;
   // One bed for reservoir and channel: the base row of the chute, laid from x = 0 past the channel's end.
-  g.base_grains = rough_base_build(gr, g.x_end + 2.0 * d, mat, rng);
+  g.base_grains = rough_base_build(gr, g.x_end + 2.0 * d, mat, cc.base, rng);
   // The kept fill: as many grains as a dense layer (phi_2D = 0.8, the chute's estimate) of height
   // fill_over_d, first placed on a loose lattice and left to settle with the gate open, as the paper's
   // constantly fed reservoir.

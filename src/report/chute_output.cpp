@@ -146,6 +146,9 @@ std::string chute_summary_json(const dem::ChuteConfig& config, const dem::ChuteR
   j["u_mean_se"] = r.mean_velocity.standard_error;
   j["I"] = r.inertial_number.mean;
   j["I_se"] = r.inertial_number.standard_error;
+  // the basal slip: the mean velocity of the first flowing layer, whose centres lie one radius above the
+  // bed surface (z = d/2 over the base row's centre line)
+  j["u_slip"] = dem::profile_at(r.profiles.z, r.profiles.velocity_x, config.material.diameter);
   j["phi_2d"] = 1.5 * r.phi_3d_bulk.mean;  // phi_3D = (2/3) phi_2D (Sec. II B 1)
   j["phi_3d"] = r.phi_3d_bulk.mean;
   j["phi_3d_se"] = r.phi_3d_bulk.standard_error;

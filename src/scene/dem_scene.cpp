@@ -12,6 +12,7 @@ void declare_dem_scene_keys(SceneSchema& s) {
   // The DEM stage declares the keys of its own structs (dem::*_parameters()); what is declared here
   // configures the application around a run: checkpoints, workers, outputs, the calibration sweep.
   dem::grain_material_parameters().declare(s);
+  dem::base_roughness_parameters().declare(s);
   dem::contact_target_parameters().declare(s);
   dem::chute_parameters().declare(s);
   s.real("dem.checkpoint_interval_s", "s", 60.0, Range::positive(), "wall-clock seconds between checkpoints");

@@ -23,6 +23,7 @@ wallforce_dem_test(test_dem_binary_collision)
 wallforce_dem_test(test_dem_incline)
 wallforce_dem_test(test_dem_energy)
 wallforce_dem_test(test_dem_chute)
+wallforce_dem_test(test_dem_rough_base)
 wallforce_dem_long_test(test_dem_chute_long)
 wallforce_dem_test(test_dem_lammps_import)
 # The LAMMPS cross-check and the script that stores its LAMMPS side for machines without LAMMPS.

@@ -340,3 +340,12 @@ TEST(ChuteDisks, DiskOptionMassInertiaAndRun) {
   EXPECT_GT(r.progress().series.time.size(), 5u);
   EXPECT_GT(r.progress().series.basal_normal.back(), 0.0);
 }
+
+TEST(DepthProfiles, ValueAtAHeightIsLinearBetweenCentresAndHeldBeyondThem) {
+  const std::vector<double> z{0.5, 1.5, 2.5}, v{1.0, 3.0, 4.0};
+  EXPECT_DOUBLE_EQ(profile_at(z, v, 1.0), 2.0);
+  EXPECT_DOUBLE_EQ(profile_at(z, v, 2.25), 3.75);
+  EXPECT_DOUBLE_EQ(profile_at(z, v, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(profile_at(z, v, 9.0), 4.0);
+  EXPECT_DOUBLE_EQ(profile_at({}, {}, 1.0), 0.0);
+}
