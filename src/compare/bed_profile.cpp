@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "control_volume/wall_force_model.hpp"
 #include "core/hdf5_file.hpp"
@@ -68,6 +69,29 @@ BedProfile shallow_bed_profile(const ShallowCase& c, const ShallowWallRun& run) 
   BedProfile out = profile_on_grid(c, snapshots.back().h, snapshots.back().q);
   out.note = "final state over the dead-zone bed; mu(I) of the local flow, mu_zm on the dead zone";
   return out;
+}
+
+double surface_rms_difference(const BedProfile& model, const BedProfile& dem, double x_from) {
+  const std::size_t n = std::min(model.x.size(), model.surface.size());
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  const auto model_at = [&](double x) {
+    if (x <= model.x[0]) return model.surface[0];
+    for (std::size_t i = 1; i < n; ++i)
+      if (x <= model.x[i]) {
+        const double f = (x - model.x[i - 1]) / (model.x[i] - model.x[i - 1]);
+        return (1.0 - f) * model.surface[i - 1] + f * model.surface[i];
+      }
+    return model.surface[n - 1];
+  };
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < dem.x.size() && i < dem.surface.size(); ++i)
+    if (dem.x[i] >= x_from && dem.x[i] < 0.0) {
+      const double e = model_at(dem.x[i]) - dem.surface[i];
+      sum += e * e;
+      ++count;
+    }
+  return count > 0 ? std::sqrt(sum / static_cast<double>(count)) : std::numeric_limits<double>::quiet_NaN();
 }
 
 std::optional<BedProfile> read_dem_bed_profile(const std::filesystem::path& wall_h5, std::string& why) {

@@ -35,6 +35,11 @@ BedProfile steady_bed_profile(const ShallowCase& c, const SteadyWallRun& run);
 /// From the run's last snapshot (the end of its averaging window).
 BedProfile shallow_bed_profile(const ShallowCase& c, const ShallowWallRun& run);
 
+/// Root-mean-square difference, m, of a model's free surface from the DEM's at the DEM's columns in
+/// [x_from, 0): the model's surface linear between its points and held at its first point upstream of them
+/// (the undisturbed flow a model assumes outside its own profile), at its last point downstream.
+double surface_rms_difference(const BedProfile& model, const BedProfile& dem, double x_from);
+
 /// The time-averaged surface, dead zone and basal friction of a DEM wall run's file; empty (with `why`) where
 /// the file is missing or its fields are absent, of unequal lengths or not finite.
 std::optional<BedProfile> read_dem_bed_profile(const std::filesystem::path& wall_h5, std::string& why);

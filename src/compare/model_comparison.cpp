@@ -85,8 +85,9 @@ DemLookup look_up_dem(const CompareSettings& settings, double theta_deg) {
   const DemWallData data = read_dem_wall_data(*settings.dem_data);
   out.source = data.file.string();
   out.record = data.at(theta_deg, settings.dem_theta_tolerance_deg);
-  // a slope run on several seeds keeps the first seed's run here (docs/dem_wall.md): its fields stand for the slope
-  if (out.record) out.run_file = wall_sweep_run_folder(data.file.parent_path(), out.record->theta_deg) / "wall.h5";
+  // the slope's first seed's run (the others are in seed_<s>/), its last channel where it grew: its fields
+  // stand for the slope
+  if (out.record) out.run_file = last_attempt_file(wall_sweep_run_folder(data.file.parent_path(), out.record->theta_deg));
   if (!out.record) {
     std::string slopes;
     for (const DemWallRecord& r : data.records) slopes += fmt::format("{}{:g}", slopes.empty() ? "" : ", ", r.theta_deg);

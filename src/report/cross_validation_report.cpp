@@ -169,15 +169,17 @@ std::string cross_validation_markdown(const ComparisonSweep& sweep, const Compar
         "budget from S1 in undisturbed flow to the wall (docs/dem_wall.md; a record without one: the control-volume "
         "balance, Eqs. 12-16, with the DEM's measured L, alpha, h2 and mu_zm); their sum differs from the measured Fn "
         "by the residual listed below. Each model's contributions are those of its own control volume, whose length "
-        "and mass stand beside them.\n\n";
+        "and mass stand beside them, with the root-mean-square distance of its free surface from the DEM's over the "
+        "DEM's control volume (a model's surface held at its inflow depth upstream of its own profile; the profiles "
+        "are drawn below).\n\n";
   if (!sweep.slopes.empty()) md += "Incoming flow at the first slope: " + sweep.slopes.front().inflow + ".\n\n";
 
   const std::vector<std::string> models = continuum_models(sweep);
   md += "## Fn by slope\n\n" + fn_table(sweep, models);
   md += "\n## Contribution by contribution (model minus DEM, N/m)\n\n"
         "| model | theta (deg) | ΔF_dyn | ΔF_pressure | ΔF_weight-friction | CV length m (model / DEM) | "
-        "CV mass kg/m (model / DEM) | departs? | responsible | wall s |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n";
+        "CV mass kg/m (model / DEM) | surface rms mm | departs? | responsible | wall s |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ModelComparison& c : sweep.slopes) {
     const ModelAnswer* d = dem_of(c);
     if (!d) continue;
@@ -187,9 +189,15 @@ std::string cross_validation_markdown(const ComparisonSweep& sweep, const Compar
       const auto pair = [](const std::optional<double>& m, const std::optional<double>& dem) {
         return fmt::format("{} / {}", m ? fmt::format("{:.3g}", *m) : "-", dem ? fmt::format("{:.3g}", *dem) : "-");
       };
-      md += fmt::format("| {} | {:g} | {:+.3g} | {:+.3g} | {:+.3g} | {} | {} | {} | {} | {:.3g} |\n", a.model, c.theta_deg,
-                        a.F_dyn - d->F_dyn, a.F_pressure - d->F_pressure, a.F_weight_friction - d->F_weight_friction,
-                        pair(a.cv_length, d->cv_length), pair(a.cv_mass, d->cv_mass), v.departs ? "yes" : "no",
+      // the free surface against the DEM's over the DEM's control volume (bed_profile.hpp)
+      const std::string surface = a.profile && d->profile && d->cv_length
+                                      ? fmt::format("{:.2g}", 1e3 * surface_rms_difference(*a.profile, *d->profile,
+                                                                                         -*d->cv_length))
+                                      : "-";
+      md += fmt::format("| {} | {:g} | {:+.3g} | {:+.3g} | {:+.3g} | {} | {} | {} | {} | {} | {:.3g} |\n", a.model,
+                        c.theta_deg, a.F_dyn - d->F_dyn, a.F_pressure - d->F_pressure,
+                        a.F_weight_friction - d->F_weight_friction, pair(a.cv_length, d->cv_length),
+                        pair(a.cv_mass, d->cv_mass), surface, v.departs ? "yes" : "no",
                         v.departs ? v.responsible : "-", a.wall_seconds);
     }
   }
@@ -276,7 +284,7 @@ std::string cross_validation_markdown(const ComparisonSweep& sweep, const Compar
   }
   if (!profile_rows.empty()) {
     md += "\n## Profiles along the bed\n\nPer slope, the DEM's time-averaged free surface, dead zone and basal friction "
-          "(its /fields and /basal; a slope run on several seeds: the first seed's run) against each model's: the steady and "
+          "(its /fields and /basal; of the first seed's run, its last channel where the channel grew) against each model's: the steady and "
           "shallow paths' depth over their dead-zone bed, with their rheology's mu(I) of the local flow upstream of the dead "
           "zone and the closure's mu_zm on it (what their balance, Eq. 16, uses); the analytic model's control volume "
           "(Eq. 10). The dashed vertical line is the DEM budget's S1 (undisturbed flow).\n\n"

@@ -18,16 +18,10 @@ namespace wallforce {
 
 namespace {
 
-// The last attempt of a growth chain that finished: folder/wall.h5, then channel_1/, channel_2/, ... while
-// they hold a result (each attempt's folder is made only when the one before reached the inlet).
 std::optional<WallSummary> last_finished_attempt(const std::filesystem::path& folder) {
-  std::optional<WallSummary> last;
-  std::filesystem::path attempt = folder;
-  for (int k = 1; std::filesystem::exists(attempt / "wall.h5"); ++k) {
-    last = read_wall_summary(attempt / "wall.h5");
-    attempt = folder / fmt::format("channel_{}", k);
-  }
-  return last;
+  const std::filesystem::path file = last_attempt_file(folder);
+  if (file.empty()) return std::nullopt;
+  return read_wall_summary(file);
 }
 
 // Adds to `seeds` the last finished attempt of every seed_<s>/ folder of a slope not already `counted`.
@@ -41,6 +35,15 @@ void add_other_seeds(const std::filesystem::path& slope_folder, const std::map<s
 }
 
 }  // namespace
+
+std::filesystem::path last_attempt_file(const std::filesystem::path& folder) {
+  std::filesystem::path last, attempt = folder;
+  for (int k = 1; std::filesystem::exists(attempt / "wall.h5"); ++k) {
+    last = attempt / "wall.h5";
+    attempt = folder / fmt::format("channel_{}", k);
+  }
+  return last;
+}
 
 std::filesystem::path wall_sweep_run_folder(const std::filesystem::path& folder, double theta_deg) {
   return folder / fmt::format("theta_{:g}", theta_deg);

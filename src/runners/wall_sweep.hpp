@@ -28,6 +28,10 @@ struct WallSweep {
 };
 
 std::filesystem::path wall_sweep_run_folder(const std::filesystem::path& folder, double theta_deg);
+/// The run file of the last attempt of a growth chain in a slope's (or seed's) folder: folder/wall.h5, then
+/// channel_1/, channel_2/, ... while they hold a result (each attempt's folder is made only when the one
+/// before reached the inlet); empty where there is none.
+std::filesystem::path last_attempt_file(const std::filesystem::path& folder);
 
 /// The runs of one slope with different seeds as one: every field averaged; Fn_ci (and Ft's, the budgets')
 /// the root sum of squares of the runs' intervals over their number, widened to half the seed-to-seed range

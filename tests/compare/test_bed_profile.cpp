@@ -94,6 +94,20 @@ TEST(BedProfile, RunningMeanTakesFewerNeighboursAtTheEnds) {
   EXPECT_EQ(running_mean({1, 2, 3}, 0), (std::vector<double>{1, 2, 3}));
 }
 
+TEST(BedProfile, SurfaceDistanceIsTakenOverTheDemsControlVolumeWithTheModelHeldUpstream) {
+  BedProfile dem, model;
+  dem.x = {-0.4, -0.3, -0.2, -0.1, 0.0};
+  dem.surface = {0.010, 0.012, 0.014, 0.016, 0.030};
+  model.x = {-0.2, 0.0};         // its own profile starts at -0.2 m, at its inflow depth 0.010 m
+  model.surface = {0.010, 0.020};
+  // columns -0.3, -0.2, -0.1 (x >= -0.3 and x < 0): differences -0.002, -0.004, -0.001 (0.015 at -0.1)
+  const double expected = std::sqrt((0.002 * 0.002 + 0.004 * 0.004 + 0.001 * 0.001) / 3.0);
+  EXPECT_NEAR(surface_rms_difference(model, dem, -0.3), expected, 1e-15);
+  EXPECT_EQ(surface_rms_difference(dem, dem, -0.4), 0.0);
+  EXPECT_TRUE(std::isnan(surface_rms_difference(model, dem, 0.5)));  // no DEM column in the range
+  EXPECT_TRUE(std::isnan(surface_rms_difference(BedProfile{}, dem, -0.4)));
+}
+
 TEST(BedProfile, DemFieldsAreReadAndABadFileIsRefusedWithItsReason) {
   const std::filesystem::path folder = temp_path("dem_fields");
   const std::filesystem::path good = folder / "good.h5", bad = folder / "bad.h5";
@@ -150,6 +164,13 @@ TEST(BedProfile, ComparatorReadsTheSlopesRunFileAndFiguresComeInPairs) {
   ASSERT_EQ(dem.model, "dem");
   ASSERT_TRUE(dem.profile.has_value());
   EXPECT_EQ(dem.profile->surface.size(), 4u);
+  // a slope whose channel grew is drawn from its last attempt (theta_24/channel_1/)
+  write_dem_fields(folder / "theta_24" / "channel_1" / "wall.h5", {-0.08, -0.06, -0.04, -0.02, 0.0},
+                   {0.01, 0.01, 0.011, 0.013, 0.02}, {0, 0, 0, 0.002, 0.009}, {-0.04, -0.01}, {0.45, 0.3});
+  const ModelComparison grown =
+      compare_models(scene_at(24, {"compare.dem_data=\"" + folder.string() + "\""}), request);
+  ASSERT_TRUE(grown.answers[2].profile.has_value());
+  EXPECT_EQ(grown.answers[2].profile->surface.size(), 5u);
   for (const ModelAnswer& a : sweep.slopes[0].answers) EXPECT_TRUE(a.profile.has_value()) << a.model;
 
   // A slope whose DEM has no fields gets no figures; the other gets its surface and friction figures,
