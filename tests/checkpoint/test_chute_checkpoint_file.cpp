@@ -9,19 +9,15 @@
 #include "core/error.hpp"
 #include "core/hdf5_file.hpp"
 #include "src/checkpoint/chute_checkpoint_file.hpp"
+#include "tests/support/small_chute.hpp"
 
 namespace wallforce {
 namespace {
 
 dem::ChuteConfig tiny_chute() {
-  dem::ChuteConfig c;
+  dem::ChuteConfig c = test::small_chute();
   c.length_over_d = 12.0;
   c.depth_over_d = 5.0;
-  c.slope_deg = 24.0;
-  c.sample_interval = 0.002;
-  c.steady_window = 0.01;
-  c.max_transient = 0.02;
-  c.averaging_time = 0.02;
   return c;
 }
 

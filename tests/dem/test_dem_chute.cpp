@@ -13,22 +13,13 @@
 #include "dem/wall/wall_config.hpp"
 #include "core/steady_state.hpp"
 #include "tests/support/portable_normal.hpp"
+#include "tests/support/small_chute.hpp"
 
 using namespace wallforce::dem;
 using namespace wallforce;
 
 namespace {
-ChuteConfig small_chute() {
-  ChuteConfig c;
-  c.length_over_d = 20.0;
-  c.depth_over_d = 6.0;
-  c.slope_deg = 24.0;
-  c.sample_interval = 0.002;
-  c.steady_window = 0.01;
-  c.max_transient = 0.02;
-  c.averaging_time = 0.02;
-  return c;
-}
+using wallforce::test::small_chute;
 
 double flowing_momentum(const Grains& g, int axis) {
   double p = 0.0;

@@ -11,12 +11,22 @@
 #include "dem/chute_scene.hpp"
 #include "dem/lammps_deck.hpp"
 #include "dem/rough_base.hpp"
+#include "tests/support/small_chute.hpp"
 
 using namespace wallforce::dem;
 
 namespace {
 
 constexpr double kLength = 0.05;  // 50 d
+
+BaseRoughness spaced(double spacing_over_d, double jitter_over_d, int rows) {
+  BaseRoughness b;
+  b.arrangement = BaseArrangement::spaced;
+  b.spacing_over_d = spacing_over_d;
+  b.jitter_over_d = jitter_over_d;
+  b.rows = rows;
+  return b;
+}
 
 }  // namespace
 
@@ -52,10 +62,7 @@ TEST(RoughBase, DefaultRowDrawsWhatItAlwaysDrew) {
 
 TEST(RoughBase, SpacedRowIsEvenlyPitchedAndJitteredWithinItsBound) {
   const GrainMaterial mat;
-  BaseRoughness base;
-  base.arrangement = BaseArrangement::spaced;
-  base.spacing_over_d = 1.0;
-  base.jitter_over_d = 0.25;
+  BaseRoughness base = spaced(1.0, 0.25, 1);
   Grains g;
   SplitMix64 rng{11};
   const std::size_t n = rough_base_build(g, 0.4, mat, base, rng);  // 400 d: enough offsets for their spread
@@ -80,10 +87,7 @@ TEST(RoughBase, SpacedRowIsEvenlyPitchedAndJitteredWithinItsBound) {
 
 TEST(RoughBase, SecondRowSitsBelowHalfAPitchAlong) {
   const GrainMaterial mat;
-  BaseRoughness base;
-  base.arrangement = BaseArrangement::spaced;
-  base.spacing_over_d = 1.5;
-  base.rows = 2;
+  const BaseRoughness base = spaced(1.5, 0.0, 2);
   Grains g;
   SplitMix64 rng{3};
   const std::size_t n = rough_base_build(g, kLength, mat, base, rng);
@@ -100,8 +104,7 @@ TEST(RoughBase, SecondRowSitsBelowHalfAPitchAlong) {
 
 TEST(RoughBase, ARowGrainsWouldFallThroughIsRefusedNamingTheKey) {
   ChuteConfig c;
-  c.base.arrangement = BaseArrangement::spaced;
-  c.base.spacing_over_d = 1.45;
+  c.base = spaced(1.45, 0.0, 1);
   c.material.polydispersity = 0.3;  // grains of 0.7 d pass a pitch above 1.4 d
   try {
     chute_validate(c);
@@ -117,17 +120,8 @@ TEST(RoughBase, ARowGrainsWouldFallThroughIsRefusedNamingTheKey) {
 }
 
 TEST(RoughBase, ChuteOnASpacedJitteredBaseKeepsItsGrainsAboveTheBase) {
-  ChuteConfig c;
-  c.length_over_d = 20.0;
-  c.depth_over_d = 6.0;
-  c.slope_deg = 24.0;
-  c.sample_interval = 0.002;
-  c.steady_window = 0.01;
-  c.max_transient = 0.02;
-  c.averaging_time = 0.02;
-  c.base.arrangement = BaseArrangement::spaced;
-  c.base.spacing_over_d = 1.0;
-  c.base.jitter_over_d = 0.25;
+  ChuteConfig c = wallforce::test::small_chute();
+  c.base = spaced(1.0, 0.25, 1);
   ChuteRunner r(chute_build(c));
   r.run();
   const Grains& g = r.engine().state().grains;
@@ -140,14 +134,8 @@ TEST(RoughBase, ChuteOnASpacedJitteredBaseKeepsItsGrainsAboveTheBase) {
 }
 
 TEST(RoughBase, TheLammpsDeckCarriesTheChosenBase) {
-  ChuteConfig c;
-  c.length_over_d = 20.0;
-  c.depth_over_d = 4.0;
-  c.slope_deg = 24.0;
-  c.base.arrangement = BaseArrangement::spaced;
-  c.base.spacing_over_d = 1.2;
-  c.base.jitter_over_d = 0.3;
-  c.base.rows = 2;
+  ChuteConfig c = wallforce::test::small_chute();
+  c.base = spaced(1.2, 0.3, 2);
   const ChuteCheckpoint cp = chute_build(c);
   const LammpsDeck deck = lammps_chute_deck(cp);
   // Atoms lines: id type diameter density x y z; the base is type 2, at our (x, z) as LAMMPS's (x, y)
