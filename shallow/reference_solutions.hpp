@@ -2,7 +2,10 @@
 // Exact reference solutions for verification (tests, work-precision benchmark); sources per function.
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
+
+#include "core/root_bracketed.hpp"
 
 namespace wallforce::shallow::reference {
 
@@ -23,6 +26,70 @@ inline HU ritter(double x, double t, double x0, double h0, double kg) {
   if (xi <= -c0) return {h0, 0.0};
   if (xi >= 2.0 * c0) return {0.0, 0.0};
   return {(2.0 * c0 - xi) * (2.0 * c0 - xi) / (9.0 * kg), 2.0 * (xi + c0) / 3.0};
+}
+
+/// Stoker (1957, Water Waves, Sec. 10.8) dam break over a wet, flat, frictionless bed: depth h_l on
+/// x < x0 and h_r < h_l on x > x0 at rest (Toro 2001, Shock-Capturing Methods for Free-Surface Shallow
+/// Flows, Sec. 10.3; Delestre et al. 2013, SWASHES Sec. 4.1.1), beta = 1, celerity c = sqrt(k g' h).
+/// A left rarefaction joins (h_l, 0) to the middle state (h_m, u_m), a right shock joins that to (h_r, 0):
+///   u_m = 2 (c_l - c_m)                                          (left Riemann invariant)
+///   u_m = (h_m - h_r) sqrt(k g' (h_m + h_r) / (2 h_m h_r))       (Rankine-Hugoniot with u_r = 0)
+/// h_m is the root of the difference on (h_r, h_l) (GSL Brent); the shock moves at s = h_m u_m / (h_m - h_r)
+/// (mass jump). For xi = (x - x0)/t:
+///   h = h_l                        xi <= -c_l
+///   h = (2 c_l - xi)^2 / (9 k g')  -c_l < xi < u_m - c_m,   u = 2 (xi + c_l) / 3
+///   h = h_m, u = u_m               u_m - c_m <= xi < s
+///   h = h_r, u = 0                 xi >= s
+struct StokerDamBreak {
+  double h_left = 0.0, h_right = 0.0, kg = 0.0;
+  double h_mid = 0.0, u_mid = 0.0;  // m, m/s: the state between the fan and the shock
+  double c_left = 0.0, c_mid = 0.0;  // m/s
+  double shock_speed = 0.0;          // m/s
+  double fan_tail_speed() const { return u_mid - c_mid; }
+};
+
+inline StokerDamBreak stoker_dam_break(double h_left, double h_right, double kg) {
+  if (!(h_right > 0.0 && h_left > h_right && kg > 0.0))
+    throw std::invalid_argument("stoker: needs 0 < h_right < h_left and k g' > 0 (h_right = 0 is Ritter's dam break)");
+  StokerDamBreak d;
+  d.h_left = h_left;
+  d.h_right = h_right;
+  d.kg = kg;
+  d.c_left = std::sqrt(kg * h_left);
+  const auto jump = [&](double h) {
+    return 2.0 * (d.c_left - std::sqrt(kg * h)) - (h - h_right) * std::sqrt(kg * (h + h_right) / (2.0 * h * h_right));
+  };
+  // jump(h_r) = 2 (c_l - c_r) > 0 and jump(h_l) < 0: one root between (the rarefaction side falls, the
+  // shock side grows with h)
+  const auto root = find_root_bracketed(jump, h_right, h_left, 1e-15 * h_left);
+  if (!root) throw std::runtime_error("stoker: no middle depth found");
+  d.h_mid = root->x;
+  d.c_mid = std::sqrt(kg * d.h_mid);
+  d.u_mid = 2.0 * (d.c_left - d.c_mid);
+  d.shock_speed = d.h_mid * d.u_mid / (d.h_mid - h_right);
+  return d;
+}
+
+inline HU stoker(const StokerDamBreak& d, double x, double t, double x0) {
+  const double xi = (x - x0) / t;
+  if (xi <= -d.c_left) return {d.h_left, 0.0};
+  if (xi < d.fan_tail_speed()) return {(2.0 * d.c_left - xi) * (2.0 * d.c_left - xi) / (9.0 * d.kg), 2.0 * (xi + d.c_left) / 3.0};
+  if (xi < d.shock_speed) return {d.h_mid, d.u_mid};
+  return {d.h_right, 0.0};
+}
+
+/// Mean of the exact depth over [xa, xb] at time t, integrated piece by piece: exact on the constant
+/// states and on the fan, whose antiderivative in xi is -(2 c_l - xi)^3 / (27 k g').
+inline double stoker_cell_average(const StokerDamBreak& d, double xa, double xb, double t, double x0) {
+  const double a = (xa - x0) / t, b = (xb - x0) / t;
+  const double tail = d.fan_tail_speed();
+  const auto overlap = [&](double lo, double hi) { return std::max(0.0, std::min(b, hi) - std::max(a, lo)); };
+  const auto fan = [&](double xi) { return -std::pow(2.0 * d.c_left - xi, 3) / (27.0 * d.kg); };
+  double integral = d.h_left * overlap(-INFINITY, -d.c_left) + d.h_mid * overlap(tail, d.shock_speed) +
+                    d.h_right * overlap(d.shock_speed, INFINITY);
+  const double fa = std::clamp(a, -d.c_left, tail), fb = std::clamp(b, -d.c_left, tail);
+  integral += fan(fb) - fan(fa);
+  return integral / (b - a);
 }
 
 /// Mangeney, Heinrich & Roche, Pure Appl. Geophys. 157, 1081 (2000): dam break of an infinite

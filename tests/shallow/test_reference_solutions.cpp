@@ -91,5 +91,64 @@ TEST(ReferenceSolutions, AWeakReflectedBoreIsTheAcousticReflection) {
   EXPECT_NEAR(s * (0.0 - q0), 0.5 * kg * h1 * h1 - (beta * q0 * u0 + 0.5 * kg * h0 * h0), 1e-9 * kg * h1 * h1);
 }
 
+TEST(ReferenceSolutions, StokerMiddleStateIsSwashesAndMeetsBothJumpConditions) {
+  // The case: h_l = 3 m, h_r = 1 m, g = 9.81, flat. SWASHES (Delestre et al. 2013, Sec. 4.1.1)
+  // writes the middle celerity as the root of a polynomial instead of our pair of wave relations:
+  //   -8 g h_r c_m^2 (sqrt(g h_l) - c_m)^2 + (c_m^2 - g h_r)^2 (c_m^2 + g h_r) = 0
+  // so h_m must be a root of it too (to the root finder's 1e-15 h_l; the polynomial's scale is g^3 h^3).
+  const double g = 9.81, hl = 3.0, hr = 1.0;
+  const StokerDamBreak d = stoker_dam_break(hl, hr, g);
+  const double cm = std::sqrt(g * d.h_mid);
+  const double poly = -8.0 * g * hr * cm * cm * std::pow(std::sqrt(g * hl) - cm, 2) +
+                      std::pow(cm * cm - g * hr, 2) * (cm * cm + g * hr);
+  EXPECT_NEAR(poly / std::pow(g * hl, 3), 0.0, 1e-12);
+  EXPECT_NEAR(d.h_mid, 1.84858, 1e-5);  // the polynomial's root by bisection, independently (by hand)
+  // Rankine-Hugoniot at the shock (u_r = 0): mass s (h_m - h_r) = h_m u_m, momentum
+  // s h_m u_m = h_m u_m^2 + g (h_m^2 - h_r^2) / 2.
+  const double s = d.shock_speed, hm = d.h_mid, um = d.u_mid;
+  EXPECT_NEAR(s * (hm - hr), hm * um, 1e-12 * hm * um);
+  EXPECT_NEAR(s * hm * um, hm * um * um + 0.5 * g * (hm * hm - hr * hr), 1e-11 * g * hm * hm);
+  // The fan is continuous at its tail (it ends on the middle state) and solves the equations inside.
+  const double t = 0.5, x0 = 0.0;
+  const double tail = (um - cm) * t;
+  EXPECT_NEAR(stoker(d, tail - 1e-12, t, x0).h, hm, 1e-9);
+  EXPECT_NEAR(stoker(d, tail - 1e-12, t, x0).u, um, 1e-9);
+  // (residuals() takes the file's k g' = kg)
+  const StokerDamBreak e = stoker_dam_break(hl, hr, kg);
+  const auto f = [&](double x, double tt) { return stoker(e, x, tt, x0); };
+  for (double xi : {-0.9 * e.c_left, -0.5 * e.c_left, 0.5 * (e.fan_tail_speed() - e.c_left)}) {
+    const auto [mass, momentum] = residuals(f, x0 + xi * t, t, 0.0);
+    EXPECT_NEAR(mass, 0.0, 1e-5) << xi;
+    EXPECT_NEAR(momentum, 0.0, 1e-4) << xi;
+  }
+}
+
+TEST(ReferenceSolutions, StokerProfileConservesMassAndItsCellAveragesIntegrateIt) {
+  // With all waves inside [-5, 5] m the exact profile holds the initial mass 3 * 5 + 1 * 5 = 20 m^2; the
+  // cell averages (analytic on the fan) against a 2000-point midpoint rule of the pointwise solution in
+  // each cell, whose error is below 1e-9 on the fan (h'' dx^2 / 24 / 2000^2 with h'' = 2/(9 g t^2)) and at
+  // most the jump times one sub-cell, 0.85 m / 2000, in the cell that holds the shock.
+  const double g = 9.81, t = 0.5, x0 = 0.0;
+  const StokerDamBreak d = stoker_dam_break(3.0, 1.0, g);
+  const int n = 50;
+  const double a = -5.0, dx = 10.0 / n;
+  double mass = 0.0, worst = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double xa = a + i * dx, avg = stoker_cell_average(d, xa, xa + dx, t, x0);
+    mass += avg * dx;
+    double mid = 0.0;
+    for (int k = 0; k < 2000; ++k) mid += stoker(d, xa + (k + 0.5) / 2000.0 * dx, t, x0).h / 2000.0;
+    worst = std::max(worst, std::abs(avg - mid));
+  }
+  EXPECT_NEAR(mass, 20.0, 1e-12);
+  EXPECT_LT(worst, (d.h_mid - 1.0) / 2000.0 + 1e-9);
+  // A wrong middle state (here: h_m 1 % high) breaks the mass balance by far more than round-off.
+  StokerDamBreak wrong = d;
+  wrong.h_mid *= 1.01;
+  double wrong_mass = 0.0;
+  for (int i = 0; i < n; ++i) wrong_mass += stoker_cell_average(wrong, a + i * dx, a + (i + 1) * dx, t, x0) * dx;
+  EXPECT_GT(std::abs(wrong_mass - 20.0), 1e-3);
+}
+
 }  // namespace
 }  // namespace wallforce::shallow::reference
