@@ -21,13 +21,16 @@ const ParameterTable<NumericsConfig>& numerics_parameters() {
                 "MUSCL slope limiter")
         .choice("shallow.integrator", [](auto& n) -> auto& { return n.integrator; },
                 std::vector<std::pair<std::string, TimeIntegrator>>{{"ssp_rk2", TimeIntegrator::ssp_rk2},
-                                                                   {"ssp_rk3", TimeIntegrator::ssp_rk3}},
-                "time integrator of the hyperbolic part")
+                                                                   {"ssp_rk3", TimeIntegrator::ssp_rk3},
+                                                                   {"muscl_hancock", TimeIntegrator::muscl_hancock}},
+                "time integrator of the hyperbolic part: SSP Runge-Kutta stages, or the one-stage MUSCL-Hancock "
+                "predictor-corrector (docs/shallow.md)")
         .choice("shallow.splitting", [](auto& n) -> auto& { return n.splitting; },
                 std::vector<std::pair<std::string, Splitting>>{{"strang", Splitting::strang}, {"lie", Splitting::lie}},
                 "splitting of the gravity-friction source step")
-        .real("shallow.cfl", "1", [](auto& n) -> auto& { return n.cfl; }, Range::left_open(0.0, 0.5),
-              "target Courant number");
+        .real("shallow.cfl", "1", [](auto& n) -> auto& { return n.cfl; }, Range::left_open(0.0, 1.0),
+              "target Courant number: at most 0.5 with ssp_rk2 and ssp_rk3, 1 with muscl_hancock (0.9 is its "
+              "usual choice)");
     return t;
   }();
   return table;

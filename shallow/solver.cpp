@@ -13,6 +13,7 @@
 #include "shallow/flux_hllc.hpp"
 #include "shallow/flux_rusanov.hpp"
 #include "shallow/hydrostatic_reconstruction.hpp"
+#include "shallow/time_integrator_hancock.hpp"
 
 namespace wallforce::shallow {
 
@@ -43,7 +44,11 @@ Solver::Solver(SolverConfig config, const std::vector<double>& h0, const std::ve
   const auto& nm = cfg_.numerics;
   if (g.n < 4 || !(g.length > 0.0)) throw std::invalid_argument("shallow: need n >= 4 cells and length > 0");
   numerics_parameters().check(nm);
-  if (!(nm.cfl_limit >= nm.cfl && nm.cfl_limit <= 1.0))
+  if (!(nm.cfl <= time_integrator_cfl_bound(nm.integrator)))
+    throw std::invalid_argument("shallow: shallow.cfl = " + std::to_string(nm.cfl) + " exceeds " +
+                                std::to_string(time_integrator_cfl_bound(nm.integrator)) +
+                                ", the stable Courant number of its shallow.integrator");
+  if (!(nm.stage_cfl_limit() >= nm.cfl && nm.stage_cfl_limit() <= 1.0))
     throw std::invalid_argument("shallow: cfl_limit must be in [cfl, 1]");
   if (!(cfg_.model.beta >= 1.0) || !(cfg_.model.k > 0.0) || !(cfg_.model.g > 0.0) ||
       !(std::abs(cfg_.model.theta) < 0.5 * M_PI) || !(cfg_.model.h_dry > 0.0))
@@ -77,27 +82,34 @@ Solver::Solver(SolverConfig config, const std::vector<double>& h0, const std::ve
   frp_ = friction_step_params(cfg_.model, cfg_.friction);
   mu_static_ = friction_mu_static(cfg_.friction);
 
+  const bool predict = time_integrator_predictor_fraction(nm.integrator) > 0.0;
   switch (nm.flux) {
-    case FluxKind::hll: kernel_ = pick_limiter<FluxKind::hll>(nm.limiter); break;
-    case FluxKind::hll_einfeldt: kernel_ = pick_limiter<FluxKind::hll_einfeldt>(nm.limiter); break;
-    case FluxKind::hllc: kernel_ = pick_limiter<FluxKind::hllc>(nm.limiter); break;
-    case FluxKind::rusanov: kernel_ = pick_limiter<FluxKind::rusanov>(nm.limiter); break;
+    case FluxKind::hll: kernel_ = pick_predictor<FluxKind::hll>(nm.limiter, predict); break;
+    case FluxKind::hll_einfeldt: kernel_ = pick_predictor<FluxKind::hll_einfeldt>(nm.limiter, predict); break;
+    case FluxKind::hllc: kernel_ = pick_predictor<FluxKind::hllc>(nm.limiter, predict); break;
+    case FluxKind::rusanov: kernel_ = pick_predictor<FluxKind::rusanov>(nm.limiter, predict); break;
   }
 }
 
 template <FluxKind F>
+Solver::RhsKernel Solver::pick_predictor(Limiter lim, bool predict) {
+  return predict ? pick_limiter<F, true>(lim) : pick_limiter<F, false>(lim);
+}
+
+template <FluxKind F, bool Predict>
 Solver::RhsKernel Solver::pick_limiter(Limiter lim) {
   switch (lim) {
-    case Limiter::first_order: return &rhs_kernel<F, Limiter::first_order>;
-    case Limiter::minmod: return &rhs_kernel<F, Limiter::minmod>;
-    case Limiter::van_leer: return &rhs_kernel<F, Limiter::van_leer>;
-    case Limiter::mc: return &rhs_kernel<F, Limiter::mc>;
+    case Limiter::first_order: return &rhs_kernel<F, Limiter::first_order, Predict>;
+    case Limiter::minmod: return &rhs_kernel<F, Limiter::minmod, Predict>;
+    case Limiter::van_leer: return &rhs_kernel<F, Limiter::van_leer, Predict>;
+    case Limiter::mc: return &rhs_kernel<F, Limiter::mc, Predict>;
   }
   return nullptr;
 }
 
-template <FluxKind F, Limiter L>
-Solver::Rhs Solver::rhs_kernel(Solver& s, const double* h, const double* q, double* dh, double* dq) {
+template <FluxKind F, Limiter L, bool Predict>
+Solver::Rhs Solver::rhs_kernel(Solver& s, const double* h, const double* q, double* dh, double* dq,
+                               [[maybe_unused]] double half_dt_over_dx) {
   constexpr std::size_t G = Grid::ghost;
   const std::size_t n = s.cfg_.grid.n;
   const double inv_dx = 1.0 / s.cfg_.grid.dx();
@@ -117,12 +129,14 @@ Solver::Rhs Solver::rhs_kernel(Solver& s, const double* h, const double* q, doub
     const double sh = limited_slope<L>(h[j] - h[j - 1], h[j + 1] - h[j]);
     const double su = limited_slope<L>(u[j] - u[j - 1], u[j + 1] - u[j]);
     const double se = limited_slope<L>(e1 - e0, e2 - e1);
-    hm[j] = h[j] - 0.5 * sh;
-    hp[j] = h[j] + 0.5 * sh;
-    um[j] = u[j] - 0.5 * su;
-    up[j] = u[j] + 0.5 * su;
-    em[j] = e1 - 0.5 * se;
-    ep[j] = e1 + 0.5 * se;
+    CellFaces c{h[j] - 0.5 * sh, h[j] + 0.5 * sh, u[j] - 0.5 * su, u[j] + 0.5 * su, e1 - 0.5 * se, e1 + 0.5 * se};
+    if constexpr (Predict) hancock_predict(c, half_dt_over_dx, p);
+    hm[j] = c.hm;
+    hp[j] = c.hp;
+    um[j] = c.um;
+    up[j] = c.up;
+    em[j] = c.em;
+    ep[j] = c.ep;
   }
   double max_speed = 0.0;
   for (std::size_t j = G - 1; j < G + n; ++j) {
@@ -156,10 +170,10 @@ Solver::Rhs Solver::rhs_kernel(Solver& s, const double* h, const double* q, doub
   return r;
 }
 
-Solver::Rhs Solver::evaluate(double* h, double* q, double* dh, double* dq) {
+Solver::Rhs Solver::evaluate(double* h, double* q, double* dh, double* dq, double half_dt_over_dx) {
   boundary_fill_state(h, q, cfg_.grid.n, cfg_.left, cfg_.right, fp_);
   cell_stage_updates_ += cfg_.grid.n;
-  return kernel_(*this, h, q, dh, dq);
+  return kernel_(*this, h, q, dh, dq, half_dt_over_dx);
 }
 
 double Solver::hyperbolic_rhs(const std::vector<double>& h, const std::vector<double>& q, std::vector<double>& dh,
@@ -222,18 +236,21 @@ void Solver::synchronize() {
   pending_ = 0.0;
 }
 
-bool Solver::hyperbolic_stages(double dt, StepInfo& info, double& clipped, double& max_speed) {
+Solver::StageOutcome Solver::hyperbolic_stages(double dt, StepInfo& info, double& clipped, double& max_speed) {
   constexpr std::size_t G = Grid::ghost;
   const std::size_t n = cfg_.grid.n;
   const double dx = cfg_.grid.dx();
-  const SspTableau tab = ssp_tableau(cfg_.numerics.integrator);
+  const TimeIntegrator ti = cfg_.numerics.integrator;
+  const SspTableau tab = ssp_tableau(ti);
+  const double half_dt_over_dx = time_integrator_predictor_fraction(ti) * dt / dx;
+  const double limit = cfg_.numerics.stage_cfl_limit();
   Us_ = U_;
   for (std::size_t s = 0; s < tab.stages; ++s) {
-    const Rhs r = evaluate(Us_.h.data(), Us_.q.data(), dU_.h.data(), dU_.q.data());
+    const Rhs r = evaluate(Us_.h.data(), Us_.q.data(), dU_.h.data(), dU_.q.data(), half_dt_over_dx);
     const double c = r.max_speed * dt / dx;
     info.cfl = std::max(info.cfl, c);
     max_speed = std::max(max_speed, r.max_speed);
-    if (c > cfg_.numerics.cfl_limit) return false;
+    if (c > limit) return StageOutcome::cfl_exceeded;
     const SspStage& st = tab.stage[s];
     ssp_combine(st.a, U_.h.data() + G, st.b, Us_.h.data() + G, dt, dU_.h.data() + G, Us_.h.data() + G, n);
     ssp_combine(st.a, U_.q.data() + G, st.b, Us_.q.data() + G, dt, dU_.q.data() + G, Us_.q.data() + G, n);
@@ -245,14 +262,20 @@ bool Solver::hyperbolic_stages(double dt, StepInfo& info, double& clipped, doubl
       double& hj = Us_.h[j];
       if (hj >= 0.0) continue;
       // Round-off below zero at a front is clipped and booked in the mass ledger; anything larger is a
-      // positivity failure.
-      if (hj < -1e-13 * h_ref_) { U_ = Us_; fail("h < 0", cfg_.grid, j, t_, hj, Us_.q[j]); }
+      // positivity failure of SSP-RK, whose forward-Euler stages are positive at its Courant numbers. A
+      // MUSCL-Hancock step redoes it with a shorter dt instead: as dt -> 0 its predictor vanishes and the
+      // step tends to the positive forward-Euler MUSCL step.
+      if (hj < -1e-13 * h_ref_) {
+        if (ti == TimeIntegrator::muscl_hancock) return StageOutcome::negative_depth;
+        U_ = Us_;
+        fail("h < 0", cfg_.grid, j, t_, hj, Us_.q[j]);
+      }
       clipped -= hj;
       hj = 0.0;
       Us_.q[j] = 0.0;
     }
   }
-  return true;
+  return StageOutcome::done;
 }
 
 void Solver::check_mass_balance(double mass_before, double dt, const StepInfo& info, double clipped) {
@@ -308,9 +331,11 @@ StepInfo Solver::advance(double dt_max, bool defer_closing) {
     // one was deferred (S(a) S(b) ~ S(a + b): exact for Coulomb, second order for mu(I))
     if (nm.splitting == Splitting::strang) friction(pending_ + 0.5 * dt);
     std::copy(U_.q.begin(), U_.q.end(), q_rest_.begin());
-    if (hyperbolic_stages(dt, info, clipped, max_speed)) break;
-    // A stage exceeded cfl_limit: redo the step with the dt of the speed it met, and at least 10 % shorter,
-    // so that the retries end (with cfl = cfl_limit the speed's own dt would shrink by rounding only).
+    const StageOutcome outcome = hyperbolic_stages(dt, info, clipped, max_speed);
+    if (outcome == StageOutcome::done) break;
+    // A stage exceeded the stage limit: redo the step with the dt of the speed it met, and at least 10 %
+    // shorter, so that the retries end (with cfl = the limit the speed's own dt would shrink by rounding
+    // only). A MUSCL-Hancock step that left a negative depth is redone with half its dt.
     U_ = U0_;
     if (++info.retries > max_retries || !std::isfinite(max_speed)) {
       std::ostringstream os;
@@ -319,7 +344,7 @@ StepInfo Solver::advance(double dt_max, bool defer_closing) {
          << " m/s; lower shallow.cfl (now " << nm.cfl << ") or choose a less compressive shallow.limiter";
       throw InvariantViolation(os.str());
     }
-    dt = std::min(nm.cfl * dx / max_speed, 0.9 * dt);
+    dt = outcome == StageOutcome::negative_depth ? 0.5 * dt : std::min(nm.cfl * dx / max_speed, 0.9 * dt);
   }
   // Coulomb threshold: a cell at rest stays at rest if the step's driving force (pressure and bed from
   // the hyperbolic step, gravity along the slope) does not exceed mu_s g' h.

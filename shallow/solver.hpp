@@ -2,7 +2,8 @@
 // Finite-volume solver of the depth-averaged granular model (model_params.hpp):
 //   semi-discretisation  MUSCL (h, u, eta = h + b) -> hydrostatic reconstruction -> numerical flux
 //                        (HLL / HLLC / Rusanov) + centred bed term
-//   time                 SSP-RK2/3 on the hyperbolic part; gravity along the slope and friction as
+//   time                 SSP-RK2/3 or one-stage MUSCL-Hancock (time_integrator.hpp) on the hyperbolic
+//                        part; gravity along the slope and friction as
 //                        one split source step (source_friction.hpp; Strang: S(dt/2) H(dt) S(dt/2),
 //                        or Lie: H(dt) S(dt)); dt from a CFL number
 //   Coulomb threshold    a cell at rest at the start of a step stays at rest if the driving force
@@ -42,9 +43,11 @@ struct NumericsConfig {
   Limiter limiter = Limiter::minmod;                      // MUSCL limiter (first_order = Godunov)
   TimeIntegrator integrator = TimeIntegrator::ssp_rk2;    // hyperbolic integrator
   Splitting splitting = Splitting::strang;                // friction splitting
-  double cfl = 0.4;                                       // target Courant number, (0, 0.5]
-  double cfl_limit = 0.5;                                 // a stage above this is redone, [cfl, 1]
+  double cfl = 0.4;  // target Courant number, (0, time_integrator_cfl_bound(integrator)]
+  double cfl_limit = 0.0;  // a stage above this is redone, [cfl, 1]; 0: time_integrator_cfl_bound(integrator)
   bool rest_threshold = true;                             // Coulomb threshold at rest (see header)
+
+  double stage_cfl_limit() const { return cfl_limit > 0.0 ? cfl_limit : time_integrator_cfl_bound(integrator); }
 };
 
 /// The scene keys of NumericsConfig (shallow.flux, .limiter, .integrator, .splitting, .cfl); cfl_limit and
@@ -151,18 +154,23 @@ class Solver {
     double mass_flux_left = 0.0, mass_flux_right = 0.0;
     double momentum_flux_left = 0.0, momentum_flux_right = 0.0;
   };
-  using RhsKernel = Rhs (*)(Solver&, const double* h, const double* q, double* dh, double* dq);
-  template <FluxKind F, Limiter L>
-  static Rhs rhs_kernel(Solver& s, const double* h, const double* q, double* dh, double* dq);
-  template <FluxKind F>
+  // half_dt_over_dx: the MUSCL-Hancock predictor's dt / (2 dx) (kernels with Predict only; 0: none)
+  using RhsKernel = Rhs (*)(Solver&, const double* h, const double* q, double* dh, double* dq, double half_dt_over_dx);
+  template <FluxKind F, Limiter L, bool Predict>
+  static Rhs rhs_kernel(Solver& s, const double* h, const double* q, double* dh, double* dq, double half_dt_over_dx);
+  template <FluxKind F, bool Predict>
   static RhsKernel pick_limiter(Limiter lim);
+  template <FluxKind F>
+  static RhsKernel pick_predictor(Limiter lim, bool predict);
+  enum class StageOutcome { done, cfl_exceeded, negative_depth };
 
   /// defer_closing: keep the closing Strang half step pending unless the step ends at dt_max.
   StepInfo advance(double dt_max, bool defer_closing);
-  /// SSP-RK stages over dt from U_ into Us_; false if a stage's Courant number exceeded cfl_limit.
-  bool hyperbolic_stages(double dt, StepInfo& info, double& clipped, double& max_speed);
+  /// The stages over dt from U_ into Us_; cfl_exceeded if a stage's Courant number exceeded the stage limit,
+  /// negative_depth (MUSCL-Hancock only; SSP-RK throws) if the step left a depth below round-off.
+  StageOutcome hyperbolic_stages(double dt, StepInfo& info, double& clipped, double& max_speed);
   void check_mass_balance(double mass_before, double dt, const StepInfo& info, double clipped);
-  Rhs evaluate(double* h, double* q, double* dh, double* dq);
+  Rhs evaluate(double* h, double* q, double* dh, double* dq, double half_dt_over_dx = 0.0);
   void mark_rest_interfaces();
   void check_state(const char* where);
   void friction(double dt);

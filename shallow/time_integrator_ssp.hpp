@@ -6,13 +6,14 @@
 //   SSP-RK3:         (a, b) = (0, 1), (3/4, 1/4), (1/3, 2/3)
 // Each stage is a convex combination of forward-Euler steps, so the positivity of the Euler step
 // (CFL <= 1/2 for MUSCL + HLL) carries over. `weight` is the net weight of L(U^(s-1)) in U^{n+1}; it
-// is what the boundary-flux ledger of the mass balance uses.
+// is what the boundary-flux ledger of the mass balance uses. MUSCL-Hancock's update is the single
+// forward-Euler stage (0, 1) with its predicted face states (time_integrator.hpp).
 #include <array>
 #include <cstddef>
 
-namespace wallforce::shallow {
+#include "shallow/time_integrator.hpp"
 
-enum class TimeIntegrator { ssp_rk2, ssp_rk3 };
+namespace wallforce::shallow {
 
 struct SspStage {
   double a;
@@ -26,6 +27,7 @@ struct SspTableau {
 };
 
 inline SspTableau ssp_tableau(TimeIntegrator ti) {
+  if (ti == TimeIntegrator::muscl_hancock) return {1, {{{0.0, 1.0, 1.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}}}};
   if (ti == TimeIntegrator::ssp_rk2) return {2, {{{0.0, 1.0, 0.5}, {0.5, 0.5, 0.5}, {0.0, 0.0, 0.0}}}};
   return {3, {{{0.0, 1.0, 1.0 / 6.0}, {0.75, 0.25, 1.0 / 6.0}, {1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0}}}};
 }

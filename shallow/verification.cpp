@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
+#include <optional>
 #include <stdexcept>
 
 #include "core/inertial_number.hpp"
@@ -17,6 +19,7 @@ namespace wallforce::shallow {
 const std::vector<std::pair<const char*, VerificationCase>>& verification_case_names() {
   static const std::vector<std::pair<const char*, VerificationCase>> names = {
       {"ritter", VerificationCase::ritter},
+      {"stoker", VerificationCase::stoker},
       {"mangeney", VerificationCase::mangeney},
       {"parabolic_cap", VerificationCase::parabolic_cap},
       {"uniform_flow", VerificationCase::uniform_flow},
@@ -87,12 +90,31 @@ std::vector<double> dam(const Grid& g, double x0, double h0) {
   return h;
 }
 
+/// The fixed domain of a case whose reference holds on an infinite one, and the run length.
+struct Domain {
+  double x_left, length, t_end;
+  double x_right() const { return x_left + length; }
+};
+
+Domain dam_break_domain(const VerificationConfig& v, bool inclined) {
+  return inclined ? Domain{-1.5, 3.9, or_default(v.t_end, 0.3)} : Domain{-1.0, 2.4, or_default(v.t_end, 0.15)};
+}
+Domain stoker_domain(const VerificationConfig& v) { return {-5.0, 10.0, or_default(v.t_end, 0.5)}; }
+Domain parabolic_cap_domain(const VerificationConfig& v) { return {-1.5, 3.5, or_default(v.t_end, 0.5)}; }
+Domain bore_reflection_domain(const VerificationConfig& v) { return {0.0, 2.0, or_default(v.t_end, 0.6)}; }
+
+double stoker_h_left(const VerificationConfig& v) { return or_default(v.h0, 3.0); }
+double stoker_h_right(const VerificationConfig& v) { return or_default(v.h_right, 1.0); }
+double parabolic_cap_h0(const VerificationConfig& v) { return or_default(v.h0, 0.05); }
+constexpr double parabolic_cap_L0 = 1.0;
+
 /// Ritter (delta = 0, horizontal or not: m = g' tan(theta) is then Mangeney's acceleration) and
 /// Mangeney et al. (2000): L1(h) / (h0 length) at t_end.
 Level dam_break(const VerificationConfig& v, std::size_t n, bool inclined) {
-  const double h0 = or_default(v.h0, 1.0), t_end = or_default(v.t_end, inclined ? 0.3 : 0.15);
-  const double x_left = inclined ? -1.5 : -1.0, length = inclined ? 3.9 : 2.4;
-  SolverConfig c = base(v, x_left, length, n);
+  const double h0 = or_default(v.h0, 1.0);
+  const Domain d = dam_break_domain(v, inclined);
+  const double t_end = d.t_end, length = d.length;
+  SolverConfig c = base(v, d.x_left, length, n);
   use_coulomb(c, inclined ? v.delta : 0.0);
   Solver s(c, dam(c.grid, 0.0, h0), std::vector<double>(n, 0.0));
   const Timed t = run_timed(s, t_end);
@@ -109,9 +131,44 @@ Level dam_break(const VerificationConfig& v, std::size_t n, bool inclined) {
   return l;
 }
 
+/// Stoker (1957): Sum |h_i - hbar_i| dx over the domain against the exact cell averages hbar_i, not
+/// normalised, so that it reads like the peer codes' figures for the same case (docs/shallow.md).
+Level stoker(const VerificationConfig& v, std::size_t n) {
+  if (v.theta != 0.0) throw std::invalid_argument("stoker: the exact solution is for a horizontal bed (slope.theta_deg = 0)");
+  const Domain d = stoker_domain(v);
+  SolverConfig c = base(v, d.x_left, d.length, n);
+  use_coulomb(c, 0.0);
+  const double hl = stoker_h_left(v), hr = stoker_h_right(v);
+  std::vector<double> h0 = dam(c.grid, 0.0, hl - hr);
+  for (double& hi : h0) hi += hr;
+  Solver s(c, h0, std::vector<double>(n, 0.0));
+  const Timed t = run_timed(s, d.t_end);
+  const reference::StokerDamBreak exact = reference::stoker_dam_break(hl, hr, v.k * c.model.g_cos());
+  const auto h = s.depth();
+  const double dx = c.grid.dx();
+  Level l;
+  for (std::size_t i = 0; i < n; ++i)
+    l.error += std::abs(h[i] - reference::stoker_cell_average(exact, c.grid.x_face(i), c.grid.x_face(i) + dx, d.t_end, 0.0)) * dx;
+  // the shock: the last crossing of the mean of the middle and right depths, against s t
+  const double mid = 0.5 * (exact.h_mid + hr);
+  double x_shock = NAN;
+  for (std::size_t i = n - 1; i > 0; --i)
+    if (h[i - 1] >= mid && h[i] < mid) {
+      x_shock = c.grid.x_center(i - 1) + (h[i - 1] - mid) / (h[i - 1] - h[i]) * dx;
+      break;
+    }
+  l.cpu_seconds = t.cpu_seconds;
+  l.mass_error = t.run.mass_error_max;
+  l.figures = {{"h_mid_exact_m", exact.h_mid},
+               {"h_max_over_h0", *std::max_element(h.begin(), h.end()) / hl},
+               {"shock_position_error_over_dx", (x_shock - exact.shock_speed * d.t_end) / dx}};
+  return l;
+}
+
 Level parabolic_cap(const VerificationConfig& v, std::size_t n) {
-  const double H0 = or_default(v.h0, 0.05), L0 = 1.0, t_end = or_default(v.t_end, 0.5);
-  SolverConfig c = base(v, -1.5, 3.5, n);
+  const Domain d = parabolic_cap_domain(v);
+  const double H0 = parabolic_cap_h0(v), L0 = parabolic_cap_L0, t_end = d.t_end;
+  SolverConfig c = base(v, d.x_left, d.length, n);
   use_coulomb(c, v.delta);
   std::vector<double> h(n);
   auto prim = [&](double x) {  // antiderivative of the parabola: exact cell averages
@@ -259,8 +316,9 @@ Level pile_sliding(const VerificationConfig& v, std::size_t n) {
 
 /// Error: |h_wall - h1| / h1 with the bore depth h1 of the jump conditions.
 Level bore_reflection(const VerificationConfig& v, std::size_t n) {
-  const double h0 = or_default(v.h0, 0.05), u0 = or_default(v.u0, 1.0), t_end = or_default(v.t_end, 0.6);
-  SolverConfig c = base(v, 0.0, 2.0, n);
+  const Domain d = bore_reflection_domain(v);
+  const double h0 = or_default(v.h0, 0.05), u0 = or_default(v.u0, 1.0), t_end = d.t_end;
+  SolverConfig c = base(v, d.x_left, d.length, n);
   c.model.beta = v.beta;
   c.friction.kind = FrictionKind::none;
   c.left = {BoundaryKind::inflow, h0, h0 * u0};
@@ -269,7 +327,7 @@ Level bore_reflection(const VerificationConfig& v, std::size_t n) {
   const Timed t = run_timed(s, t_end);
   const double kg = v.k * c.model.g_cos();
   const double h1 = reference::reflected_bore_depth(h0, u0, v.beta, kg);
-  const double x_exact = 2.0 - h0 * u0 / (h1 - h0) * t_end;
+  const double x_exact = d.x_right() - h0 * u0 / (h1 - h0) * t_end;
   const auto h = s.depth();
   std::size_t i = n - 1;
   while (i > 0 && h[i] > 0.5 * (h0 + h1)) --i;
@@ -391,6 +449,7 @@ Level steady_vs_fv(const VerificationConfig& v, std::size_t n) {
 Level run_level(const VerificationConfig& v, std::size_t n) {
   switch (v.kind) {
     case VerificationCase::ritter: return dam_break(v, n, false);
+    case VerificationCase::stoker: return stoker(v, n);
     case VerificationCase::mangeney: return dam_break(v, n, true);
     case VerificationCase::parabolic_cap: return parabolic_cap(v, n);
     case VerificationCase::uniform_flow: return uniform_flow(v, n);
@@ -408,6 +467,7 @@ const char* error_measure(VerificationCase k) {
   switch (k) {
     case VerificationCase::ritter:
     case VerificationCase::mangeney: return "L1(h) / (h0 length) against the exact dam-break solution";
+    case VerificationCase::stoker: return "L1(h) = sum |h - hbar| dx (m^2, unnormalised) against the exact cell averages";
     case VerificationCase::parabolic_cap: return "L1(h) / (H0 L0) against the similarity solution";
     case VerificationCase::uniform_flow: return "max relative drift of h and q from the uniform state";
     case VerificationCase::uniform_relaxation: return "mean |h_FV - h_CVODE| / h_u";
@@ -420,11 +480,74 @@ const char* error_measure(VerificationCase k) {
   return "";
 }
 
+/// Where the exact solution's outermost waves are at time t (leftmost, rightmost), for the cases whose
+/// reference holds on an infinite domain only; empty for the others (periodic, walled, steady, at rest, or
+/// checked by the case itself: pile_sliding).
+std::optional<std::pair<double, double>> wave_extent(const VerificationConfig& v, double t) {
+  const double g_cos = ModelParams{}.g * std::cos(v.theta), kg = v.k * g_cos;
+  switch (v.kind) {
+    case VerificationCase::ritter:
+    case VerificationCase::mangeney: {
+      const double delta = v.kind == VerificationCase::mangeney ? v.delta : 0.0;
+      const double m = g_cos * (std::tan(v.theta) - std::tan(delta)), c0 = std::sqrt(kg * or_default(v.h0, 1.0));
+      return std::pair{-c0 * t + 0.5 * m * t * t, 2.0 * c0 * t + 0.5 * m * t * t};  // fan head, dry front
+    }
+    case VerificationCase::stoker: {
+      const reference::StokerDamBreak e = reference::stoker_dam_break(stoker_h_left(v), stoker_h_right(v), kg);
+      return std::pair{-e.c_left * t, e.shock_speed * t};
+    }
+    case VerificationCase::parabolic_cap: {
+      const double m = g_cos * (std::tan(v.theta) - std::tan(v.delta));
+      const double L = reference::parabolic_cap_half_length(parabolic_cap_L0, parabolic_cap_h0(v), kg, t).first;
+      return std::pair{0.5 * m * t * t - L, 0.5 * m * t * t + L};
+    }
+    case VerificationCase::bore_reflection: {
+      const double h0 = or_default(v.h0, 0.05), u0 = or_default(v.u0, 1.0);
+      const double h1 = reference::reflected_bore_depth(h0, u0, v.beta, kg);
+      const double x_right = bore_reflection_domain(v).x_right();
+      return std::pair{x_right - h0 * u0 / (h1 - h0) * t, x_right};  // the bore walks up to the inflow
+    }
+    default: return std::nullopt;
+  }
+}
+
+Domain domain_of(const VerificationConfig& v) {
+  switch (v.kind) {
+    case VerificationCase::stoker: return stoker_domain(v);
+    case VerificationCase::parabolic_cap: return parabolic_cap_domain(v);
+    case VerificationCase::bore_reflection: return bore_reflection_domain(v);
+    default: return dam_break_domain(v, v.kind == VerificationCase::mangeney);
+  }
+}
+
 }  // namespace
+
+std::string verification_domain_refusal(const VerificationConfig& v) {
+  const Domain d = domain_of(v);
+  const auto inside = [&](double t) {
+    const auto e = wave_extent(v, t);
+    // the bore case's right end is its wall: the bore starts there
+    return !e || (e->first > d.x_left && (v.kind == VerificationCase::bore_reflection || e->second < d.x_right()));
+  };
+  if (inside(d.t_end)) return "";
+  double lo = 0.0, hi = d.t_end;  // the waves only spread: bisect for the last time they are inside
+  for (int it = 0; it < 60; ++it) (inside(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+  const auto e = wave_extent(v, d.t_end);
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "by t_end = %g s the exact solution's waves reach the ends of the case's domain [%g, %g] m "
+                "(they span [%.4g, %.4g] m), where its infinite-domain reference no longer holds: set "
+                "verification.t_end_s to at most %.4g s",
+                d.t_end, d.x_left, d.x_right(), e->first, e->second, lo);
+  for (const auto& [name, kind] : verification_case_names())
+    if (kind == v.kind) return std::string(name) + ": " + text;
+  return text;
+}
 
 VerificationResult verification_run(const VerificationConfig& v) {
   if (v.cells.empty() || !std::is_sorted(v.cells.begin(), v.cells.end()))
     throw std::invalid_argument("verification: the refinement ladder must be non-empty and increasing");
+  if (const std::string why = verification_domain_refusal(v); !why.empty()) throw std::invalid_argument(why);
   VerificationResult out;
   for (const auto& [name, kind] : verification_case_names())
     if (kind == v.kind) out.name = name;

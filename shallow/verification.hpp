@@ -3,6 +3,8 @@
 // examples/ (`wallforce verify SCENE`) and the work-precision benchmark run the same thing the tests do.
 // Each case runs the solver over a refinement ladder and measures it against an independent reference:
 //   ritter              dam break on a dry flat frictionless bed, L1(h) against Ritter (1892)
+//   stoker              dam break on a wet flat frictionless bed, unnormalised L1(h) against the exact cell
+//                       averages of Stoker (1957), the case peer codes run (Clawpack's figures: docs/shallow.md)
 //   mangeney            dam break on an incline with Coulomb friction, L1(h) against Mangeney et al. (2000)
 //   parabolic_cap       Savage & Hutter (1989) parabolic cap sliding and spreading, L1(h)
 //   uniform_flow        steady uniform mu*(I) flow (periodic): max relative drift of h and q
@@ -27,7 +29,7 @@
 namespace wallforce::shallow {
 
 enum class VerificationCase {
-  ritter, mangeney, parabolic_cap, uniform_flow, uniform_relaxation, pile_at_rest, pile_sliding,
+  ritter, stoker, mangeney, parabolic_cap, uniform_flow, uniform_relaxation, pile_at_rest, pile_sliding,
   bore_reflection, avalanche_impact, steady_vs_fv,
 };
 
@@ -42,6 +44,7 @@ struct VerificationConfig {
   double k = 1.0;              // earth-pressure coefficient
   double beta = 1.25;          // profile factor where the reference allows it (bore, uniform, steady cases)
   double h0 = 0.0;             // m, depth scale of the case; <= 0: the case's default
+  double h_right = 0.0;        // m, depth ahead of the dam (stoker); <= 0: the case's default (1 m)
   double u0 = 0.0;             // m/s, speed of the bore case's inflow; <= 0: the case's default
   double t_end = 0.0;          // s; <= 0: the case's default
   // m, the thin-front regularisations of ModelParams (film damping below h_thin, rest below h_dry);
@@ -69,6 +72,12 @@ struct VerificationResult {
   // 200 samples (multiply by the bulk density for N/m)
   std::vector<std::pair<double, double>> wall_force_history;
 };
+
+/// Empty, or why the case cannot be measured against its reference as configured: its exact solution's
+/// waves (a fan's head, a front, a shock, a cap's edge, a bore) reach the ends of its fixed domain by
+/// t_end, where the reference of an infinite domain no longer holds (issue 20: verify_mangeney at 15 s
+/// passed with an L1 error of 0.10). Names the longest t_end that fits. verification_run refuses such a case.
+std::string verification_domain_refusal(const VerificationConfig& config);
 
 VerificationResult verification_run(const VerificationConfig& config);
 

@@ -46,7 +46,16 @@ void declare_shallow_scene_keys(SceneSchema& s) {
             "cap on I at thin fronts (h -> 0 gives I -> infinity)");
 }
 
-shallow::NumericsConfig shallow_numerics(const Scene& scene) { return shallow::numerics_parameters().read(scene); }
+shallow::NumericsConfig shallow_numerics(const Scene& scene) {
+  const shallow::NumericsConfig n = shallow::numerics_parameters().read(scene);
+  // The key's range is the widest scheme's; each integrator's own bound is checked here, so that it is
+  // refused as an input error naming the key.
+  if (n.cfl > shallow::time_integrator_cfl_bound(n.integrator))
+    scene.fail("shallow.cfl", fmt::format("{} exceeds {}, the largest stable Courant number of the scene's "
+                                          "shallow.integrator (muscl_hancock allows 1)",
+                                          n.cfl, shallow::time_integrator_cfl_bound(n.integrator)));
+  return n;
+}
 
 ShallowCase build_shallow_case(const Scene& scene, const ControlVolumeSceneOverrides& overrides) {
   ShallowCase c;

@@ -1,6 +1,7 @@
 #include "src/scene/verification_scene.hpp"
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -9,10 +10,10 @@
 namespace wallforce {
 
 void declare_verification_scene_keys(SceneSchema& s) {
+  std::string cases;
+  for (const auto& [name, kind] : shallow::verification_case_names()) cases += (cases.empty() ? "" : ", ") + std::string(name);
   s.optional_text("verification.case",
-                  "verification case of the shallow solver run by `wallforce verify` (one of: ritter, mangeney, "
-                  "parabolic_cap, uniform_flow, uniform_relaxation, pile_at_rest, pile_sliding, bore_reflection, "
-                  "avalanche_impact, steady_vs_fv; docs/shallow.md)")
+                  "verification case of the shallow solver run by `wallforce verify` (one of: " + cases + "; docs/shallow.md)")
       .integer("verification.cells", 400, Range::closed(8, 1e6), "cells of the finest grid of the refinement ladder")
       .integer("verification.levels", 2, Range::closed(1, 8), "grids in the ladder, each half the cells of the next")
       .real("verification.friction_angle_deg", "deg", 0.0, Range::closed(0.0, 89.0),
@@ -24,6 +25,8 @@ void declare_verification_scene_keys(SceneSchema& s) {
       // Bounded so that g h^2 and u^2 stay finite (1e300 m overflowed at t = 0); no flow is 10 km deep.
       .optional_real("verification.depth_m", "m", Range::left_open(0.0, 1e4),
                      "depth scale: reservoir, cap centre, pile plateau, inflow (default per case, docs/shallow.md)")
+      .optional_real("verification.downstream_depth_m", "m", Range::left_open(0.0, 1e4),
+                     "depth ahead of the dam of stoker, below verification.depth_m (default 1 m)")
       .optional_real("verification.speed_m_s", "m/s", Range::left_open(0.0, 1e4), "inflow speed of bore_reflection (default 1)")
       .optional_real("verification.t_end_s", "s", Range::positive(), "simulated time (default per case)")
       .optional_real("verification.film_depth_m", "m", Range::at_least(0.0),
@@ -44,6 +47,7 @@ shallow::VerificationConfig build_verification_case(const Scene& scene) {
   v.k = scene.real("verification.k");
   v.beta = scene.real("verification.beta");
   v.h0 = scene.optional_real("verification.depth_m").value_or(0.0);
+  v.h_right = scene.optional_real("verification.downstream_depth_m").value_or(0.0);
   v.u0 = scene.optional_real("verification.speed_m_s").value_or(0.0);
   v.t_end = scene.optional_real("verification.t_end_s").value_or(0.0);
   v.h_thin = scene.optional_real("verification.film_depth_m").value_or(-1.0);
@@ -54,6 +58,13 @@ shallow::VerificationConfig build_verification_case(const Scene& scene) {
   v.cells.clear();
   for (int l = levels - 1; l >= 0; --l) v.cells.push_back(finest >> l);
   if (v.cells.front() < 8) scene.fail("verification.levels", "the coarsest grid would have fewer than 8 cells");
+  std::string why;
+  try {
+    why = shallow::verification_domain_refusal(v);
+  } catch (const std::invalid_argument& e) {  // the only depths a wave system can refuse: stoker's pair
+    scene.fail("verification.downstream_depth_m", e.what());
+  }
+  if (!why.empty()) scene.fail("verification.t_end_s", why);
   return v;
 }
 

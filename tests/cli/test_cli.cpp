@@ -68,6 +68,15 @@ TEST(Cli, InvalidInputsExitNonZeroWithTheirMessages) {
       {"predict --theta 90 --h1 0.02 --u1 0.3", 2, "key 'slope.theta_deg' = 90.0 is outside the allowed range [0.0, 90.0) deg"},
       {"verify examples/verify_ritter.toml --set verification.case=nope", 2, "key 'verification.case': unknown case 'nope'"},
       {"verify examples/paper_default.toml", 2, "`wallforce verify` needs a verification case"},
+      // Issue 20, item 3: waves that reach the domain's ends are refused, not measured (an L1 error of 0.10
+      // with exit 0 before); the message names the key and the longest run that fits (0.3883 s here).
+      {"verify examples/verify_mangeney.toml --set verification.t_end_s=15", 2,
+       "key 'verification.t_end_s': mangeney: by t_end = 15 s the exact solution's waves reach the ends"},
+      {"verify examples/verify_stoker.toml --set verification.t_end_s=1", 2, "set verification.t_end_s to at most 0.92"},
+      {"verify examples/verify_ritter.toml --set verification.t_end_s=0.3", 2, "verification.t_end_s to at most 0.2"},
+      {"verify examples/verify_parabolic_cap.toml --set verification.t_end_s=2", 2, "key 'verification.t_end_s': parabolic_cap"},
+      {"verify examples/verify_bore_reflection.toml --set verification.t_end_s=60", 2, "key 'verification.t_end_s': bore_reflection"},
+      {"verify examples/verify_stoker.toml --set verification.downstream_depth_m=3", 2, "key 'verification.downstream_depth_m': stoker: needs 0 < h_right < h_left"},
       {"predict --theta 20 --h1 0 --u1 0.3", 2, "key 'inflow.h1_m' = 0.0 is outside the allowed range > 0.0 m"},
       {"predict --theta 20 --h1 0.02 --u1 -0.3", 2, "key 'inflow.u1_m_s' = -0.3 is outside the allowed range > 0.0 m/s"},
       {"predict --theta 20 --h1 0.02 --u1 0.3 --wall-height 0", 2, "key 'wall.height_m' = 0.0 is outside the allowed range"},

@@ -25,6 +25,7 @@ struct SmoothCase {
   TimeIntegrator integrator = TimeIntegrator::ssp_rk2;
   Limiter limiter = Limiter::van_leer;
   FluxKind flux = FluxKind::hll;
+  double cfl = NumericsConfig{}.cfl;
 };
 
 std::vector<double> run_smooth(const SmoothCase& cs, std::size_t n) {
@@ -36,6 +37,7 @@ std::vector<double> run_smooth(const SmoothCase& cs, std::size_t n) {
   c.numerics.integrator = cs.integrator;
   c.numerics.limiter = cs.limiter;
   c.numerics.flux = cs.flux;
+  c.numerics.cfl = cs.cfl;
   c.left.kind = c.right.kind = BoundaryKind::periodic;
   std::vector<double> h(n), q(n);
   const double w = 2 * M_PI / cs.length;
@@ -98,6 +100,30 @@ TEST(Convergence, MuIFrictionWithStrangSplittingIsSecondOrder) {
   SmoothCase cs = granular_case();
   const double p = order(cs, 100);
   std::printf("smooth mu(I) Strang: self-convergence order %.2f (n = 100/200/400)\n", p);
+  EXPECT_GT(p, 1.8);
+  EXPECT_LT(p, 2.4);
+}
+
+TEST(Convergence, MusclHancockAtCfl09IsSecondOrderOnTheSmoothProblems) {
+  // The one-stage predictor-corrector at 2.25 times the SSP-RK2 step: the same orders on the smooth
+  // frictionless wave (both limiters) and on the mu*(I) flow with Strang splitting. Measured from n = 200:
+  // the observed order is pre-asymptotic, high on the coarse grids and falling towards 2 (van Leer 2.36 / 2.21 / 2.13, MC
+  // 2.29 / 2.14 / 2.04, mu*(I) 2.55 / 2.30 / 2.29 from n = 100 / 200 / 400).
+  for (Limiter l : {Limiter::van_leer, Limiter::mc}) {
+    SmoothCase cs;
+    cs.limiter = l;
+    cs.integrator = TimeIntegrator::muscl_hancock;
+    cs.cfl = 0.9;
+    const double p = order(cs, 200);
+    std::printf("smooth frictionless MUSCL-Hancock limiter %d: self-convergence order %.2f (n = 200/400/800)\n", int(l), p);
+    EXPECT_GT(p, 1.8) << int(l);
+    EXPECT_LT(p, 2.4) << int(l);
+  }
+  SmoothCase cs = granular_case();
+  cs.integrator = TimeIntegrator::muscl_hancock;
+  cs.cfl = 0.9;
+  const double p = order(cs, 200);
+  std::printf("smooth mu(I) Strang MUSCL-Hancock: self-convergence order %.2f (n = 200/400/800)\n", p);
   EXPECT_GT(p, 1.8);
   EXPECT_LT(p, 2.4);
 }

@@ -38,6 +38,7 @@ Outcome run_dam_break(const Case& cs, std::size_t n, FluxKind flux, Limiter lim,
   c.numerics.flux = flux;
   c.numerics.limiter = lim;
   c.numerics.integrator = ti;
+  if (ti == TimeIntegrator::muscl_hancock) c.numerics.cfl = 0.9;  // its usual Courant number
   if (cs.delta > 0.0) {
     c.friction.kind = FrictionKind::coulomb;
     c.friction.mu_coulomb = std::tan(cs.delta);
@@ -135,4 +136,26 @@ TEST(DamBreakRitter, SspRk3MatchesSspRk2Accuracy) {
   EXPECT_LT(rk3.l1_error, 1.2 * rk2.l1_error);
   EXPECT_GE(rk3.h_min, 0.0);
   EXPECT_LT(rk3.mass_drift, 1e-13);
+}
+
+TEST(DamBreak, MusclHancockAtCfl09KeepsPositivityAndTheAccuracyOfSspRk2) {
+  // The one-stage scheme over a dry front (Ritter) and with the split Coulomb step (Mangeney): the depth
+  // stays >= 0 (the predictor is skipped where it would make a face depth negative), mass to round-off,
+  // first order as the kinks and the front dictate, and an error within 20 % of SSP-RK2's at CFL 0.4
+  // (measured: Ritter 1.16e-3 vs 1.29e-3, Mangeney 9.3e-4 vs 8.6e-4 at 400 cells).
+  for (const Case& cs : {ritter_case(), mangeney_case()}) {
+    const Limiter l = cs.delta > 0.0 ? Limiter::van_leer : Limiter::minmod;
+    const Outcome rk2 = run_dam_break(cs, 400, FluxKind::hll, l);
+    const Outcome coarse = run_dam_break(cs, 200, FluxKind::hll, l, TimeIntegrator::muscl_hancock);
+    const Outcome fine = run_dam_break(cs, 400, FluxKind::hll, l, TimeIntegrator::muscl_hancock);
+    const double order = std::log2(coarse.l1_error / fine.l1_error);
+    std::printf("MUSCL-Hancock dam break (delta %.0f deg): L1 n=200 %.3e, n=400 %.3e (SSP-RK2 %.3e), order %.2f\n",
+                cs.delta * 180 / M_PI, coarse.l1_error, fine.l1_error, rk2.l1_error, order);
+    EXPECT_LT(fine.l1_error, 1.2 * rk2.l1_error);
+    EXPECT_GT(order, 0.8);
+    EXPECT_GE(fine.h_min, 0.0);
+    EXPECT_LE(fine.h_max, cs.h0 + 1e-12);
+    EXPECT_LT(fine.mass_drift, 1e-13);
+    EXPECT_LT(fine.mass_error, 1e-13);
+  }
 }

@@ -108,8 +108,10 @@ struct PileRun {
 /// Trapezoidal pile on a flat bed: back (upslope) face slope s_back, plateau height H, front face slope
 /// s_front; values are exact cell averages of that shape.
 PileRun run_pile(double theta, FrictionModel fric, double s_back, double s_front, double t_end, std::size_t n = 200,
-                 bool rest_threshold = true) {
+                 bool rest_threshold = true, TimeIntegrator ti = TimeIntegrator::ssp_rk2, double cfl = 0.4) {
   SolverConfig c;
+  c.numerics.integrator = ti;
+  c.numerics.cfl = cfl;
   c.model.theta = theta;
   c.grid = {0.0, 1.0, n};
   c.friction = fric;
@@ -193,4 +195,27 @@ TEST(PileAtRest, MuIThresholdIsThetaMin) {
   double q_max = 0;
   for (double v : above.q) q_max = std::max(q_max, v);
   EXPECT_GT(q_max, 0.0);
+}
+
+TEST(PileAtRest, MusclHancockHoldsThePileBitForBitAndReleasesItAboveItsAngle) {
+  // The Coulomb threshold is the solver's, not the integrator's: the one-stage scheme at CFL 0.9 keeps the
+  // pile exactly, lets a too-steep front slump while the rear stays, and starts the pile above delta.
+  const PileRun held = run_pile(20 * deg, coulomb(30 * deg), 0.4, 0.1, 0.5, 200, true, TimeIntegrator::muscl_hancock, 0.9);
+  for (std::size_t i = 0; i < held.h.size(); ++i) {
+    ASSERT_EQ(held.h[i], held.h0[i]) << i;
+    ASSERT_EQ(held.q[i], 0.0) << i;
+  }
+  const PileRun slump = run_pile(20 * deg, coulomb(30 * deg), 0.4, 0.5, 0.05, 200, true, TimeIntegrator::muscl_hancock, 0.9);
+  EXPECT_EQ(slump.q[60], 0.0);
+  EXPECT_EQ(slump.h[60], slump.h0[60]);
+  double front_q = 0;
+  for (std::size_t i = 115; i < 130; ++i) front_q = std::max(front_q, slump.q[i]);
+  EXPECT_GT(front_q, 0.0);
+  const PileRun starts = run_pile(35 * deg, coulomb(30 * deg), 0.4, 0.1, 0.2, 200, true, TimeIntegrator::muscl_hancock, 0.9);
+  // the plateau (h0 = H; part of the back face is held, as with SSP-RK2 early on: there k dh/dx works
+  // against the slope) slides
+  double q_min = 1e30;
+  for (std::size_t i = 0; i < starts.h.size(); ++i)
+    if (starts.h0[i] > 0.02 - 1e-12) q_min = std::min(q_min, starts.q[i]);
+  EXPECT_GT(q_min, 0.0);
 }

@@ -37,7 +37,7 @@ Checked run_checked(const SolverConfig& c, const std::vector<double>& h0, const 
   out.q = s.discharge();
   EXPECT_GE(*std::min_element(out.h.begin(), out.h.end()), 0.0);
   EXPECT_LT(out.result.mass_error_max, 1e-13);
-  EXPECT_LE(out.result.max_cfl, c.numerics.cfl_limit);
+  EXPECT_LE(out.result.max_cfl, c.numerics.stage_cfl_limit());
   return out;
 }
 }  // namespace

@@ -31,9 +31,13 @@ SolverConfig lake_config(FluxKind flux, Limiter lim) {
 }  // namespace
 
 TEST(WellBalanced, LakeAtRestOverBedStepAllSchemes) {
+  // every flux x limiter with SSP-RK2 at CFL 0.4 and with MUSCL-Hancock at 0.9 (its predictor included)
+  for (auto [ti, cfl] : {std::pair{TimeIntegrator::ssp_rk2, 0.4}, std::pair{TimeIntegrator::muscl_hancock, 0.9}})
   for (FluxKind f : {FluxKind::hll, FluxKind::hll_einfeldt, FluxKind::hllc, FluxKind::rusanov}) {
     for (Limiter l : {Limiter::first_order, Limiter::minmod, Limiter::van_leer, Limiter::mc}) {
       SolverConfig c = lake_config(f, l);
+      c.numerics.integrator = ti;
+      c.numerics.cfl = cfl;
       std::vector<double> h(100), q(100, 0.0);
       for (std::size_t i = 0; i < 100; ++i) h[i] = std::max(0.0, 1.0 - c.bed[i]);
       Solver s(c, h, q);
@@ -47,8 +51,8 @@ TEST(WellBalanced, LakeAtRestOverBedStepAllSchemes) {
         dh = std::max(dh, std::abs(hn[i] - h[i]));
         dq = std::max(dq, std::abs(qn[i]));
       }
-      EXPECT_LT(dh, 1e-13) << int(f) << " " << int(l);
-      EXPECT_LT(dq, 1e-13) << int(f) << " " << int(l);
+      EXPECT_LT(dh, 1e-13) << int(ti) << " " << int(f) << " " << int(l);
+      EXPECT_LT(dq, 1e-13) << int(ti) << " " << int(f) << " " << int(l);
       EXPECT_LT(r.mass_error_max, 1e-14);
     }
   }
