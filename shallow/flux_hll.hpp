@@ -15,8 +15,9 @@ inline PointState desingularise(const PointState& U, const FluxParams& p) {
   return {U.h, U.h > p.h_dry ? U.q : 0.0};
 }
 
+// always_inline: one call per face of the hot loop; out of line it was 28 % of a MUSCL-Hancock run
 template <class WaveSpeedEstimate = wave_speeds_davis>
-inline FluxResult flux_hll(const PointState& left, const PointState& right, const FluxParams& p,
+[[gnu::always_inline]] inline FluxResult flux_hll(const PointState& left, const PointState& right, const FluxParams& p,
                            WaveSpeedEstimate estimate = {}) {
   const PointState L = desingularise(left, p), R = desingularise(right, p);
   const FluxResult fl = flux_physical(L, p), fr = flux_physical(R, p);

@@ -27,13 +27,31 @@ inline double velocity(const PointState& U, const FluxParams& p) {
   return U.h > p.h_dry ? U.q / U.h : 0.0;
 }
 
+/// F(U) alone, with the velocity and beta_eff it used (the MUSCL-Hancock predictor needs no eigenvalues),
+/// from the depth, the mass flux q (0 where dry) and the velocity q/h.
+struct PhysicalFlux {
+  double mass, momentum, u;
+  BetaEffective b;
+};
+
+[[gnu::always_inline]] inline PhysicalFlux flux_physical_only(double h, double mass, double u, const FluxParams& p) {
+  const BetaEffective b = beta_effective(h, p.beta, p.h_beta);
+  return {mass, b.value * mass * u + 0.5 * p.k * p.g_cos * h * h, u, b};
+}
+
+[[gnu::always_inline]] inline PhysicalFlux flux_physical_only(const PointState& U, const FluxParams& p) {
+  const bool wet = U.h > p.h_dry;
+  return flux_physical_only(U.h, wet ? U.q : 0.0, velocity(U, p), p);
+}
+
 // always_inline: called several times per interface in the hot loop; an out-of-line call cost 25 %.
 [[gnu::always_inline]] inline FluxResult flux_physical(const PointState& U, const FluxParams& p) {
-  const double u = velocity(U, p);
+  const PhysicalFlux F = flux_physical_only(U, p);
+  const double u = F.u;
+  const BetaEffective b = F.b;
   FluxResult f;
-  f.mass = U.h > p.h_dry ? U.q : 0.0;
-  const BetaEffective b = beta_effective(U.h, p.beta, p.h_beta);
-  f.momentum = b.value * f.mass * u + 0.5 * p.k * p.g_cos * U.h * U.h;
+  f.mass = F.mass;
+  f.momentum = F.momentum;
   const double a = std::sqrt((b.value * (b.value - 1.0) + b.h_derivative) * u * u + p.k * p.g_cos * U.h);
   f.s_left = b.value * u - a;
   f.s_right = b.value * u + a;

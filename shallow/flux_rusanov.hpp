@@ -9,7 +9,7 @@
 
 namespace wallforce::shallow {
 
-inline FluxResult flux_rusanov(const PointState& left, const PointState& right, const FluxParams& p) {
+[[gnu::always_inline]] inline FluxResult flux_rusanov(const PointState& left, const PointState& right, const FluxParams& p) {
   const PointState L = desingularise(left, p), R = desingularise(right, p);
   const FluxResult fl = flux_physical(L, p), fr = flux_physical(R, p);
   const WaveSpeeds s = wave_speeds_davis{}(L, R, fl, fr, p);

@@ -20,7 +20,7 @@ namespace wallforce::shallow {
 namespace {
 
 template <FluxKind F>
-inline FluxResult flux_of(const PointState& L, const PointState& R, const FluxParams& p) {
+[[gnu::always_inline]] inline FluxResult flux_of(const PointState& L, const PointState& R, const FluxParams& p) {
   if constexpr (F == FluxKind::hll) return flux_hll(L, R, p, wave_speeds_davis{});
   else if constexpr (F == FluxKind::hll_einfeldt) return flux_hll(L, R, p, wave_speeds_einfeldt{});
   else if constexpr (F == FluxKind::hllc) return flux_hllc(L, R, p);
@@ -352,7 +352,7 @@ StepInfo Solver::advance(double dt_max, bool defer_closing) {
   for (std::size_t j = G; j < G + n; ++j)
     hold_rest_[j] = was_rest_[j] && std::abs(Us_.q[j] - q_rest_[j] + dt * g_sin * Us_.h[j]) <=
                                         dt * mu_static_ * fp_.g_cos * Us_.h[j];
-  U_ = Us_;
+  std::swap(U_, Us_);  // Us_ is refilled from U_ at the next step's first stage
   pending_ = 0.0;
   if (nm.splitting == Splitting::lie) friction(dt);
   else if (!defer_closing || dt >= dt_max) friction(0.5 * dt);

@@ -23,7 +23,9 @@ struct CellFaces {
 [[gnu::always_inline]] inline bool hancock_predict(CellFaces& faces, double half_dt_over_dx, const FluxParams& p) {
   CellFaces& c = faces;
   const double bm = c.em - c.hm, bp = c.ep - c.hp;
-  const FluxResult fm = flux_physical({c.hm, c.hm * c.um}, p), fp = flux_physical({c.hp, c.hp * c.up}, p);
+  // from h and u directly (q = h u, u kept where wet): no division for a velocity already known
+  const double um = c.hm > p.h_dry ? c.um : 0.0, up = c.hp > p.h_dry ? c.up : 0.0;
+  const PhysicalFlux fm = flux_physical_only(c.hm, c.hm * um, um, p), fp = flux_physical_only(c.hp, c.hp * up, up, p);
   const double dh = half_dt_over_dx * (fm.mass - fp.mass);
   const double dq = half_dt_over_dx * (fm.momentum - fp.momentum - p.k * p.g_cos * 0.5 * (c.hm + c.hp) * (bp - bm));
   const double hm = c.hm + dh, hp = c.hp + dh;

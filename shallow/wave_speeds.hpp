@@ -24,7 +24,7 @@ inline bool dry(const PointState& U, const FluxParams& p) { return !(U.h > p.h_d
 
 /// Speeds when at least one side is dry; returns false if both sides are wet. fl, fr: physical fluxes
 /// (with their eigenvalues) of L and R.
-inline bool dry_front_speeds(const PointState& L, const PointState& R, const FluxResult& fl, const FluxResult& fr,
+[[gnu::always_inline]] inline bool dry_front_speeds(const PointState& L, const PointState& R, const FluxResult& fl, const FluxResult& fr,
                              const FluxParams& p, WaveSpeeds& s) {
   const bool dl = dry(L, p), dr = dry(R, p);
   if (!dl && !dr) return false;
@@ -37,9 +37,10 @@ inline bool dry_front_speeds(const PointState& L, const PointState& R, const Flu
 
 // Estimates take the physical fluxes of L and R (which carry their eigenvalues) so that a flux that
 // needs both does not evaluate them twice.
+// always_inline: once per face of the hot loop (out of line: 9 % of a MUSCL-Hancock run)
 struct wave_speeds_davis {
-  WaveSpeeds operator()(const PointState& L, const PointState& R, const FluxResult& fl, const FluxResult& fr,
-                        const FluxParams& p) const {
+  [[gnu::always_inline]] WaveSpeeds operator()(const PointState& L, const PointState& R, const FluxResult& fl,
+                                               const FluxResult& fr, const FluxParams& p) const {
     WaveSpeeds s;
     if (detail::dry_front_speeds(L, R, fl, fr, p, s)) return s;
     return {std::min(fl.s_left, fr.s_left), std::max(fl.s_right, fr.s_right)};
@@ -50,8 +51,8 @@ struct wave_speeds_davis {
 };
 
 struct wave_speeds_einfeldt {
-  WaveSpeeds operator()(const PointState& L, const PointState& R, const FluxResult& fl, const FluxResult& fr,
-                        const FluxParams& p) const {
+  [[gnu::always_inline]] WaveSpeeds operator()(const PointState& L, const PointState& R, const FluxResult& fl,
+                                               const FluxResult& fr, const FluxParams& p) const {
     WaveSpeeds s;
     if (detail::dry_front_speeds(L, R, fl, fr, p, s)) return s;
     const double sl = std::sqrt(L.h), sr = std::sqrt(R.h);
