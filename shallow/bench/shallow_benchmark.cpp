@@ -1,11 +1,13 @@
 // Throughput and work-precision figures of the shallow solver; prints markdown tables (docs/shallow.md).
-//   shallow_benchmark [--quick] [--png FILE] | --throughput   (--throughput: the throughput table only,
+//   shallow_benchmark [--quick] [--png FILE] | --throughput | --stoker   (--throughput: the throughput table only,
 //   best of 5; --png: also the work-precision plot, log-log, through gnuplot: docs/shallow_work_precision.png)
 // Throughput: cell-stage updates per second on one core (periodic granular flow, 20000 cells).
 // Work-precision: L1 depth error against CPU time over a refinement ladder, per scheme variant, on
 //   A  the Mangeney et al. (2000) inclined Coulomb dam break (exact solution; kinks and a dry front),
 //   B  a smooth perturbed steady-uniform mu*(I) flow on a periodic incline (self-reference: the finest
 //      grid of the most accurate variant, averaged onto each grid).
+//   D  the Stoker (1957) wet dam break (verification case stoker, exact cell averages), beside Clawpack's
+//      figures for the same case (`--stoker`: this table alone, with the time to Clawpack's error).
 // Steady path: CVODE backwater profile against the FV run to steady state over the dead zone.
 #include <spawn.h>
 #include <sys/wait.h>
@@ -63,10 +65,13 @@ struct Variant {
   TimeIntegrator integrator = TimeIntegrator::ssp_rk2;
   Splitting splitting = Splitting::strang;
   bool imex = false;
+  double cfl = NumericsConfig{}.cfl;
   std::string label() const {
     if (imex) return std::string(name(flux)) + " / " + name(limiter) + " / IMEX ARK3(2)4L[2]SA (ARKODE)";
-    return std::string(name(flux)) + " / " + name(limiter) + " / " +
-           (integrator == TimeIntegrator::ssp_rk2 ? "SSP-RK2" : "SSP-RK3") + " / " +
+    const char* ti = integrator == TimeIntegrator::ssp_rk2 ? "SSP-RK2" : integrator == TimeIntegrator::ssp_rk3 ? "SSP-RK3" : "MUSCL-Hancock";
+    char courant[32] = "";
+    if (cfl != NumericsConfig{}.cfl) std::snprintf(courant, sizeof courant, " CFL %.2g", cfl);
+    return std::string(name(flux)) + " / " + name(limiter) + " / " + ti + courant + " / " +
            (splitting == Splitting::strang ? "Strang" : "Lie");
   }
 };
@@ -76,6 +81,7 @@ void apply(const Variant& v, SolverConfig& c) {
   c.numerics.limiter = v.limiter;
   c.numerics.integrator = v.integrator;
   c.numerics.splitting = v.splitting;
+  c.numerics.cfl = v.cfl;
 }
 
 // ---- throughput -------------------------------------------------------------------------------------
@@ -93,6 +99,8 @@ void throughput(bool quick, int repeats = 3) {
                                  {{FluxKind::hllc}, FrictionKind::mu_i_table},
                                  {{FluxKind::rusanov}, FrictionKind::mu_i_table},
                                  {{FluxKind::hll, Limiter::minmod, TimeIntegrator::ssp_rk3}, FrictionKind::mu_i_table},
+                                 {{FluxKind::hll, Limiter::minmod, TimeIntegrator::muscl_hancock, Splitting::strang, false, 0.9},
+                                  FrictionKind::mu_i_table},
                                  {{FluxKind::hll, Limiter::first_order}, FrictionKind::mu_i_table}};
   for (const Row& r : rows) {
     const std::size_t n = 20000;
@@ -259,6 +267,88 @@ Panel verification_cases(bool quick) {
   return panel;
 }
 
+// ---- work-precision D: Stoker wet dam break against Clawpack -------------------------------------------
+/// Clawpack 5 classic 1D (HLLE Riemann solver, MC limiter, CFL 0.9, gfortran -O2, one core, this machine
+/// class): unnormalised L1(h) at t = 0.5 s and CPU s, as given in issue 20.
+struct PeerPoint {
+  std::size_t cells;
+  double error, cpu;
+};
+const std::vector<PeerPoint> clawpack_stoker = {{1000, 1.08e-2, 0.018}, {10000, 1.12e-3, 1.7}, {100000, 1.30e-4, 225.0}};
+
+/// CPU s at which the curve (error falling with CPU s over the ladder) reaches `error`, log-log interpolated
+/// between the two levels that bracket it; NaN outside the ladder.
+double cpu_at_error(const std::vector<Point>& curve, double error) {
+  for (std::size_t k = 0; k + 1 < curve.size(); ++k) {
+    const Point &a = curve[k], &b = curve[k + 1];
+    if (a.error >= error && error >= b.error) {
+      const double w = std::log(error / a.error) / std::log(b.error / a.error);
+      return std::exp(std::log(a.cpu) + w * std::log(b.cpu / a.cpu));
+    }
+  }
+  return NAN;
+}
+
+/// The stoker verification case (the code of `wallforce verify examples/verify_stoker.toml`) per variant;
+/// small grids are timed as the best of several runs (the machine is shared; the best is the least disturbed).
+Panel stoker(bool quick) {
+  Panel panel{"D: Stoker wet dam break h 3 / 1 m, t = 0.5 s, [-5, 5] m, against Clawpack classic (HLLE, MC, CFL 0.9)",
+              "L1(h) = sum |h - hbar| dx (m^2)", {}};
+  struct Row {
+    Variant v;
+    std::size_t finest;
+  };
+  const std::size_t big = quick ? 4000 : 100000;
+  const std::vector<Row> rows = {
+      {{FluxKind::hll, Limiter::minmod}, std::size_t{quick ? 2000u : 16000u}},
+      {{FluxKind::hll, Limiter::van_leer, TimeIntegrator::muscl_hancock, Splitting::strang, false, 0.9}, big},
+      {{FluxKind::hll, Limiter::mc, TimeIntegrator::muscl_hancock, Splitting::strang, false, 0.9}, std::size_t{quick ? 4000u : 16000u}}};
+  const std::vector<std::size_t> ladder = {250, 500, 1000, 2000, 4000, 8000, 16000, 32000, 64000, 100000};
+  std::printf("\n### %s\n\n| variant | n | L1(h) m^2 | CPU s | order |\n|---|---|---|---|---|\n", panel.title.c_str());
+  for (const Row& row : rows) {
+    panel.curves.push_back({row.v.label(), {}});
+    double prev = 0.0;
+    std::size_t prev_n = 0;
+    for (std::size_t n : ladder) {
+      if (n > row.finest) break;
+      VerificationConfig v;
+      v.kind = VerificationCase::stoker;
+      SolverConfig probe;
+      apply(row.v, probe);
+      v.numerics = probe.numerics;
+      v.cells = {n};
+      double cpu = 1e30, error = 0.0;
+      for (int rep = 0; rep < (n <= 20000 ? 3 : 1); ++rep) {
+        const VerificationResult r = verification_run(v);
+        cpu = std::min(cpu, r.levels.back().cpu_seconds);
+        error = r.levels.back().error;
+      }
+      panel.curves.back().second.push_back({n, error, cpu});
+      char order[32] = "";
+      if (prev > 0) std::snprintf(order, sizeof order, "%.2f", std::log(prev / error) / std::log(double(n) / double(prev_n)));
+      std::printf("| %s | %zu | %.3e | %.4f | %s |\n", row.v.label().c_str(), n, error, cpu, order);
+      std::fflush(stdout);
+      prev = error;
+      prev_n = n;
+    }
+  }
+  for (const PeerPoint& c : clawpack_stoker)
+    std::printf("| Clawpack classic 1D, HLLE / MC / CFL 0.9 (issue 20) | %zu | %.3e | %.4f | |\n", c.cells, c.error, c.cpu);
+  std::vector<Point> peer;
+  for (const PeerPoint& c : clawpack_stoker) peer.push_back({c.cells, c.error, c.cpu});
+  std::printf("\nCPU time to Clawpack's error (log-log interpolation along each ladder; blank: outside it)\n\n"
+              "| variant | Clawpack cells | Clawpack L1(h) | Clawpack CPU s | our CPU s at that L1(h) | ours / Clawpack |\n"
+              "|---|---|---|---|---|---|\n");
+  for (const auto& [label, curve] : panel.curves)
+    for (const PeerPoint& c : clawpack_stoker) {
+      const double t = cpu_at_error(curve, c.error);
+      if (std::isnan(t)) std::printf("| %s | %zu | %.3e | %.4g | | |\n", label.c_str(), c.cells, c.error, c.cpu);
+      else std::printf("| %s | %zu | %.3e | %.4g | %.4g | %.2f |\n", label.c_str(), c.cells, c.error, c.cpu, t, t / c.cpu);
+    }
+  panel.curves.push_back({"Clawpack classic 1D, HLLE / MC / CFL 0.9 (issue 20)", peer});
+  return panel;
+}
+
 /// The panels as one log-log PNG through gnuplot (pngcairo), data inline in the script.
 void work_precision_png(const std::vector<Panel>& panels, const std::string& png) {
   const std::string script_path = png + ".gp";
@@ -354,6 +444,10 @@ int main(int argc, char** argv) {
     throughput(false, 5);
     return 0;
   }
+  if (argc > 1 && std::strcmp(argv[1], "--stoker") == 0) {
+    stoker(quick);
+    return 0;
+  }
   throughput(quick);
   std::printf("\n## Work-precision\n");
   const std::vector<std::size_t> ladder_a = quick ? std::vector<std::size_t>{100, 200, 400}
@@ -365,7 +459,9 @@ int main(int argc, char** argv) {
                              {FluxKind::hllc, Limiter::van_leer},
                              {FluxKind::rusanov, Limiter::van_leer},
                              {FluxKind::hll, Limiter::first_order},
-                             {FluxKind::hll, Limiter::van_leer, TimeIntegrator::ssp_rk3}};
+                             {FluxKind::hll, Limiter::van_leer, TimeIntegrator::ssp_rk3},
+                             {FluxKind::hll, Limiter::van_leer, TimeIntegrator::muscl_hancock, Splitting::strang, false, 0.9},
+                             {FluxKind::hll, Limiter::mc, TimeIntegrator::muscl_hancock, Splitting::strang, false, 0.9}};
   std::vector<Panel> panels;
   panels.push_back(table("A: Mangeney et al. (2000) dam break, theta = 30 deg, delta = 20 deg, t = 0.3 s", va, ladder_a, mangeney));
 
@@ -392,13 +488,15 @@ int main(int argc, char** argv) {
                              {FluxKind::hll, Limiter::van_leer, TimeIntegrator::ssp_rk3},
                              {FluxKind::hllc, Limiter::van_leer},
                              {FluxKind::rusanov, Limiter::van_leer},
-                             {FluxKind::hll, Limiter::van_leer, TimeIntegrator::ssp_rk2, Splitting::strang, true}};
+                             {FluxKind::hll, Limiter::van_leer, TimeIntegrator::ssp_rk2, Splitting::strang, true},
+                             {FluxKind::hll, Limiter::van_leer, TimeIntegrator::muscl_hancock, Splitting::strang, false, 0.9}};
   char title[200];
   std::snprintf(title, sizeof title,
                 "B: smooth mu*(I) flow, periodic 20 deg incline, t = 0.3 s (reference: n = %zu, HLL / van Leer / SSP-RK3)",
                 n_ref);
   panels.push_back(table(title, vb, ladder_b, smooth_point));
   panels.push_back(verification_cases(quick));
+  panels.push_back(stoker(quick));
   steady_path();
   if (!png.empty()) work_precision_png(panels, png);
   return 0;

@@ -28,7 +28,9 @@ void declare_verification_scene_keys(SceneSchema& s) {
       .optional_real("verification.downstream_depth_m", "m", Range::left_open(0.0, 1e4),
                      "depth ahead of the dam of stoker, below verification.depth_m (default 1 m)")
       .optional_real("verification.speed_m_s", "m/s", Range::left_open(0.0, 1e4), "inflow speed of bore_reflection (default 1)")
-      .optional_real("verification.t_end_s", "s", Range::positive(), "simulated time (default per case)")
+      .optional_real("verification.t_end_s", "s", Range::positive(),
+                     "simulated time (default per case); refused where the exact solution's waves would reach the "
+                     "ends of the case's domain by then (the message gives the longest that fits)")
       .optional_real("verification.film_depth_m", "m", Range::at_least(0.0),
                      "film depth h_thin below which velocities are damped (default 1e-5 m; 0: off)")
       .optional_real("verification.dry_depth_m", "m", Range::positive(), "dry threshold h_dry (default 1e-6 m)");

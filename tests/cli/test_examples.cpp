@@ -66,7 +66,7 @@ TEST(Examples, EverySceneRunsAndEveryExpectedFigureHolds) {
     }
   }
   EXPECT_GT(checks, 0);
-  EXPECT_GE(verification_scenes, 11);  // issue 5: every verification case is a scene
+  EXPECT_GE(verification_scenes, 12);  // issue 5: every verification case is a scene (issue 20: stoker the 12th)
 }
 
 // The DEM scenes as written, through the command they are for (issue 21, item 9: only `predict` ran
