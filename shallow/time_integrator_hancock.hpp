@@ -9,7 +9,8 @@
 // = the bed term, and no change: the scheme stays well balanced with the hydrostatic reconstruction.
 // Positivity: where a predicted depth would fall below zero (a cell at a dry front or a steep thin layer)
 // the cell keeps its unpredicted states, which is the forward-Euler MUSCL step there; the solver redoes a
-// step that still leaves a negative depth with half the dt (solver.cpp).
+// step that still leaves a negative depth with half the dt (solver.cpp). At CFL 0.9 that happens only on
+// edges thinning to a dry threshold far below the model's default (docs/shallow.md).
 #include "shallow/flux_physical.hpp"
 
 namespace wallforce::shallow {
