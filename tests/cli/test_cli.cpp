@@ -76,6 +76,8 @@ TEST(Cli, InvalidInputsExitNonZeroWithTheirMessages) {
       {"verify examples/verify_ritter.toml --set verification.t_end_s=0.3", 2, "verification.t_end_s to at most 0.2"},
       {"verify examples/verify_parabolic_cap.toml --set verification.t_end_s=2", 2, "key 'verification.t_end_s': parabolic_cap"},
       {"verify examples/verify_bore_reflection.toml --set verification.t_end_s=60", 2, "key 'verification.t_end_s': bore_reflection"},
+      {"verify examples/verify_ritter.toml --set shallow.cfl=0.9", 2, "key 'shallow.cfl': 0.9 exceeds 0.5"},
+      {"verify examples/verify_stoker.toml --set shallow.cfl=1.1", 2, "key 'shallow.cfl' = 1.1 is outside the allowed range (0.0, 1.0]"},
       {"verify examples/verify_stoker.toml --set verification.downstream_depth_m=3", 2, "key 'verification.downstream_depth_m': stoker: needs 0 < h_right < h_left"},
       {"predict --theta 20 --h1 0 --u1 0.3", 2, "key 'inflow.h1_m' = 0.0 is outside the allowed range > 0.0 m"},
       {"predict --theta 20 --h1 0.02 --u1 -0.3", 2, "key 'inflow.u1_m_s' = -0.3 is outside the allowed range > 0.0 m/s"},

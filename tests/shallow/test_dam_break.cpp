@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "shallow/reference_solutions.hpp"
+#include "shallow/verification.hpp"
 #include "shallow/solver.hpp"
 
 using namespace wallforce::shallow;
@@ -158,4 +159,31 @@ TEST(DamBreak, MusclHancockAtCfl09KeepsPositivityAndTheAccuracyOfSspRk2) {
     EXPECT_LT(fine.mass_drift, 1e-13);
     EXPECT_LT(fine.mass_error, 1e-13);
   }
+}
+
+TEST(DamBreak, MusclHancockRedoesAStepThatWouldLeaveANegativeDepth) {
+  // The Savage-Hutter cap with the film regularisation off and h_dry = 1e-12 m thins its edges towards
+  // zero; at CFL 0.9 about half its steps leave a negative depth and are redone at half the dt (counted,
+  // docs/shallow.md). Without the redo the run throws (h < 0); with it the answer is that of CFL 0.45,
+  // where no step is redone (measured 1.533e-4 and 1.588e-4 at 500 cells).
+  VerificationConfig v;
+  v.kind = VerificationCase::parabolic_cap;
+  v.theta = 35.0 * M_PI / 180.0;
+  v.delta = 25.0 * M_PI / 180.0;
+  v.h_thin = 0.0;
+  v.h_dry = 1e-12;
+  v.numerics.limiter = Limiter::van_leer;
+  v.numerics.integrator = TimeIntegrator::muscl_hancock;
+  v.cells = {500};
+  v.numerics.cfl = 0.9;
+  VerificationResult fast;
+  ASSERT_NO_THROW(fast = verification_run(v));
+  v.numerics.cfl = 0.45;
+  const VerificationResult slow = verification_run(v);
+  EXPECT_NEAR(fast.levels[0].error / slow.levels[0].error, 1.0, 0.1);
+  EXPECT_LT(fast.levels[0].mass_error, 1e-13);
+  // and the solver refuses a Courant number above its integrator's bound
+  SolverConfig c;
+  c.numerics.cfl = 0.9;
+  EXPECT_THROW(Solver(c, std::vector<double>(100, 1.0), std::vector<double>(100, 0.0)), std::invalid_argument);
 }

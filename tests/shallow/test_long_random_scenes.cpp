@@ -22,9 +22,10 @@ TEST(LongRandomScenes, InvariantsHoldAcrossTheParameterSpace) {
     sc.model.k = 0.5 + U(rng);
     sc.numerics.flux = static_cast<FluxKind>(rng() % 4);
     sc.numerics.limiter = static_cast<Limiter>(rng() % 4);
-    sc.numerics.integrator = static_cast<TimeIntegrator>(rng() % 2);
+    sc.numerics.integrator = static_cast<TimeIntegrator>(rng() % 3);  // ssp_rk2, ssp_rk3, muscl_hancock
     sc.numerics.splitting = static_cast<Splitting>(rng() % 2);
-    sc.numerics.cfl = 0.1 + 0.4 * U(rng);
+    // up to each integrator's bound: 0.5 for SSP-RK, 1 for MUSCL-Hancock
+    sc.numerics.cfl = (0.1 + 0.4 * U(rng)) * 2.0 * time_integrator_cfl_bound(sc.numerics.integrator);
     sc.friction.kind = static_cast<FrictionKind>(rng() % 4);
     sc.friction.mu_coulomb = std::tan((10.0 + 20.0 * U(rng)) * M_PI / 180.0);
     sc.friction.table = FrictionTable::from_law(sc.friction.law, 5.0);
