@@ -103,6 +103,10 @@ Domain stoker_domain(const VerificationConfig& v) { return {-5.0, 10.0, or_defau
 Domain parabolic_cap_domain(const VerificationConfig& v) { return {-1.5, 3.5, or_default(v.t_end, 0.5)}; }
 Domain bore_reflection_domain(const VerificationConfig& v) { return {0.0, 2.0, or_default(v.t_end, 0.6)}; }
 
+// the case defaults that both a run and its domain check (wave_extent) need
+double dam_break_h0(const VerificationConfig& v) { return or_default(v.h0, 1.0); }
+double bore_h0(const VerificationConfig& v) { return or_default(v.h0, 0.05); }
+double bore_u0(const VerificationConfig& v) { return or_default(v.u0, 1.0); }
 double stoker_h_left(const VerificationConfig& v) { return or_default(v.h0, 3.0); }
 double stoker_h_right(const VerificationConfig& v) { return or_default(v.h_right, 1.0); }
 double parabolic_cap_h0(const VerificationConfig& v) { return or_default(v.h0, 0.05); }
@@ -111,7 +115,7 @@ constexpr double parabolic_cap_L0 = 1.0;
 /// Ritter (delta = 0, horizontal or not: m = g' tan(theta) is then Mangeney's acceleration) and
 /// Mangeney et al. (2000): L1(h) / (h0 length) at t_end.
 Level dam_break(const VerificationConfig& v, std::size_t n, bool inclined) {
-  const double h0 = or_default(v.h0, 1.0);
+  const double h0 = dam_break_h0(v);
   const Domain d = dam_break_domain(v, inclined);
   const double t_end = d.t_end, length = d.length;
   SolverConfig c = base(v, d.x_left, length, n);
@@ -317,7 +321,7 @@ Level pile_sliding(const VerificationConfig& v, std::size_t n) {
 /// Error: |h_wall - h1| / h1 with the bore depth h1 of the jump conditions.
 Level bore_reflection(const VerificationConfig& v, std::size_t n) {
   const Domain d = bore_reflection_domain(v);
-  const double h0 = or_default(v.h0, 0.05), u0 = or_default(v.u0, 1.0), t_end = d.t_end;
+  const double h0 = bore_h0(v), u0 = bore_u0(v), t_end = d.t_end;
   SolverConfig c = base(v, d.x_left, d.length, n);
   c.model.beta = v.beta;
   c.friction.kind = FrictionKind::none;
@@ -489,7 +493,7 @@ std::optional<std::pair<double, double>> wave_extent(const VerificationConfig& v
     case VerificationCase::ritter:
     case VerificationCase::mangeney: {
       const double delta = v.kind == VerificationCase::mangeney ? v.delta : 0.0;
-      const double m = g_cos * (std::tan(v.theta) - std::tan(delta)), c0 = std::sqrt(kg * or_default(v.h0, 1.0));
+      const double m = g_cos * (std::tan(v.theta) - std::tan(delta)), c0 = std::sqrt(kg * dam_break_h0(v));
       return std::pair{-c0 * t + 0.5 * m * t * t, 2.0 * c0 * t + 0.5 * m * t * t};  // fan head, dry front
     }
     case VerificationCase::stoker: {
@@ -502,7 +506,7 @@ std::optional<std::pair<double, double>> wave_extent(const VerificationConfig& v
       return std::pair{0.5 * m * t * t - L, 0.5 * m * t * t + L};
     }
     case VerificationCase::bore_reflection: {
-      const double h0 = or_default(v.h0, 0.05), u0 = or_default(v.u0, 1.0);
+      const double h0 = bore_h0(v), u0 = bore_u0(v);
       const double h1 = reference::reflected_bore_depth(h0, u0, v.beta, kg);
       const double x_right = bore_reflection_domain(v).x_right();
       return std::pair{x_right - h0 * u0 / (h1 - h0) * t, x_right};  // the bore walks up to the inflow
