@@ -301,8 +301,8 @@ Panel stoker(bool quick) {
   const std::size_t big = quick ? 4000 : 100000;
   const std::vector<Row> rows = {
       {{FluxKind::hll, Limiter::minmod}, std::size_t{quick ? 2000u : 16000u}},
-      {{FluxKind::hll, Limiter::van_leer, TimeIntegrator::muscl_hancock, Splitting::strang, false, 0.9}, big},
-      {{FluxKind::hll, Limiter::mc, TimeIntegrator::muscl_hancock, Splitting::strang, false, 0.9}, std::size_t{quick ? 4000u : 16000u}}};
+      {{FluxKind::hll, Limiter::van_leer, TimeIntegrator::muscl_hancock, Splitting::strang, false, 0.9}, big},  // verify_stoker's
+      {{FluxKind::hll, Limiter::mc, TimeIntegrator::muscl_hancock, Splitting::strang, false, 0.9}, big}};
   const std::vector<std::size_t> ladder = {250, 500, 1000, 2000, 4000, 8000, 16000, 32000, 64000, 100000};
   std::printf("\n### %s\n\n| variant | n | L1(h) m^2 | CPU s | order |\n|---|---|---|---|---|\n", panel.title.c_str());
   for (const Row& row : rows) {
