@@ -7,6 +7,7 @@
 #include "control_volume/wall_force_model.hpp"
 #include "core/hdf5_file.hpp"
 #include "core/inertial_number.hpp"
+#include "dem/depth_profiles.hpp"
 #include "shallow/bed_dead_zone.hpp"
 #include "shallow/friction_law.hpp"
 #include "src/runners/shallow_runner.hpp"
@@ -23,7 +24,6 @@ BedProfile analytic_bed_profile(const ApproachFlow& flow, const WallForcePredict
   out.dead_zone = {0.0, H};
   out.friction_x = {-L, 0.0};
   out.friction = {mu_zm, mu_zm};
-  out.note = "control volume of Eq. 10 (straight free surface over the dead-zone triangle), mu_zm under it";
   return out;
 }
 
@@ -58,36 +58,22 @@ BedProfile profile_on_grid(const ShallowCase& c, const std::vector<double>& h, c
 
 BedProfile steady_bed_profile(const ShallowCase& c, const SteadyWallRun& run) {
   const auto& p = run.prediction;
-  BedProfile out = profile_on_grid(c, p.h, std::vector<double>(p.h.size(), p.q));
-  out.note = "steady profile over the dead-zone bed; mu(I) of the local flow, mu_zm on the dead zone";
-  return out;
+  return profile_on_grid(c, p.h, std::vector<double>(p.h.size(), p.q));
 }
 
 BedProfile shallow_bed_profile(const ShallowCase& c, const ShallowWallRun& run) {
   const auto& snapshots = run.result.run.snapshots;
   if (snapshots.empty()) return {};
-  BedProfile out = profile_on_grid(c, snapshots.back().h, snapshots.back().q);
-  out.note = "final state over the dead-zone bed; mu(I) of the local flow, mu_zm on the dead zone";
-  return out;
+  return profile_on_grid(c, snapshots.back().h, snapshots.back().q);
 }
 
 double surface_rms_difference(const BedProfile& model, const BedProfile& dem, double x_from) {
-  const std::size_t n = std::min(model.x.size(), model.surface.size());
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  const auto model_at = [&](double x) {
-    if (x <= model.x[0]) return model.surface[0];
-    for (std::size_t i = 1; i < n; ++i)
-      if (x <= model.x[i]) {
-        const double f = (x - model.x[i - 1]) / (model.x[i] - model.x[i - 1]);
-        return (1.0 - f) * model.surface[i - 1] + f * model.surface[i];
-      }
-    return model.surface[n - 1];
-  };
+  if (model.x.empty() || model.surface.size() != model.x.size()) return std::numeric_limits<double>::quiet_NaN();
   double sum = 0.0;
   std::size_t count = 0;
   for (std::size_t i = 0; i < dem.x.size() && i < dem.surface.size(); ++i)
     if (dem.x[i] >= x_from && dem.x[i] < 0.0) {
-      const double e = model_at(dem.x[i]) - dem.surface[i];
+      const double e = dem::profile_at(model.x, model.surface, dem.x[i]) - dem.surface[i];
       sum += e * e;
       ++count;
     }
@@ -130,7 +116,6 @@ std::optional<BedProfile> read_dem_bed_profile(const std::filesystem::path& wall
       }
     out.friction_x = std::move(fx);
     out.friction = std::move(f);
-    out.note = "time-averaged fields of " + wall_h5.string();
     return out;
   } catch (const std::exception& e) {
     why = e.what();

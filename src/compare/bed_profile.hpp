@@ -26,7 +26,6 @@ struct BedProfile {
   std::vector<double> dead_zone;  // m above the bed: the top of the static material (0 where there is none)
   std::vector<double> friction_x;  // m, where the basal friction is given
   std::vector<double> friction;    // tau / sigma on the bed
-  std::string note;                // where it comes from
 };
 
 /// The analytic model's control volume of `p` for `flow`, with the closure's basal friction mu_zm under it.

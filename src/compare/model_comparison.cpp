@@ -30,26 +30,28 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 /// One continuum model run on the scene with the comparison's overrides.
-ModelAnswer run_continuum(ModelKind kind, const Scene& scene, const ControlVolumeSceneOverrides& overrides) {
+/// With `profile`, also the model's flow along the bed (bed_profile.hpp; the nominal run's, not the bands').
+ModelAnswer run_continuum(ModelKind kind, const Scene& scene, const ControlVolumeSceneOverrides& overrides,
+                          bool profile = false) {
   if (kind == ModelKind::analytic) {
     const ControlVolumeScene wall = build_control_volume_scene(scene, overrides);  // not timed, as the shallow cases' set-up
     const auto start = std::chrono::steady_clock::now();
     const ApproachFlow flow = approach_flow_at(wall, wall.theta);
     const WallForcePrediction p = predict_wall_force(flow, wall.closure);
     ModelAnswer a = answer_from(p, seconds_since(start));
-    a.profile = analytic_bed_profile(flow, p, wall.closure.mu_zm);
+    if (profile) a.profile = analytic_bed_profile(flow, p, wall.closure.mu_zm);
     return a;
   }
   const ShallowCase c = build_shallow_case(scene, overrides);
   if (kind == ModelKind::shallow) {
     const ShallowWallRun run = run_shallow_case(c);
     ModelAnswer a = answer_from(c, run);
-    a.profile = shallow_bed_profile(c, run);
+    if (profile) a.profile = shallow_bed_profile(c, run);
     return a;
   }
   const SteadyWallRun run = run_steady_case(c);
   ModelAnswer a = answer_from(c, run);
-  a.profile = steady_bed_profile(c, run);
+  if (profile) a.profile = steady_bed_profile(c, run);
   return a;
 }
 
@@ -221,7 +223,7 @@ ModelComparison compare_models(const Scene& scene, const CompareRequest& request
         a.profile = read_dem_bed_profile(dem.run_file, why);
         out.answers.push_back(a);
       } else {
-        ModelAnswer a = run_continuum(kind, scene, overrides);
+        ModelAnswer a = run_continuum(kind, scene, overrides, true);
         add_band(a, kind, scene, overrides, *nominal, settings, policy);
         out.answers.push_back(a);
       }
