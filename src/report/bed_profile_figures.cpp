@@ -48,10 +48,10 @@ std::vector<Figure> bed_profile_figures(const ComparisonSweep& sweep, const std:
       if (!a.no_answer) span = std::max({span, a.cv_length.value_or(0.0), a.L});
     const double x_min = -1.5 * span;
     const std::string slope = fmt::format("{:g}", c.theta_deg);
-    Figure surface{folder / ("surface_theta_" + slope + ".png"),
+    Figure surface{folder / (kSurfaceFigurePrefix + slope + ".png"),
                    "Free surface and dead zone upstream of the wall, {/Symbol q} = " + slope + " deg",
                    "x from the wall (m)", "height above the bed (m)", false, false, {}, {}, "inside left top"};
-    Figure friction{folder / ("basal_friction_theta_" + slope + ".png"),
+    Figure friction{folder / (kFrictionFigurePrefix + slope + ".png"),
                     "Basal friction {/Symbol t}/{/Symbol s} along the bed, {/Symbol q} = " + slope + " deg",
                     "x from the wall (m)", "{/Symbol t} / {/Symbol s}", false, false, {}, {}, "inside left bottom"};
     if (dem->cv_length) {  // the DEM budget's S1, in undisturbed flow

@@ -11,6 +11,10 @@
 
 namespace wallforce {
 
+// The figures' file names: prefix, slope as "{:g}", ".png" (the report pairs them by these).
+inline constexpr const char* kSurfaceFigurePrefix = "surface_theta_";
+inline constexpr const char* kFrictionFigurePrefix = "basal_friction_theta_";
+
 /// Moving mean over `half_width` neighbours on each side (fewer at the ends), for the DEM's noisy
 /// per-bin basal friction.
 std::vector<double> running_mean(const std::vector<double>& v, std::size_t half_width);

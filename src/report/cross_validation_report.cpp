@@ -8,6 +8,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "src/report/bed_profile_figures.hpp"
+
 namespace wallforce {
 namespace {
 
@@ -268,14 +270,14 @@ std::string cross_validation_markdown(const ComparisonSweep& sweep, const Compar
   std::vector<std::string> summary_figures, profile_rows;
   for (const std::string& f : figures) {
     const std::string name = std::filesystem::path(f).filename().string();
-    const std::string surface_prefix = "surface_theta_";
-    if (name.rfind("basal_friction_theta_", 0) == 0) continue;  // listed beside its surface figure
+    const std::string surface_prefix = kSurfaceFigurePrefix;
+    if (name.rfind(kFrictionFigurePrefix, 0) == 0) continue;  // listed beside its surface figure
     if (name.rfind(surface_prefix, 0) != 0) {
       summary_figures.push_back(f);
       continue;
     }
     const std::string slope = name.substr(surface_prefix.size(), name.size() - surface_prefix.size() - 4);
-    const std::string friction = (std::filesystem::path(f).parent_path() / ("basal_friction_theta_" + slope + ".png")).string();
+    const std::string friction = (std::filesystem::path(f).parent_path() / (kFrictionFigurePrefix + slope + ".png")).string();
     profile_rows.push_back(fmt::format("| {} | [free surface and dead zone]({}) | [basal friction]({}) |\n", slope, f, friction));
   }
   if (!summary_figures.empty()) {
