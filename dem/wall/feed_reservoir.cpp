@@ -113,11 +113,10 @@ void WallRunner::refill_reservoir(DemState& state, bool& changed) {
   changed = true;
 }
 
-void WallRunner::sample_section() {
+void WallRunner::sample_section(const Grains& gr, std::size_t held, double t) {
   const ChuteConfig& cc = config_.control;
   const ReservoirFeedConfig& rc = config_.reservoir;
   const WallGeometry& g = geometry_;
-  const Grains& gr = channel_->state().grains;
   const double d = cc.material.diameter;
   const double width = rc.section_width_over_d * d, x_lo = g.x_wall - 0.5 * width;
   Grains window;
@@ -143,7 +142,6 @@ void WallRunner::sample_section() {
   const ChuteFrameMeasures m = chute_measure_frame(cc, grid, window, std::max<std::size_t>(window.size(), 1));
   ChuteProgress& sec = progress_.section;
   ChuteTimeSeries& s = sec.series;
-  const double t = channel_->time();
   const double area = width * g.thickness;
   s.time.push_back(t);
   s.kinetic_energy.push_back(m.kinetic_energy);
@@ -160,7 +158,7 @@ void WallRunner::sample_section() {
     // (zero flux) never count as steady.
     progress_.window_force_sum += m.flow_depth * m.mean_velocity;
     ++progress_.window_records;
-    progress_.window_held_sum += static_cast<double>(grains_held());
+    progress_.window_held_sum += static_cast<double>(held);
     ++progress_.window_samples;
     // Its own window (default 0.5 s): the inflow settles on the scale of the channel's filling and of the
     // release's surge draining, far slower than the wall's force.
@@ -184,13 +182,10 @@ void WallRunner::sample_section() {
     }
     return;
   }
-  if (t >= sec.steady_time + rc.control_averaging_time - 0.5 * cc.time_step) {
-    sec.phase = ChutePhase::finished;
-    insert_wall();
-  }
+  if (t >= sec.steady_time + rc.control_averaging_time - 0.5 * cc.time_step) sec.phase = ChutePhase::finished;
 }
 
-void WallRunner::insert_wall() {
+void WallRunner::begin_wall_phase(double start_time) {
   const ChuteConfig& cc = config_.control;
   const double d = cc.material.diameter;
   ChuteResult cr;
@@ -206,7 +201,19 @@ void WallRunner::insert_wall() {
         "(h1 = 0), so H = h1 is undefined; raise it, or set wall_dem.height_over_d",
         config_.reservoir.wall_at_over_d, config_.reservoir.control_max_transient));
   g.upstream_estimate = g.wall_height / std::tan((cc.slope_deg - config_.theta_min_deg) * kDeg);
+  progress_.phase = WallPhase::transient;
+  progress_.wall_start_time = start_time;
+  progress_.impulse_at_last_record.setZero();
+  progress_.window_force.clear();
+  progress_.window_held.clear();
+  progress_.window_force_sum = progress_.window_held_sum = 0.0;
+  progress_.window_records = progress_.window_samples = 0;
+}
 
+void WallRunner::insert_wall() {
+  begin_wall_phase(channel_->time());
+  const WallGeometry& g = geometry_;
+  const double d = config_.control.material.diameter;
   DemState state = channel_->state();
   SegmentWall wall;
   wall.bottom = Eigen::Vector2d(g.x_wall, 0.0);
@@ -222,14 +229,6 @@ void WallRunner::insert_wall() {
   // The wall's record is segments.front(), the gate follows.
   state.segments.insert(state.segments.begin(), wall);
   state.forces_current = false;
-
-  progress_.phase = WallPhase::transient;
-  progress_.wall_start_time = channel_->time();
-  progress_.impulse_at_last_record.setZero();
-  progress_.window_force.clear();
-  progress_.window_held.clear();
-  progress_.window_force_sum = progress_.window_held_sum = 0.0;
-  progress_.window_records = progress_.window_samples = 0;
   channel_.emplace(wall_channel_setup(config_, geometry_), std::move(state));
 }
 

@@ -80,6 +80,7 @@ WallCheckpoint WallRunner::checkpoint() const {
 }
 
 std::size_t WallRunner::grains_held() const {
+  if (replay_held_) return *replay_held_;
   if (!channel_) return 0;
   return channel_->state().grains.size() - geometry_.base_grains - geometry_.ghost_grains;
 }
@@ -148,11 +149,23 @@ std::uint64_t WallRunner::step_wall(std::uint64_t at_most) {
   else
     channel_->advance(n, record);
   const std::uint64_t step = channel_->state().step;
+  const DemState& state = channel_->state();
+  if (sample_observer_ && step % steps_per_sample_ == 0)
+    sample_observer_({step, progress_.phase, state.grains, geometry_.base_grains, state.neighbors,
+                      channel_->pair_forces(), record,
+                      progress_.phase == WallPhase::control && config_.feed == WallFeed::reservoir
+                          ? nullptr
+                          : &state.segments.front().contacts});
   if (progress_.phase == WallPhase::control) {
-    if (step % steps_per_sample_ == 0) sample_section();
+    if (step % steps_per_sample_ == 0) {
+      sample_section(state.grains, grains_held(), channel_->time());
+      if (progress_.section.phase == ChutePhase::finished) insert_wall();
+    }
   } else {
     if (step % steps_per_record_ == 0) record_force();
-    if (step % steps_per_sample_ == 0) sample();
+    if (step % steps_per_sample_ == 0)
+      sample(state.grains, grains_held(), state.neighbors, channel_->pair_forces(), state.segments.front().contacts,
+             channel_->time());
   }
   if (step % steps_per_exchange_ == 0) exchange();
   return n;
@@ -204,21 +217,27 @@ void WallRunner::record_force() {
     sum += c.force_x;
     largest = std::max(largest, c.force_x);
   }
-  const double fn = impulse.x() / interval / geometry_.thickness;
+  add_force_record(t, impulse.x() / interval / geometry_.thickness, impulse.y() / interval / geometry_.thickness,
+                   sum > 0.0 ? largest / sum : 0.0, static_cast<double>(w.contacts.size()));
+  // The base's force for the budget, at every record of the averaging (25 times the samples by default).
+  if (progress_.phase == WallPhase::averaging) add_bed_forces(channel_->state().grains, t);
+}
+
+void WallRunner::add_force_record(double t, double fn, double ft, double max_ratio, double contacts) {
+  WallSeries& s = progress_.series;
   s.time.push_back(t);
   s.normal.push_back(fn);
-  s.tangential.push_back(impulse.y() / interval / geometry_.thickness);
-  s.max_ratio.push_back(sum > 0.0 ? largest / sum : 0.0);
-  s.contacts.push_back(static_cast<double>(w.contacts.size()));
+  s.tangential.push_back(ft);
+  s.max_ratio.push_back(max_ratio);
+  s.contacts.push_back(contacts);
   if (progress_.phase == WallPhase::transient) {
     progress_.window_force_sum += fn;
     ++progress_.window_records;
   }
-  // The base's force for the budget, at every record of the averaging (25 times the samples by default).
-  if (progress_.phase == WallPhase::averaging) {
-    const FieldGrid grid = field_grid();
-    grid_add_bed_forces(grid_block(t), grid, channel_->state().grains, geometry_.base_grains);
-  }
+}
+
+void WallRunner::add_bed_forces(const Grains& grains, double t) {
+  grid_add_bed_forces(grid_block(t), field_grid(), grains, geometry_.base_grains);
 }
 
 GridFieldSums& WallRunner::grid_block(double t) {
@@ -228,12 +247,11 @@ GridFieldSums& WallRunner::grid_block(double t) {
   return progress_.grid_blocks[block];
 }
 
-void WallRunner::sample() {
-  const Grains& cg = channel_->state().grains;
+void WallRunner::sample(const Grains& cg, std::size_t held_grains, const NeighborList& neighbors,
+                        const PairForces& pairs, const std::vector<SegmentContactRecord>& wall_contacts, double t) {
   const WallGeometry& g = geometry_;
-  const double t = channel_->time();
   const std::size_t first_free = g.base_grains + g.ghost_grains;
-  const double held = static_cast<double>(grains_held());
+  const double held = static_cast<double>(held_grains);
   double ke = 0.0;
   for (std::size_t i = first_free; i < cg.size(); ++i)
     ke += 0.5 * cg.mass[i] * (cg.vx[i] * cg.vx[i] + cg.vz[i] * cg.vz[i]);
@@ -303,8 +321,8 @@ void WallRunner::sample() {
   // The stress fields, in blocks of grid_block_time (a resumed run that averages longer adds blocks).
   const FieldGrid grid = field_grid();
   GridFieldSums& sums = grid_block(t);
-  grid_accumulate(sums, grid, cg, g.base_grains, first_free, channel_->state().neighbors, channel_->pair_forces(), t);
-  for (const SegmentContactRecord& c : channel_->state().segments.front().contacts)
+  grid_accumulate(sums, grid, cg, g.base_grains, first_free, neighbors, pairs, t);
+  for (const SegmentContactRecord& c : wall_contacts)
     if (cg.x[c.grain] < g.x_wall) sums.wall_fx += c.force_x;
   if (t >= progress_.steady_time + config_.averaging_time - 0.5 * config_.control.time_step)
     progress_.phase = WallPhase::finished;

@@ -47,6 +47,7 @@
 #include "core/block_average.hpp"
 #include "dem/chute_scene.hpp"
 #include "dem/dem_engine.hpp"
+#include "dem/wall/lammps_wall_frames.hpp"
 #include "dem/wall/wall_geometry.hpp"
 #include "dem/wall/momentum_budget.hpp"
 #include "dem/wall/wall_measures.hpp"
@@ -145,6 +146,22 @@ IncomingFlow incoming_flow(const ChuteResult& control, bool steady_reached);
 
 using WallProgressCallback = std::function<void(double fraction_done, double particle_steps_per_second)>;
 
+/// What the scene samples at one sampling step, as it samples it (before that step's exchange of grains):
+/// the channel's grains (base first), its touching pairs with their forces where `pairs_current` (the
+/// averaging phase; otherwise the engine's last recorded ones), the wall's contacts. For writing a run out
+/// in another code's format, e.g. to check the replay (tests).
+struct WallSampleView {
+  std::uint64_t step = 0;
+  WallPhase phase = WallPhase::control;
+  const Grains& grains;
+  std::size_t base_grains = 0;
+  const NeighborList& neighbors;
+  const PairForces& pairs;
+  bool pairs_current = false;
+  const std::vector<SegmentContactRecord>* wall_contacts = nullptr;  // null before the wall
+};
+using WallSampleObserver = std::function<void(const WallSampleView&)>;
+
 /// The periodic-cell feed's ghosts (moved by the cell alone, so infinitely heavy to the channel) ploughed into
 /// a channel grain at the inlet: the channel's flow there is slower than the feed's, because the flow the wall
 /// holds back has reached the inlet (the channel is too short) or, near theta_min, because the open channel
@@ -180,6 +197,18 @@ class WallRunner {
   const WallGeometry& geometry() const { return geometry_; }
   std::size_t grains_held() const;
 
+  // Replay (wall_replay.cpp): a run made by another code -- a LAMMPS run of lammps_wall_deck's deck, read by
+  // lammps_wall_frames.hpp -- put through this scene's own phases, steady tests and measures, as if the
+  // channel had stepped to each recorded instant. Reservoir feed only, on a fresh runner (WallRunner(config),
+  // whose built state is the deck's); records and frames in time order, a record before the frame of the
+  // same step; `wall_step`: the step after which that run inserted the wall. std::invalid_argument when the
+  // run does not fit the scene (another base, a wall inserted before the control phase could end).
+  void replay_force_record(const WallForceRecord& record, std::uint64_t wall_step);
+  void replay_frame(const WallFrame& frame, std::uint64_t wall_step);
+  std::uint64_t steps_per_record() const { return steps_per_record_; }
+  /// Called at every sampling step of run() (not kept in checkpoints).
+  void set_sample_observer(WallSampleObserver observer) { sample_observer_ = std::move(observer); }
+
  private:
   // Orchestration (wall_runner.cpp).
   void set_step_counts();
@@ -187,7 +216,12 @@ class WallRunner {
   std::uint64_t step_wall(std::uint64_t at_most);
   void exchange();
   void record_force();
-  void sample();
+  void add_force_record(double t, double fn, double ft, double max_ratio, double contacts);
+  /// The base's force on the flow at one instant, for the budget (averaging phase).
+  void add_bed_forces(const Grains& grains, double t);
+  void sample(const Grains& grains, std::size_t held, const NeighborList& neighbors, const PairForces& pairs,
+              const std::vector<SegmentContactRecord>& wall_contacts, double t);
+  void replay_wall_phase_from(std::uint64_t wall_step, std::uint64_t now);
   // Periodic-cell feed (feed_periodic_cell.cpp).
   void start_wall_phase();
   /// `n` steps of the periodic cell and of the channel, the cell's ghosts moved along.
@@ -203,7 +237,9 @@ class WallRunner {
   // Reservoir feed (feed_reservoir.cpp).
   void build_reservoir();
   void refill_reservoir(DemState& state, bool& changed);
-  void sample_section();
+  void sample_section(const Grains& grains, std::size_t held, double t);
+  /// The control phase's end: the incoming flow, H, the wall phase's start (its bookkeeping only).
+  void begin_wall_phase(double start_time);
   void insert_wall();
   WallConfig config_;
   std::optional<ChuteRunner> control_;
@@ -212,9 +248,18 @@ class WallRunner {
   WallProgress progress_;
   std::uint64_t steps_per_exchange_ = 1, steps_per_record_ = 1, steps_per_sample_ = 1;
   double speed_ = 0.0;
+  WallSampleObserver sample_observer_;
+  std::optional<std::size_t> replay_held_;  // grains held at the last replayed frame
+  std::uint64_t replay_last_step_ = 0, replay_max_id_ = 0;
   struct {
     std::vector<double> x, z, omega;  // the cell's flowing grains at the step the channel takes (scratch)
   } ghost_scratch_;
 };
+
+/// A whole run of lammps_wall_deck's deck replayed through `runner` (fresh, WallRunner(config)): the force
+/// records merged with the frames in time order, up to the scene's end or the run's. The wall went in one
+/// record interval before the first record. Returns the last frame read (the final snapshot).
+/// std::invalid_argument as the replay methods, or for no record or no frame at all.
+WallFrame replay_lammps_wall(WallRunner& runner, LammpsWallFrameReader& frames, const std::vector<WallForceRecord>& records);
 
 }  // namespace wallforce::dem

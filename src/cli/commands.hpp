@@ -34,7 +34,8 @@ int run_calibrate(const SceneInput& input, const std::string& out_file, const st
                   bool json);
 int run_dem_hstop(const SceneInput& input, const std::optional<std::string>& out_dir, bool json);
 int run_verify(const SceneInput& input, bool json);
-int run_dem_wall(const SceneInput& input, const std::optional<std::string>& out_dir, bool resume, bool json);
+int run_dem_wall(const SceneInput& input, const std::optional<std::string>& out_dir, bool resume, bool json,
+                 const std::optional<std::string>& from_lammps = std::nullopt);
 int run_dem_wall_sweep(const SceneInput& input, const std::string& theta_range, const std::vector<std::uint64_t>& seeds,
                        const std::optional<std::string>& out_dir, bool json);
 int run_keys();

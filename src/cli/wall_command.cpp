@@ -16,7 +16,8 @@
 
 namespace wallforce::cli {
 
-int run_dem_wall(const SceneInput& input, const std::optional<std::string>& out_dir, bool resume, bool json) {
+int run_dem_wall(const SceneInput& input, const std::optional<std::string>& out_dir, bool resume, bool json,
+                 const std::optional<std::string>& from_lammps) {
   const Scene scene = Scene::load(scene_keys(), input.file, input.overrides);
   const dem::WallConfig config = build_wall_dem_config(scene);
   ProgressLine progress("dem wall", "particle-steps/s");
@@ -33,7 +34,8 @@ int run_dem_wall(const SceneInput& input, const std::optional<std::string>& out_
     progress.finish();
     std::cerr << "dem wall: " << message << "\n";
   };
-  const WallRunOutcome run = run_wall_in_folder(config, options);
+  const WallRunOutcome run = from_lammps ? import_lammps_wall_in_folder(config, *from_lammps, options)
+                                         : run_wall_in_folder(config, options);
   progress.finish();
   const WallSummary& s = run.summary;
   if (json) {
@@ -47,7 +49,8 @@ int run_dem_wall(const SceneInput& input, const std::optional<std::string>& out_
         s.L / config.control.material.diameter, s.alpha_zm_deg, s.alpha_sl_deg, s.alpha_deg,
         s.h2 / config.control.material.diameter, s.mu_zm, s.h1 / config.control.material.diameter, s.u1, s.I, s.Fr,
         s.steady_reached ? "yes" : "no");
-    std::cout << "  " << run.files.results.string() << "\n  " << run.checkpoint.string() << "\n";
+    std::cout << "  " << run.files.results.string() << "\n";
+    if (!from_lammps) std::cout << "  " << run.checkpoint.string() << "\n";
   }
   return 0;
 }

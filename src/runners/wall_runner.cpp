@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <optional>
 
 #include <fmt/format.h>
@@ -12,6 +14,7 @@
 #include "core/folder_lock.hpp"
 #include "src/checkpoint/chute_checkpoint_file.hpp"
 #include "src/checkpoint/wall_checkpoint_file.hpp"
+#include "dem/lammps_deck.hpp"
 #include "src/runners/resume_scene.hpp"
 
 namespace wallforce {
@@ -40,6 +43,8 @@ void write_seconds(const std::filesystem::path& file, double seconds, const Prov
   h5.set_attribute("/", "run_wall_seconds", seconds);
   h5.commit();
 }
+
+void warn_about_the_result(const dem::WallConfig& config, const WallRunOutcome& out, const WallRunOptions& options);
 
 }  // namespace
 
@@ -143,6 +148,20 @@ WallRunOutcome run_wall_in_folder(const dem::WallConfig& config, const WallRunOp
   save();
   out.result = runner->result();
   out.summary = wall_summary(config, out.result, out.wall_seconds);
+  warn_about_the_result(config, out, options);
+  out.files = write_wall_outputs(config, out.result, runner->channel()->state().grains, runner->channel()->time(),
+                                 out.wall_seconds, options.folder, options.particles, options.provenance);
+  std::string warning;
+  if (write_wall_run_plots(out.result, options.folder, warning).empty() && options.notice)
+    options.notice("no force figures: " + warning);
+  return out;
+}
+
+namespace {
+
+// What a finished run says about itself: the influence zone at the inlet, S1 not in undisturbed flow, the
+// channel's flow unlike the control flow.
+void warn_about_the_result(const dem::WallConfig& config, const WallRunOutcome& out, const WallRunOptions& options) {
   if (out.result.influence_reached_inlet && options.notice)
     options.notice(fmt::format("warning: the obstacle's influence zone reached the inlet (dead zone L = {:.0f} d in a "
                                "channel of {:.0f} d): raise wall_dem.upstream_factor or upstream_max_over_d",
@@ -162,8 +181,68 @@ WallRunOutcome run_wall_in_folder(const dem::WallConfig& config, const WallRunOp
                                  "control flow by more than 2 %: h {:+.1f} %, mass flux {:+.1f} %",
                                  100.0 * dh, 100.0 * dq));
   }
-  out.files = write_wall_outputs(config, out.result, runner->channel()->state().grains, runner->channel()->time(),
-                                 out.wall_seconds, options.folder, options.particles, options.provenance);
+}
+
+std::ifstream open_lammps_output(const std::filesystem::path& folder, const std::string& name) {
+  std::ifstream in(folder / name);
+  if (!in)
+    throw InputError(fmt::format("--from-lammps: '{}' is missing; run the deck there first (cd {} && lmp -in in.wall)",
+                                 (folder / name).string(), folder.string()));
+  return in;
+}
+
+// LAMMPS's own time for the deck: the sum of its runs' loop times in log.lammps (0 without a log).
+double lammps_log_seconds(const std::filesystem::path& folder) {
+  std::ifstream in(folder / "log.lammps");
+  if (!in) return 0.0;
+  const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  double total = 0.0;
+  const std::string key = "Loop time of ";
+  for (std::size_t at = log.find(key); at != std::string::npos; at = log.find(key, at + key.size()))
+    total += std::max(0.0, dem::lammps_loop_time(log.substr(at, log.find('\n', at) - at)));
+  return total;
+}
+
+}  // namespace
+
+WallRunOutcome import_lammps_wall_in_folder(const dem::WallConfig& config, const std::filesystem::path& lammps,
+                                            const WallRunOptions& options) {
+  if (config.feed != dem::WallFeed::reservoir)
+    throw InputError("--from-lammps: the LAMMPS deck is the reservoir feed's; the scene must set wall_dem.feed = "
+                     "\"reservoir\"");
+  if (!(config.wall_height_over_d > 0.0))
+    throw InputError("--from-lammps: the deck's wall height is the scene's wall_dem.height_over_d (> 0); H = h1 is "
+                     "not known before the control phase");
+  WallRunOutcome out;
+  std::ifstream frames = open_lammps_output(lammps, "frames.txt"), pairs = open_lammps_output(lammps, "pairs.txt"),
+                wall_grains = open_lammps_output(lammps, "wall_grains.txt"),
+                wall_force = open_lammps_output(lammps, "wall_force.txt"),
+                wall_contacts = open_lammps_output(lammps, "wall_contacts.txt");
+  const FolderLock lock(options.folder);
+  std::optional<dem::WallRunner> runner;
+  dem::WallFrame last;
+  try {
+    runner.emplace(config);
+    const std::vector<dem::WallForceRecord> records =
+        dem::lammps_wall_force_records(wall_force, wall_contacts, lammps.string());
+    dem::LammpsWallFrameReader reader(frames, pairs, wall_grains, lammps.string(), config.control.material.shape);
+    last = dem::replay_lammps_wall(*runner, reader, records);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("--from-lammps '{}': {}", lammps.string(), e.what()));
+  }
+  if (!runner->finished()) {
+    const double t = static_cast<double>(last.timestep) * config.control.time_step;
+    throw InputError(fmt::format("--from-lammps: the LAMMPS run ends at t = {:.4g} s, before this scene's {} ended; "
+                                 "export and run the deck again with the same scene",
+                                 t, runner->phase() == dem::WallPhase::control ? "control phase" : "wall phase"));
+  }
+  out.wall_seconds = lammps_log_seconds(lammps);
+  out.result = runner->result();
+  out.summary = wall_summary(config, out.result, out.wall_seconds);
+  warn_about_the_result(config, out, options);
+  out.files = write_wall_outputs(config, out.result, last.grains,
+                                 static_cast<double>(last.timestep) * config.control.time_step, out.wall_seconds,
+                                 options.folder, options.particles, options.provenance);
   std::string warning;
   if (write_wall_run_plots(out.result, options.folder, warning).empty() && options.notice)
     options.notice("no force figures: " + warning);

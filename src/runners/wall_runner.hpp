@@ -36,6 +36,14 @@ struct WallRunOutcome {
 /// when the run breaks an invariant (overlaps, mass balance).
 WallRunOutcome run_wall_in_folder(const dem::WallConfig& config, const WallRunOptions& options);
 
+/// A LAMMPS run of the wall scene's deck (`wallforce dem wall SCENE --lammps-deck DIR`, dem/wall/lammps_wall_deck.hpp),
+/// its output files in `lammps`, measured by this scene's own phases and measures (WallRunner's replay) and
+/// written to options.folder as a run of our own would be (wall.h5, its figures). wall_seconds: LAMMPS's loop
+/// times from log.lammps. InputError naming the file and line for missing or malformed output, or a run that
+/// does not fit the scene (another scene's deck, a run too short for the scene's phases).
+WallRunOutcome import_lammps_wall_in_folder(const dem::WallConfig& config, const std::filesystem::path& lammps,
+                                            const WallRunOptions& options);
+
 /// The run stopped because the channel's flow jammed against the periodic feed's ghosts at the inlet
 /// (dem::InletJam): as "inlet reached", a channel longer than `channel_over_d` (inlet to wall, grain
 /// diameters) may be needed. A sweep grows it, up to its cap.

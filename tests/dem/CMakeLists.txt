@@ -26,6 +26,7 @@ wallforce_dem_test(test_dem_chute)
 wallforce_dem_test(test_dem_rough_base)
 wallforce_dem_long_test(test_dem_chute_long)
 wallforce_dem_test(test_dem_lammps_import)
+wallforce_dem_test(test_dem_lammps_wall_import)
 # The LAMMPS cross-check and the script that stores its LAMMPS side for machines without LAMMPS.
 add_library(lammps_cross_case STATIC lammps_cross_case.cpp)
 target_include_directories(lammps_cross_case PUBLIC ${PROJECT_SOURCE_DIR})

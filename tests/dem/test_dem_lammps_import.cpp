@@ -123,7 +123,7 @@ TEST(LammpsImport, BadDumpsAreRefusedWithTheFileAndTheLine) {
   EXPECT_EQ(refusal(head + columns + atom + "2 0.3 nan 0.0005 1e-6 0.1 0.2 5\n"),
             "LAMMPS dump 'run/dump.txt', line 11: value 'nan' is not finite");
   EXPECT_EQ(refusal(head + columns + atom + "2 0.3 0.2\n"),
-            "LAMMPS dump 'run/dump.txt', line 11: 3 values on an atom line, the header names at least 8");
+            "LAMMPS dump 'run/dump.txt', line 11: 3 values on an atom line, the header names 8");
   EXPECT_EQ(refusal("ITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n"),
             "LAMMPS dump 'run/dump.txt', line 3: the file ends inside a frame (expected the atom count)");
   EXPECT_EQ(refusal(""), "LAMMPS dump 'run/dump.txt' holds no frame");

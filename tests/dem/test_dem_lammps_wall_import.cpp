@@ -1,0 +1,170 @@
+// The LAMMPS wall run read back (dem/wall/lammps_wall_frames.hpp) and replayed through the wall scene's own
+// phases and measures (WallRunner::replay_*, issue 19 item 3). The reference is our own engine: a run of ours,
+// written sample by sample in the deck's file formats, must replay to our own result -- the same force series,
+// steady time, fields, dead zone and budget -- so every convention of the reader (ids, the base first, the
+// pair orientation and the sign of each force) is checked against the numbers it has to reproduce.
+#include <cmath>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "dem/wall/lammps_wall_frames.hpp"
+#include "dem/wall/wall_runner.hpp"
+#include "tests/dem/tiny_wall_config.hpp"
+
+namespace wallforce::dem {
+namespace {
+
+// The tiny reservoir geometry of test_dem_wall.cpp, with the explicit wall height the deck needs and a short
+// control phase.
+WallConfig tiny_reservoir() {
+  WallConfig w = test::tiny_wall_config();
+  w.feed = WallFeed::reservoir;
+  ReservoirFeedConfig& r = w.reservoir;
+  r.length_over_d = 20.0;
+  r.aperture_over_d = 6.0;
+  r.fill_over_d = 14.0;
+  r.channel_over_d = 160.0;
+  r.wall_at_over_d = 100.0;
+  r.section_width_over_d = 10.0;
+  r.control_steady_window = 0.05;
+  r.control_max_transient = 0.3;
+  r.control_averaging_time = 0.05;
+  w.wall_height_over_d = 4.0;
+  return w;
+}
+
+const std::string kBox = "ITEM: BOX BOUNDS ff fm pp\n0 1\n0 1\n-1 1\n";
+
+// One sample of our run in the deck's formats (lammps_wall_deck.hpp): ids are indices + 1 (increasing, the
+// base first); the force on the pair's first atom is minus ours on the second, all of it in the central
+// column (the reader adds the tangential one).
+struct DeckFiles {
+  std::ostringstream frames, pairs, wall_grains, wall_force, wall_contacts;
+  void add(const WallSampleView& v) {
+    const Grains& g = v.grains;
+    frames << fmt::format("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\n{}ITEM: ATOMS {}\n", v.step, g.size(), kBox,
+                          kLammpsWallFrameColumns);
+    for (std::size_t i = 0; i < g.size(); ++i)
+      frames << fmt::format("{} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, g.fixed[i] ? 2 : 1,
+                            g.x[i], g.z[i], g.radius[i], g.mass[i], g.vx[i], g.vz[i], g.omega[i]);
+    std::string rows;
+    std::size_t n = 0;
+    if (v.pairs_current) {
+      for (std::size_t p = 0; p < v.neighbors.pair_count(); ++p) {
+        if (!v.pairs.touching[p]) continue;
+        rows += fmt::format("{} {} {:.17g} {:.17g} {:.17g} 0 0\n", v.neighbors.first[p] + 1, v.neighbors.second[p] + 1,
+                            std::hypot(v.pairs.branch_x[p], v.pairs.branch_z[p]), -v.pairs.fx[p], -v.pairs.fz[p]);
+        ++n;
+      }
+    }
+    pairs << fmt::format("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ENTRIES\n{}\n{}ITEM: ENTRIES {}\n{}", v.step, n, kBox,
+                         kLammpsWallPairColumns, rows);
+    if (!v.wall_contacts) return;
+    wall_grains << fmt::format("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\n{}ITEM: ATOMS {}\n", v.step,
+                               v.wall_contacts->size(), kBox, kLammpsWallGrainColumns);
+    for (const SegmentContactRecord& c : *v.wall_contacts)
+      wall_grains << fmt::format("{} {:.17g} {:.17g}\n", c.grain + 1, -c.force_x, -c.force_z);
+  }
+  void add_records(const WallSeries& s, double dt, double thickness) {
+    wall_force << "# Time-averaged data for fix wall_force\n# TimeStep c_wall_force[1] c_wall_force[2]\n";
+    wall_contacts << "# Time-averaged data for fix wall_contacts\n# TimeStep v_largest v_sum v_contacts\n";
+    for (std::size_t k = 0; k < s.time.size(); ++k) {
+      const long long step = std::llround(s.time[k] / dt);
+      wall_force << fmt::format("{} {:.17g} {:.17g}\n", step, s.normal[k] * thickness, s.tangential[k] * thickness);
+      wall_contacts << fmt::format("{} {:.17g} {} {:.17g}\n", step, s.max_ratio[k], s.max_ratio[k] > 0.0 ? 1 : 0,
+                                   s.contacts[k]);
+    }
+  }
+};
+
+TEST(LammpsWallImport, OurRunInTheDecksFilesReplaysToOurOwnResult) {
+  const WallConfig w = tiny_reservoir();
+  WallRunner ours(w);
+  DeckFiles files;
+  ours.set_sample_observer([&](const WallSampleView& v) { files.add(v); });
+  while (!ours.finished()) ours.run(20000);
+  const WallResult a = ours.result();
+  ASSERT_TRUE(a.finished);
+  ASSERT_GT(a.series.time.size(), 100u);
+  files.add_records(a.series, w.control.time_step, ours.geometry().thickness);
+
+  WallRunner replay(w);
+  std::istringstream frames(files.frames.str()), pairs(files.pairs.str()), wall_grains(files.wall_grains.str()),
+      wall_force(files.wall_force.str()), wall_contacts(files.wall_contacts.str());
+  LammpsWallFrameReader reader(frames, pairs, wall_grains, "ours", w.control.material.shape);
+  replay_lammps_wall(replay, reader, lammps_wall_force_records(wall_force, wall_contacts, "ours"));
+  ASSERT_TRUE(replay.finished());
+  const WallResult b = replay.result();
+
+  // The control phase and the steady test: the same decisions at the same instants.
+  EXPECT_EQ(b.incoming, a.incoming);
+  EXPECT_EQ(b.wall_height, a.wall_height);
+  EXPECT_EQ(b.steady_reached, a.steady_reached);
+  EXPECT_EQ(b.steady_time, a.steady_time);
+  EXPECT_EQ(b.samples, a.samples);
+  ASSERT_EQ(b.series.time, a.series.time);
+  for (std::size_t k = 0; k < a.series.time.size(); ++k) {
+    EXPECT_NEAR(b.series.normal[k], a.series.normal[k], 1e-12 * (1.0 + std::abs(a.series.normal[k])));
+    EXPECT_EQ(b.series.max_ratio[k], a.series.max_ratio[k]);
+  }
+  EXPECT_NEAR(b.normal_force.mean, a.normal_force.mean, 1e-12 * std::abs(a.normal_force.mean));
+  EXPECT_NEAR(b.normal_force_ci, a.normal_force_ci, 1e-9 * a.normal_force_ci);
+  // Fields from the grains alone: the same sums in the same order.
+  EXPECT_EQ(b.fields.phi_2d, a.fields.phi_2d);
+  EXPECT_EQ(b.fields.velocity_x, a.fields.velocity_x);
+  EXPECT_EQ(b.dead_zone_length, a.dead_zone_length);
+  EXPECT_EQ(b.dead_zone_area, a.dead_zone_area);
+  EXPECT_EQ(b.h2, a.h2);
+  // The contact stresses from the pairs (each force's sign and orientation), the wall's sampled force.
+  EXPECT_EQ(b.grid_fields.sigma_xx, a.grid_fields.sigma_xx);
+  EXPECT_EQ(b.grid_fields.tau_xz, a.grid_fields.tau_xz);
+  EXPECT_EQ(b.influence.length, a.influence.length);
+  const double scale = std::abs(a.budget.wall_force);
+  for (auto term : {&MomentumBudget::flux_in, &MomentumBudget::stress_in, &MomentumBudget::flux_out,
+                    &MomentumBudget::stress_out, &MomentumBudget::weight, &MomentumBudget::wall_force_sampled})
+    EXPECT_NEAR(b.budget.*term, a.budget.*term, 1e-9 * scale);
+  // The base's force: ours sums the engine's forces on the base grains at every force record, the replay the
+  // pairs' at the samples only (a LAMMPS run dumps its pairs with the frames): the same mean within its noise.
+  EXPECT_NEAR(b.budget.basal_shear, a.budget.basal_shear, 3.0 * a.budget_term_ci.basal_shear + 1e-9 * scale);
+  EXPECT_NEAR(b.mu_zm, a.mu_zm, 1e-9);  // the basal bins read the base grains' forces at the samples in both
+  std::printf("Fn ours %.6g, replayed %.6g N/m; basal shear %.6g vs %.6g (CI %.3g)\n", a.normal_force.mean,
+              b.normal_force.mean, a.budget.basal_shear, b.budget.basal_shear, a.budget_term_ci.basal_shear);
+}
+
+TEST(LammpsWallImport, OutputThatDoesNotFitTheSceneIsRefusedWithTheFileAndTheLine) {
+  const WallConfig w = tiny_reservoir();
+  auto refusal = [&](const std::string& frames_text, const std::string& pairs_text, const std::string& force_text) {
+    WallRunner replay(w);
+    std::istringstream frames(frames_text), pairs(pairs_text), wall_grains(""), wall_force(force_text),
+        wall_contacts(force_text.empty() ? "" : "2500 1 1 3\n");
+    try {
+      LammpsWallFrameReader reader(frames, pairs, wall_grains, "run", w.control.material.shape);
+      replay_lammps_wall(replay, reader, lammps_wall_force_records(wall_force, wall_contacts, "run"));
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string frame = fmt::format("ITEM: TIMESTEP\n500\nITEM: NUMBER OF ATOMS\n2\n{}ITEM: ATOMS {}\n"
+                                        "1 2 0.0005 0.0005 0.0005 1e-6 0 0 0\n2 1 0.001 0.0012 0.0005 1e-6 0 0 0\n",
+                                        kBox, kLammpsWallFrameColumns);
+  const std::string no_pairs = fmt::format("ITEM: TIMESTEP\n500\nITEM: NUMBER OF ENTRIES\n0\n{}ITEM: ENTRIES {}\n", kBox,
+                                           kLammpsWallPairColumns);
+  EXPECT_EQ(refusal(frame, no_pairs, ""), "no wall-force record: the run stopped before its wall phase");
+  EXPECT_EQ(refusal(frame, no_pairs, "2500 nan 0\n"), "LAMMPS output 'run/wall_force.txt', line 1: value 'nan' is not finite");
+  EXPECT_EQ(refusal(frame, "", "2500 1 0\n"),
+            "LAMMPS dump 'run/pairs.txt', line 0: no pair frame of timestep 500 (the pairs must be dumped with the frames)");
+  const std::string bad_pair = fmt::format("ITEM: TIMESTEP\n500\nITEM: NUMBER OF ENTRIES\n1\n{}ITEM: ENTRIES {}\n"
+                                           "1 7 0.0008 1 0 0 0\n", kBox, kLammpsWallPairColumns);
+  EXPECT_EQ(refusal(frame, bad_pair, "2500 1 0\n"),
+            "LAMMPS dump 'run/pairs.txt', line 10: pair frame of timestep 500, entry 1: atom ids 1, 7 are not two atoms "
+            "of the frame");
+  // A frame of another scene: its base is not this scene's bed.
+  const std::string message = refusal(frame, no_pairs, "2500 1 0\n");
+  EXPECT_NE(message.find("base grains, this scene's bed"), std::string::npos) << message;
+}
+
+}  // namespace
+}  // namespace wallforce::dem
