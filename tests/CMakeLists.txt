@@ -21,7 +21,8 @@ wallforce_unit_test(test_checkpoint checkpoint/test_chute_checkpoint_file.cpp ch
 wallforce_unit_test(test_compare compare/test_comparator.cpp compare/test_bed_profile.cpp)
 wallforce_unit_test(test_report report/test_gnuplot_figure.cpp)
 
-add_executable(test_cli cli/test_cli.cpp cli/test_examples.cpp cli/test_calibrate_closure.cpp cli/test_damaged_files.cpp cli/test_interrupt.cpp)
+add_executable(test_cli cli/test_cli.cpp cli/test_examples.cpp cli/test_calibrate_closure.cpp cli/test_damaged_files.cpp cli/test_interrupt.cpp
+               cli/test_lammps_wall_import.cpp)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_cli PRIVATE wallforce_src toml11::toml11 nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_cli PRIVATE WALLFORCE_EXE="$<TARGET_FILE:wallforce>"

@@ -198,7 +198,7 @@ void WallRunner::begin_wall_phase(double start_time) {
   if (!(g.wall_height > 0.0))
     throw std::runtime_error(fmt::format(
         "wall: no flow reached S1 at {:.0f} d from the gate within wall_reservoir.control_max_transient_s = {} s "
-        "(h1 = 0), so H = h1 is undefined; raise it, or set wall_dem.height_over_d",
+        "(h1 = 0), so H = h1 is undefined; raise it, or set wall.height_m",
         config_.reservoir.wall_at_over_d, config_.reservoir.control_max_transient));
   g.upstream_estimate = g.wall_height / std::tan((cc.slope_deg - config_.theta_min_deg) * kDeg);
   progress_.phase = WallPhase::transient;

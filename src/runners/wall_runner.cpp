@@ -211,7 +211,7 @@ WallRunOutcome import_lammps_wall_in_folder(const dem::WallConfig& config, const
     throw InputError("--from-lammps: the LAMMPS deck is the reservoir feed's; the scene must set wall_dem.feed = "
                      "\"reservoir\"");
   if (!(config.wall_height_over_d > 0.0))
-    throw InputError("--from-lammps: the deck's wall height is the scene's wall_dem.height_over_d (> 0); H = h1 is "
+    throw InputError("--from-lammps: the deck's wall height is the scene's wall.height_m (> 0); H = h1 is "
                      "not known before the control phase");
   WallRunOutcome out;
   std::ifstream frames = open_lammps_output(lammps, "frames.txt"), pairs = open_lammps_output(lammps, "pairs.txt"),

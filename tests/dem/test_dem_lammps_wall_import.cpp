@@ -11,6 +11,7 @@
 
 #include "dem/wall/lammps_wall_frames.hpp"
 #include "dem/wall/wall_runner.hpp"
+#include "tests/dem/lammps_wall_files.hpp"
 #include "tests/dem/tiny_wall_config.hpp"
 
 namespace wallforce::dem {
@@ -35,54 +36,10 @@ WallConfig tiny_reservoir() {
   return w;
 }
 
-const std::string kBox = "ITEM: BOX BOUNDS ff fm pp\n0 1\n0 1\n-1 1\n";
-
-// One sample of our run in the deck's formats (lammps_wall_deck.hpp): ids are indices + 1 (increasing, the
-// base first); the force on the pair's first atom is minus ours on the second, all of it in the central
-// column (the reader adds the tangential one).
-struct DeckFiles {
-  std::ostringstream frames, pairs, wall_grains, wall_force, wall_contacts;
-  void add(const WallSampleView& v) {
-    const Grains& g = v.grains;
-    frames << fmt::format("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\n{}ITEM: ATOMS {}\n", v.step, g.size(), kBox,
-                          kLammpsWallFrameColumns);
-    for (std::size_t i = 0; i < g.size(); ++i)
-      frames << fmt::format("{} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, g.fixed[i] ? 2 : 1,
-                            g.x[i], g.z[i], g.radius[i], g.mass[i], g.vx[i], g.vz[i], g.omega[i]);
-    std::string rows;
-    std::size_t n = 0;
-    if (v.pairs_current) {
-      for (std::size_t p = 0; p < v.neighbors.pair_count(); ++p) {
-        if (!v.pairs.touching[p]) continue;
-        rows += fmt::format("{} {} {:.17g} {:.17g} {:.17g} 0 0\n", v.neighbors.first[p] + 1, v.neighbors.second[p] + 1,
-                            std::hypot(v.pairs.branch_x[p], v.pairs.branch_z[p]), -v.pairs.fx[p], -v.pairs.fz[p]);
-        ++n;
-      }
-    }
-    pairs << fmt::format("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ENTRIES\n{}\n{}ITEM: ENTRIES {}\n{}", v.step, n, kBox,
-                         kLammpsWallPairColumns, rows);
-    if (!v.wall_contacts) return;
-    wall_grains << fmt::format("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\n{}ITEM: ATOMS {}\n", v.step,
-                               v.wall_contacts->size(), kBox, kLammpsWallGrainColumns);
-    for (const SegmentContactRecord& c : *v.wall_contacts)
-      wall_grains << fmt::format("{} {:.17g} {:.17g}\n", c.grain + 1, -c.force_x, -c.force_z);
-  }
-  void add_records(const WallSeries& s, double dt, double thickness) {
-    wall_force << "# Time-averaged data for fix wall_force\n# TimeStep c_wall_force[1] c_wall_force[2]\n";
-    wall_contacts << "# Time-averaged data for fix wall_contacts\n# TimeStep v_largest v_sum v_contacts\n";
-    for (std::size_t k = 0; k < s.time.size(); ++k) {
-      const long long step = std::llround(s.time[k] / dt);
-      wall_force << fmt::format("{} {:.17g} {:.17g}\n", step, s.normal[k] * thickness, s.tangential[k] * thickness);
-      wall_contacts << fmt::format("{} {:.17g} {} {:.17g}\n", step, s.max_ratio[k], s.max_ratio[k] > 0.0 ? 1 : 0,
-                                   s.contacts[k]);
-    }
-  }
-};
-
 TEST(LammpsWallImport, OurRunInTheDecksFilesReplaysToOurOwnResult) {
   const WallConfig w = tiny_reservoir();
   WallRunner ours(w);
-  DeckFiles files;
+  test::LammpsWallFiles files;
   ours.set_sample_observer([&](const WallSampleView& v) { files.add(v); });
   while (!ours.finished()) ours.run(20000);
   const WallResult a = ours.result();
@@ -149,15 +106,15 @@ TEST(LammpsWallImport, OutputThatDoesNotFitTheSceneIsRefusedWithTheFileAndTheLin
   };
   const std::string frame = fmt::format("ITEM: TIMESTEP\n500\nITEM: NUMBER OF ATOMS\n2\n{}ITEM: ATOMS {}\n"
                                         "1 2 0.0005 0.0005 0.0005 1e-6 0 0 0\n2 1 0.001 0.0012 0.0005 1e-6 0 0 0\n",
-                                        kBox, kLammpsWallFrameColumns);
-  const std::string no_pairs = fmt::format("ITEM: TIMESTEP\n500\nITEM: NUMBER OF ENTRIES\n0\n{}ITEM: ENTRIES {}\n", kBox,
+                                        test::kLammpsBox, kLammpsWallFrameColumns);
+  const std::string no_pairs = fmt::format("ITEM: TIMESTEP\n500\nITEM: NUMBER OF ENTRIES\n0\n{}ITEM: ENTRIES {}\n", test::kLammpsBox,
                                            kLammpsWallPairColumns);
   EXPECT_EQ(refusal(frame, no_pairs, ""), "no wall-force record: the run stopped before its wall phase");
   EXPECT_EQ(refusal(frame, no_pairs, "2500 nan 0\n"), "LAMMPS output 'run/wall_force.txt', line 1: value 'nan' is not finite");
   EXPECT_EQ(refusal(frame, "", "2500 1 0\n"),
             "LAMMPS dump 'run/pairs.txt', line 0: no pair frame of timestep 500 (the pairs must be dumped with the frames)");
   const std::string bad_pair = fmt::format("ITEM: TIMESTEP\n500\nITEM: NUMBER OF ENTRIES\n1\n{}ITEM: ENTRIES {}\n"
-                                           "1 7 0.0008 1 0 0 0\n", kBox, kLammpsWallPairColumns);
+                                           "1 7 0.0008 1 0 0 0\n", test::kLammpsBox, kLammpsWallPairColumns);
   EXPECT_EQ(refusal(frame, bad_pair, "2500 1 0\n"),
             "LAMMPS dump 'run/pairs.txt', line 10: pair frame of timestep 500, entry 1: atom ids 1, 7 are not two atoms "
             "of the frame");
