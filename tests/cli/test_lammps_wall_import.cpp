@@ -40,33 +40,51 @@ std::filesystem::path folder() {
   return f;
 }
 
-TEST(CliFromLammps, ADecksOutputBecomesAWallResultThatSweepAndCompareRead) {
-  const auto dir = folder();
-  const Scene scene = Scene::load(scene_keys(), std::string(WALLFORCE_SOURCE_DIR) + "/" + kScene, kOverrides);
+struct MadeRun {
+  std::filesystem::path lammps;
+  dem::WallResult expected;
+};
+
+// Our engine on the scene at `theta`, written as a LAMMPS run of its deck would leave it, in dir/lammps_<theta>.
+MadeRun make_deck_output(const std::filesystem::path& dir, int theta, dem::test::LammpsWallFiles& files) {
+  std::vector<std::string> overrides = kOverrides;
+  overrides.push_back("slope.theta_deg=" + std::to_string(theta));
+  const Scene scene = Scene::load(scene_keys(), std::string(WALLFORCE_SOURCE_DIR) + "/" + kScene, overrides);
   const dem::WallConfig config = build_wall_dem_config(scene);
   dem::WallRunner ours(config);
-  dem::test::LammpsWallFiles files;
   ours.set_sample_observer([&](const dem::WallSampleView& v) { files.add(v); });
   while (!ours.finished()) ours.run(20000);
-  const dem::WallResult expected = ours.result();
-  files.add_records(expected.series, config.control.time_step, ours.geometry().thickness);
-  const auto lammps = dir / "lammps";
-  std::filesystem::create_directories(lammps);
-  std::ofstream(lammps / "frames.txt") << files.frames.str();
-  std::ofstream(lammps / "pairs.txt") << files.pairs.str();
-  std::ofstream(lammps / "wall_grains.txt") << files.wall_grains.str();
-  std::ofstream(lammps / "wall_force.txt") << files.wall_force.str();
-  std::ofstream(lammps / "wall_contacts.txt") << files.wall_contacts.str();
-  std::ofstream(lammps / "log.lammps") << "Loop time of 12.5 on 2 procs for 75000 steps with 900 atoms\n"
-                                          "Loop time of 30 on 2 procs for 62500 steps with 1000 atoms\n";
+  MadeRun made{dir / ("lammps_" + std::to_string(theta)), ours.result()};
+  files.add_records(made.expected.series, config.control.time_step, ours.geometry().thickness);
+  std::filesystem::create_directories(made.lammps);
+  std::ofstream(made.lammps / "frames.txt") << files.frames.str();
+  std::ofstream(made.lammps / "pairs.txt") << files.pairs.str();
+  std::ofstream(made.lammps / "wall_grains.txt") << files.wall_grains.str();
+  std::ofstream(made.lammps / "wall_force.txt") << files.wall_force.str();
+  std::ofstream(made.lammps / "wall_contacts.txt") << files.wall_contacts.str();
+  std::ofstream(made.lammps / "log.lammps") << "Loop time of 12.5 on 2 procs for 75000 steps with 900 atoms\n"
+                                               "Loop time of 30 on 2 procs for 62500 steps with 1000 atoms\n";
+  return made;
+}
 
+TEST(CliFromLammps, ADecksOutputBecomesAWallResultThatSweepAndCompareRead) {
+  const auto dir = folder();
+  dem::test::LammpsWallFiles files_22, files;
+  const MadeRun other_slope = make_deck_output(dir, 22, files_22);
+  const MadeRun made = make_deck_output(dir, 24, files);
+  const dem::WallResult& expected = made.expected;
+  const std::filesystem::path& lammps = made.lammps;
+  for (const MadeRun* m : {&made, &other_slope}) {
+    const std::string slope = m == &made ? "24" : "22";
+    const auto run = run_tool("dem wall " + kScene + set_flags() + " --set slope.theta_deg=" + slope +
+                              " --from-lammps '" + m->lammps.string() + "' --out '" +
+                              (dir / "sweep" / ("theta_" + slope)).string() + "' --json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const nlohmann::json j = nlohmann::json::parse(run.out);
+    EXPECT_NEAR(j["Fn"].get<double>(), m->expected.normal_force.mean, 1e-9 * m->expected.normal_force.mean);
+    EXPECT_DOUBLE_EQ(j["wall_seconds"].get<double>(), 42.5);  // LAMMPS's loop times, summed
+  }
   const std::string slope = "theta_24";
-  const auto run = run_tool("dem wall " + kScene + set_flags() + " --from-lammps '" + lammps.string() + "' --out '" +
-                            (dir / "sweep" / slope).string() + "' --json");
-  ASSERT_EQ(run.exit_code, 0) << run.err;
-  const nlohmann::json j = nlohmann::json::parse(run.out);
-  EXPECT_NEAR(j["Fn"].get<double>(), expected.normal_force.mean, 1e-9 * expected.normal_force.mean);
-  EXPECT_DOUBLE_EQ(j["wall_seconds"].get<double>(), 42.5);  // LAMMPS's loop times, summed
   // The same reader (schema, every required attribute) as our own run's file.
   const WallSummary s = read_wall_summary(dir / "sweep" / slope / "wall.h5");
   EXPECT_NEAR(s.Fn, expected.normal_force.mean, 1e-9 * expected.normal_force.mean);
@@ -74,10 +92,14 @@ TEST(CliFromLammps, ADecksOutputBecomesAWallResultThatSweepAndCompareRead) {
   EXPECT_NE(s.Fn_budget, 0.0);
 
   // wall-sweep takes it as the slope's finished run and writes the sweep file; compare reads that as its DEM.
-  const auto sweep = run_tool("dem wall-sweep " + kScene + set_flags() + " --theta 24:24:1 --out '" +
+  const auto sweep = run_tool("dem wall-sweep " + kScene + set_flags() + " --theta 22:24:2 --out '" +
                               (dir / "sweep").string() + "' --json");
   ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
   ASSERT_TRUE(std::filesystem::exists(dir / "sweep" / "wall_sweep.h5"));
+  const auto closure = run_tool("calibrate-closure '" + (dir / "sweep" / "wall_sweep.h5").string() + "' --out '" +
+                                (dir / "closure.h5").string() + "' --json");
+  // Two tiny slopes are read, though they are too few for every fit: a refusal, if any, is a fit's.
+  EXPECT_TRUE(closure.exit_code == 0 || closure.err.find(" fit (Eqs.") != std::string::npos) << closure.err;
   const auto compare = run_tool("compare examples/calibrated_default.toml --set slope.theta_deg=24 --set "
                                 "'compare.dem_data=\"" + (dir / "sweep").string() + "\"' --bands none --json");
   ASSERT_EQ(compare.exit_code, 0) << compare.err;
