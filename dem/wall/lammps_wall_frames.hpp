@@ -47,7 +47,7 @@ struct WallForceRecord {
 
 /// The deck's column names (lammps_wall_deck.hpp writes them; the reader checks them).
 inline const char* const kLammpsWallFrameColumns = "id type x y radius mass vx vy omegaz";
-inline const char* const kLammpsWallPairColumns = "c_pid[1] c_pid[2] c_pf[1] c_pf[2] c_pf[3] c_pf[4] c_pf[5]";
+inline const char* const kLammpsWallPairColumns = "c_ids[1] c_ids[2] c_pf[1] c_pf[2] c_pf[3] c_pf[4] c_pf[5]";
 inline const char* const kLammpsWallGrainColumns = "id f_wall[2] f_wall[3]";
 
 /// Reads frames.txt, pairs.txt and wall_grains.txt in step. std::invalid_argument naming the file and the
