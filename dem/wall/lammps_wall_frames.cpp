@@ -138,17 +138,18 @@ std::vector<WallForceRecord> lammps_wall_force_records(std::istream& wall_force,
   };
   const auto force = read(wall_force, folder + "/wall_force.txt", 2);
   const auto contacts = read(wall_contacts, folder + "/wall_contacts.txt", 3);
-  if (force.size() != contacts.size())
-    throw std::invalid_argument(fmt::format("LAMMPS output '{}': {} force records in wall_force.txt but {} in "
-                                            "wall_contacts.txt; a run that stopped early? Rerun the deck",
-                                            folder, force.size(), contacts.size()));
+  // The contacts are sampled at the same steps; `fix ave/time` with Nevery = Nfreq also writes the run's first
+  // step (the insertion), which closes no force interval.
   std::vector<WallForceRecord> out(force.size());
+  std::size_t c = 0;
   for (std::size_t k = 0; k < force.size(); ++k) {
-    if (force[k][0] != contacts[k][0])
-      throw std::invalid_argument(fmt::format("LAMMPS output '{}': record {} is step {:.0f} in wall_force.txt and "
-                                              "{:.0f} in wall_contacts.txt", folder, k + 1, force[k][0], contacts[k][0]));
-    out[k] = {static_cast<std::uint64_t>(force[k][0]), force[k][1], force[k][2], contacts[k][1], contacts[k][2],
-              contacts[k][3]};
+    while (c < contacts.size() && contacts[c][0] < force[k][0]) ++c;
+    if (c == contacts.size() || contacts[c][0] != force[k][0])
+      throw std::invalid_argument(fmt::format("LAMMPS output '{}': the force record of step {:.0f} (wall_force.txt) has "
+                                              "no line in wall_contacts.txt; a run that stopped early? Rerun the deck",
+                                              folder, force[k][0]));
+    out[k] = {static_cast<std::uint64_t>(force[k][0]), force[k][1], force[k][2], contacts[c][1], contacts[c][2],
+              contacts[c][3]};
   }
   return out;
 }

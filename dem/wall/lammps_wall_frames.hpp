@@ -67,7 +67,7 @@ class LammpsWallFrameReader {
 };
 
 /// The force records of wall_force.txt and wall_contacts.txt (LAMMPS `fix ave/time` files: '#' comments,
-/// then one line per record), matched by step.
+/// then one line per record), matched by step (wall_contacts.txt may hold a line more: the insertion step).
 std::vector<WallForceRecord> lammps_wall_force_records(std::istream& wall_force, std::istream& wall_contacts,
                                                        const std::string& folder);
 
