@@ -1,6 +1,7 @@
 #include "dem/lammps_deck.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -30,6 +31,59 @@ double lammps_tsuji_restitution(double alpha) {
   return 0.5 * (lo + hi);
 }
 
+std::string lammps_granular_model(const ContactLaw& law) {
+  // eta_n = alpha(e') sqrt(m_eff kn) per pair = our Cn = 2 zeta sqrt(kn m_eff); fix freeze (and a wall, for
+  // fix wall/gran) makes LAMMPS use m_eff = the mobile grain's mass, as ours (fixed grains of infinite mass).
+  const std::string damping =
+      law.zeta > 0.0 ? fmt::format("{:.17g} tangential linear_history {:.17g} 0 {:.17g} damping tsuji",
+                                   lammps_tsuji_restitution(2.0 * law.zeta), law.kt, law.mu)
+                     : fmt::format("0 tangential linear_history {:.17g} 0 {:.17g} damping mass_velocity", law.kt,
+                                   law.mu);
+  return fmt::format("hooke {:.17g} {} limit_damping", law.kn, damping);
+}
+
+std::string lammps_data_file(const Grains& g, std::array<double, 2> x_range, std::array<double, 2> z_range,
+                             int atom_types) {
+  const double r_max = *std::max_element(g.radius.begin(), g.radius.end());
+  std::string d = "LAMMPS data file written by wallforce dem\n\n";
+  d += fmt::format("{} atoms\n{} atom types\n\n", g.size(), atom_types);
+  d += fmt::format("{:.17g} {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n{:.17g} {:.17g} zlo zhi\n\n", x_range[0],
+                   x_range[1], z_range[0], z_range[1], -r_max, r_max);
+  d += "Atoms # sphere\n\n";
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const double r = g.radius[i];
+    const double density = g.mass[i] / (4.0 / 3.0 * M_PI * r * r * r);
+    d += fmt::format("{} {} {:.17g} {:.17g} {:.17g} {:.17g} 0\n", i + 1, g.fixed[i] ? 2 : 1, 2.0 * r, density,
+                     g.x[i], g.z[i]);
+  }
+  d += "\nVelocities\n\n";
+  for (std::size_t i = 0; i < g.size(); ++i)
+    d += fmt::format("{} {:.17g} {:.17g} 0 0 0 {:.17g}\n", i + 1, g.vx[i], g.vz[i], g.omega[i]);
+  return d;
+}
+
+std::string lammps_read_grains(const std::string& boundary, const std::string& data_file_name) {
+  std::string in = "units si\ndimension 2\natom_style sphere\natom_modify map array\n";
+  in += fmt::format("boundary {}\ncomm_modify vel yes\nread_data {}\n", boundary, data_file_name);
+  return in + "group mobile type 1\ngroup base type 2\n";
+}
+
+std::string lammps_neighbors_and_step(const DemSetup& setup) {
+  std::string in = fmt::format("neighbor {:.17g} bin\n", setup.skin);
+  in += "neigh_modify delay 0 every 1 check yes exclude type 2 2\n";
+  return in + fmt::format("timestep {:.17g}\n", setup.time_step);
+}
+
+std::string lammps_motion_fixes(const DemSetup& setup) {
+  const double g_norm = setup.gravity.norm();
+  std::string in = fmt::format("fix integrate mobile nve/sphere{}\n", setup.shape == GrainShape::disk ? " disc" : "");
+  in += "fix plane all enforce2d\n";
+  if (g_norm > 0.0)
+    in += fmt::format("fix weight mobile gravity {:.17g} vector {:.17g} {:.17g} 0\n", g_norm,
+                      setup.gravity.x() / g_norm, setup.gravity.y() / g_norm);
+  return in;
+}
+
 LammpsDeck lammps_deck(const DemSetup& setup, const DemState& state, std::uint64_t steps, double mean_mass,
                        const std::string& data_file_name, LammpsContactStyle style) {
   if (!state.walls.empty()) throw std::invalid_argument("lammps_deck: plane walls are not exported yet");
@@ -40,55 +94,24 @@ LammpsDeck lammps_deck(const DemSetup& setup, const DemState& state, std::uint64
   const double z_lo = *std::min_element(g.z.begin(), g.z.end()) - 2.0 * r_max;
   const double z_hi = *std::max_element(g.z.begin(), g.z.end()) + 2.0 * r_max;
   LammpsDeck deck;
-  std::string& d = deck.data;
-  d += "LAMMPS data file written by wallforce dem\n\n";
-  d += fmt::format("{} atoms\n2 atom types\n\n", n);
-  d += fmt::format("0 {:.17g} xlo xhi\n{:.17g} {:.17g} ylo yhi\n{:.17g} {:.17g} zlo zhi\n\n", setup.length_x, z_lo,
-                   z_hi, -r_max, r_max);
-  d += "Atoms # sphere\n\n";
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r = g.radius[i];
-    const double density = g.mass[i] / (4.0 / 3.0 * M_PI * r * r * r);
-    d += fmt::format("{} {} {:.17g} {:.17g} {:.17g} {:.17g} 0\n", i + 1, g.fixed[i] ? 2 : 1, 2.0 * r, density,
-                     g.x[i], g.z[i]);
-  }
-  d += "\nVelocities\n\n";
-  for (std::size_t i = 0; i < n; ++i)
-    d += fmt::format("{} {:.17g} {:.17g} 0 0 0 {:.17g}\n", i + 1, g.vx[i], g.vz[i], g.omega[i]);
+  deck.data = lammps_data_file(g, {0.0, setup.length_x}, {z_lo, z_hi}, 2);
 
   const ContactLaw& law = setup.law;
-  const double g_norm = setup.gravity.norm();
   std::string& in = deck.input;
   in += "# wallforce dem: periodic chute exported for LAMMPS (see dem/lammps_deck.hpp)\n";
-  in += "units si\ndimension 2\natom_style sphere\natom_modify map array\nboundary p fm p\n";
-  in += "comm_modify vel yes\n";
-  in += fmt::format("read_data {}\n", data_file_name);
-  in += "group mobile type 1\ngroup base type 2\n";
+  in += lammps_read_grains("p fm p", data_file_name);
   if (style == LammpsContactStyle::granular_tsuji) {
-    // eta_n = alpha(e') sqrt(m_eff kn) per pair = our Cn = 2 zeta sqrt(kn m_eff); fix freeze makes LAMMPS use
-    // m_eff = the mobile grain's mass against a base grain, as ours (fixed grains of infinite mass).
-    const std::string damping =
-        law.zeta > 0.0 ? fmt::format("{:.17g} tangential linear_history {:.17g} 0 {:.17g} damping tsuji",
-                                     lammps_tsuji_restitution(2.0 * law.zeta), law.kt, law.mu)
-                       : fmt::format("0 tangential linear_history {:.17g} 0 {:.17g} damping mass_velocity", law.kt,
-                                     law.mu);
     in += "pair_style granular\n";
-    in += fmt::format("pair_coeff * * hooke {:.17g} {} limit_damping\n", law.kn, damping);
+    in += fmt::format("pair_coeff * * {}\n", lammps_granular_model(law));
   } else {
     const double gamma_n = 2.0 * law.zeta * std::sqrt(law.kn / (0.5 * mean_mass));
     in += fmt::format("pair_style gran/hooke/history {:.17g} {:.17g} {:.17g} 0 {:.17g} 0 limit_damping\n", law.kn,
                       law.kt, gamma_n, law.mu);
     in += "pair_coeff * *\n";
   }
-  in += fmt::format("neighbor {:.17g} bin\n", setup.skin);
-  in += "neigh_modify delay 0 every 1 check yes exclude type 2 2\n";
-  in += fmt::format("timestep {:.17g}\n", setup.time_step);
+  in += lammps_neighbors_and_step(setup);
   if (style == LammpsContactStyle::granular_tsuji) in += "fix base_frozen base freeze\n";
-  in += fmt::format("fix integrate mobile nve/sphere{}\n", setup.shape == GrainShape::disk ? " disc" : "");
-  in += "fix plane all enforce2d\n";
-  if (g_norm > 0.0)
-    in += fmt::format("fix weight mobile gravity {:.17g} vector {:.17g} {:.17g} 0\n", g_norm,
-                      setup.gravity.x() / g_norm, setup.gravity.y() / g_norm);
+  in += lammps_motion_fixes(setup);
   in += "thermo 1000\n";
   in += fmt::format("run {}\n", steps);
   return deck;

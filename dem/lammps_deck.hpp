@@ -19,6 +19,7 @@
 // elastic part, as the paper, unless dem.coulomb_normal = "total", ContactTargets::coulomb_normal).
 // Masses: LAMMPS sets m = density (4/3) pi r^3 for atom_style sphere in 2D as well; the density written
 // per atom reproduces our mass exactly; disks add the `disc` option of nve/sphere (I = m r^2 / 2).
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -41,6 +42,23 @@ enum class LammpsContactStyle {
 LammpsDeck lammps_deck(const DemSetup& setup, const DemState& state, std::uint64_t steps, double mean_mass,
                        const std::string& data_file_name,
                        LammpsContactStyle style = LammpsContactStyle::granular_tsuji);
+
+// Pieces of a deck, shared by the chute deck and the wall deck (dem/wall/lammps_wall_deck.hpp).
+
+/// The pair granular model text of our contact law, for `pair_coeff * *` and for fix wall/gran (a wall is an
+/// infinitely heavy partner there, as ours): `hooke kn e' tangential linear_history kt 0 mu damping tsuji
+/// limit_damping` (e' = lammps_tsuji_restitution(2 zeta); zeta = 0: `hooke kn 0 ... damping mass_velocity`).
+std::string lammps_granular_model(const ContactLaw& law);
+/// A read_data file: atom i + 1 of type 2 if fixed else 1, diameter, per-atom density that gives our mass
+/// (m = density 4/3 pi r^3), our (x, z) as LAMMPS (x, y); velocities and omega_z. z extent +- r_max.
+std::string lammps_data_file(const Grains& grains, std::array<double, 2> x_range, std::array<double, 2> z_range,
+                             int atom_types);
+/// units si, dimension 2, atom_style sphere, the boundary given, read_data, groups mobile (type 1), base (2).
+std::string lammps_read_grains(const std::string& boundary, const std::string& data_file_name);
+/// Neighbour skin, every-step check, no 2-2 pairs, time step.
+std::string lammps_neighbors_and_step(const DemSetup& setup);
+/// nve/sphere on mobile (disc for disks), enforce2d, gravity on mobile.
+std::string lammps_motion_fixes(const DemSetup& setup);
 
 /// The Tsuji et al. (1992) fit that pair granular's `damping tsuji` applies to its restitution argument e:
 /// eta_n = alpha(e) sqrt(m_eff kn). Decreasing on [0, 1] from 1.2728 to 3e-4.

@@ -20,10 +20,6 @@ constexpr double kDeg = M_PI / 180.0;
 // The fill lattice and the refill rows share one pitch: grains of the largest size never overlap on it.
 double lattice_pitch(const GrainMaterial& m) { return 1.05 * m.diameter * (1.0 + m.polydispersity); }
 
-std::uint64_t reservoir_columns(const WallGeometry& g, const GrainMaterial& m) {
-  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>((g.x_gate - g.x0) / lattice_pitch(m)));
-}
-
 // Top of the gate: above the initial lattice (a loose packing about 1.4 times as tall as the settled fill).
 double gate_top(const WallConfig& c, const WallGeometry& g) {
   return g.z_base + 1.5 * c.reservoir.fill_over_d * c.control.material.diameter + 10.0 * c.control.material.diameter;
@@ -36,6 +32,14 @@ std::size_t add_grain(Grains& grains, double x, double z, SplitMix64& rng, const
 }
 
 }  // namespace
+
+std::uint64_t reservoir_columns(const WallGeometry& g, const GrainMaterial& m) {
+  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>((g.x_gate - g.x0) / lattice_pitch(m)));
+}
+
+double reservoir_row_lift(const GrainMaterial& m) { return 1.1 * m.diameter * (1.0 + m.polydispersity); }
+
+double wall_cut_clearance(const GrainMaterial& m) { return 0.05 * m.diameter; }
 
 void WallRunner::build_reservoir() {
   const ChuteConfig& cc = config_.control;
@@ -103,7 +107,7 @@ void WallRunner::refill_reservoir(DemState& state, bool& changed) {
   const std::uint64_t columns = reservoir_columns(g, mat);
   if (count + columns / 2 >= g.reservoir_target) return;
   // A row dropped just above the highest grain overlaps nothing; it falls about one diameter.
-  const double z_row = top + 2.2 * r_max;
+  const double z_row = top + reservoir_row_lift(mat);
   if (z_row > gate_top(config_, g) - r_max) return;
   SplitMix64 rng{progress_.rng_state};
   const double dx = (g.x_gate - g.x0) / static_cast<double>(columns);
@@ -216,7 +220,7 @@ void WallRunner::insert_wall() {
   std::vector<std::uint8_t> keep(gr.size(), 1);
   std::uint64_t removed = 0;
   for (std::size_t i = g.base_grains; i < gr.size(); ++i)
-    if (segment_contact(gr.x[i], gr.z[i], gr.radius[i], wall).overlap > -0.05 * d) keep[i] = 0, ++removed;
+    if (segment_contact(gr.x[i], gr.z[i], gr.radius[i], wall).overlap > -wall_cut_clearance(cc.material)) keep[i] = 0, ++removed;
   grains_remove(state, keep);
   progress_.grains_out += removed;
   // The wall's record is segments.front(), the gate follows.

@@ -140,6 +140,16 @@ struct WallResult {
   double h2_normal = 0.0;                   // m, width of S2 normal to u2: h2 cos(alpha)
 };
 
+// The reservoir feed's refill and wall insertion rules (feed_reservoir.cpp), for the LAMMPS wall deck:
+/// grains per refill row (on the fill lattice's pitch, 1.05 d_max); a row is dropped when the reservoir
+/// (x < x_gate) holds fewer than reservoir_target - columns / 2 mobile grains, at the columns' centres
+/// x0 + (k + 1/2) (x_gate - x0) / columns, reservoir_row_lift above the highest mobile grain with
+/// x < x_gate + d_max (or z_base), unless that is above the gate's top - d_max / 2.
+std::uint64_t reservoir_columns(const WallGeometry& geometry, const GrainMaterial& material);
+double reservoir_row_lift(const GrainMaterial& material);  // m, 1.1 d_max
+/// A grain whose surface is closer than this to the wall segment when it is inserted is removed (m, 0.05 d).
+double wall_cut_clearance(const GrainMaterial& material);
+
 /// The incoming flow from the control flow's block averages (steady_reached: its own steady test).
 IncomingFlow incoming_flow(const ChuteResult& control, bool steady_reached);
 

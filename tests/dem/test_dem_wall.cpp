@@ -219,22 +219,7 @@ TEST(WallScene, TinyRunForceMassBalanceAndBitwiseRestart) {
 
 namespace {
 
-// The paper's geometry (a) scaled down: reservoir 20 d x 14 d fill, aperture 6 d, channel 160 d, wall at 100 d.
-WallConfig tiny_reservoir() {
-  WallConfig w = tiny_wall();
-  w.feed = WallFeed::reservoir;
-  ReservoirFeedConfig& r = w.reservoir;
-  r.length_over_d = 20.0;
-  r.aperture_over_d = 6.0;
-  r.fill_over_d = 14.0;
-  r.channel_over_d = 160.0;
-  r.wall_at_over_d = 100.0;
-  r.section_width_over_d = 10.0;
-  r.control_steady_window = 0.05;
-  r.control_max_transient = 1.0;
-  r.control_averaging_time = 0.1;
-  return w;
-}
+WallConfig tiny_reservoir() { return test::tiny_reservoir_config(); }
 
 std::size_t reservoir_count(const WallRunner& run) {
   const Grains& g = run.channel()->state().grains;

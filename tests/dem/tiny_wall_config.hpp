@@ -25,4 +25,21 @@ inline WallConfig tiny_wall_config() {
   return w;
 }
 
+// The paper's geometry (a) scaled down: reservoir 20 d x 14 d fill, aperture 6 d, channel 160 d, wall at 100 d.
+inline WallConfig tiny_reservoir_config() {
+  WallConfig w = tiny_wall_config();
+  w.feed = WallFeed::reservoir;
+  ReservoirFeedConfig& r = w.reservoir;
+  r.length_over_d = 20.0;
+  r.aperture_over_d = 6.0;
+  r.fill_over_d = 14.0;
+  r.channel_over_d = 160.0;
+  r.wall_at_over_d = 100.0;
+  r.section_width_over_d = 10.0;
+  r.control_steady_window = 0.05;
+  r.control_max_transient = 1.0;
+  r.control_averaging_time = 0.1;
+  return w;
+}
+
 }  // namespace wallforce::dem::test
