@@ -16,6 +16,7 @@ add_library(wallforce_dem
   wall/wall_runner.cpp
   wall/feed_periodic_cell.cpp
   wall/feed_reservoir.cpp
+  wall/lammps_wall_deck.cpp
   wall/wall_measures.cpp
   wall/momentum_budget.cpp
   grid_fields.cpp
