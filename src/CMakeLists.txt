@@ -9,7 +9,7 @@ add_library(wallforce_src
   report/comparison_output.cpp report/cross_validation_report.cpp report/hstop_output.cpp
   report/chute_output.cpp checkpoint/chute_checkpoint_file.cpp runners/chute_runner.cpp
   runners/calibration_sweep.cpp report/calibration_output.cpp report/particle_snapshot.cpp report/wall_output.cpp
-  report/wall_sweep_output.cpp checkpoint/wall_checkpoint_file.cpp runners/wall_runner.cpp runners/wall_sweep.cpp
+  report/wall_sweep_output.cpp checkpoint/wall_checkpoint_file.cpp runners/wall_runner.cpp runners/wall_sweep.cpp runners/text_file.cpp
   compare/closure_force_comparison.cpp report/closure_output.cpp report/bed_profile_figures.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(wallforce_src PUBLIC wallforce_core wallforce_dem wallforce_calib wallforce_control_volume wallforce_shallow Threads::Threads PRIVATE nlohmann_json::nlohmann_json)

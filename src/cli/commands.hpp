@@ -35,6 +35,8 @@ int run_calibrate(const SceneInput& input, const std::string& out_file, const st
 int run_dem_hstop(const SceneInput& input, const std::optional<std::string>& out_dir, bool json);
 int run_verify(const SceneInput& input, bool json);
 int run_dem_wall(const SceneInput& input, const std::optional<std::string>& out_dir, bool resume, bool json);
+/// `dem wall SCENE --lammps-deck DIR`: DIR/wall.data and DIR/in.wall (dem/wall/lammps_wall_deck.hpp).
+int run_dem_wall_lammps_deck(const SceneInput& input, const std::string& deck_dir);
 int run_dem_wall_sweep(const SceneInput& input, const std::string& theta_range, const std::vector<std::uint64_t>& seeds,
                        const std::optional<std::string>& out_dir, bool json);
 int run_keys();

@@ -115,6 +115,10 @@ int main(int argc, char** argv) {
                                  "scene file (TOML) with the [chute] control flow and a [wall_dem] table", true);
   wall->add_option("--out", out_dir, "output folder (default: scene.output_dir or out/dem_wall)");
   wall->add_flag("--resume", resume, "continue from the folder's checkpoint when there is one");
+  std::optional<std::string> lammps_deck_dir;
+  wall->add_option("--lammps-deck", lammps_deck_dir,
+                   "write the scene (reservoir feed, wall.height_m set) as a LAMMPS deck DIR/wall.data, "
+                   "DIR/in.wall instead of running it");
   CLI::App* wall_sweep = scene_command(*dem_app, "wall-sweep",
                                        "the wall scene over a slope range, slopes in parallel, resumable",
                                        "scene file (TOML)", true);
@@ -188,6 +192,7 @@ int main(int argc, char** argv) {
     if (chute->parsed() || wall->parsed() || wall_sweep->parsed() || calibrate->parsed()) catch_interrupts();
     if (chute->parsed()) return cli::run_dem_chute(input, out_dir, resume, json);
     if (hstop->parsed()) return cli::run_dem_hstop(input, out_dir, json);
+    if (wall->parsed() && lammps_deck_dir) return cli::run_dem_wall_lammps_deck(input, *lammps_deck_dir);
     if (wall->parsed()) return cli::run_dem_wall(input, out_dir, resume, json);
     if (wall_sweep->parsed()) return cli::run_dem_wall_sweep(input, wall_theta_range, wall_seeds, out_dir, json);
     if (calibrate->parsed()) return cli::run_calibrate(input, rheology_out, runs_dir, json);

@@ -7,6 +7,8 @@
 #include "core/error.hpp"
 #include "src/cli/commands.hpp"
 #include "src/cli/progress_line.hpp"
+#include "dem/wall/lammps_wall_deck.hpp"
+#include "src/runners/text_file.hpp"
 #include "src/report/wall_sweep_output.hpp"
 #include "src/runners/wall_runner.hpp"
 #include "src/runners/wall_sweep.hpp"
@@ -49,6 +51,30 @@ int run_dem_wall(const SceneInput& input, const std::optional<std::string>& out_
         s.steady_reached ? "yes" : "no");
     std::cout << "  " << run.files.results.string() << "\n  " << run.checkpoint.string() << "\n";
   }
+  return 0;
+}
+
+int run_dem_wall_lammps_deck(const SceneInput& input, const std::string& deck_dir) {
+  const Scene scene = Scene::load(scene_keys(), input.file, input.overrides);
+  const dem::WallConfig config = build_wall_dem_config(scene);
+  dem::LammpsWallDeck deck;
+  try {
+    dem::lammps_wall_deck_check(config);  // before the build, which takes a while for a large reservoir
+    deck = dem::lammps_wall_deck(config, dem::WallRunner(config).checkpoint());
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--lammps-deck: ") + e.what());
+  }
+  const std::filesystem::path dir(deck_dir);
+  std::filesystem::create_directories(dir);
+  write_text_file(dir / "wall.data", deck.deck.data);
+  write_text_file(dir / "in.wall", deck.deck.input);
+  const double dt = config.control.time_step;
+  std::cout << fmt::format(
+      "LAMMPS deck of the wall scene: {} and {} (wall inserted at step {} = {:g} s, end at step {} = {:g} s)\n"
+      "run it with\n  cd {} && mpirun -np N lmp -in in.wall\nor on one rank\n  cd {} && lmp -in in.wall\n",
+      (dir / "wall.data").string(), (dir / "in.wall").string(), deck.insertion_step,
+      static_cast<double>(deck.insertion_step) * dt, deck.final_step, static_cast<double>(deck.final_step) * dt,
+      dir.string(), dir.string());
   return 0;
 }
 

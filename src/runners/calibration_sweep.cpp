@@ -12,6 +12,7 @@
 #include "src/report/hstop_output.hpp"
 #include "src/runners/chute_runner.hpp"
 #include "src/runners/job_pool.hpp"
+#include "src/runners/text_file.hpp"
 #include "src/scene/dem_scene.hpp"
 #include "src/scene/scene_keys.hpp"
 
@@ -65,16 +66,6 @@ calib::ChutePointInput point_from(const ChuteSummary& s, double depth_over_d) {
   p.basal_friction_se = s.basal_friction_se;
   p.wall_seconds = s.wall_seconds;
   return p;
-}
-
-void write_text_file(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path partial = path.string() + ".partial";
-  {
-    std::ofstream out(partial);
-    out << text;
-    if (!out) throw RunFailure("cannot write '" + partial.string() + "'");
-  }
-  std::filesystem::rename(partial, path);
 }
 
 /// The LAMMPS dump of a run folder imported into its chute.h5 (the same file our engine writes).
