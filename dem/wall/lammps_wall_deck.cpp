@@ -79,12 +79,14 @@ LammpsWallDeck lammps_wall_deck(const WallConfig& config, const WallCheckpoint& 
   out.reservoir_columns = reservoir_columns(g, mat);
 
   const Grains& gr = state.grains;
-  const double z_top = *std::max_element(gr.z.begin(), gr.z.end()) + 2.0 * r_max;
+  const SegmentWall& gate = state.segments.front();
+  // The box's top shrink-wraps but never below the data file's: above the gate, so that every refill row
+  // (at most gate top - r_max) lies inside it; create_atoms single skips points outside the box.
+  const double z_top = std::max(*std::max_element(gr.z.begin(), gr.z.end()), gate.top.y()) + 2.0 * d;
   out.deck.data = lammps_data_file(gr, {0.0, g.x_end + 3.0 * d}, {-5.0 * d, z_top}, 3);
 
   const double half_width = 0.005 * d;
   const double wall_top = g.z_base + config.wall_height_over_d * d;
-  const SegmentWall& gate = state.segments.front();
   const std::string model = lammps_granular_model(setup.law);
   const std::uint64_t seed = options.seed > 0 ? options.seed : cc.seed + 1;
   std::string& in = out.deck.input;
@@ -142,7 +144,7 @@ LammpsWallDeck lammps_wall_deck(const WallConfig& config, const WallCheckpoint& 
   in += fmt::format("variable wall_gap atom sqrt((x-{0:.17g})^2+(y>{1:.17g})*(y-{1:.17g})^2+(y<0)*y^2)-(mass/{2:.17g})^(1/3)\n",
                     g.x_wall, wall_top, 4.0 / 3.0 * M_PI * mat.density);
   in += fmt::format("variable wall_cut atom (type==1)&&(v_wall_gap<{:.17g})\n", wall_cut_clearance(mat));
-  in += "group wall_cut variable wall_cut\ndelete_atoms group wall_cut\ngroup wall_cut delete\n";
+  in += "group wall_cut variable wall_cut\ndelete_atoms group wall_cut compress no\ngroup wall_cut delete\n";
   in += "variable refill_pre string yes\n";
   in += thin_block("wall", g.x_wall, half_width, 0.0, wall_top);
   in += fmt::format("fix wall mobile wall/gran/region granular {} region wall contacts\n", model);

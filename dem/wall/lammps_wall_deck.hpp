@@ -12,8 +12,9 @@
 //               y from the gate segment's bottom (z_base + H_r) to its top, side out)
 //   wall        fix wall mobile wall/gran/region granular MODEL region wall contacts   (block x_wall +- 0.005 d,
 //               y from 0 (inside the base row, as our segment) to z_base + H; from the insertion step on)
-// Box: x in [0, x_end + 3 d], y from -5 d (fixed: grains falling below are lost, as ours removes them) up,
-// shrink-wrapped; boundary f fm p; grains leaving the box are lost (thermo_modify lost ignore). Ours removes
+// Box: x in [0, x_end + 3 d], y from -5 d (fixed: grains falling below are lost, as ours removes them) to at
+// least 2 d above the gate's top (shrink-wrapped beyond; every refill row lies inside, since create_atoms
+// skips points outside the box); boundary f fm p; grains leaving the box are lost (thermo_modify lost ignore). Ours removes
 // grains beyond x_end; here they go on to x_end + 3 d (the base row reaches x_end + 2 d).
 // Reservoir refill, ours (feed_reservoir.cpp, wall_runner.hpp reservoir_columns): the run is cut into
 // segments of steps_per_refill steps (`run M pre yes|no post no` in a LAMMPS loop; setup only after grains
@@ -24,7 +25,8 @@
 // ids are max id + 1 (LAMMPS default), so larger than every earlier id unless the grain with the largest id
 // has been lost first (the newest grains sit on top of the reservoir, so this does not happen in practice).
 // Wall insertion (ours: insert_wall): mobile grains whose surface is closer than wall_cut_clearance (0.05 d)
-// to the segment x = x_wall, 0 <= y <= z_base + H are deleted; the step is in in.wall's header comment and
+// to the segment x = x_wall, 0 <= y <= z_base + H are deleted (compress no: the other grains keep their
+// ids; delete_atoms renumbers every atom by default); the step is in in.wall's header comment and
 // printed to the log ("wallforce: wall inserted at step N").
 // Differences from ours: LAMMPS caps the tangential force with mu times the total normal force (ours only
 // with dem.coulomb_normal = "total"); the gate and wall are 0.01 d thick blocks with square edges (ours: zero
