@@ -571,6 +571,26 @@ TEST(Cli, DemWallInThePaperGeometryRunsFromItsReservoirAndResumes) {
   std::filesystem::remove_all(out);
 }
 
+TEST(Cli, DemWallLammpsDeckWritesTheDeckOrRefusesNamingTheKey) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("wallforce_test_wall_deck_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  const auto run = run_tool("dem wall examples/dem_wall_lammps_tiny.toml --lammps-deck '" + out.string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(std::filesystem::exists(out / "wall.data"));
+  EXPECT_TRUE(std::filesystem::exists(out / "in.wall"));
+  EXPECT_NE(run.out.find("cd " + out.string() + " && mpirun -np N lmp -in in.wall"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("cd " + out.string() + " && lmp -in in.wall"), std::string::npos) << run.out;
+  EXPECT_FALSE(std::filesystem::exists(out / "wall.h5"));  // written, not run
+  const auto cell = run_tool("dem wall examples/dem_wall_tiny.toml --lammps-deck '" + out.string() + "'");
+  EXPECT_EQ(cell.exit_code, 2);
+  EXPECT_NE(cell.err.find("wall_dem.feed"), std::string::npos) << cell.err;
+  const auto no_height = run_tool("dem wall examples/dem_wall_reservoir_tiny.toml --lammps-deck '" + out.string() + "'");
+  EXPECT_EQ(no_height.exit_code, 2);
+  EXPECT_NE(no_height.err.find("wall.height_m"), std::string::npos) << no_height.err;
+  std::filesystem::remove_all(out);
+}
+
 TEST(Cli, DemWallSweepWritesOneValuePerSlopeAndReusesFinishedSlopes) {
   const std::filesystem::path out =
       std::filesystem::temp_directory_path() / ("wallforce_test_wall_sweep_" + std::to_string(::getpid()));
