@@ -41,11 +41,13 @@
 //                radius): atom1 id, atom2 id, distance, then fx fy (normal part, delx fpair) and p1 p2 (pair
 //                granular's tangential force components) of the force ON atom1; the total force on atom1 is
 //                (c_pf[2] + c_pf[4], c_pf[3] + c_pf[5]), on atom2 minus that. Verified with LAMMPS on three
-//                grains (one frozen base grain, two mobile): without damping the totals equal, to round-off,
-//                the force dumped for the grain with one contact and fix freeze's force on the base grain;
-//                with damping they differ by the dashpot's change over half a step, since pair/local
-//                re-evaluates the contact at the dump with the full-step velocities (the step used the
-//                half-step ones): 1-4 % of the force in a collision at 0.2 m/s.
+//                grains (test_dem_wall_lammps_long, PairRowsAreTheTotalForceOnTheirFirstGrain: one frozen base
+//                grain, two mobile): without damping the totals equal, to round-off, the force dumped for the
+//                grain with one contact (opposite sign) and fix freeze's force on the base grain; at the setup
+//                step the normal part equals our contact_force's N (Cn with m_eff = the mobile grain's mass)
+//                to 1e-12 N; with damping the rows differ from the applied force by the dashpot's change over
+//                half a step, since pair/local re-evaluates the contact at the dump with the full-step
+//                velocities (the step used the half-step ones): up to 7 % with zeta = 0.2 at 0.2 m/s.
 //   wall_force.txt  fix ave/time 1 F F from the insertion on, F = steps_per_force: "# ..." header lines, then
 //                "step Fx Fy" with Fx, Fy the mean over the F steps ending at `step` of the force OF the
 //                grains ON the wall (N, minus the sum of f_wall[2], f_wall[3]); divide by the out-of-plane
