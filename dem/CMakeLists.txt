@@ -18,6 +18,7 @@ add_library(wallforce_dem
   wall/feed_reservoir.cpp
   wall/wall_replay.cpp
   wall/lammps_wall_frames.cpp
+  wall/lammps_wall_deck.cpp
   wall/wall_measures.cpp
   wall/momentum_budget.cpp
   grid_fields.cpp

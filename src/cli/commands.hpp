@@ -36,6 +36,8 @@ int run_dem_hstop(const SceneInput& input, const std::optional<std::string>& out
 int run_verify(const SceneInput& input, bool json);
 int run_dem_wall(const SceneInput& input, const std::optional<std::string>& out_dir, bool resume, bool json,
                  const std::optional<std::string>& from_lammps = std::nullopt);
+/// `dem wall SCENE --lammps-deck DIR`: DIR/wall.data and DIR/in.wall (dem/wall/lammps_wall_deck.hpp).
+int run_dem_wall_lammps_deck(const SceneInput& input, const std::string& deck_dir);
 int run_dem_wall_sweep(const SceneInput& input, const std::string& theta_range, const std::vector<std::uint64_t>& seeds,
                        const std::optional<std::string>& out_dir, bool json);
 int run_keys();
