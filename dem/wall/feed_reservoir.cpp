@@ -217,7 +217,6 @@ void WallRunner::begin_wall_phase(double start_time) {
 void WallRunner::insert_wall() {
   begin_wall_phase(channel_->time());
   const WallGeometry& g = geometry_;
-  const double d = config_.control.material.diameter;
   DemState state = channel_->state();
   SegmentWall wall;
   wall.bottom = Eigen::Vector2d(g.x_wall, 0.0);
@@ -227,7 +226,8 @@ void WallRunner::insert_wall() {
   std::vector<std::uint8_t> keep(gr.size(), 1);
   std::uint64_t removed = 0;
   for (std::size_t i = g.base_grains; i < gr.size(); ++i)
-    if (segment_contact(gr.x[i], gr.z[i], gr.radius[i], wall).overlap > -wall_cut_clearance(cc.material)) keep[i] = 0, ++removed;
+    if (segment_contact(gr.x[i], gr.z[i], gr.radius[i], wall).overlap > -wall_cut_clearance(config_.control.material))
+      keep[i] = 0, ++removed;
   grains_remove(state, keep);
   progress_.grains_out += removed;
   // The wall's record is segments.front(), the gate follows.

@@ -71,10 +71,13 @@ LammpsWallDeck lammps_wall_deck(const WallConfig& config, const WallCheckpoint& 
                                             options.refills_per_sample, out.steps_per_sample));
   out.steps_per_refill = out.steps_per_sample / options.refills_per_sample;
   const ReservoirFeedConfig& rc = config.reservoir;
-  out.insertion_step = phase_steps(rc.control_max_transient + rc.control_averaging_time, config.sample_interval,
-                                   out.steps_per_sample);
-  const std::uint64_t wall_steps =
-      phase_steps(config.max_transient + config.averaging_time, config.sample_interval, out.steps_per_sample);
+  // Each phase as long as ours can last: its steady test decides at the end of a window, so a phase whose
+  // transient hits its cap a rounding short of a window boundary goes on one window more (measured: 0.5 s of
+  // transient at 4e-6 s steps is 0.4999999999999999 s); the replay reads what it needs and no more.
+  out.insertion_step = phase_steps(rc.control_max_transient + rc.control_steady_window + rc.control_averaging_time,
+                                   config.sample_interval, out.steps_per_sample);
+  const std::uint64_t wall_steps = phase_steps(config.max_transient + config.steady_window + config.averaging_time,
+                                               config.sample_interval, out.steps_per_sample);
   out.final_step = out.insertion_step + wall_steps;
   out.reservoir_columns = reservoir_columns(g, mat);
 

@@ -31,7 +31,7 @@
 // Differences from ours: LAMMPS caps the tangential force with mu times the total normal force (ours only
 // with dem.coulomb_normal = "total"); the gate and wall are 0.01 d thick blocks with square edges (ours: zero
 // thickness segments with round ends); ours ends its wall-phase transient at the steady test, the deck runs
-// the full max_transient + averaging_time; the refilled sizes come from another generator.
+// its caps (plus one steady window, so that ours always ends inside it); the refilled sizes come from another generator.
 //
 // Output files (written in the run directory; columns fixed):
 //   frames.txt   `dump frames all custom S frames.txt id type x y radius mass vx vy omegaz`, sort id,
@@ -86,8 +86,9 @@ struct LammpsWallDeck {
 void lammps_wall_deck_check(const WallConfig& config);
 
 /// The deck of the reservoir-fed wall scene as built (`built` = WallRunner(config).checkpoint() before any
-/// step). Control phase: control_max_transient + control_averaging_time, wall phase: max_transient +
-/// averaging_time, each rounded up to whole sample intervals. Throws std::invalid_argument naming the key
+/// step). Control phase: control_max_transient + control_steady_window + control_averaging_time, wall phase:
+/// max_transient + steady_window + averaging_time (ours ends a phase's transient at a window's end, so one
+/// window more than the caps covers it), each rounded up to whole sample intervals. Throws std::invalid_argument naming the key
 /// for the periodic-cell feed, no wall height (wall.height_m unset: wall_height_over_d = 0), disks, or a built state that is not at t = 0.
 LammpsWallDeck lammps_wall_deck(const WallConfig& config, const WallCheckpoint& built,
                                 const LammpsWallDeckOptions& options = {});

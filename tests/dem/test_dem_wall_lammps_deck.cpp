@@ -65,15 +65,16 @@ TEST(LammpsWallDeck, HoldsTheContactLawStepsRegionsAndPhaseLengthsOfTheScene) {
   const double d = w.control.material.diameter, dt = w.control.time_step;
   const ContactLaw law = wall_channel_setup(w, g).law;
 
-  // 2.5 ms / 4 us = 625 steps a sample, 0.2 ms = 50 a force record; 0.6 s control, 1.5 s wall phase.
+  // 2.5 ms / 4 us = 625 steps a sample, 0.2 ms = 50 a force record; control 0.5 + 0.1 s and one steady window
+  // (0.05 s), wall phase 0.5 + 1.0 s and one steady window (0.01 s).
   EXPECT_EQ(deck.steps_per_sample, 625u);
   EXPECT_EQ(deck.steps_per_force, 50u);
-  EXPECT_EQ(deck.insertion_step, 150000u);
-  EXPECT_EQ(deck.final_step, 525000u);
-  EXPECT_NE(in.find("# wall inserted at step 150000 "), std::string::npos);
-  EXPECT_TRUE(has_line(in, "print \"wallforce: wall inserted at step 150000\""));
-  EXPECT_TRUE(has_line(in, "variable control_segment loop 240"));
-  EXPECT_TRUE(has_line(in, "variable wall_segment loop 600"));
+  EXPECT_EQ(deck.insertion_step, 162500u);
+  EXPECT_EQ(deck.final_step, 540000u);
+  EXPECT_NE(in.find("# wall inserted at step 162500 "), std::string::npos);
+  EXPECT_TRUE(has_line(in, "print \"wallforce: wall inserted at step 162500\""));
+  EXPECT_TRUE(has_line(in, "variable control_segment loop 260"));
+  EXPECT_TRUE(has_line(in, "variable wall_segment loop 604"));
   EXPECT_TRUE(has_line(in, fmt::format("timestep {}", fmt17(dt))));
 
   // One model text for pairs and walls: kn, the tsuji e' that gives our Cn, kt, mu.
