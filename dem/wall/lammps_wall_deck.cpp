@@ -58,18 +58,18 @@ LammpsWallDeck lammps_wall_deck(const WallConfig& config, const WallCheckpoint& 
   if (state.step != 0 || built.progress.phase != WallPhase::control || state.walls.size() != 1 ||
       state.segments.size() != 1)
     throw std::invalid_argument("lammps_wall_deck: `built` must be the reservoir scene as built (t = 0, no wall yet)");
-  if (options.refills_per_sample == 0) throw std::invalid_argument("lammps_wall_deck: refills_per_sample must be >= 1");
-
   const DemSetup setup = wall_channel_setup(config, g);
   const double dt = setup.time_step, d = mat.diameter, r_max = 0.5 * d * (1.0 + mat.polydispersity);
   LammpsWallDeck out;
   out.steps_per_sample = steps_of(config.sample_interval, dt);
   out.steps_per_force = steps_of(config.force_interval, dt);
-  if (out.steps_per_sample % options.refills_per_sample != 0)
-    throw std::invalid_argument(fmt::format("lammps_wall_deck: refills_per_sample = {} does not divide the {} steps "
-                                            "of wall_dem.sample_interval_s",
-                                            options.refills_per_sample, out.steps_per_sample));
-  out.steps_per_refill = out.steps_per_sample / options.refills_per_sample;
+  // The phases are whole samples, so a refill segment divides the sample: the largest divisor at most the
+  // wanted cadence.
+  const std::uint64_t wanted =
+      std::min(options.refill_every_steps > 0 ? options.refill_every_steps : steps_of(config.exchange_interval, dt),
+               out.steps_per_sample);
+  out.steps_per_refill = wanted;
+  while (out.steps_per_sample % out.steps_per_refill != 0) --out.steps_per_refill;
   const ReservoirFeedConfig& rc = config.reservoir;
   // Each phase as long as ours can last: its steady test decides at the end of a window, so a phase whose
   // transient hits its cap a rounding short of a window boundary goes on one window more (measured: 0.5 s of

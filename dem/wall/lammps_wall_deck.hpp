@@ -17,7 +17,7 @@
 // skips points outside the box); boundary f fm p; grains leaving the box are lost (thermo_modify lost ignore). Ours removes
 // grains beyond x_end; here they go on to x_end + 3 d (the base row reaches x_end + 2 d).
 // Reservoir refill, ours (feed_reservoir.cpp, wall_runner.hpp reservoir_columns): the run is cut into
-// segments of steps_per_refill steps (`run M pre yes|no post no` in a LAMMPS loop; setup only after grains
+// segments of steps_per_refill steps (ours: one exchange interval) (`run M pre yes|no post no` in a LAMMPS loop; setup only after grains
 // were added or removed); after each, when count(mobile, x < x_gate) + columns/2 < reservoir_target, one row
 // of `columns` grains is created (create_atoms 3 single at our row positions, reservoir_row_lift above the
 // highest mobile grain with x < x_gate + d_max), given diameters uniform in d (1 +- p) (random() of an atom
@@ -68,7 +68,11 @@
 namespace wallforce::dem {
 
 struct LammpsWallDeckOptions {
-  std::uint64_t refills_per_sample = 1;  // refill segments per sample interval; must divide steps_per_sample
+  // Steps between refill tests; 0: ours, wall_dem.exchange_interval_s (one row at most per exchange, as
+  // refill_reservoir), lowered to the largest divisor of the sample's steps. One test per sample interval
+  // is too slow where the aperture is wide: at 35 d (examples/dem_wall_scale_out.toml) the reservoir drained
+  // from 8 400 to 2 500 grains in the first second.
+  std::uint64_t refill_every_steps = 0;
   std::uint64_t seed = 0;                // seed of the refilled sizes; 0: the scene's dem.seed + 1
 };
 

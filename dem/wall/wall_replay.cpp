@@ -18,9 +18,10 @@ void WallRunner::replay_wall_phase_from(std::uint64_t wall_step, std::uint64_t n
   if (progress_.section.phase != ChutePhase::finished)
     throw std::invalid_argument(fmt::format(
         "wall replay: the run inserted the wall at t = {:.4g} s, before this scene's control phase ended (it "
-        "needs up to wall_reservoir.control_max_transient_s + control_averaging_time_s = {:.4g} s); export the "
-        "deck again from this scene", static_cast<double>(wall_step) * dt,
-        config_.reservoir.control_max_transient + config_.reservoir.control_averaging_time));
+        "may need wall_reservoir.control_max_transient_s + control_steady_window_s + control_averaging_time_s = "
+        "{:.4g} s); export the deck again from this scene", static_cast<double>(wall_step) * dt,
+        config_.reservoir.control_max_transient + config_.reservoir.control_steady_window +
+            config_.reservoir.control_averaging_time));
   begin_wall_phase(static_cast<double>(wall_step) * dt);
 }
 

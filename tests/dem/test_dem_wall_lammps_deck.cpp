@@ -73,8 +73,10 @@ TEST(LammpsWallDeck, HoldsTheContactLawStepsRegionsAndPhaseLengthsOfTheScene) {
   EXPECT_EQ(deck.final_step, 540000u);
   EXPECT_NE(in.find("# wall inserted at step 162500 "), std::string::npos);
   EXPECT_TRUE(has_line(in, "print \"wallforce: wall inserted at step 162500\""));
-  EXPECT_TRUE(has_line(in, "variable control_segment loop 260"));
-  EXPECT_TRUE(has_line(in, "variable wall_segment loop 604"));
+  // The refill tested at least as often as ours (every exchange, 50 steps): 25, the largest divisor of 625.
+  EXPECT_EQ(deck.steps_per_refill, 25u);
+  EXPECT_TRUE(has_line(in, "variable control_segment loop 6500"));
+  EXPECT_TRUE(has_line(in, "variable wall_segment loop 15100"));
   EXPECT_TRUE(has_line(in, fmt::format("timestep {}", fmt17(dt))));
 
   // One model text for pairs and walls: kn, the tsuji e' that gives our Cn, kt, mu.

@@ -186,9 +186,12 @@ TEST(LammpsWallDeckLong, RunsInLammpsAndWritesEveryFileInItsColumns) {
   w.reservoir.control_averaging_time = 0.02;  // >= blocks (10) sample intervals
   w.max_transient = 0.0;
   w.averaging_time = 0.02;
-  w.sample_interval = 0.002;  // 500 steps; 0.02 s a phase = 5000 steps
+  w.sample_interval = 0.002;  // 500 steps
+  // The steady windows, which each phase runs beyond its caps, as short as a sample: 0.022 s a phase = 5500 steps.
+  w.reservoir.control_steady_window = 0.002;
+  w.steady_window = 0.002;
   const LammpsWallDeck deck = lammps_wall_deck(w, WallRunner(w).checkpoint());
-  ASSERT_EQ(deck.insertion_step, 5000u);
+  ASSERT_EQ(deck.insertion_step, 5500u);
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("wallforce_wall_lammps_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -198,13 +201,13 @@ TEST(LammpsWallDeckLong, RunsInLammpsAndWritesEveryFileInItsColumns) {
   ASSERT_EQ(std::system(command.c_str()), 0) << "lmp failed; see " << dir;
   std::ifstream log(dir / "log.lammps");
   const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("wallforce: wall inserted at step 5000"), std::string::npos);
-  EXPECT_NE(text.find("wallforce: run finished at step 10000"), std::string::npos);
+  EXPECT_NE(text.find("wallforce: wall inserted at step 5500"), std::string::npos);
+  EXPECT_NE(text.find("wallforce: run finished at step 11000"), std::string::npos);
 
   const std::vector<DumpFrame> frames = dump_frames(dir / "frames.txt");
-  ASSERT_EQ(frames.size(), 21u);  // steps 0, 500, ..., 10000
+  ASSERT_EQ(frames.size(), 23u);  // steps 0, 500, ..., 11000
   EXPECT_EQ(frames.front().step, 0);
-  EXPECT_EQ(frames.back().step, 10000);
+  EXPECT_EQ(frames.back().step, 11000);
   EXPECT_GT(frames.front().rows, 400u);
   for (const DumpFrame& f : frames)
     for (std::size_t n : f.columns) ASSERT_EQ(n, 9u) << "frames.txt step " << f.step;
@@ -218,23 +221,23 @@ TEST(LammpsWallDeckLong, RunsInLammpsAndWritesEveryFileInItsColumns) {
     seen.insert(f.first.begin(), f.first.end());
   }
   const std::vector<DumpFrame> pairs = dump_frames(dir / "pairs.txt");
-  ASSERT_EQ(pairs.size(), 21u);
+  ASSERT_EQ(pairs.size(), 23u);
   EXPECT_GT(pairs.back().rows, 100u);
   for (const DumpFrame& f : pairs)
     for (std::size_t n : f.columns) ASSERT_EQ(n, 7u) << "pairs.txt step " << f.step;
   const std::vector<DumpFrame> grains = dump_frames(dir / "wall_grains.txt");
-  ASSERT_EQ(grains.size(), 11u);  // from the insertion
-  EXPECT_EQ(grains.front().step, 5000);
+  ASSERT_EQ(grains.size(), 12u);  // from the insertion
+  EXPECT_EQ(grains.front().step, 5500);
   for (const DumpFrame& f : grains)
     for (std::size_t n : f.columns) ASSERT_EQ(n, 3u) << "wall_grains.txt step " << f.step;
 
   const auto force = table_rows(dir / "wall_force.txt");
-  ASSERT_EQ(force.size(), 100u);  // every 50 steps after the insertion
-  EXPECT_EQ(force.front()[0], 5050.0);
-  EXPECT_EQ(force.back()[0], 10000.0);
+  ASSERT_EQ(force.size(), 110u);  // every 50 steps after the insertion
+  EXPECT_EQ(force.front()[0], 5550.0);
+  EXPECT_EQ(force.back()[0], 11000.0);
   for (const auto& r : force) ASSERT_EQ(r.size(), 3u);
   const auto contacts = table_rows(dir / "wall_contacts.txt");
-  ASSERT_EQ(contacts.size(), 101u);  // from the insertion step itself
+  ASSERT_EQ(contacts.size(), 111u);  // from the insertion step itself
   for (const auto& r : contacts) {
     ASSERT_EQ(r.size(), 4u);
     EXPECT_GE(r[1], 0.0);  // the maximum over every flowing grain, those without contact (0) included
