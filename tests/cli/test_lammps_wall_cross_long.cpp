@@ -17,15 +17,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <numeric>
 #include <optional>
 
 #include <fmt/format.h>
+#include <gsl/gsl_statistics_double.h>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include "core/checksum.hpp"
 #include "core/hdf5_file.hpp"
+#include "core/statistics.hpp"
 #include "dem/wall/lammps_wall_deck.hpp"
 #include "src/scene/dem_scene.hpp"
 #include "src/scene/scene_keys.hpp"
@@ -62,13 +63,8 @@ std::string deck_checksum(std::uint64_t seed) {
   return c.hex();
 }
 
-double mean_of(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
-double variance_of(const std::vector<double>& v) {
-  const double m = mean_of(v);
-  double s = 0.0;
-  for (double x : v) s += (x - m) * (x - m);
-  return s / static_cast<double>(v.size() - 1);
-}
+double mean_of(const std::vector<double>& v) { return gsl_stats_mean(v.data(), 1, v.size()); }
+double variance_of(const std::vector<double>& v) { return gsl_stats_variance(v.data(), 1, v.size()); }
 
 TEST(LammpsWallCrossCheck, TinyReservoirWallForceAndDeadZoneOverAnEnsembleOfSeeds) {
   const std::filesystem::path dir =
@@ -140,8 +136,8 @@ TEST(LammpsWallCrossCheck, TinyReservoirWallForceAndDeadZoneOverAnEnsembleOfSeed
     file.write_dataset("/seeds", seeds, "1", "the seeds of the ensemble");
     file.commit();
   }
-  // Two samples of n = 4 seeds, pooled variance: t(0.975, 2n - 2 = 6) = 2.447 (Student tables).
-  const double n = static_cast<double>(fn_ours.size()), t = 2.447, cell = 1e-3;
+  // Two samples of n = 4 seeds, pooled variance: Student's t(0.975, 2n - 2 = 6).
+  const double n = static_cast<double>(fn_ours.size()), t = student_t_975(2 * fn_ours.size() - 2), cell = 1e-3;
   const auto interval = [&](const std::vector<double>& a, const std::vector<double>& b) {
     return t * std::sqrt(0.5 * (variance_of(a) + variance_of(b)) * 2.0 / n);
   };

@@ -17,21 +17,11 @@
 namespace wallforce::dem {
 namespace {
 
-// The tiny reservoir geometry of test_dem_wall.cpp, with the explicit wall height the deck needs and a short
-// control phase.
+// The tiny reservoir scene with the explicit wall height the deck needs and a short control phase.
 WallConfig tiny_reservoir() {
-  WallConfig w = test::tiny_wall_config();
-  w.feed = WallFeed::reservoir;
-  ReservoirFeedConfig& r = w.reservoir;
-  r.length_over_d = 20.0;
-  r.aperture_over_d = 6.0;
-  r.fill_over_d = 14.0;
-  r.channel_over_d = 160.0;
-  r.wall_at_over_d = 100.0;
-  r.section_width_over_d = 10.0;
-  r.control_steady_window = 0.05;
-  r.control_max_transient = 0.3;
-  r.control_averaging_time = 0.05;
+  WallConfig w = test::tiny_reservoir_config();
+  w.reservoir.control_max_transient = 0.3;
+  w.reservoir.control_averaging_time = 0.05;
   w.wall_height_over_d = 4.0;
   return w;
 }
