@@ -8,7 +8,8 @@
 // (dem.coulomb_normal = "total"), so both run the same contact law; what still differs is listed in
 // dem/wall/lammps_wall_deck.hpp (square-edged 0.01 d walls, the refill's size generator).
 // Without `lmp` the stored LAMMPS side data/lammps_reference/tiny_wall_28deg.h5 stands in, used only for the
-// very deck today's code writes (a checksum of the deck per seed). Regenerate it on a machine with lmp:
+// very deck today's code writes (a checksum of the deck per seed; WALLFORCE_USE_STORED_LAMMPS=1 forces that path).
+// Regenerate it on a machine with lmp:
 //   WALLFORCE_WRITE_LAMMPS_WALL_REFERENCE=data/lammps_reference/tiny_wall_28deg.h5 \
 //       build/tests/test_lammps_wall_cross_long
 #include <gtest/gtest.h>
@@ -70,7 +71,8 @@ TEST(LammpsWallCrossCheck, TinyReservoirWallForceAndDeadZoneOverAnEnsembleOfSeed
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("wallforce_wall_cross_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
-  const bool live = std::system("command -v lmp > /dev/null 2>&1") == 0;
+  // WALLFORCE_USE_STORED_LAMMPS=1 reads the stored side even where lmp is installed (to check that path).
+  const bool live = !std::getenv("WALLFORCE_USE_STORED_LAMMPS") && std::system("command -v lmp > /dev/null 2>&1") == 0;
   const char* write_to = std::getenv("WALLFORCE_WRITE_LAMMPS_WALL_REFERENCE");
   if (write_to && !live) FAIL() << "WALLFORCE_WRITE_LAMMPS_WALL_REFERENCE needs lmp on PATH";
   std::optional<Hdf5Reader> stored;
