@@ -135,15 +135,31 @@ LammpsDeck lammps_chute_deck(const ChuteCheckpoint& built) {
   return deck;
 }
 
-double lammps_loop_time(const std::string& log) {
-  const std::string key = "Loop time of ";
-  const std::size_t at = log.rfind(key);
-  if (at == std::string::npos) return -1.0;
+namespace {
+
+constexpr const char* kLoopTime = "Loop time of ";
+
+// The seconds of the "Loop time" line at `at`; -1 if unreadable.
+double loop_time_at(const std::string& log, std::size_t at) {
   try {
-    return std::stod(log.substr(at + key.size()));
+    return std::stod(log.substr(at + std::char_traits<char>::length(kLoopTime)));
   } catch (const std::exception&) {
     return -1.0;
   }
+}
+
+}  // namespace
+
+double lammps_loop_time(const std::string& log) {
+  const std::size_t at = log.rfind(kLoopTime);
+  return at == std::string::npos ? -1.0 : loop_time_at(log, at);
+}
+
+double lammps_total_loop_time(const std::string& log) {
+  double total = 0.0;
+  for (std::size_t at = log.find(kLoopTime); at != std::string::npos; at = log.find(kLoopTime, at + 1))
+    total += std::max(0.0, loop_time_at(log, at));
+  return total;
 }
 
 }  // namespace wallforce::dem

@@ -78,5 +78,7 @@ LammpsDeck lammps_chute_deck(const ChuteCheckpoint& built);
 
 /// Parses "Loop time of T on P procs for S steps with N atoms" from LAMMPS output; returns T or -1.
 double lammps_loop_time(const std::string& log);
+/// The sum of every run's "Loop time" in the output (0 without one): a deck of many runs, as the wall deck's.
+double lammps_total_loop_time(const std::string& log);
 
 }  // namespace wallforce::dem

@@ -1,4 +1,5 @@
 #include "dem/wall/lammps_wall_deck.hpp"
+#include "dem/wall/lammps_wall_frames.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -131,12 +132,11 @@ LammpsWallDeck lammps_wall_deck(const WallConfig& config, const WallCheckpoint& 
 
   in += "thermo_style custom step time atoms v_reservoir_grains\nthermo_modify lost ignore norm no\n";
   in += fmt::format("thermo {}\n", 20 * out.steps_per_sample);
-  in += fmt::format("dump frames all custom {} frames.txt id type x y radius mass vx vy omegaz\n", out.steps_per_sample);
+  in += fmt::format("dump frames all custom {} frames.txt {}\n", out.steps_per_sample, kLammpsWallFrameColumns);
   in += "dump_modify frames sort id format float %.17g\n";
   in += "compute pf all pair/local dist fx fy p1 p2 cutoff radius\n";
   in += "compute ids all property/local patom1 patom2 cutoff radius\n";
-  in += fmt::format("dump pairs all local {} pairs.txt c_ids[1] c_ids[2] c_pf[1] c_pf[2] c_pf[3] c_pf[4] c_pf[5]\n",
-                    out.steps_per_sample);
+  in += fmt::format("dump pairs all local {} pairs.txt {}\n", out.steps_per_sample, kLammpsWallPairColumns);
   in += "dump_modify pairs format float %.17g\n";
   in += "variable refill_pre string yes\n";
   in += refill_loop("control", out.insertion_step / out.steps_per_refill, out.steps_per_refill, refill);
@@ -161,7 +161,7 @@ LammpsWallDeck lammps_wall_deck(const WallConfig& config, const WallCheckpoint& 
   in += fmt::format("fix wall_contact_series all ave/time {0} 1 {0} c_wall_contact_max c_wall_contact_sum[1] "
                     "c_wall_contact_sum[2] file wall_contacts.txt format \" %.17g\"\n",
                     out.steps_per_force);
-  in += fmt::format("dump wall_grains mobile custom {} wall_grains.txt id f_wall[2] f_wall[3]\n", out.steps_per_sample);
+  in += fmt::format("dump wall_grains mobile custom {} wall_grains.txt {}\n", out.steps_per_sample, kLammpsWallGrainColumns);
   in += "dump_modify wall_grains sort id format float %.17g thresh f_wall[1] > 0.5\n";
   in += refill_loop("wall", wall_steps / out.steps_per_refill, out.steps_per_refill, refill);
   in += fmt::format("print \"wallforce: run finished at step {}\"\n", out.final_step);

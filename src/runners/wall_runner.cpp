@@ -196,11 +196,7 @@ double lammps_log_seconds(const std::filesystem::path& folder) {
   std::ifstream in(folder / "log.lammps");
   if (!in) return 0.0;
   const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  double total = 0.0;
-  const std::string key = "Loop time of ";
-  for (std::size_t at = log.find(key); at != std::string::npos; at = log.find(key, at + key.size()))
-    total += std::max(0.0, dem::lammps_loop_time(log.substr(at, log.find('\n', at) - at)));
-  return total;
+  return dem::lammps_total_loop_time(log);
 }
 
 }  // namespace

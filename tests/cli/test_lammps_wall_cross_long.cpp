@@ -10,8 +10,7 @@
 // Without `lmp` the stored LAMMPS side data/lammps_reference/tiny_wall_28deg.h5 stands in, used only for the
 // very deck today's code writes (a checksum of the deck per seed; WALLFORCE_USE_STORED_LAMMPS=1 forces that path).
 // Regenerate it on a machine with lmp:
-//   WALLFORCE_WRITE_LAMMPS_WALL_REFERENCE=data/lammps_reference/tiny_wall_28deg.h5 \
-//       build/tests/test_lammps_wall_cross_long
+//   WALLFORCE_WRITE_LAMMPS_WALL_REFERENCE=data/lammps_reference/tiny_wall_28deg.h5 build/tests/test_lammps_wall_cross_long
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -129,7 +129,9 @@ TEST(RoughBase, ChuteOnASpacedJitteredBaseKeepsItsGrainsAboveTheBase) {
   for (std::size_t i = 0; i < g.size(); ++i)
     if (g.fixed[i]) lowest_base = std::min(lowest_base, g.z[i]);
   for (std::size_t i = 0; i < g.size(); ++i)
-    if (!g.fixed[i]) EXPECT_GT(g.z[i], lowest_base) << "grain " << i;
+    if (!g.fixed[i]) {
+      EXPECT_GT(g.z[i], lowest_base) << "grain " << i;
+    }
   EXPECT_GT(r.result().mean_velocity.mean, 0.0);
 }
 
