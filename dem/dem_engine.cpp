@@ -5,6 +5,8 @@
 #include <cmath>
 #include <exception>
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -21,6 +23,13 @@ struct PairRecord {  // PairForces and the pair torques as the kernels write the
   std::uint8_t* touching;
 };
 
+// One of the two buffers of the grains' kinematics. On several threads a step's kick-drift reads one and
+// writes the other, so that a thread may drift its grains while another still reads their old positions for
+// its pair forces (advance_parallel()); the serial path drifts in place (the same buffer as both).
+struct Kinematics {
+  double *x, *z, *vx, *vz, *omega;
+};
+
 namespace {
 
 // Wall clock for the load balance of advance_parallel().
@@ -31,6 +40,8 @@ double clock_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 #endif
 }
+
+Kinematics kinematics(Grains& g) { return {g.x.data(), g.z.data(), g.vx.data(), g.vz.data(), g.omega.data()}; }
 
 // One grain's kinematics as the pair kernel reads it.
 struct GrainView {
@@ -79,26 +90,30 @@ struct GrainArrays {
 // list without branching; pass 2 runs the contact law on that list, again in one loop with no data-dependent
 // branch. Both serve one thread (all pairs) and each thread of a team (the rows of its block).
 
-// Pass 1 over the listed pairs [p0, p1): the touching ones go to `touching_pair`, the others' springs are
-// reset; returns how many touch. Record: also each pair's branch and flag, its force zeroed for pass 2.
-template <bool Record>
-std::uint32_t list_touching_pairs(std::uint32_t p0, std::uint32_t p1, const std::uint32_t* __restrict first,
+// Pass 1 over the listed pairs pair_at(q), q in [0, n): the touching ones go to `touching_pair`; returns how
+// many touch. Own: the caller owns these pairs' springs (their rows): spring_out[p] is spring_in[p] for a
+// touching pair (pass 2 updates it) and zero for the others (in place when spring_in == spring_out), and
+// Record keeps each pair's branch and flag, its force zeroed for pass 2. Not own (another thread's rows,
+// read for the forces on this thread's grains): nothing is written but the compact list.
+template <bool Record, bool Own, class PairAt>
+std::uint32_t list_touching_pairs(std::uint32_t n, PairAt pair_at, const std::uint32_t* __restrict first,
                                   const std::uint32_t* __restrict second, const GrainArrays& grains,
-                                  double length_x, double* __restrict spring,
+                                  double length_x, const double* spring_in, double* spring_out,
                                   std::uint32_t* __restrict touching_pair, const PairRecord& record) {
   const double* __restrict x = grains.x;
   const double* __restrict z = grains.z;
   const double* __restrict radius = grains.radius;
   std::uint32_t count = 0;
-  for (std::uint32_t p = p0; p < p1; ++p) {
+  for (std::uint32_t q = 0; q < n; ++q) {
+    const std::uint32_t p = pair_at(q);
     const std::uint32_t a = first[p], b = second[p];
     const double dx = periodic_difference(x[b] - x[a], length_x), dz = z[b] - z[a];
     const double r2 = dx * dx + dz * dz, r_sum = radius[a] + radius[b];
     const bool touching = r2 < r_sum * r_sum;
     touching_pair[count] = p;
     count += touching ? 1 : 0;
-    spring[p] = branchless_select(touching, spring[p], 0.0);
-    if (Record) {
+    if (Own) spring_out[p] = branchless_select(touching, spring_in[p], 0.0);
+    if (Own && Record) {
       record.branch_x[p] = dx;
       record.branch_z[p] = dz;
       record.touching[p] = touching ? 1 : 0;
@@ -109,8 +124,9 @@ std::uint32_t list_touching_pairs(std::uint32_t p0, std::uint32_t p1, const std:
 }
 
 // Pass 2: the contact law on the `count` touching pairs, in list order; each result goes to sink(c, a, b, r).
-// Returns whether some pair overlaps beyond max_overlap_ratio.
-template <bool Record, class Sink>
+// Returns whether some pair overlaps beyond max_overlap_ratio. UpdateSpring: the caller owns the springs and
+// they are updated in place; otherwise they are only read (another thread updates them, from the same value).
+template <bool Record, bool UpdateSpring, class Sink>
 bool touching_pair_forces(const std::uint32_t* __restrict touching_pair, std::uint32_t count,
                           const std::uint32_t* __restrict first, const std::uint32_t* __restrict second,
                           const GrainArrays& grains, double length_x, double* __restrict spring,
@@ -130,8 +146,10 @@ bool touching_pair_forces(const std::uint32_t* __restrict touching_pair, std::ui
     const double dx = periodic_difference(x[b] - x[a], length_x), dz = z[b] - z[a];
     const GrainView va{x[a], z[a], vx[a], vz[a], omega[a], radius[a]};
     const GrainView vb{x[b], z[b], vx[b], vz[b], omega[b], radius[b]};
-    const PairResult r = contact_interaction(va, vb, dx, dz, dx * dx + dz * dz, spring[p], damping[p], law,
+    double u = spring[p];
+    const PairResult r = contact_interaction(va, vb, dx, dz, dx * dx + dz * dz, u, damping[p], law,
                                              max_overlap_ratio, spring_dt);
+    if (UpdateSpring) spring[p] = u;
     if (Record) {
       record.fx[p] = r.fx;
       record.fz[p] = r.fz;
@@ -144,16 +162,18 @@ bool touching_pair_forces(const std::uint32_t* __restrict touching_pair, std::ui
   return too_deep;
 }
 
-// Serial kick-drift over contiguous arrays with the staleness flag of the neighbour list, and the serial
-// kick. Restrict-qualified parameters let GCC 12 vectorize the kick (SSE2); the drift loop's periodic wrap
-// still keeps it scalar. Kicks = 2 applies the closing half kick of the previous step first, in the same
-// operations as kick_serial(), which saves a pass over the grains per step.
+// The kick-drift over contiguous arrays with the staleness flag of the neighbour list, and the closing kick.
+// Restrict-qualified parameters let GCC 12 vectorize the kick (SSE2); the drift loop's periodic wrap still
+// keeps it scalar. Kicks = 2 applies the closing half kick of the previous step first, in the same
+// operations as kick_serial(), which saves a pass over the grains per step. It reads the kinematics of one
+// buffer and writes another's or the same (Kinematics), hence no restrict on those.
 template <int Kicks>
-bool kick_drift_serial(std::size_t n, double h, double dt, double length_x, double limit2, double* __restrict x,
-                       double* __restrict z, double* __restrict vx, double* __restrict vz, double* __restrict omega,
-                       const double* __restrict fx, const double* __restrict fz, const double* __restrict torque,
-                       const double* __restrict inv_mass, const double* __restrict inv_inertia,
-                       const double* __restrict x0, const double* __restrict z0) {
+bool kick_drift_arrays(std::size_t n, double h, double dt, double length_x, double limit2, const double* x,
+                       const double* z, const double* vx, const double* vz, const double* omega, double* x_out,
+                       double* z_out, double* vx_out, double* vz_out, double* omega_out, const double* __restrict fx, const double* __restrict fz,
+                       const double* __restrict torque, const double* __restrict inv_mass,
+                       const double* __restrict inv_inertia, const double* __restrict x0,
+                       const double* __restrict z0) {
   int moved = 0;
   for (std::size_t i = 0; i < n; ++i) {
     double vxi = vx[i], vzi = vz[i], omegai = omega[i];
@@ -162,15 +182,15 @@ bool kick_drift_serial(std::size_t n, double h, double dt, double length_x, doub
       vzi += h * fz[i] * inv_mass[i];
       omegai += h * torque[i] * inv_inertia[i];
     }
-    vx[i] = vxi;
-    vz[i] = vzi;
-    omega[i] = omegai;
+    vx_out[i] = vxi;
+    vz_out[i] = vzi;
+    omega_out[i] = omegai;
     double xi = x[i] + dt * vxi;
     xi -= xi >= length_x ? length_x : 0.0;
     xi += xi < 0.0 ? length_x : 0.0;
-    x[i] = xi;
+    x_out[i] = xi;
     const double zi = z[i] + dt * vzi;
-    z[i] = zi;
+    z_out[i] = zi;
     double ddx = xi - x0[i];
     ddx -= ddx > 0.5 * length_x ? length_x : 0.0;
     ddx += ddx < -0.5 * length_x ? length_x : 0.0;
@@ -178,6 +198,20 @@ bool kick_drift_serial(std::size_t n, double h, double dt, double length_x, doub
     moved |= ddx * ddx + ddz * ddz > limit2 ? 1 : 0;
   }
   return moved != 0;
+}
+
+// Kick-drift of the grains [i0, i1) from one kinematics buffer into the other; first: the first step of an
+// advance() call, whose previous closing kick was already applied.
+bool kick_drift(bool first, std::size_t i0, std::size_t i1, double h, double dt, double length_x, double limit2,
+                const Kinematics& from, const Kinematics& to, const Grains& g, const NeighborList& nl) {
+  auto run = [&](auto kicks) {
+    return kick_drift_arrays<decltype(kicks)::value>(
+        i1 - i0, h, dt, length_x, limit2, from.x + i0, from.z + i0, from.vx + i0, from.vz + i0, from.omega + i0,
+        to.x + i0, to.z + i0, to.vx + i0, to.vz + i0, to.omega + i0, g.fx.data() + i0, g.fz.data() + i0,
+        g.torque.data() + i0, g.inv_mass.data() + i0, g.inv_inertia.data() + i0, nl.x_at_build.data() + i0,
+        nl.z_at_build.data() + i0);
+  };
+  return first ? run(std::integral_constant<int, 1>{}) : run(std::integral_constant<int, 2>{});
 }
 
 void kick_serial(std::size_t n, double h, double* __restrict vx, double* __restrict vz, double* __restrict omega,
@@ -245,28 +279,13 @@ void DemEngine::advance(std::uint64_t steps, bool record_pairs, const StepHooks&
   const double h = 0.5 * dt;
   const std::size_t n = g.size();
   const double length_x = setup_.length_x;
-  double* __restrict x = g.x.data();
-  double* __restrict z = g.z.data();
-  double* __restrict vx = g.vx.data();
-  double* __restrict vz = g.vz.data();
-  double* __restrict omega = g.omega.data();
-  const double* __restrict fx = g.fx.data();
-  const double* __restrict fz = g.fz.data();
-  const double* __restrict torque = g.torque.data();
-  const double* __restrict inv_mass = g.inv_mass.data();
-  const double* __restrict inv_inertia = g.inv_inertia.data();
   for (std::uint64_t s = 0; s < steps; ++s) {
     if (hooks.before_step) hooks.before_step(s);
     const NeighborList& nl = state_.neighbors;
-    const double* __restrict x0 = nl.x_at_build.data();
-    const double* __restrict z0 = nl.z_at_build.data();
     // Kick (after the first step, also the previous step's closing kick), drift, and whether some grain moved
     // more than skin/2 since the last list build (fused in).
-    const double limit2 = 0.25 * nl.skin * nl.skin;
-    const bool stale = s == 0 ? kick_drift_serial<1>(n, h, dt, length_x, limit2, x, z, vx, vz, omega, fx, fz, torque,
-                                                     inv_mass, inv_inertia, x0, z0)
-                              : kick_drift_serial<2>(n, h, dt, length_x, limit2, x, z, vx, vz, omega, fx, fz, torque,
-                                                     inv_mass, inv_inertia, x0, z0);
+    const bool stale = kick_drift(s == 0, 0, n, h, dt, length_x, 0.25 * nl.skin * nl.skin, kinematics(g),
+                                  kinematics(g), g, nl);
     for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
     if (hooks.side) hooks.side(s);
     // Impulses by the trapezoid rule, the same quadrature the two half kicks apply to the grains, so that
@@ -282,7 +301,27 @@ void DemEngine::advance(std::uint64_t steps, bool record_pairs, const StepHooks&
     if (hooks.after_step) hooks.after_step(s);
   }
   // The closing half kick of the last step (the others went into the next step's kick_drift).
-  if (steps > 0) kick_serial(n, h, vx, vz, omega, fx, fz, torque, inv_mass, inv_inertia);
+  if (steps > 0)
+    kick_serial(n, h, g.vx.data(), g.vz.data(), g.omega.data(), g.fx.data(), g.fz.data(), g.torque.data(),
+                g.inv_mass.data(), g.inv_inertia.data());
+}
+
+void DemEngine::size_spare_kinematics() {
+  for (std::vector<double>* v : {&spare_x_, &spare_z_, &spare_vx_, &spare_vz_, &spare_omega_})
+    v->resize(state_.grains.size());
+}
+
+Kinematics DemEngine::spare_kinematics() {
+  return {spare_x_.data(), spare_z_.data(), spare_vx_.data(), spare_vz_.data(), spare_omega_.data()};
+}
+
+void DemEngine::swap_kinematics() {
+  Grains& g = state_.grains;
+  g.x.swap(spare_x_);
+  g.z.swap(spare_z_);
+  g.vx.swap(spare_vx_);
+  g.vz.swap(spare_vz_);
+  g.omega.swap(spare_omega_);
 }
 
 namespace {
@@ -376,11 +415,11 @@ bool DemEngine::pair_loop(double spring_dt, bool scatter) {
   const PairRecord record = Record ? pair_record() : PairRecord{};
   const GrainArrays grains{g.x.data(), g.z.data(), g.vx.data(), g.vz.data(), g.omega.data(), g.radius.data()};
   contact_pair_.resize(np);
-  const std::uint32_t contacts = list_touching_pairs<Record>(0, np, nl.first.data(), nl.second.data(), grains,
-                                                             setup_.length_x, nl.spring.data(),
-                                                             contact_pair_.data(), record);
+  const std::uint32_t contacts = list_touching_pairs<Record, true>(
+      np, [](std::uint32_t q) { return q; }, nl.first.data(), nl.second.data(), grains, setup_.length_x,
+      nl.spring.data(), nl.spring.data(), contact_pair_.data(), record);
   auto pass_2 = [&](auto&& sink) {
-    return touching_pair_forces<Record>(contact_pair_.data(), contacts, nl.first.data(), nl.second.data(), grains,
+    return touching_pair_forces<Record, true>(contact_pair_.data(), contacts, nl.first.data(), nl.second.data(), grains,
                                         setup_.length_x, nl.spring.data(), pair_damping_.data(), setup_.law,
                                         setup_.max_overlap_ratio, spring_dt, record, sink);
   };
@@ -515,59 +554,108 @@ void DemEngine::balance_blocks(int team) {
     for (std::size_t a = split[t]; a < split[t + 1]; ++a) block_work_[t] += work[a];
   thread_busy_.assign(threads * kBusyStride, 0.0);
   blocks_at_build_ = nl.builds;
+  crossings_current_ = false;
 }
 
 template <bool Record>
-bool DemEngine::thread_pair_forces(ThreadContacts& mine, std::size_t g0, std::size_t g1, const PairRecord& record) {
-  const Grains& g = state_.grains;
-  NeighborList& nl = state_.neighbors;
-  const GrainArrays grains{g.x.data(), g.z.data(), g.vx.data(), g.vz.data(), g.omega.data(), g.radius.data()};
+bool DemEngine::thread_forces(ThreadPairs& mine, std::size_t g0, std::size_t g1, const Kinematics& k,
+                              double* spring, double* spring_out, const PairRecord& record) {
+  Grains& g = state_.grains;
+  const NeighborList& nl = state_.neighbors;
+  const GrainArrays grains{k.x, k.z, k.vx, k.vz, k.omega, g.radius.data()};
+  double* __restrict fx = g.fx.data();
+  double* __restrict fz = g.fz.data();
+  double* __restrict torque = g.torque.data();
+  const double gx = setup_.gravity.x(), gz = setup_.gravity.y();
+  for (std::size_t i = g0; i < g1; ++i) {
+    const double m = g.fixed[i] ? 0.0 : g.mass[i];
+    fx[i] = m * gx;
+    fz[i] = m * gz;
+    torque[i] = 0.0;
+  }
+  const std::uint32_t* first = nl.first.data();
+  const std::uint32_t* second = nl.second.data();
+  const double dt = setup_.time_step;
+  // Each grain's sum in the serial scatter's order, which is increasing pair index: first its pairs in lower
+  // threads' rows (those rows come first; their contact law runs here again, from the same springs, which the
+  // rows' owner updates), then its own rows in order.
   const std::uint32_t p0 = nl.row_start[g0], p1 = nl.row_start[g1];
-  mine.pair.resize(p1 - p0);
-  const std::uint32_t count = list_touching_pairs<Record>(p0, p1, nl.first.data(), nl.second.data(), grains,
-                                                          setup_.length_x, nl.spring.data(), mine.pair.data(), record);
-  mine.count = count;
-  for (std::vector<double>* v : {&mine.fx, &mine.fz, &mine.torque_a, &mine.torque_b}) v->resize(count);
-  mine.out_grain.resize(count);
-  mine.out_contact.resize(count);
-  double* __restrict fx = mine.fx.data();
-  double* __restrict fz = mine.fz.data();
-  double* __restrict torque_a = mine.torque_a.data();
-  double* __restrict torque_b = mine.torque_b.data();
-  std::uint32_t* __restrict out_grain = mine.out_grain.data();
-  std::uint32_t* __restrict out_contact = mine.out_contact.data();
-  std::uint32_t out = 0;
-  const std::uint32_t block_end = static_cast<std::uint32_t>(g1);
-  const bool too_deep = touching_pair_forces<Record>(
-      mine.pair.data(), count, nl.first.data(), nl.second.data(), grains, setup_.length_x, nl.spring.data(),
-      pair_damping_.data(), setup_.law, setup_.max_overlap_ratio, setup_.time_step, record,
-      [&](std::uint32_t c, std::uint32_t, std::uint32_t b, const PairResult& r) {
-        fx[c] = r.fx;
-        fz[c] = r.fz;
-        torque_a[c] = r.torque_a;
-        torque_b[c] = r.torque_b;
-        // Appended without a branch: whether b lies beyond the block is as unpredictable as a contact.
-        out_grain[out] = b;
-        out_contact[out] = c;
-        out += b >= block_end ? 1 : 0;
+  const std::uint32_t* incoming = mine.incoming.data();
+  const std::uint32_t n_in = static_cast<std::uint32_t>(mine.incoming.size());
+  mine.pair.resize(std::max(n_in, p1 - p0));
+  const std::uint32_t crossing = list_touching_pairs<false, false>(
+      n_in, [incoming](std::uint32_t q) { return incoming[q]; }, first, second, grains, setup_.length_x, spring,
+      nullptr, mine.pair.data(), record);
+  bool too_deep = touching_pair_forces<false, false>(
+      mine.pair.data(), crossing, first, second, grains, setup_.length_x, spring, pair_damping_.data(), setup_.law,
+      setup_.max_overlap_ratio, dt, record,
+      [fx, fz, torque](std::uint32_t, std::uint32_t, std::uint32_t b, const PairResult& r) {
+        fx[b] += r.fx;
+        fz[b] += r.fz;
+        torque[b] += r.torque_b;
       });
-  mine.out_count = out;
+  const std::uint32_t count = list_touching_pairs<Record, true>(
+      p1 - p0, [p0](std::uint32_t q) { return p0 + q; }, first, second, grains, setup_.length_x, spring,
+      spring_out, mine.pair.data(), record);
+  const std::uint32_t block_end = static_cast<std::uint32_t>(g1);
+  too_deep |= touching_pair_forces<Record, true>(
+      mine.pair.data(), count, first, second, grains, setup_.length_x, spring_out, pair_damping_.data(),
+      setup_.law, setup_.max_overlap_ratio, dt, record,
+      [fx, fz, torque, block_end](std::uint32_t, std::uint32_t a, std::uint32_t b, const PairResult& r) {
+        if (b < block_end) {  // else the thread that owns b adds it there
+          fx[b] += r.fx;
+          fz[b] += r.fz;
+          torque[b] += r.torque_b;
+        }
+        fx[a] -= r.fx;
+        fz[a] -= r.fz;
+        torque[a] += r.torque_a;
+      });
   return too_deep;
 }
 
-// Several threads, one parallel region per call, so that a step costs three or four barriers and no thread
-// start-up (entering a region wakes the team; at 2000 grains a step takes some 40 us). Per step:
-//   kick-drift of the thread's block of grains | list rebuild by the whole team when some grain moved more
-//   than skin/2 | phase A: pair forces of the rows of the thread's block, the serial path's two passes |
-//   phase B: the thread's grains summed in the serial scatter's order | walls, impulses, step count.
-// Every phase runs on the same blocks of grains, so a thread's kick-drift updates the grains whose forces it
-// summed and whose rows it reads next: positions and forces stay in its core's cache. Blocks hold equal shares
-// of the modelled work, corrected by measured times (balance_blocks()): rows differ in length and in contacts
-// (the dense bottom of a chute against its loose free surface), and an even split by grains, or by listed
-// pairs, left one thread a third more work (measured). Any split gives the same numbers: it only decides
-// which thread computes what. The arithmetic and the order of every sum are the serial path's, so the state
-// is bitwise the same for any thread count. Without walls the last phase is thread 0's bookkeeping (fixed-grain
-// impulse, step count), which no other thread reads before the next barrier, so it needs none of its own.
+void DemEngine::find_block_crossings(int tid, int team) {
+  const NeighborList& nl = state_.neighbors;
+  ThreadPairs& mine = thread_pairs_[static_cast<std::size_t>(tid)];
+  const std::size_t b0 = block_start_[static_cast<std::size_t>(tid)];
+  const std::size_t b1 = block_start_[static_cast<std::size_t>(tid) + 1];
+  mine.outgoing.clear();
+  for (std::uint32_t p = nl.row_start[b0]; p < nl.row_start[b1]; ++p)
+    if (nl.second[p] >= b1) mine.outgoing.push_back(p);
+  auto fixed_before = [&](std::size_t i) {
+    return static_cast<std::size_t>(std::lower_bound(fixed_grains_.begin(), fixed_grains_.end(), i) -
+                                    fixed_grains_.begin());
+  };
+  mine.fixed_first = fixed_before(b0);
+  mine.fixed_last = fixed_before(b1);
+#pragma omp barrier
+  // Lower threads in order, each in its pairs' order: increasing pair index.
+  mine.incoming.clear();
+  for (int u = 0; u < tid && u < team; ++u)
+    for (std::uint32_t p : thread_pairs_[static_cast<std::size_t>(u)].outgoing)
+      if (nl.second[p] >= b0 && nl.second[p] < b1) mine.incoming.push_back(p);
+  // Read by every thread only after later barriers (the next build's or the region's end).
+  if (tid == 0) crossings_current_ = true;
+}
+
+// Several threads, one parallel region per call. Each thread owns a block of grains and computes every force
+// on them, in the order in which one thread scatters them, so the sums and the state are bitwise those of the
+// serial path for any thread count and any split. A pair between two blocks is listed in the lower block's
+// row, and its contact law runs on both threads, from the same springs; only the row's owner writes its
+// spring. Per step:
+//   kick-drift of the thread's block | barrier | list rebuild by the whole team when some grain moved more
+//   than skin/2 | the forces on the block (the serial path's two passes, for the pairs of lower threads' rows
+//   that reach the block, then for its own rows).
+// One barrier per step, because nothing a thread writes during a step is read by another in the same step:
+// the kick-drift writes the other buffer of the kinematics (Kinematics) while a slower thread may still
+// read the old one for its forces, and the forces write the other buffer of the springs; each thread swaps
+// its buffers after writing them, all alike. The flags of a step (moved, too deep) are kept per step parity,
+// and step s - 1's overlap check and bookkeeping (fixed-grain impulse, step count, on thread 0 from copies
+// of the fixed grains' forces) come after step s's barrier. Walls, step hooks and a side task add a
+// serial block at the end of each step, with its barriers. Blocks hold equal shares of the modelled work,
+// corrected by measured times (balance_blocks()): rows differ in length and in contacts (the dense bottom
+// of a chute against its loose free surface), and an even split by grains left one thread a third more work
+// (measured). Every phase runs on the same blocks, so a thread's data stay in its core's cache.
 // Exceptions (a deep overlap, a bad list) cannot leave an OpenMP region: they are caught, every thread stops
 // at the same step (they all read the same flags), and the call rethrows after the region.
 void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const StepHooks& hooks) {
@@ -577,29 +665,40 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const S
   const ContactLaw law = setup_.law;
   const int threads = setup_.threads;
   constexpr std::size_t kPad = 64;  // one flag per cache line
-  std::vector<std::uint8_t> moved(static_cast<std::size_t>(threads) * kPad, 0), deep(moved.size(), 0);
-  thread_contacts_.resize(static_cast<std::size_t>(threads));
+  std::vector<std::uint8_t> moved(2 * static_cast<std::size_t>(threads) * kPad, 0), deep(moved.size(), 0);
+  auto flag = [&](std::vector<std::uint8_t>& f, std::uint64_t s, int t) -> std::uint8_t& {
+    return f[((s & 1) * static_cast<std::size_t>(threads) + static_cast<std::size_t>(t)) * kPad];
+  };
+  thread_pairs_.resize(static_cast<std::size_t>(threads));
   if (pair_damping_.size() != nl.pair_count()) update_pair_damping();
-  // Walls add to the grains' forces, and the hooks may set grains: then the step ends with a serial block and
-  // its barrier.
+  size_spare_kinematics();
+  spare_spring_.resize(nl.pair_count());
+  const std::size_t n_fixed = fixed_grains_.size();
+  fixed_force_steps_.resize(4 * n_fixed);  // [step parity][fixed grain][x, z]
   const bool serial_end =
       !state_.walls.empty() || !state_.segments.empty() || hooks.before_step || hooks.after_step || hooks.side;
-  bool failed = false;
+  bool failed = false, overlap_found = false;
   std::exception_ptr error, side_error;
   // Total force on the fixed grains at the previous evaluation, for the trapezoid rule of their impulse.
   Eigen::Vector2d fixed_before = fixed_force();
+  // The serial path's fixed_force() of step s, from the copies of the fixed grains' forces.
+  auto fixed_force_of_step = [&](std::uint64_t s) {
+    const double* f = fixed_force_steps_.data() + (s & 1) * 2 * n_fixed;
+    double fx = 0.0, fz = 0.0;
+    for (std::size_t k = 0; k < n_fixed; ++k) {
+      fx += f[2 * k];
+      fz += f[2 * k + 1];
+    }
+    return Eigen::Vector2d(fx, fz);
+  };
+  // The grains and the list hold the current buffers again (serial: every thread holds the same ones).
+  auto normalise = [&](const Kinematics& current, const double* spring) {
+    if (current.x != g.x.data()) swap_kinematics();
+    if (spring != nl.spring.data()) nl.spring.swap(spare_spring_);
+  };
+  Kinematics final_kinematics = kinematics(g);
+  const double* final_spring = nl.spring.data();
   PairRecord record_arrays{};
-  double* x = g.x.data();
-  double* z = g.z.data();
-  double* vx = g.vx.data();
-  double* vz = g.vz.data();
-  double* omega = g.omega.data();
-  double* fx = g.fx.data();
-  double* fz = g.fz.data();
-  double* torque = g.torque.data();
-  const double* inv_mass = g.inv_mass.data();
-  const double* inv_inertia = g.inv_inertia.data();
-  const double gx = setup_.gravity.x(), gz = setup_.gravity.y();
   if (hooks.before_step && steps > 0) hooks.before_step(0);
 #pragma omp parallel num_threads(threads)
   {
@@ -608,67 +707,79 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const S
 #else
     const int tid = 0, team = 1;
 #endif
-    ThreadContacts& mine = thread_contacts_[static_cast<std::size_t>(tid)];
+    ThreadPairs& mine = thread_pairs_[static_cast<std::size_t>(tid)];
     // The team may be smaller than asked (OMP_THREAD_LIMIT); the blocks are the team's.
 #pragma omp single
     if (block_start_.size() != static_cast<std::size_t>(team) + 1 || blocks_at_build_ != nl.builds)
       balance_blocks(team);
+    if (!crossings_current_) find_block_crossings(tid, team);
+    Kinematics cur = kinematics(g), next = spare_kinematics();
+    double* spring = nl.spring.data();
+    double* spring_next = spare_spring_.data();
+    auto reload = [&] {
+      cur = kinematics(g);
+      next = spare_kinematics();
+      spring = nl.spring.data();
+      spring_next = spare_spring_.data();
+    };
     double busy = 0.0;  // seconds of this thread's own work since the last balance
     double* busy_slot = &thread_busy_[static_cast<std::size_t>(tid) * kBusyStride];
     bool stop = false;  // the same for every thread: read from flags all of them see
     for (std::uint64_t s = 0; s < steps && !stop; ++s) {
-      // The blocks change only at a list build, between barriers: every thread reads the same ones.
-      const std::size_t g0 = block_start_[static_cast<std::size_t>(tid)];
-      const std::size_t g1 = block_start_[static_cast<std::size_t>(tid) + 1];
-      double started = clock_seconds();
       {
-        const double* x0 = nl.x_at_build.data() + g0;
-        const double* z0 = nl.z_at_build.data() + g0;
-        const double limit2 = 0.25 * nl.skin * nl.skin;
-        const std::size_t m = g1 - g0;
-        const bool my_moved =
-            s == 0 ? kick_drift_serial<1>(m, h, dt, length_x, limit2, x + g0, z + g0, vx + g0, vz + g0, omega + g0,
-                                          fx + g0, fz + g0, torque + g0, inv_mass + g0, inv_inertia + g0, x0, z0)
-                   : kick_drift_serial<2>(m, h, dt, length_x, limit2, x + g0, z + g0, vx + g0, vz + g0, omega + g0,
-                                          fx + g0, fz + g0, torque + g0, inv_mass + g0, inv_inertia + g0, x0, z0);
-        moved[static_cast<std::size_t>(tid) * kPad] = my_moved ? 1 : 0;
+        // The blocks change only at a list build, between barriers: every thread reads the same ones.
+        const std::size_t g0 = block_start_[static_cast<std::size_t>(tid)];
+        const std::size_t g1 = block_start_[static_cast<std::size_t>(tid) + 1];
+        const double started = clock_seconds();
+        flag(moved, s, tid) = kick_drift(s == 0, g0, g1, h, dt, length_x, 0.25 * nl.skin * nl.skin, cur, next, g, nl);
+        busy += clock_seconds() - started;
       }
-      busy += clock_seconds() - started;
 #pragma omp barrier
-      // Every thread reads the same flags (they are rewritten only after two more barriers).
+      if (!serial_end && s > 0) {
+        bool any_deep = false;
+        for (int t = 0; t < team; ++t) any_deep |= flag(deep, s - 1, t) != 0;
+        if (any_deep) {  // the grains of step s - 1 are still the current buffer
+          if (tid == 0) overlap_found = true;
+          stop = true;
+          break;
+        }
+        if (tid == 0) {  // step s - 1's books: nothing else in the region reads them
+          const Eigen::Vector2d fixed_now = fixed_force_of_step(s - 1);
+          state_.fixed_impulse += h * (fixed_before + fixed_now);
+          fixed_before = fixed_now;
+          ++state_.step;
+        }
+      }
+      std::swap(cur, next);
       bool stale = false;
-      for (int t = 0; t < team; ++t) stale |= moved[static_cast<std::size_t>(t) * kPad] != 0;
+      for (int t = 0; t < team; ++t) stale |= flag(moved, s, t) != 0;
       const bool record = record_pairs && s + 1 == steps;
       if (stale) {
         *busy_slot += busy;
         busy = 0.0;
+#pragma omp single
+        normalise(cur, spring);
+        reload();
         neighbor_list_build_team(nl, g, length_x, setup_.skin, build_scratch_);
 #pragma omp single
         {
           pair_damping_.resize(nl.pair_count());
+          spare_spring_.resize(nl.pair_count());
           balance_blocks(team);
         }
+        reload();
         busy_slot = &thread_busy_[static_cast<std::size_t>(tid) * kBusyStride];
 #pragma omp for schedule(static)
         for (std::size_t p = 0; p < nl.pair_count(); ++p)
-          pair_damping_[p] =
-              normal_damping(law, 1.0 / (g.inv_mass[nl.first[p]] + g.inv_mass[nl.second[p]]));
+          pair_damping_[p] = normal_damping(law, 1.0 / (g.inv_mass[nl.first[p]] + g.inv_mass[nl.second[p]]));
+        find_block_crossings(tid, team);
       }
       if (record) {
 #pragma omp single
         record_arrays = pair_record();
       }
-      // Thread t owns the grains [b0, b1) and so the rows of the list [row_start[b0], row_start[b1]). Phase A: the
-      // serial two passes on its rows, the touching pairs' forces kept in its compact list, and those whose b a
-      // higher thread owns also in its outgoing list. Phase B: each grain's sum in the serial scatter's order,
-      // which is increasing pair index: first the outgoing pairs of lower threads whose b it owns (their rows
-      // come first), then its own rows in order.
-      const std::size_t b0 = block_start_[static_cast<std::size_t>(tid)];
-      const std::size_t b1 = block_start_[static_cast<std::size_t>(tid) + 1];
-      const std::uint32_t* first = nl.first.data();
-      const std::uint32_t* second = nl.second.data();
       if (hooks.side && tid == team - 1 && !side_error) {
-        started = clock_seconds();
+        const double started = clock_seconds();
         try {
           hooks.side(s);
         } catch (...) {
@@ -676,93 +787,82 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const S
         }
         busy_slot[1] += clock_seconds() - started;  // the side task's own account
       }
-      started = clock_seconds();
-      const bool my_deep = record ? thread_pair_forces<true>(mine, b0, b1, record_arrays)
-                                  : thread_pair_forces<false>(mine, b0, b1, record_arrays);
-      deep[static_cast<std::size_t>(tid) * kPad] = my_deep ? 1 : 0;
-      busy += clock_seconds() - started;
-#pragma omp barrier
-      started = clock_seconds();
-      for (std::size_t i = b0; i < b1; ++i) {
-        const double m = g.fixed[i] ? 0.0 : g.mass[i];
-        fx[i] = m * gx;
-        fz[i] = m * gz;
-        torque[i] = 0.0;
-      }
-      for (int u = 0; u < tid; ++u) {
-        const ThreadContacts& lower = thread_contacts_[static_cast<std::size_t>(u)];
-        for (std::uint32_t c = 0; c < lower.out_count; ++c) {
-          const std::uint32_t b = lower.out_grain[c];
-          if (b < b0 || b >= b1) continue;
-          const std::uint32_t k = lower.out_contact[c];
-          fx[b] += lower.fx[k];
-          fz[b] += lower.fz[k];
-          torque[b] += lower.torque_b[k];
-        }
-      }
-      for (std::uint32_t c = 0; c < mine.count; ++c) {
-        const std::uint32_t p = mine.pair[c];
-        const std::uint32_t a = first[p], b = second[p];
-        if (b < b1) {
-          fx[b] += mine.fx[c];
-          fz[b] += mine.fz[c];
-          torque[b] += mine.torque_b[c];
-        }
-        fx[a] -= mine.fx[c];
-        fz[a] -= mine.fz[c];
-        torque[a] += mine.torque_a[c];
+      const std::size_t b0 = block_start_[static_cast<std::size_t>(tid)];
+      const std::size_t b1 = block_start_[static_cast<std::size_t>(tid) + 1];
+      const double started = clock_seconds();
+      const bool my_deep = record ? thread_forces<true>(mine, b0, b1, cur, spring, spring_next, record_arrays)
+                                  : thread_forces<false>(mine, b0, b1, cur, spring, spring_next, record_arrays);
+      flag(deep, s, tid) = my_deep ? 1 : 0;
+      double* fixed_out = fixed_force_steps_.data() + (s & 1) * 2 * n_fixed;
+      for (std::size_t k = mine.fixed_first; k < mine.fixed_last; ++k) {
+        fixed_out[2 * k] = g.fx[fixed_grains_[k]];
+        fixed_out[2 * k + 1] = g.fz[fixed_grains_[k]];
       }
       busy += clock_seconds() - started;
-#pragma omp barrier
-      bool any_deep = false;
-      for (int t = 0; t < team; ++t) any_deep |= deep[static_cast<std::size_t>(t) * kPad] != 0;
-      // Walls move and their impulses take the old force first, as in advance(); the pair forces do not
-      // depend on the walls, so doing it here rather than before phase A changes no number.
-      auto bookkeeping = [&] {
-        try {
-          if (any_deep) report_overlap();
-          for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
-          for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
-          for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
-          compute_wall_forces(dt);
-          compute_segment_forces(dt);
-          const Eigen::Vector2d fixed_now = fixed_force();
-          state_.fixed_impulse += h * (fixed_before + fixed_now);
-          fixed_before = fixed_now;
-          for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
-          for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
-          ++state_.step;
-          if (side_error) std::rethrow_exception(side_error);
-          if (hooks.after_step) hooks.after_step(s);
-          if (hooks.before_step && s + 1 < steps) hooks.before_step(s + 1);
-        } catch (...) {
-          error = std::current_exception();
-          failed = true;
-        }
-      };
+      std::swap(spring, spring_next);
       if (serial_end) {
+#pragma omp barrier
+        bool any_deep = false;
+        for (int t = 0; t < team; ++t) any_deep |= flag(deep, s, t) != 0;
+        // Walls move and their impulses take the old force first, as in advance(); the pair forces do not
+        // depend on the walls, so doing it here rather than before the pair forces changes no number.
 #pragma omp single
-        bookkeeping();
-        stop = failed;  // read after the single's barrier: the same for every thread
-      } else {
-        // No wall adds to the grains' forces: thread 0 keeps the books while the others go on; what it reads
-        // (fixed grains' forces) and writes (impulse, step) no other thread touches before the next barrier.
-        if (tid == 0) {
-          started = clock_seconds();
-          bookkeeping();
-          busy += clock_seconds() - started;
+        {
+          normalise(cur, spring);
+          try {
+            if (any_deep) report_overlap();
+            for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
+            for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
+            for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
+            compute_wall_forces(dt);
+            compute_segment_forces(dt);
+            const Eigen::Vector2d fixed_now = fixed_force();
+            state_.fixed_impulse += h * (fixed_before + fixed_now);
+            fixed_before = fixed_now;
+            for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
+            for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
+            ++state_.step;
+            if (side_error) std::rethrow_exception(side_error);
+            if (hooks.after_step) hooks.after_step(s);
+            if (hooks.before_step && s + 1 < steps) hooks.before_step(s + 1);
+          } catch (...) {
+            error = std::current_exception();
+            failed = true;
+          }
         }
-        stop = any_deep;
+        reload();
+        stop = failed;  // read after the single's barrier: the same for every thread
       }
     }
     *busy_slot += busy;
+    if (!serial_end && !stop && steps > 0) {  // the last step's overlap check and books
+#pragma omp barrier
+      bool any_deep = false;
+      for (int t = 0; t < team; ++t) any_deep |= flag(deep, steps - 1, t) != 0;
+      stop = any_deep;
+      if (tid == 0) {
+        if (any_deep) {
+          overlap_found = true;
+        } else {
+          const Eigen::Vector2d fixed_now = fixed_force_of_step(steps - 1);
+          state_.fixed_impulse += h * (fixed_before + fixed_now);
+          ++state_.step;
+        }
+      }
+    }
     if (!stop && steps > 0) {  // the closing half kick of the last step
       const std::size_t g0 = block_start_[static_cast<std::size_t>(tid)];
       const std::size_t g1 = block_start_[static_cast<std::size_t>(tid) + 1];
-      kick_serial(g1 - g0, h, vx + g0, vz + g0, omega + g0, fx + g0, fz + g0, torque + g0, inv_mass + g0,
-                  inv_inertia + g0);
+      kick_serial(g1 - g0, h, cur.vx + g0, cur.vz + g0, cur.omega + g0, g.fx.data() + g0, g.fz.data() + g0,
+                  g.torque.data() + g0, g.inv_mass.data() + g0, g.inv_inertia.data() + g0);
+    }
+    if (tid == 0) {  // every thread holds the same buffers; read after the region's barrier
+      final_kinematics = cur;
+      final_spring = spring;
     }
   }
+  normalise(final_kinematics, final_spring);
+  if (overlap_found) report_overlap();
   if (error) std::rethrow_exception(error);
   if (side_error) std::rethrow_exception(side_error);
 }

@@ -7,10 +7,9 @@
 // tangential spring increment u += v_t dt see the mid-step velocity v(t + dt/2), as LAMMPS fix nve/sphere does.
 // At coarse resolution this lag lowers the effective restitution (docs/dem.md, work-precision).
 //
-// Parallelism without races and with reproducible sums: each thread computes the pair forces of the rows of
-// its block of grains, then sums each of its grains' forces in the fixed order of the neighbour list, the
-// order in which one thread scatters them (pass 1 lists the touching pairs, pass 2 applies the contact law).
-// Results are bitwise identical for any thread count (dem_engine.cpp, advance_parallel()).
+// Parallelism without races and with reproducible sums: each thread owns a block of grains and computes every
+// force on them, in the order in which one thread scatters them (the neighbour list's), a pair between two
+// blocks on both sides. Results are bitwise identical for any thread count (dem_engine.cpp, advance_parallel()).
 //
 // In-run invariant: any overlap above max_overlap_ratio (r_a + r_b) stops the run with the offending pair,
 // overlap and step (std::runtime_error), since it means dt or kn no longer resolve the contacts.
@@ -33,6 +32,7 @@
 namespace wallforce::dem {
 
 struct PairRecord;  // dem_engine.cpp
+struct Kinematics;  // dem_engine.cpp
 
 /// What is fixed for a run.
 struct DemSetup {
@@ -153,20 +153,30 @@ class DemEngine {
   std::vector<std::uint32_t> fixed_grains_;
   std::vector<double> pair_damping_;  // Cn per listed pair, set at each list build
   std::vector<std::uint32_t> contact_pair_;  // serial force pass: the listed pairs that touch (scratch)
-  struct ThreadContacts {  // one thread's touching pairs in advance_parallel() and their forces (scratch)
-    std::vector<std::uint32_t> pair;
-    std::uint32_t count = 0;
-    std::vector<double> fx, fz, torque_a, torque_b;
-    // The touching pairs whose b a higher thread owns, in the same order: b and the pair's index c above.
-    std::vector<std::uint32_t> out_grain, out_contact;
-    std::uint32_t out_count = 0;
+  struct ThreadPairs {  // one thread's lists in advance_parallel() (scratch)
+    std::vector<std::uint32_t> pair;        // its touching pairs of the step
+    std::vector<std::uint32_t> incoming;    // the listed pairs of lower threads' rows whose b it owns
+    std::vector<std::uint32_t> outgoing;    // the listed pairs of its rows whose b a higher thread owns
+    std::size_t fixed_first = 0, fixed_last = 0;  // its fixed grains: fixed_grains_[fixed_first, fixed_last)
   };
-  std::vector<ThreadContacts> thread_contacts_;
+  std::vector<ThreadPairs> thread_pairs_;
+  bool crossings_current_ = false;  // the incoming and outgoing lists are those of the list and blocks
+  /// Every thread of the team: its outgoing, then (after a barrier) incoming lists and its fixed grains.
+  void find_block_crossings(int tid, int team);
+  // The second buffer of the kinematics (Kinematics): a kick-drift writes there, then the two swap roles.
+  std::vector<double> spare_x_, spare_z_, spare_vx_, spare_vz_, spare_omega_;
+  std::vector<double> spare_spring_;  // advance_parallel(): the springs a step writes while others read
+  std::vector<double> fixed_force_steps_;  // advance_parallel(): fixed grains' forces of the last two steps
+  void size_spare_kinematics();
+  void swap_kinematics();
+  Kinematics spare_kinematics();
   /// Splits the grains into `team` blocks of equal pair work for advance_parallel(), into block_start_.
   void balance_blocks(int team);
-  /// Phase A of advance_parallel() for the block of grains [g0, g1): the pair forces of its rows into `mine`.
+  /// advance_parallel(): every force of the pairs on the block of grains [g0, g1), from the kinematics `k` and
+  /// the springs `spring` of the step's start, the block's rows' springs written to `spring_out`.
   template <bool Record>
-  bool thread_pair_forces(ThreadContacts& mine, std::size_t g0, std::size_t g1, const PairRecord& record);
+  bool thread_forces(ThreadPairs& mine, std::size_t g0, std::size_t g1, const Kinematics& k, double* spring,
+                     double* spring_out, const PairRecord& record);
   std::vector<std::size_t> block_start_;  // team + 1 grain indices
   std::uint64_t blocks_at_build_ = 0;     // the list build block_start_ was balanced for
   std::vector<double> block_work_;   // modelled work of each block at the last balance

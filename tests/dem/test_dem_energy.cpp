@@ -8,6 +8,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -107,6 +108,40 @@ TEST(InRunChecks, ExplodingOverlapNamesParameterAndRange) {
     EXPECT_NE(msg.find("grains 3 and 4"), std::string::npos) << msg;
     EXPECT_EQ(e.a, 3u);
     EXPECT_EQ(e.b, 4u);
+  }
+}
+
+TEST(InRunChecks, ExplodingOverlapOnTwoThreadsStopsWhereOneThreadStops) {
+  // The threaded step learns of a deep overlap one barrier later than the serial one, after it has already
+  // drifted into its spare buffer: it must still stop at the same step with the same pair and leave the
+  // same state (the grains of the step that failed, not of the next).
+  // Without walls the threaded step keeps no serial block and checks a step after the next one's barrier;
+  // with the gas's floor and ceiling it checks in that block.
+  for (const bool walls : {false, true})
+  for (const std::uint64_t calls : {1u, 7u}) {  // the overlap at a call's last step, and inside a call
+    std::vector<std::string> messages;
+    std::vector<DemState> states;
+    for (const int threads : {1, 2}) {
+      DemSetup setup = elastic_setup(20.0, 10);
+      setup.threads = threads;
+      DemState s = dense_gas(10, 1, 0.0, 3);
+      if (!walls) s.walls.clear();
+      s.grains.vx[3] = 300.0;
+      s.grains.vx[4] = -300.0;
+      DemEngine engine(setup, s);
+      try {
+        for (int k = 0; k < 4000; k += static_cast<int>(calls)) engine.advance(calls);
+        FAIL() << "no error on " << threads << " threads";
+      } catch (const OverlapExploded& e) {
+        EXPECT_EQ(e.a, 3u);
+        EXPECT_EQ(e.b, 4u);
+        messages.push_back(e.what());
+      }
+      states.push_back(engine.state());
+    }
+    ASSERT_EQ(messages.size(), 2u);
+    EXPECT_EQ(messages[0], messages[1]) << "calls of " << calls << " steps, walls " << walls;
+    EXPECT_TRUE(states[0] == states[1]) << "calls of " << calls << " steps, walls " << walls;
   }
 }
 
