@@ -15,6 +15,7 @@ endif()
 
 option(WALLFORCE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WALLFORCE_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
+option(WALLFORCE_NATIVE_ARCH "Compile the DEM engine's hot loops for this machine (-march=native)" ON)
 
 add_compile_options(-Wall -Wextra)
 if(WALLFORCE_SANITIZE)

@@ -23,6 +23,19 @@ add_library(wallforce_dem
   wall/momentum_budget.cpp
   grid_fields.cpp
 )
+# The engine's hot loops (the pair kernels, the kick-drift, the list build) compiled for the build machine's
+# vector units: about 15 % more throughput on one thread (docs/dem.md, Benchmark). -ffp-contract=off forbids
+# fused multiply-adds, so every result stays bitwise that of the generic build (checked by the committed-data
+# tests, which regenerate a wall run bit for bit). Only these two files, so that nothing else (Eigen's
+# reductions with wider packets) can change its rounding.
+if(WALLFORCE_NATIVE_ARCH)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("-march=native" WALLFORCE_COMPILER_HAS_MARCH_NATIVE)
+  if(WALLFORCE_COMPILER_HAS_MARCH_NATIVE)
+    set_source_files_properties(dem_engine.cpp neighbor_list.cpp PROPERTIES
+      COMPILE_OPTIONS "-march=native;-ffp-contract=off")
+  endif()
+endif()
 target_include_directories(wallforce_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wallforce_dem PUBLIC Eigen3::Eigen wallforce_core PRIVATE fmt::fmt)
 if(OpenMP_CXX_FOUND)

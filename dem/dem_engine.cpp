@@ -163,17 +163,24 @@ bool touching_pair_forces(const std::uint32_t* __restrict touching_pair, std::ui
 }
 
 // The kick-drift over contiguous arrays with the staleness flag of the neighbour list, and the closing kick.
-// Restrict-qualified parameters let GCC 12 vectorize the kick (SSE2); the drift loop's periodic wrap still
-// keeps it scalar. Kicks = 2 applies the closing half kick of the previous step first, in the same
-// operations as kick_serial(), which saves a pass over the grains per step. It reads the kinematics of one
-// buffer and writes another's or the same (Kinematics), hence no restrict on those.
-template <int Kicks>
-bool kick_drift_arrays(std::size_t n, double h, double dt, double length_x, double limit2, const double* x,
-                       const double* z, const double* vx, const double* vz, const double* omega, double* x_out,
-                       double* z_out, double* vx_out, double* vz_out, double* omega_out, const double* __restrict fx, const double* __restrict fz,
-                       const double* __restrict torque, const double* __restrict inv_mass,
-                       const double* __restrict inv_inertia, const double* __restrict x0,
-                       const double* __restrict z0) {
+// Restrict-qualified parameters let GCC vectorize both (the drift's periodic wrap as selects). Kicks = 2
+// applies the closing half kick of the previous step first, in the same operations as kick_serial(), which
+// saves a pass over the grains per step. InPlace: the kinematics x, z, vx, vz, omega are updated in place (the
+// serial path; the *_out arrays are unused); otherwise they are read and the results go to the *_out arrays
+// (the other buffer, Kinematics).
+template <int Kicks, bool InPlace>
+bool kick_drift_arrays(std::size_t n, double h, double dt, double length_x, double limit2, double* __restrict x,
+                       double* __restrict z, double* __restrict vx, double* __restrict vz,
+                       double* __restrict omega, double* __restrict x_out, double* __restrict z_out,
+                       double* __restrict vx_out, double* __restrict vz_out, double* __restrict omega_out,
+                       const double* __restrict fx, const double* __restrict fz, const double* __restrict torque,
+                       const double* __restrict inv_mass, const double* __restrict inv_inertia,
+                       const double* __restrict x0, const double* __restrict z0) {
+  double* const xo = InPlace ? x : x_out;
+  double* const zo = InPlace ? z : z_out;
+  double* const vxo = InPlace ? vx : vx_out;
+  double* const vzo = InPlace ? vz : vz_out;
+  double* const omegao = InPlace ? omega : omega_out;
   int moved = 0;
   for (std::size_t i = 0; i < n; ++i) {
     double vxi = vx[i], vzi = vz[i], omegai = omega[i];
@@ -182,15 +189,15 @@ bool kick_drift_arrays(std::size_t n, double h, double dt, double length_x, doub
       vzi += h * fz[i] * inv_mass[i];
       omegai += h * torque[i] * inv_inertia[i];
     }
-    vx_out[i] = vxi;
-    vz_out[i] = vzi;
-    omega_out[i] = omegai;
+    vxo[i] = vxi;
+    vzo[i] = vzi;
+    omegao[i] = omegai;
     double xi = x[i] + dt * vxi;
     xi -= xi >= length_x ? length_x : 0.0;
     xi += xi < 0.0 ? length_x : 0.0;
-    x_out[i] = xi;
+    xo[i] = xi;
     const double zi = z[i] + dt * vzi;
-    z_out[i] = zi;
+    zo[i] = zi;
     double ddx = xi - x0[i];
     ddx -= ddx > 0.5 * length_x ? length_x : 0.0;
     ddx += ddx < -0.5 * length_x ? length_x : 0.0;
@@ -200,18 +207,21 @@ bool kick_drift_arrays(std::size_t n, double h, double dt, double length_x, doub
   return moved != 0;
 }
 
-// Kick-drift of the grains [i0, i1) from one kinematics buffer into the other; first: the first step of an
-// advance() call, whose previous closing kick was already applied.
+// Kick-drift of the grains [i0, i1) from the kinematics `from` into `to` (the same buffer: in place); first:
+// the first step of an advance() call, whose previous closing kick was already applied.
 bool kick_drift(bool first, std::size_t i0, std::size_t i1, double h, double dt, double length_x, double limit2,
                 const Kinematics& from, const Kinematics& to, const Grains& g, const NeighborList& nl) {
-  auto run = [&](auto kicks) {
-    return kick_drift_arrays<decltype(kicks)::value>(
+  auto run = [&](auto kicks, auto in_place) {
+    return kick_drift_arrays<decltype(kicks)::value, decltype(in_place)::value>(
         i1 - i0, h, dt, length_x, limit2, from.x + i0, from.z + i0, from.vx + i0, from.vz + i0, from.omega + i0,
         to.x + i0, to.z + i0, to.vx + i0, to.vz + i0, to.omega + i0, g.fx.data() + i0, g.fz.data() + i0,
         g.torque.data() + i0, g.inv_mass.data() + i0, g.inv_inertia.data() + i0, nl.x_at_build.data() + i0,
         nl.z_at_build.data() + i0);
   };
-  return first ? run(std::integral_constant<int, 1>{}) : run(std::integral_constant<int, 2>{});
+  using One = std::integral_constant<int, 1>;
+  using Two = std::integral_constant<int, 2>;
+  if (from.x == to.x) return first ? run(One{}, std::true_type{}) : run(Two{}, std::true_type{});
+  return first ? run(One{}, std::false_type{}) : run(Two{}, std::false_type{});
 }
 
 void kick_serial(std::size_t n, double h, double* __restrict vx, double* __restrict vz, double* __restrict omega,
