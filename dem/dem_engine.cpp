@@ -162,6 +162,30 @@ bool touching_pair_forces(const std::uint32_t* __restrict touching_pair, std::ui
   return too_deep;
 }
 
+// A pair's force added to its grains: to b, and its reaction to a. to_b false: a thread that does not own b
+// (the owner adds it there).
+inline void add_pair_force(double* __restrict fx, double* __restrict fz, double* __restrict torque, std::uint32_t a,
+                           std::uint32_t b, const PairResult& r, bool to_b) {
+  if (to_b) {
+    fx[b] += r.fx;
+    fz[b] += r.fz;
+    torque[b] += r.torque_b;
+  }
+  fx[a] -= r.fx;
+  fz[a] -= r.fz;
+  torque[a] += r.torque_a;
+}
+
+// The forces of the grains [i0, i1) before their pairs: the weight of the mobile ones.
+void reset_forces(Grains& g, std::size_t i0, std::size_t i1, const Eigen::Vector2d& gravity) {
+  for (std::size_t i = i0; i < i1; ++i) {
+    const double m = g.fixed[i] ? 0.0 : g.mass[i];
+    g.fx[i] = m * gravity.x();
+    g.fz[i] = m * gravity.y();
+    g.torque[i] = 0.0;
+  }
+}
+
 // The kick-drift over contiguous arrays with the staleness flag of the neighbour list, and the closing kick.
 // Restrict-qualified parameters let GCC vectorize both (the drift's periodic wrap as selects). Kicks = 2
 // applies the closing half kick of the previous step first, in the same operations as kick_serial(), which
@@ -434,25 +458,14 @@ bool DemEngine::pair_loop(double spring_dt, bool scatter) {
                                         setup_.max_overlap_ratio, spring_dt, record, sink);
   };
   if (!scatter) return pass_2([](std::uint32_t, std::uint32_t, std::uint32_t, const PairResult&) {});
-  double* __restrict fx = g.fx.data();
-  double* __restrict fz = g.fz.data();
-  double* __restrict torque = g.torque.data();
-  const double gx = setup_.gravity.x(), gz = setup_.gravity.y();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double m = g.fixed[i] ? 0.0 : g.mass[i];
-    fx[i] = m * gx;
-    fz[i] = m * gz;
-    torque[i] = 0.0;
-  }
+  reset_forces(g, 0, n, setup_.gravity);
+  double* fx = g.fx.data();
+  double* fz = g.fz.data();
+  double* torque = g.torque.data();
   // Pairs run in increasing a, then b, so each grain receives first its pairs as b (increasing a), then its
   // own row (increasing b): the order advance_parallel() sums in, hence identical sums on any thread count.
   return pass_2([fx, fz, torque](std::uint32_t, std::uint32_t a, std::uint32_t b, const PairResult& r) {
-    fx[b] += r.fx;
-    fz[b] += r.fz;
-    torque[b] += r.torque_b;
-    fx[a] -= r.fx;
-    fz[a] -= r.fz;
-    torque[a] += r.torque_a;
+    add_pair_force(fx, fz, torque, a, b, r, true);
   });
 }
 
@@ -573,16 +586,10 @@ bool DemEngine::thread_forces(ThreadPairs& mine, std::size_t g0, std::size_t g1,
   Grains& g = state_.grains;
   const NeighborList& nl = state_.neighbors;
   const GrainArrays grains{k.x, k.z, k.vx, k.vz, k.omega, g.radius.data()};
-  double* __restrict fx = g.fx.data();
-  double* __restrict fz = g.fz.data();
-  double* __restrict torque = g.torque.data();
-  const double gx = setup_.gravity.x(), gz = setup_.gravity.y();
-  for (std::size_t i = g0; i < g1; ++i) {
-    const double m = g.fixed[i] ? 0.0 : g.mass[i];
-    fx[i] = m * gx;
-    fz[i] = m * gz;
-    torque[i] = 0.0;
-  }
+  reset_forces(g, g0, g1, setup_.gravity);
+  double* fx = g.fx.data();
+  double* fz = g.fz.data();
+  double* torque = g.torque.data();
   const std::uint32_t* first = nl.first.data();
   const std::uint32_t* second = nl.second.data();
   const double dt = setup_.time_step;
@@ -600,7 +607,7 @@ bool DemEngine::thread_forces(ThreadPairs& mine, std::size_t g0, std::size_t g1,
       mine.pair.data(), crossing, first, second, grains, setup_.length_x, spring, pair_damping_.data(), setup_.law,
       setup_.max_overlap_ratio, dt, record,
       [fx, fz, torque](std::uint32_t, std::uint32_t, std::uint32_t b, const PairResult& r) {
-        fx[b] += r.fx;
+        fx[b] += r.fx;  // a is another thread's
         fz[b] += r.fz;
         torque[b] += r.torque_b;
       });
@@ -612,14 +619,7 @@ bool DemEngine::thread_forces(ThreadPairs& mine, std::size_t g0, std::size_t g1,
       mine.pair.data(), count, first, second, grains, setup_.length_x, spring_out, pair_damping_.data(),
       setup_.law, setup_.max_overlap_ratio, dt, record,
       [fx, fz, torque, block_end](std::uint32_t, std::uint32_t a, std::uint32_t b, const PairResult& r) {
-        if (b < block_end) {  // else the thread that owns b adds it there
-          fx[b] += r.fx;
-          fz[b] += r.fz;
-          torque[b] += r.torque_b;
-        }
-        fx[a] -= r.fx;
-        fz[a] -= r.fz;
-        torque[a] += r.torque_a;
+        add_pair_force(fx, fz, torque, a, b, r, b < block_end);
       });
   return too_deep;
 }
