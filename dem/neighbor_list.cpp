@@ -58,7 +58,9 @@ std::uint32_t build_row(std::size_t a, const Grains& g, const CellGrid& grid, do
     const int jz = cz + oz;
     if (jz < 0 || jz >= grid.nz) continue;
     for (int ox = dx_lo; ox <= dx_hi; ++ox) {
-      const int jx = (cx + ox + grid.nx) % grid.nx;
+      int jx = cx + ox;  // periodic in x, without an integer division per cell
+      jx += jx < 0 ? grid.nx : 0;
+      jx -= jx >= grid.nx ? grid.nx : 0;
       const std::size_t c = static_cast<std::size_t>(jz) * grid.nx + jx;
       // A cell lists its grains in increasing order (bin_grains()), so the partners b > a are its last ones:
       // walking down from the end skips the others without a test each (an unpredictable branch per grain).
