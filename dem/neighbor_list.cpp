@@ -48,36 +48,40 @@ std::uint32_t build_row(std::size_t a, const Grains& g, const CellGrid& grid, do
                         const NeighborBuildScratch& s, NeighborBuildScratch::Rows& out) {
   std::vector<std::uint32_t>& row = out.row;
   row.clear();
-  const int dx_lo = grid.nx == 1 ? 0 : -1, dx_hi = grid.nx == 1 ? 0 : 1;
   const int cx = grid.index_x(g.x[a]), cz = grid.index_z(g.z[a]);
   std::uint32_t touching = 0;
   const bool a_fixed = g.fixed[a] != 0;
   const double xa = g.x[a], za = g.z[a], ra = g.radius[a];
   std::size_t m = 0;
+  // The partners of one stencil row z: its three cells, or the whole row when the grid has one column. Cells
+  // are row-major, so the three are one run of `items` unless the stencil wraps across x = 0; each run is
+  // tested whole, b > a and within reach as one branchless condition (walking each cell down from its end
+  // instead cost a loop exit per cell, nine per grain, more than the tests saved).
+  auto test_run = [&](std::uint32_t lo, std::uint32_t hi) {
+    row.resize(m + (hi - lo));
+    for (std::uint32_t k = lo; k < hi; ++k) {
+      const std::uint32_t b = grid.items[k];
+      const double dx = periodic_difference(g.x[b] - xa, length_x);
+      const double dz = g.z[b] - za;
+      const double r_sum = ra + g.radius[b], reach = r_sum + skin, r2 = dx * dx + dz * dz;
+      const bool listed = b > a && r2 < reach * reach && !(a_fixed && g.fixed[b]);
+      row[m] = b;
+      m += listed ? 1 : 0;
+      touching += listed && r2 < r_sum * r_sum ? 1 : 0;
+    }
+  };
   for (int oz = -1; oz <= 1; ++oz) {
     const int jz = cz + oz;
     if (jz < 0 || jz >= grid.nz) continue;
-    for (int ox = dx_lo; ox <= dx_hi; ++ox) {
-      int jx = cx + ox;  // periodic in x, without an integer division per cell
-      jx += jx < 0 ? grid.nx : 0;
-      jx -= jx >= grid.nx ? grid.nx : 0;
-      const std::size_t c = static_cast<std::size_t>(jz) * grid.nx + jx;
-      // A cell lists its grains in increasing order (bin_grains()), so the partners b > a are its last ones:
-      // walking down from the end skips the others without a test each (an unpredictable branch per grain).
-      // Within reach is appended without a branch either.
-      const std::uint32_t lo = grid.start[c];
-      std::uint32_t k = grid.start[c + 1];
-      row.resize(m + (k - lo));
-      while (k > lo && grid.items[k - 1] > a) {
-        const std::uint32_t b = grid.items[--k];
-        const double dx = periodic_difference(g.x[b] - xa, length_x);
-        const double dz = g.z[b] - za;
-        const double r_sum = ra + g.radius[b], reach = r_sum + skin, r2 = dx * dx + dz * dz;
-        const bool listed = r2 < reach * reach && !(a_fixed && g.fixed[b]);
-        row[m] = b;
-        m += listed ? 1 : 0;
-        touching += listed && r2 < r_sum * r_sum ? 1 : 0;
-      }
+    const std::size_t row0 = static_cast<std::size_t>(jz) * grid.nx;
+    if (grid.nx == 1) {
+      test_run(grid.start[row0], grid.start[row0 + 1]);
+    } else if (cx > 0 && cx + 1 < grid.nx) {
+      test_run(grid.start[row0 + cx - 1], grid.start[row0 + cx + 2]);
+    } else {  // the stencil wraps: the cells at both ends of the row
+      const int left = cx == 0 ? grid.nx - 1 : cx - 1, right = cx + 1 == grid.nx ? 0 : cx + 1;
+      for (const int jx : {left, cx, right})
+        test_run(grid.start[row0 + jx], grid.start[row0 + jx + 1]);
     }
   }
   row.resize(m);
