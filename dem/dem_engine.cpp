@@ -372,11 +372,14 @@ std::size_t DemEngine::memory_bytes() const {
   for (const std::vector<double>* v : {&g.x, &g.z, &g.vx, &g.vz, &g.omega, &g.fx, &g.fz, &g.torque, &g.radius, &g.mass,
                                        &g.inv_mass, &g.inv_inertia, &nl.spring, &nl.x_at_build, &nl.z_at_build,
                                        &pairs_.fx, &pairs_.fz, &pairs_.branch_x, &pairs_.branch_z,
-                                       &pair_torque_first_, &pair_torque_second_, &pair_damping_})
+                                       &pair_torque_first_, &pair_torque_second_, &pair_damping_, &spare_x_,
+                                       &spare_z_, &spare_vx_, &spare_vz_, &spare_omega_, &spare_spring_,
+                                       &fixed_force_steps_})
     b += bytes_of(*v);
   for (const std::vector<std::uint32_t>* v :
        {&nl.row_start, &nl.first, &nl.second, &contact_pair_})
     b += bytes_of(*v);
+  for (const ThreadPairs& t : thread_pairs_) b += bytes_of(t.pair) + bytes_of(t.incoming) + bytes_of(t.outgoing);
   b += bytes_of(g.fixed) + bytes_of(pairs_.touching) + bytes_of(fixed_grains_);
   for (const PlaneWall& w : state_.walls) b += bytes_of(w.spring) + bytes_of(w.contacts);
   for (const SegmentWall& w : state_.segments) b += bytes_of(w.spring) + bytes_of(w.contacts);

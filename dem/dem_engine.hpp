@@ -117,7 +117,7 @@ class DemEngine {
   void grains_changed();
   const PairForces& pair_forces() const { return pairs_; }
   double time() const { return state_.time(setup_.time_step); }
-  /// Heap bytes held by the state and the per-pair scratch (capacities).
+  /// Heap bytes held by the state and the per-pair scratch (capacities), with the threaded path's buffers.
   std::size_t memory_bytes() const;
   /// Total force on the fixed grains at the last evaluation, N.
   Eigen::Vector2d fixed_force() const;
