@@ -191,9 +191,11 @@ void reset_forces(Grains& g, std::size_t i0, std::size_t i1, const Eigen::Vector
 // applies the closing half kick of the previous step first, in the same operations as kick_serial(), which
 // saves a pass over the grains per step. InPlace: the kinematics x, z, vx, vz, omega are updated in place (the
 // serial path; the *_out arrays are unused); otherwise they are read and the results go to the *_out arrays
-// (the other buffer, Kinematics).
+// (the other buffer, Kinematics). The staleness flag: some grain's displacement since the build, less the
+// list's drift c, exceeds sqrt(limit2) (neighbor_list.hpp).
 template <int Kicks, bool InPlace>
-bool kick_drift_arrays(std::size_t n, double h, double dt, double length_x, double limit2, double* __restrict x,
+bool kick_drift_arrays(std::size_t n, double h, double dt, double length_x, double limit2, ListDrift c,
+                       double* __restrict x,
                        double* __restrict z, double* __restrict vx, double* __restrict vz,
                        double* __restrict omega, double* __restrict x_out, double* __restrict z_out,
                        double* __restrict vx_out, double* __restrict vz_out, double* __restrict omega_out,
@@ -225,7 +227,8 @@ bool kick_drift_arrays(std::size_t n, double h, double dt, double length_x, doub
     double ddx = xi - x0[i];
     ddx -= ddx > 0.5 * length_x ? length_x : 0.0;
     ddx += ddx < -0.5 * length_x ? length_x : 0.0;
-    const double ddz = zi - z0[i];
+    ddx -= c.x;
+    const double ddz = zi - z0[i] - c.z;
     moved |= ddx * ddx + ddz * ddz > limit2 ? 1 : 0;
   }
   return moved != 0;
@@ -234,10 +237,10 @@ bool kick_drift_arrays(std::size_t n, double h, double dt, double length_x, doub
 // Kick-drift of the grains [i0, i1) from the kinematics `from` into `to` (the same buffer: in place); first:
 // the first step of an advance() call, whose previous closing kick was already applied.
 bool kick_drift(bool first, std::size_t i0, std::size_t i1, double h, double dt, double length_x, double limit2,
-                const Kinematics& from, const Kinematics& to, const Grains& g, const NeighborList& nl) {
+                ListDrift c, const Kinematics& from, const Kinematics& to, const Grains& g, const NeighborList& nl) {
   auto run = [&](auto kicks, auto in_place) {
     return kick_drift_arrays<decltype(kicks)::value, decltype(in_place)::value>(
-        i1 - i0, h, dt, length_x, limit2, from.x + i0, from.z + i0, from.vx + i0, from.vz + i0, from.omega + i0,
+        i1 - i0, h, dt, length_x, limit2, c, from.x + i0, from.z + i0, from.vx + i0, from.vz + i0, from.omega + i0,
         to.x + i0, to.z + i0, to.vx + i0, to.vz + i0, to.omega + i0, g.fx.data() + i0, g.fz.data() + i0,
         g.torque.data() + i0, g.inv_mass.data() + i0, g.inv_inertia.data() + i0, nl.x_at_build.data() + i0,
         nl.z_at_build.data() + i0);
@@ -287,7 +290,9 @@ void DemEngine::prepare_state() {
   for (std::size_t i = 0; i < g.size(); ++i)
     if (g.fixed[i]) fixed_grains_.push_back(static_cast<std::uint32_t>(i));
   if (!state_.forces_current) {
-    compute_forces(0.0, neighbor_list_stale(state_.neighbors, g, setup_.length_x), true);
+    compute_forces(0.0,
+                   neighbor_list_stale(state_.neighbors, g, setup_.length_x, state_.step, setup_.time_step),
+                   state_.step, true);
     state_.forces_current = true;
   } else {
     if (state_.neighbors.x_at_build.size() != g.size())
@@ -317,9 +322,11 @@ void DemEngine::advance(std::uint64_t steps, bool record_pairs, const StepHooks&
     if (hooks.before_step) hooks.before_step(s);
     const NeighborList& nl = state_.neighbors;
     // Kick (after the first step, also the previous step's closing kick), drift, and whether some grain moved
-    // more than skin/2 since the last list build (fused in).
-    const bool stale = kick_drift(s == 0, 0, n, h, dt, length_x, 0.25 * nl.skin * nl.skin, kinematics(g),
-                                  kinematics(g), g, nl);
+    // more than skin/2 since the last list build, less the list's drift (fused in).
+    const ListDrift c = list_drift(nl, state_.step + 1, dt);
+    const bool stale = kick_drift(s == 0, 0, n, h, dt, length_x, 0.25 * nl.skin * nl.skin, c, kinematics(g),
+                                  kinematics(g), g, nl) ||
+                       drift_too_far(nl, c);
     for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
     if (hooks.side) hooks.side(s);
     // Impulses by the trapezoid rule, the same quadrature the two half kicks apply to the grains, so that
@@ -327,7 +334,7 @@ void DemEngine::advance(std::uint64_t steps, bool record_pairs, const StepHooks&
     const Eigen::Vector2d fixed_before = fixed_force();
     for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
     for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
-    compute_forces(dt, stale, record_pairs && s + 1 == steps);
+    compute_forces(dt, stale, state_.step + 1, record_pairs && s + 1 == steps);
     state_.fixed_impulse += h * (fixed_before + fixed_force());
     for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
     for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
@@ -396,7 +403,7 @@ Eigen::Vector2d DemEngine::fixed_force() const {
   return Eigen::Vector2d(fx, fz);
 }
 
-void DemEngine::compute_forces(double spring_dt, bool rebuild, bool record) {
+void DemEngine::compute_forces(double spring_dt, bool rebuild, std::uint64_t positions_step, bool record) {
   // A region of its own, so that the build's worksharing constructs bind to this thread alone even when this
   // engine steps as another engine's side task, inside that engine's team.
   if (rebuild) {
@@ -406,7 +413,8 @@ void DemEngine::compute_forces(double spring_dt, bool rebuild, bool record) {
     const int team = 1;
 #endif
 #pragma omp parallel num_threads(team)
-    neighbor_list_build_team(state_.neighbors, state_.grains, setup_.length_x, setup_.skin, build_scratch_);
+    neighbor_list_build_team(state_.neighbors, state_.grains, setup_.length_x, setup_.skin, positions_step,
+                             build_scratch_);
   }
   if (rebuild || pair_damping_.size() != state_.neighbors.pair_count()) update_pair_damping();
   // Also with several threads: advance_parallel() takes every step, so this runs once, at construction.
@@ -712,6 +720,7 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const S
   Kinematics final_kinematics = kinematics(g);
   const double* final_spring = nl.spring.data();
   PairRecord record_arrays{};
+  const std::uint64_t first_step = state_.step;  // state_.step itself trails inside the region
   if (hooks.before_step && steps > 0) hooks.before_step(0);
 #pragma omp parallel num_threads(threads)
   {
@@ -744,7 +753,10 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const S
         const std::size_t g0 = block_start_[static_cast<std::size_t>(tid)];
         const std::size_t g1 = block_start_[static_cast<std::size_t>(tid) + 1];
         const double started = clock_seconds();
-        flag(moved, s, tid) = kick_drift(s == 0, g0, g1, h, dt, length_x, 0.25 * nl.skin * nl.skin, cur, next, g, nl);
+        const ListDrift c = list_drift(nl, first_step + s + 1, dt);
+        flag(moved, s, tid) =
+            kick_drift(s == 0, g0, g1, h, dt, length_x, 0.25 * nl.skin * nl.skin, c, cur, next, g, nl) ||
+            drift_too_far(nl, c);
         busy += clock_seconds() - started;
       }
 #pragma omp barrier
@@ -773,7 +785,7 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const S
 #pragma omp single
         normalise(cur, spring);
         reload();
-        neighbor_list_build_team(nl, g, length_x, setup_.skin, build_scratch_);
+        neighbor_list_build_team(nl, g, length_x, setup_.skin, first_step + s + 1, build_scratch_);
 #pragma omp single
         {
           pair_damping_.resize(nl.pair_count());

@@ -125,7 +125,8 @@ class DemEngine {
  private:
   /// The constructor's checks and set-up of the state, and its forces when they are not current.
   void prepare_state();
-  void compute_forces(double spring_dt, bool rebuild, bool record);
+  /// The forces of the positions of step `positions_step`, on a new list when `rebuild`.
+  void compute_forces(double spring_dt, bool rebuild, std::uint64_t positions_step, bool record);
   /// The pair forces on one thread, added to the grains' forces when `scatter`; true when some touching pair
   /// overlaps by more than max_overlap_ratio (r_a + r_b).
   template <bool Record>

@@ -44,6 +44,7 @@ std::string neighbors_defect(const NeighborList& nl, std::size_t n) {
     return "neighbors: first, second and spring differ in length";
   if (!all_finite(nl.spring)) return "neighbors/spring holds a non-finite number";
   if (!std::isfinite(nl.skin) || nl.skin < 0.0) return "neighbors/skin must be finite and >= 0";
+  if (!std::isfinite(nl.drift_vx) || !std::isfinite(nl.drift_vz)) return "neighbors/drift_vx, drift_vz must be finite";
   if (nl.row_start.empty()) {
     if (pairs != 0) return "neighbors: pairs without row_start";
   } else {

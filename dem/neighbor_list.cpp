@@ -100,16 +100,16 @@ std::uint32_t build_row(std::size_t a, const Grains& g, const CellGrid& grid, do
 
 }  // namespace
 
-void neighbor_list_build(NeighborList& list, const Grains& g, double length_x, double skin) {
+void neighbor_list_build(NeighborList& list, const Grains& g, double length_x, double skin, std::uint64_t step) {
   if (!(skin > 0.0)) throw std::invalid_argument("neighbor skin must be in (0, inf) m");
   NeighborBuildScratch scratch;
-  neighbor_list_build_team(list, g, length_x, skin, scratch);
+  neighbor_list_build_team(list, g, length_x, skin, step, scratch);
 }
 
 // Phases, each thread on its block of grains [n t / T, n (t + 1) / T): rows into the thread's own buffer |
 // row offsets (single) | rows copied into place. Orphaned constructs bind to the caller's team, or to none.
 void neighbor_list_build_team(NeighborList& list, const Grains& g, double length_x, double skin,
-                              NeighborBuildScratch& s) {
+                              std::uint64_t step, NeighborBuildScratch& s) {
   const std::size_t n = g.size();
 #ifdef _OPENMP
   const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
@@ -132,6 +132,17 @@ void neighbor_list_build_team(NeighborList& list, const Grains& g, double length
     list.x_at_build.resize(n);
     list.z_at_build.resize(n);
     s.row_touching.resize(n);
+    // The drift: the middle of the velocities' range, zero included (the header explains why).
+    double vx_lo = 0.0, vx_hi = 0.0, vz_lo = 0.0, vz_hi = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      vx_lo = std::min(vx_lo, g.vx[i]);
+      vx_hi = std::max(vx_hi, g.vx[i]);
+      vz_lo = std::min(vz_lo, g.vz[i]);
+      vz_hi = std::max(vz_hi, g.vz[i]);
+    }
+    list.drift_vx = 0.5 * (vx_lo + vx_hi);
+    list.drift_vz = 0.5 * (vz_lo + vz_hi);
+    list.built_at_step = step;
   }
   const std::size_t a0 = n * tid / team, a1 = n * (tid + 1) / team;
   NeighborBuildScratch::Rows& mine = s.rows[tid];
@@ -163,13 +174,16 @@ void neighbor_list_build_team(NeighborList& list, const Grains& g, double length
 #pragma omp barrier
 }
 
-bool neighbor_list_stale(const NeighborList& list, const Grains& g, double length_x) {
+bool neighbor_list_stale(const NeighborList& list, const Grains& g, double length_x, std::uint64_t step,
+                         double dt) {
   if (list.x_at_build.size() != g.size()) return true;
+  const ListDrift c = list_drift(list, step, dt);
+  if (drift_too_far(list, c)) return true;
   const double limit2 = 0.25 * list.skin * list.skin;
   for (std::size_t i = 0; i < g.size(); ++i) {
-    const double dx = periodic_difference(g.x[i] - list.x_at_build[i], length_x);
-    const double dz = g.z[i] - list.z_at_build[i];
-    if (dx * dx + dz * dz > limit2) return true;
+    const double dx = periodic_difference(g.x[i] - list.x_at_build[i], length_x) - c.x;
+    const double dz = g.z[i] - list.z_at_build[i] - c.z;
+    if (!(dx * dx + dz * dz <= limit2)) return true;
   }
   return false;
 }

@@ -3,8 +3,14 @@
 //
 // Scheme: cells of side >= 2 r_max + skin; every pair closer than r_a + r_b + skin is listed once (a < b)
 // in compressed rows: row a holds its partners b > a in increasing order. Pairs of two fixed grains are
-// left out. The list is rebuilt when some grain has moved more than skin/2 since the last build, which
-// guarantees that no contact is missed in between (two grains approach by at most skin). Build cost O(N).
+// left out. The list is rebuilt when some grain has moved more than skin/2 since the last build, less a
+// common drift c (the same vector for every grain), or when |c| > skin/2: two grains then approach by at most
+// |(d_a - c) - (d_b - c)| <= skin, so no contact is missed in between, and no grain moves more than skin from
+// where it was at the build (what the walls' candidates rely on). Any c is safe; c = v_drift t, with v_drift
+// the middle of the range of the grains' velocities at the build and of zero (a fixed base, the frame), halves
+// the largest displacement in a shear flow over a fixed bed and so doubles the steps between builds. Which
+// step rebuilds changes no number: the forces are sums over touching pairs in (a, b) order, all of them
+// listed whenever the list was built. Build cost O(N).
 // The tangential springs live beside the pairs; a rebuild carries each surviving pair's spring over by
 // merging the old and new sorted rows, so the history survives rebuilds. Rows are independent of each other,
 // so a team of threads builds them in blocks of grains and the list is the same for any team size.
@@ -24,6 +30,8 @@ struct NeighborList {
   std::vector<double> x_at_build, z_at_build;  // positions at the last build
   double skin = 0.0;                        // m
   std::uint64_t builds = 0;
+  double drift_vx = 0.0, drift_vz = 0.0;    // m/s, the stale test's common drift (above)
+  std::uint64_t built_at_step = 0;          // the step of the positions x_at_build
 
   std::size_t pair_count() const { return first.size(); }
   bool operator==(const NeighborList&) const = default;
@@ -63,17 +71,33 @@ struct NeighborBuildScratch {
   std::uint64_t touching_of_build = 0;
 };
 
-/// Rebuilds the list for the current positions, carrying the springs of pairs that persist.
-void neighbor_list_build(NeighborList& list, const Grains& grains, double length_x, double skin);
+/// Rebuilds the list for the current positions (those of step `step`), carrying the springs of pairs that
+/// persist, and sets the drift from the grains' velocities.
+void neighbor_list_build(NeighborList& list, const Grains& grains, double length_x, double skin,
+                         std::uint64_t step);
 
 /// The same build, shared by the OpenMP team that calls it: every thread of the enclosing parallel region
 /// must call it (its worksharing constructs are orphaned); outside a region it runs on the calling thread.
 /// The list is identical to neighbor_list_build()'s for any team size. skin > 0 is the caller's to check,
 /// since nothing may throw out of a parallel region.
 void neighbor_list_build_team(NeighborList& list, const Grains& grains, double length_x, double skin,
-                              NeighborBuildScratch& scratch);
+                              std::uint64_t step, NeighborBuildScratch& scratch);
 
-/// True when some grain has moved more than skin/2 since the last build (or the list was never built).
-bool neighbor_list_stale(const NeighborList& list, const Grains& grains, double length_x);
+/// The common drift c the stale test discounts at step `step` (time step dt), m.
+struct ListDrift {
+  double x = 0.0, z = 0.0;
+};
+inline ListDrift list_drift(const NeighborList& list, std::uint64_t step, double dt) {
+  const double t = (static_cast<double>(step) - static_cast<double>(list.built_at_step)) * dt;
+  return {list.drift_vx * t, list.drift_vz * t};
+}
+/// True when the drift itself exceeds skin/2 (also when it is not a number: a damaged checkpoint rebuilds).
+inline bool drift_too_far(const NeighborList& list, const ListDrift& c) {
+  return !(c.x * c.x + c.z * c.z <= 0.25 * list.skin * list.skin);
+}
+
+/// True when the list must be rebuilt at step `step` (above; or it was never built).
+bool neighbor_list_stale(const NeighborList& list, const Grains& grains, double length_x, std::uint64_t step,
+                         double dt);
 
 }  // namespace wallforce::dem

@@ -45,6 +45,9 @@ struct CheckpointWriter {
     scalar(path, static_cast<double>(static_cast<int>(e)));
   }
   void scalar(const std::string& path, double x) { values(path, {x}, "1"); }
+  /// A field that older checkpoints lack (CheckpointReader::added_field()).
+  template <typename T>
+  void added_field(const std::string& path, T& x) { field(path, x); }
   /// After the last field: the scene joins the sum, which is stored.
   void seal(const std::string& scene_toml) {
     checksum.add(scene_toml);
@@ -96,6 +99,12 @@ struct CheckpointReader {
     const std::vector<double> d = read(path);
     if (d.size() != 2) throw InputError("checkpoint '" + file.path().string() + "': '" + path + "' is not a 2-vector");
     v = Eigen::Vector2d(d[0], d[1]);
+  }
+  /// A field that older checkpoints lack: read when present (and summed), else `x` keeps its default, which
+  /// must be safe (such a file's writer summed no such field either).
+  template <typename T>
+  void added_field(const std::string& path, T& x) {
+    if (file.exists(path)) field(path, x);
   }
   /// An enumeration stored as its index, which must be one of the `count` values.
   template <typename Enum>
@@ -169,6 +178,10 @@ void visit(Archive& a, dem::NeighborList& n, const std::string& at) {
   a.field(at + "/neighbors/z_at_build", n.z_at_build);
   a.field(at + "/neighbors/skin", n.skin);
   a.field(at + "/neighbors/builds", n.builds);
+  // Since 24 Dec 2026; without them the stale test discounts no drift, which is safe (neighbor_list.hpp).
+  a.added_field(at + "/neighbors/drift_vx", n.drift_vx);
+  a.added_field(at + "/neighbors/drift_vz", n.drift_vz);
+  a.added_field(at + "/neighbors/built_at_step", n.built_at_step);
 }
 
 template <typename Archive>

@@ -102,7 +102,7 @@ TEST(ContactHistory, SpringCarriedAcrossRebuildsAndTurnsWithContactLine) {
   s.grains.add(cx, cz, r, m, inertia, true);
   s.grains.add(cx + 2.0 * r - overlap, cz, r, m, inertia, false);
   s.grains.add(cx - 4.0 * r, cz, r, m, inertia, false);  // a bystander that enters and leaves the list
-  neighbor_list_build(s.neighbors, s.grains, setup.length_x, setup.skin);
+  neighbor_list_build(s.neighbors, s.grains, setup.length_x, setup.skin, s.step);
   ASSERT_EQ(s.neighbors.pair_count(), 1u);
   s.neighbors.spring[0] = u0;
   for (double angle : {0.3, 1.2, 2.0, 2.9}) {
@@ -110,7 +110,7 @@ TEST(ContactHistory, SpringCarriedAcrossRebuildsAndTurnsWithContactLine) {
     s.grains.z[1] = cz + (2.0 * r - overlap) * std::sin(angle);
     s.grains.x[2] = s.grains.x[1] + std::cos(angle + 0.5 * M_PI) * (2.0 * r + 0.5 * setup.skin);
     s.grains.z[2] = s.grains.z[1] + std::sin(angle + 0.5 * M_PI) * (2.0 * r + 0.5 * setup.skin);
-    neighbor_list_build(s.neighbors, s.grains, setup.length_x, setup.skin);
+    neighbor_list_build(s.neighbors, s.grains, setup.length_x, setup.skin, s.step);
     s.forces_current = false;
     const DemEngine engine(setup, s);  // evaluates forces without advancing the spring
     const NeighborList& nl = engine.state().neighbors;
