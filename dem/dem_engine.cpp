@@ -269,10 +269,10 @@ DemEngine::DemEngine(DemSetup setup, DemState state) : setup_(std::move(setup)),
   if (!(setup_.max_overlap_ratio > 0.0 && setup_.max_overlap_ratio < 1.0))
     throw std::invalid_argument(
         fmt::format("max_overlap_ratio = {} must be in (0, 1)", setup_.max_overlap_ratio));
-  prepare_state();
+  prepare_state(false);
 }
 
-void DemEngine::prepare_state() {
+void DemEngine::prepare_state(bool patch_list) {
   const Grains& g = state_.grains;
   if (g.size() > 0) {
     const double m_min = *std::min_element(g.mass.begin(), g.mass.end());
@@ -290,8 +290,8 @@ void DemEngine::prepare_state() {
   for (std::size_t i = 0; i < g.size(); ++i)
     if (g.fixed[i]) fixed_grains_.push_back(static_cast<std::uint32_t>(i));
   if (!state_.forces_current) {
-    compute_forces(0.0,
-                   neighbor_list_stale(state_.neighbors, g, setup_.length_x, state_.step, setup_.time_step),
+    const bool stale = neighbor_list_stale(state_.neighbors, g, setup_.length_x, state_.step, setup_.time_step);
+    compute_forces(0.0, stale ? (patch_list ? ListRefresh::patch : ListRefresh::build) : ListRefresh::none,
                    state_.step, true);
     state_.forces_current = true;
   } else {
@@ -303,9 +303,14 @@ void DemEngine::prepare_state() {
 
 void DemEngine::grains_changed() {
   state_.forces_current = false;
-  // The blocks were those of the old grains: balance afresh (with the weights learnt so far).
+  // The blocks, the walls' candidates, the rows' contact counts and the pairs' damping were those of the old
+  // grains' numbering, even where the list needs no patch (grains were only removed): all afresh (the blocks
+  // with the balance weights learnt so far).
   block_start_.clear();
-  prepare_state();
+  candidates_of_build_ = 0;
+  build_scratch_.touching_of_build = 0;
+  pair_damping_.clear();
+  prepare_state(true);
 }
 
 void DemEngine::advance(std::uint64_t steps, bool record_pairs, const StepHooks& hooks) {
@@ -334,7 +339,7 @@ void DemEngine::advance(std::uint64_t steps, bool record_pairs, const StepHooks&
     const Eigen::Vector2d fixed_before = fixed_force();
     for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
     for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
-    compute_forces(dt, stale, state_.step + 1, record_pairs && s + 1 == steps);
+    compute_forces(dt, stale ? ListRefresh::build : ListRefresh::none, state_.step + 1, record_pairs && s + 1 == steps);
     state_.fixed_impulse += h * (fixed_before + fixed_force());
     for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
     for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
@@ -403,7 +408,11 @@ Eigen::Vector2d DemEngine::fixed_force() const {
   return Eigen::Vector2d(fx, fz);
 }
 
-void DemEngine::compute_forces(double spring_dt, bool rebuild, std::uint64_t positions_step, bool record) {
+void DemEngine::compute_forces(double spring_dt, ListRefresh refresh, std::uint64_t positions_step, bool record) {
+  const bool patched = refresh == ListRefresh::patch &&
+                       neighbor_list_patch(state_.neighbors, state_.grains, setup_.length_x, positions_step,
+                                           setup_.time_step, build_scratch_);
+  const bool rebuild = refresh == ListRefresh::build || (refresh == ListRefresh::patch && !patched);
   // A region of its own, so that the build's worksharing constructs bind to this thread alone even when this
   // engine steps as another engine's side task, inside that engine's team.
   if (rebuild) {
@@ -416,7 +425,7 @@ void DemEngine::compute_forces(double spring_dt, bool rebuild, std::uint64_t pos
     neighbor_list_build_team(state_.neighbors, state_.grains, setup_.length_x, setup_.skin, positions_step,
                              build_scratch_);
   }
-  if (rebuild || pair_damping_.size() != state_.neighbors.pair_count()) update_pair_damping();
+  if (rebuild || patched || pair_damping_.size() != state_.neighbors.pair_count()) update_pair_damping();
   // Also with several threads: advance_parallel() takes every step, so this runs once, at construction.
   const bool too_deep = record ? pair_loop<true>(spring_dt, true) : pair_loop<false>(spring_dt, true);
   if (too_deep) report_overlap();

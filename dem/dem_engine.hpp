@@ -111,9 +111,10 @@ class DemEngine {
   /// positions and velocities may be set here; the next step notices moves beyond the skin and rebuilds the
   /// list. Grains may also be added or removed here (grain_exchange.hpp), followed by grains_changed().
   DemState& prescribed_state() { return state_; }
-  /// After grains were added or removed in prescribed_state(): checks the state as the constructor does and
-  /// evaluates the forces on a fresh list, keeping the engine's buffers and balance weights (a scene that
-  /// exchanges grains every few steps would otherwise reallocate them all each time).
+  /// After grains were added, removed or moved in prescribed_state(): checks the state as the constructor does
+  /// and evaluates the forces, on the list patched for the added and moved grains (neighbor_list_patch(); a
+  /// build where that costs less), keeping the engine's buffers and balance weights (a scene that exchanges
+  /// grains every few steps would otherwise reallocate them all, and build the list, each time).
   void grains_changed();
   const PairForces& pair_forces() const { return pairs_; }
   double time() const { return state_.time(setup_.time_step); }
@@ -123,10 +124,12 @@ class DemEngine {
   Eigen::Vector2d fixed_force() const;
 
  private:
-  /// The constructor's checks and set-up of the state, and its forces when they are not current.
-  void prepare_state();
-  /// The forces of the positions of step `positions_step`, on a new list when `rebuild`.
-  void compute_forces(double spring_dt, bool rebuild, std::uint64_t positions_step, bool record);
+  /// The constructor's checks and set-up of the state, and its forces when they are not current; patch_list:
+  /// a stale list is patched where it can be (neighbor_list_patch()) rather than built.
+  void prepare_state(bool patch_list);
+  enum class ListRefresh { none, build, patch };
+  /// The forces of the positions of step `positions_step`, after refreshing the list as asked.
+  void compute_forces(double spring_dt, ListRefresh refresh, std::uint64_t positions_step, bool record);
   /// The pair forces on one thread, added to the grains' forces when `scatter`; true when some touching pair
   /// overlaps by more than max_overlap_ratio (r_a + r_b).
   template <bool Record>

@@ -1,5 +1,6 @@
 #include "dem/grain_exchange.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace wallforce::dem {
@@ -30,27 +31,39 @@ std::size_t grains_remove(DemState& state, const std::vector<std::uint8_t>& keep
     compact(*v, keep);
   compact(g.fixed, keep);
 
-  // Surviving pairs keep (a, b) order and rows stay sorted: renumbering is monotone.
+  // Surviving pairs keep (a, b) order and rows stay sorted: renumbering is monotone, so the list compacts in
+  // place. Its build positions compact alike (grains appended since have none yet), so that it stays as good
+  // as a build for the grains it knows (neighbor_list_patch() lists the others).
   NeighborList& nl = state.neighbors;
-  NeighborList out;
-  out.skin = nl.skin;
-  out.builds = nl.builds;
-  out.row_start.assign(kept + 1, 0);
   const std::size_t rows = nl.row_start.empty() ? 0 : std::min<std::size_t>(nl.row_start.size() - 1, n);
+  std::uint32_t out = 0;
+  std::vector<std::uint32_t> row_start(kept + 1, 0);
   for (std::size_t a = 0; a < rows; ++a) {
+    const std::uint32_t p0 = nl.row_start[a], p1 = nl.row_start[a + 1];
     if (!keep[a]) continue;
-    for (std::uint32_t p = nl.row_start[a]; p < nl.row_start[a + 1]; ++p) {
+    for (std::uint32_t p = p0; p < p1; ++p) {
       const std::uint32_t b = nl.second[p];
       if (b >= n || !keep[b]) continue;
-      out.first.push_back(renumber[a]);
-      out.second.push_back(renumber[b]);
-      out.spring.push_back(nl.spring[p]);
-      ++out.row_start[renumber[a] + 1];
+      nl.first[out] = renumber[a];
+      nl.second[out] = renumber[b];
+      nl.spring[out] = nl.spring[p];
+      ++out;
     }
+    row_start[renumber[a] + 1] = out;
   }
-  for (std::size_t i = 0; i < kept; ++i) out.row_start[i + 1] += out.row_start[i];
-  // x_at_build left empty: the list is stale, and the next build carries the springs above.
-  nl = std::move(out);
+  for (std::size_t i = 0; i < kept; ++i) row_start[i + 1] = std::max(row_start[i + 1], row_start[i]);
+  nl.row_start = std::move(row_start);
+  nl.first.resize(out);
+  nl.second.resize(out);
+  nl.spring.resize(out);
+  if (nl.x_at_build.size() <= n && nl.z_at_build.size() == nl.x_at_build.size()) {
+    const std::vector<std::uint8_t> known(keep.begin(), keep.begin() + static_cast<std::ptrdiff_t>(nl.x_at_build.size()));
+    compact(nl.x_at_build, known);
+    compact(nl.z_at_build, known);
+  } else {
+    nl.x_at_build.clear();
+    nl.z_at_build.clear();
+  }
   // Grains appended since the last engine was made have no wall springs yet.
   for (PlaneWall& w : state.walls) w.spring.resize(n, 0.0), compact(w.spring, keep);
   for (SegmentWall& w : state.segments) w.spring.resize(n, 0.0), compact(w.spring, keep);

@@ -15,12 +15,12 @@ int CellGrid::index_z(double z) const { return std::clamp(static_cast<int>((z - 
 
 namespace {
 
-void bin_grains(CellGrid& grid, const Grains& g, double length_x, double cell) {
-  const std::size_t n = g.size();
-  double z_min = g.z[0], z_max = g.z[0];
+// Bins n > 0 grains at the positions (x, z) into cells of side >= `cell`.
+void bin_grains(CellGrid& grid, std::size_t n, const double* x, const double* z, double length_x, double cell) {
+  double z_min = z[0], z_max = z[0];
   for (std::size_t i = 1; i < n; ++i) {
-    z_min = std::min(z_min, g.z[i]);
-    z_max = std::max(z_max, g.z[i]);
+    z_min = std::min(z_min, z[i]);
+    z_max = std::max(z_max, z[i]);
   }
   grid.z_min = z_min;
   // Fewer than three columns would make the stencil visit one column twice; one column is then exact.
@@ -33,7 +33,7 @@ void bin_grains(CellGrid& grid, const Grains& g, double length_x, double cell) {
   grid.start.assign(cells + 1, 0);
   grid.cell_of.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    grid.cell_of[i] = static_cast<std::uint32_t>(grid.index_z(g.z[i]) * grid.nx + grid.index_x(g.x[i]));
+    grid.cell_of[i] = static_cast<std::uint32_t>(grid.index_z(z[i]) * grid.nx + grid.index_x(x[i]));
     ++grid.start[grid.cell_of[i] + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) grid.start[c + 1] += grid.start[c];
@@ -42,21 +42,39 @@ void bin_grains(CellGrid& grid, const Grains& g, double length_x, double cell) {
   for (std::size_t i = 0; i < n; ++i) grid.items[fill[grid.cell_of[i]]++] = static_cast<std::uint32_t>(i);
 }
 
+// Calls run(lo, hi) for each run of grid.items that the 3 x 3 cells around (x, z) make. The partners of one
+// stencil row z: its three cells, or the whole row when the grid has one column. Cells are row-major, so the
+// three are one run of `items` unless the stencil wraps across x = 0.
+template <class Run>
+void visit_stencil(const CellGrid& grid, double x, double z, Run&& run) {
+  const int cx = grid.index_x(x), cz = grid.index_z(z);
+  for (int oz = -1; oz <= 1; ++oz) {
+    const int jz = cz + oz;
+    if (jz < 0 || jz >= grid.nz) continue;
+    const std::size_t row0 = static_cast<std::size_t>(jz) * grid.nx;
+    if (grid.nx == 1) {
+      run(grid.start[row0], grid.start[row0 + 1]);
+    } else if (cx > 0 && cx + 1 < grid.nx) {
+      run(grid.start[row0 + cx - 1], grid.start[row0 + cx + 2]);
+    } else {  // the stencil wraps: the cells at both ends of the row
+      const int left = cx == 0 ? grid.nx - 1 : cx - 1, right = cx + 1 == grid.nx ? 0 : cx + 1;
+      for (const int jx : {left, cx, right}) run(grid.start[row0 + jx], grid.start[row0 + jx + 1]);
+    }
+  }
+}
+
 // Appends grain a's row (partners b > a within reach, increasing) to `out`, carrying each persisting pair's
 // spring from the previous list; returns how many of its partners touch a.
 std::uint32_t build_row(std::size_t a, const Grains& g, const CellGrid& grid, double length_x, double skin,
                         const NeighborBuildScratch& s, NeighborBuildScratch::Rows& out) {
   std::vector<std::uint32_t>& row = out.row;
   row.clear();
-  const int cx = grid.index_x(g.x[a]), cz = grid.index_z(g.z[a]);
   std::uint32_t touching = 0;
   const bool a_fixed = g.fixed[a] != 0;
   const double xa = g.x[a], za = g.z[a], ra = g.radius[a];
   std::size_t m = 0;
-  // The partners of one stencil row z: its three cells, or the whole row when the grid has one column. Cells
-  // are row-major, so the three are one run of `items` unless the stencil wraps across x = 0; each run is
-  // tested whole, b > a and within reach as one branchless condition (walking each cell down from its end
-  // instead cost a loop exit per cell, nine per grain, more than the tests saved).
+  // Each run of the stencil is tested whole, b > a and within reach as one branchless condition (walking each
+  // cell down from its end instead cost a loop exit per cell, nine per grain, more than the tests saved).
   auto test_run = [&](std::uint32_t lo, std::uint32_t hi) {
     row.resize(m + (hi - lo));
     for (std::uint32_t k = lo; k < hi; ++k) {
@@ -70,20 +88,7 @@ std::uint32_t build_row(std::size_t a, const Grains& g, const CellGrid& grid, do
       touching += listed && r2 < r_sum * r_sum ? 1 : 0;
     }
   };
-  for (int oz = -1; oz <= 1; ++oz) {
-    const int jz = cz + oz;
-    if (jz < 0 || jz >= grid.nz) continue;
-    const std::size_t row0 = static_cast<std::size_t>(jz) * grid.nx;
-    if (grid.nx == 1) {
-      test_run(grid.start[row0], grid.start[row0 + 1]);
-    } else if (cx > 0 && cx + 1 < grid.nx) {
-      test_run(grid.start[row0 + cx - 1], grid.start[row0 + cx + 2]);
-    } else {  // the stencil wraps: the cells at both ends of the row
-      const int left = cx == 0 ? grid.nx - 1 : cx - 1, right = cx + 1 == grid.nx ? 0 : cx + 1;
-      for (const int jx : {left, cx, right})
-        test_run(grid.start[row0 + jx], grid.start[row0 + jx + 1]);
-    }
-  }
+  visit_stencil(grid, xa, za, test_run);
   row.resize(m);
   std::sort(row.begin(), row.end());
   // Carry springs: the old and new rows of a are both sorted by partner.
@@ -127,7 +132,7 @@ void neighbor_list_build_team(NeighborList& list, const Grains& g, double length
     if (s.rows.size() < team) s.rows.resize(team);
     if (n > 0) {
       const double r_max = *std::max_element(g.radius.begin(), g.radius.end());
-      bin_grains(s.grid, g, length_x, 2.0 * r_max + skin);
+      bin_grains(s.grid, n, g.x.data(), g.z.data(), length_x, 2.0 * r_max + skin);
     }
     list.x_at_build.resize(n);
     list.z_at_build.resize(n);
@@ -172,6 +177,95 @@ void neighbor_list_build_team(NeighborList& list, const Grains& g, double length
   std::copy(g.x.begin() + a0, g.x.begin() + a1, list.x_at_build.begin() + a0);
   std::copy(g.z.begin() + a0, g.z.begin() + a1, list.z_at_build.begin() + a0);
 #pragma omp barrier
+}
+
+// The list's invariant, which a build establishes and the stale test keeps: every pair closer than r_a + r_b +
+// skin at the grains' build positions (x_at_build, z_at_build) is listed, and every grain is within skin/2 of
+// its build position plus the drift c. A grain placed anew is given the build position x - c, which it meets
+// now; its pairs are those the invariant asks for at the build positions. Nothing else changes.
+bool neighbor_list_patch(NeighborList& list, const Grains& g, double length_x, std::uint64_t step, double dt,
+                         NeighborBuildScratch& s) {
+  const std::size_t n = g.size(), known = list.x_at_build.size();
+  if (known == 0 || known > n || list.z_at_build.size() != known || list.row_start.size() < known + 1 ||
+      !(list.skin > 0.0))
+    return false;
+  const ListDrift c = list_drift(list, step, dt);
+  if (drift_too_far(list, c)) return false;
+  const double limit2 = 0.25 * list.skin * list.skin;
+  std::vector<std::uint8_t>& placed = s.placed;
+  placed.assign(n, 1);
+  std::size_t count = n - known;
+  for (std::size_t i = 0; i < known; ++i) {
+    const double dx = periodic_difference(g.x[i] - list.x_at_build[i], length_x) - c.x;
+    const double dz = g.z[i] - list.z_at_build[i] - c.z;
+    placed[i] = dx * dx + dz * dz <= limit2 ? 0 : 1;
+    count += placed[i];
+  }
+  // Past a few grains a build costs less than the merge and the binning below.
+  if (count > n / kPatchShare) return false;
+  list.x_at_build.resize(n);
+  list.z_at_build.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (placed[i]) {
+      double x = g.x[i] - c.x;
+      x += x < 0.0 ? length_x : (x >= length_x ? -length_x : 0.0);
+      list.x_at_build[i] = x;
+      list.z_at_build[i] = g.z[i] - c.z;
+    }
+  const double* xb = list.x_at_build.data();
+  const double* zb = list.z_at_build.data();
+  const double r_max = *std::max_element(g.radius.begin(), g.radius.end());
+  bin_grains(s.grid, n, xb, zb, length_x, 2.0 * r_max + list.skin);
+  // The placed grains' pairs: (a, b) with a < b, each found once, from its lower placed grain.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>>& found = s.found;
+  found.clear();
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!placed[a]) continue;
+    const bool a_fixed = g.fixed[a] != 0;
+    visit_stencil(s.grid, xb[a], zb[a], [&](std::uint32_t lo, std::uint32_t hi) {
+      for (std::uint32_t k = lo; k < hi; ++k) {
+        const std::uint32_t b = s.grid.items[k];
+        if (b == a || (placed[b] && b < a) || (a_fixed && g.fixed[b])) continue;
+        const double dx = periodic_difference(xb[b] - xb[a], length_x), dz = zb[b] - zb[a];
+        const double reach = g.radius[a] + g.radius[b] + list.skin;
+        if (dx * dx + dz * dz < reach * reach)
+          found.emplace_back(std::min<std::uint32_t>(a, b), std::max<std::uint32_t>(a, b));
+      }
+    });
+  }
+  std::sort(found.begin(), found.end());
+  // Merge row by row: the kept pairs (neither grain placed) and the found ones, both in increasing b; a found
+  // pair that was listed keeps its spring.
+  std::swap(s.old_row_start, list.row_start);
+  std::swap(s.old_second, list.second);
+  std::swap(s.old_spring, list.spring);
+  list.row_start.assign(n + 1, 0);
+  list.first.clear();
+  list.second.clear();
+  list.spring.clear();
+  std::size_t f = 0;
+  for (std::size_t a = 0; a < n; ++a) {
+    std::uint32_t o = a < known ? s.old_row_start[a] : 0;
+    const std::uint32_t o_end = a < known ? s.old_row_start[a + 1] : 0;
+    auto emit = [&](std::uint32_t b, double spring) {
+      list.first.push_back(static_cast<std::uint32_t>(a));
+      list.second.push_back(b);
+      list.spring.push_back(spring);
+    };
+    for (; f < found.size() && found[f].first == a; ++f) {
+      const std::uint32_t b = found[f].second;
+      for (; o < o_end && s.old_second[o] < b; ++o)
+        if (!placed[a] && !placed[s.old_second[o]]) emit(s.old_second[o], s.old_spring[o]);
+      const bool was_listed = o < o_end && s.old_second[o] == b;
+      emit(b, was_listed ? s.old_spring[o] : 0.0);
+      o += was_listed ? 1 : 0;
+    }
+    for (; o < o_end; ++o)
+      if (!placed[a] && !placed[s.old_second[o]]) emit(s.old_second[o], s.old_spring[o]);
+    list.row_start[a + 1] = static_cast<std::uint32_t>(list.second.size());
+  }
+  ++list.builds;
+  return true;
 }
 
 bool neighbor_list_stale(const NeighborList& list, const Grains& g, double length_x, std::uint64_t step,

@@ -16,6 +16,7 @@
 // so a team of threads builds them in blocks of grains and the list is the same for any team size.
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "dem/grains.hpp"
@@ -65,6 +66,8 @@ struct NeighborBuildScratch {
     std::vector<double> spring;
   };
   std::vector<Rows> rows;  // one per thread of the team
+  std::vector<std::uint8_t> placed;  // neighbor_list_patch(): the grains it lists anew
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> found;  // and their pairs
   // How many of each row's pairs touched when the list was built (build number `touching_of_build`): a
   // measure of the row's force work, for splitting it between threads.
   std::vector<std::uint32_t> row_touching;
@@ -95,6 +98,15 @@ inline ListDrift list_drift(const NeighborList& list, std::uint64_t step, double
 inline bool drift_too_far(const NeighborList& list, const ListDrift& c) {
   return !(c.x * c.x + c.z * c.z <= 0.25 * list.skin * list.skin);
 }
+
+/// After a scene placed grains (appended them, from index x_at_build.size() on, or moved them beyond what the
+/// stale test allows; removed grains are dropped by grains_remove()), at step `step`: lists the pairs of those
+/// grains only, from a binning of the build positions, so that the list is as good as a build for the stale
+/// test. Returns false and leaves the list as it was when it cannot (never built, drift too far) or when more
+/// than 1 / kPatchShare of the grains were placed, where a build costs less. Counts as a build (`builds`).
+inline constexpr std::size_t kPatchShare = 8;
+bool neighbor_list_patch(NeighborList& list, const Grains& grains, double length_x, std::uint64_t step, double dt,
+                         NeighborBuildScratch& scratch);
 
 /// True when the list must be rebuilt at step `step` (above; or it was never built).
 bool neighbor_list_stale(const NeighborList& list, const Grains& grains, double length_x, std::uint64_t step,

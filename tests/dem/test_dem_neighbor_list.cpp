@@ -161,3 +161,90 @@ TEST(NeighborList, TheDriftDoublesTheStepsBetweenBuildsInAShearFlowAndMissesNoCo
   far.drift_vx = std::nan("");
   EXPECT_TRUE(neighbor_list_stale(far, g, kLength, 1, dt));
 }
+
+namespace {
+
+// Every pair the list's invariant asks for (neighbor_list.hpp): closer than r_a + r_b + skin at the build
+// positions; returns the pairs missing from the list.
+std::size_t pairs_missing(const NeighborList& list, const Grains& g) {
+  std::size_t missing = 0;
+  for (std::size_t a = 0; a < g.size(); ++a)
+    for (std::size_t b = a + 1; b < g.size(); ++b) {
+      if (g.fixed[a] && g.fixed[b]) continue;
+      const double dx = periodic_difference(list.x_at_build[b] - list.x_at_build[a], kLength);
+      const double dz = list.z_at_build[b] - list.z_at_build[a];
+      const double reach = g.radius[a] + g.radius[b] + kSkin;
+      if (dx * dx + dz * dz >= reach * reach) continue;
+      const auto row = list.second.begin();
+      missing += std::binary_search(row + list.row_start[a], row + list.row_start[a + 1], static_cast<std::uint32_t>(b)) ? 0 : 1;
+    }
+  return missing;
+}
+
+}  // namespace
+
+TEST(NeighborList, APatchListsTheGrainsPlacedAnewAndKeepsEverySpring) {
+  Grains g = packing(23);
+  for (std::size_t i = 0; i < g.size(); ++i) g.vx[i] = g.fixed[i] ? 0.0 : 0.2;
+  NeighborList list;
+  NeighborBuildScratch scratch;
+  neighbor_list_build_team(list, g, kLength, kSkin, 0, scratch);
+  for (std::size_t p = 0; p < list.pair_count(); ++p) list.spring[p] = 1e-9 * static_cast<double>(p + 1);
+  // 40 steps later every grain has drifted with the list's drift (0.1 m/s: half the range [0, 0.2]) plus a
+  // little; a few grains are moved far (a scene's teleport) and a few are appended in the gaps they left.
+  const double dt = 1e-6;
+  const std::uint64_t step = 40;
+  const double shift = list.drift_vx * step * dt;
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> jitter(-0.2 * kSkin, 0.2 * kSkin);
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (!g.fixed[i]) {
+      g.x[i] += shift + jitter(rng);
+      g.z[i] += jitter(rng);
+      g.x[i] += g.x[i] >= kLength ? -kLength : 0.0;
+    }
+  const std::size_t n0 = g.size();
+  std::vector<std::size_t> moved;
+  for (std::size_t i = n0 / 2; i < n0; i += n0 / 12) moved.push_back(i);
+  for (std::size_t i : moved) {
+    g.add(g.x[i], g.z[i], g.radius[i], g.mass[i], 1e-13, false);  // where the moved grain was
+    g.x[i] = std::fmod(g.x[i] + 0.3 * kLength, kLength);
+  }
+  ASSERT_TRUE(neighbor_list_stale(list, g, kLength, step, dt)) << "grains were placed";
+  // The springs of the pairs of grains that stayed, by identity.
+  std::vector<double> spring_of(n0 * n0, 0.0);
+  auto stayed = [&](std::size_t i) { return std::find(moved.begin(), moved.end(), i) == moved.end(); };
+  for (std::size_t p = 0; p < list.pair_count(); ++p)
+    spring_of[list.first[p] * n0 + list.second[p]] = list.spring[p];
+  const NeighborList before = list;
+  ASSERT_TRUE(neighbor_list_patch(list, g, kLength, step, dt, scratch));
+  EXPECT_EQ(list.builds, before.builds + 1);
+  EXPECT_FALSE(neighbor_list_stale(list, g, kLength, step, dt)) << "the patched list is as good as a build";
+  EXPECT_EQ(pairs_missing(list, g), 0u);
+  std::size_t kept = 0;
+  for (std::size_t p = 0; p < list.pair_count(); ++p) {
+    const std::uint32_t a = list.first[p], b = list.second[p];
+    ASSERT_LT(a, b);
+    if (p + 1 < list.pair_count() && list.first[p + 1] == a) ASSERT_LT(b, list.second[p + 1]);
+    const bool old_pair = b < n0 && stayed(a) && stayed(b);
+    if (old_pair) {
+      EXPECT_EQ(list.spring[p], spring_of[a * n0 + b]) << a << " " << b;
+      ++kept;
+    } else if (b >= n0) {
+      EXPECT_EQ(list.spring[p], 0.0) << "an appended grain has no history";
+    }
+  }
+  EXPECT_GT(kept, before.pair_count() / 2);
+  // The moved grains' old neighbours are gone from their rows, the appended grains are listed.
+  for (std::size_t i = n0; i < g.size(); ++i) {
+    std::size_t partners = 0;
+    for (std::size_t p = 0; p < list.pair_count(); ++p) partners += list.second[p] == i ? 1 : 0;
+    EXPECT_GT(partners, 0u) << "appended grain " << i;
+  }
+  // Too many placed grains: the patch declines and leaves the list alone.
+  NeighborList crowded = before;
+  Grains shaken = g;
+  for (std::size_t i = 0; i < shaken.size(); ++i) shaken.z[i] += 2.0 * kSkin;
+  EXPECT_FALSE(neighbor_list_patch(crowded, shaken, kLength, step, dt, scratch));
+  EXPECT_TRUE(crowded == before);
+}
