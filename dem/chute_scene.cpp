@@ -56,6 +56,12 @@ const ParameterTable<ChuteConfig>& chute_parameters() {
               "DEM time step (paper: 4e-6 s); must resolve the binary collision time, the run states t_c/dt")
         .integer("dem.threads", [](auto& c) -> auto& { return c.threads; }, Range::closed(1, 256),
                  "OpenMP threads (results identical for any count)")
+        .integer("dem.reorder_interval_steps", [](auto& c) -> auto& { return c.reorder_interval; }, Range::at_least(0),
+                 "steps between renumberings of the mobile grains in space, so that each thread's block is a slab "
+                 "of the domain (0: never); it reorders every force sum, so runs with different values differ in the "
+                 "last bits, then chaotically (statistically alike); speed only for the threads")
+        .integer("dem.min_grains_per_thread", [](auto& c) -> auto& { return c.min_grains_per_thread; },
+                 Range::at_least(1), "a run takes at most one thread per this many grains (speed only)")
         .integer("dem.seed", [](auto& c) -> auto& { return c.seed; }, Range::at_least(0),
                  "random seed of grain sizes, positions and initial velocities")
         .real("dem.skin_over_d", "1", [](auto& c) -> auto& { return c.skin_over_d; }, Range::positive(),
@@ -121,6 +127,8 @@ DemSetup chute_setup(const ChuteConfig& c) {
   s.max_overlap_ratio = c.max_overlap_ratio;
   s.shape = c.material.shape;
   s.threads = c.threads;
+  s.reorder_interval = c.reorder_interval;
+  s.min_grains_per_thread = c.min_grains_per_thread;
   return s;
 }
 

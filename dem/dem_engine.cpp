@@ -314,8 +314,108 @@ void DemEngine::grains_changed() {
 }
 
 void DemEngine::advance(std::uint64_t steps, bool record_pairs, const StepHooks& hooks) {
-  if (setup_.threads > 1) {
-    advance_parallel(steps, record_pairs, hooks);
+  const std::uint64_t every = setup_.reorder_interval;
+  // The steps go in pieces that end where a renumbering is due, at multiples of `every` (so the same steps
+  // renumber however the scene batches its calls); the hooks see their step within this call throughout.
+  for (std::uint64_t done = 0; done < steps;) {
+    if (every > 0 && state_.step % every == 0 && reordered_at_ != state_.step) reorder_grains();
+    const std::uint64_t piece = every > 0 ? std::min(steps - done, every - state_.step % every) : steps - done;
+    const bool record = record_pairs && done + piece == steps;
+    if (done == 0) {
+      advance_steps(piece, record, hooks);
+    } else {
+      auto shift = [done](const std::function<void(std::uint64_t)>& f) -> std::function<void(std::uint64_t)> {
+        if (!f) return {};
+        return [&f, done](std::uint64_t k) { f(done + k); };
+      };
+      advance_steps(piece, record, StepHooks{shift(hooks.before_step), shift(hooks.after_step), shift(hooks.side)});
+    }
+    done += piece;
+  }
+}
+
+int DemEngine::team_size() const {
+  return static_cast<int>(std::clamp<std::size_t>(state_.grains.size() / std::max<std::size_t>(setup_.min_grains_per_thread, 1),
+                                                  1, static_cast<std::size_t>(setup_.threads)));
+}
+
+void DemEngine::reorder_grains() {
+  reordered_at_ = state_.step;
+  Grains& g = state_.grains;
+  NeighborList& nl = state_.neighbors;
+  const std::size_t n = g.size();
+  if (n < 2) return;
+  // The mobile grains' slots, and those grains ordered by (column, row, index) of their cell: a cell size that
+  // does not depend on the skin, so that any skin renumbers alike.
+  const double cell = 2.0 * *std::max_element(g.radius.begin(), g.radius.end());
+  const double z_min = *std::min_element(g.z.begin(), g.z.end());
+  std::vector<std::uint32_t> slots;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (g.fixed[i]) continue;
+    slots.push_back(static_cast<std::uint32_t>(i));
+    const auto column = static_cast<std::uint64_t>(std::clamp(g.x[i] / cell, 0.0, 1e9));
+    const auto row = static_cast<std::uint64_t>(std::clamp((g.z[i] - z_min) / cell, 0.0, 1e9));
+    order.emplace_back((column << 32) | row, static_cast<std::uint32_t>(i));
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<std::uint32_t> renumber(n);
+  for (std::size_t i = 0; i < n; ++i) renumber[i] = static_cast<std::uint32_t>(i);
+  bool moved = false;
+  for (std::size_t k = 0; k < slots.size(); ++k) {
+    renumber[order[k].second] = slots[k];
+    moved |= order[k].second != slots[k];
+  }
+  if (!moved) return;
+  std::vector<double> scratch(n);
+  auto permute = [&](std::vector<double>& v) {
+    if (v.size() != n) return;
+    for (std::size_t i = 0; i < n; ++i) scratch[renumber[i]] = v[i];
+    v.swap(scratch);
+  };
+  for (std::vector<double>* v : {&g.x, &g.z, &g.vx, &g.vz, &g.omega, &g.fx, &g.fz, &g.torque, &g.radius, &g.mass,
+                                 &g.inv_mass, &g.inv_inertia, &nl.x_at_build, &nl.z_at_build})
+    permute(*v);
+  for (PlaneWall& w : state_.walls) permute(w.spring);
+  for (SegmentWall& w : state_.segments) permute(w.spring);
+  // The pairs renumbered, each in the row of its lower grain, the rows in order again. A pair's spring does
+  // not depend on which grain is first: the tangential velocity and the normal and tangential forces of the
+  // contact law are the same when the two swap (n and t change sign, and so does the relative velocity).
+  const std::size_t pairs = nl.pair_count();
+  std::vector<std::uint32_t> row_start(n + 1, 0), second(pairs);
+  std::vector<double> spring(pairs);
+  for (std::size_t p = 0; p < pairs; ++p)
+    ++row_start[std::min(renumber[nl.first[p]], renumber[nl.second[p]]) + 1];
+  for (std::size_t a = 0; a < n; ++a) row_start[a + 1] += row_start[a];
+  std::vector<std::uint32_t> fill(row_start.begin(), row_start.end() - 1);
+  for (std::size_t p = 0; p < pairs; ++p) {
+    const std::uint32_t a = renumber[nl.first[p]], b = renumber[nl.second[p]];
+    const std::uint32_t q = fill[std::min(a, b)]++;
+    second[q] = std::max(a, b);
+    spring[q] = nl.spring[p];
+  }
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::uint32_t q = row_start[a] + 1; q < row_start[a + 1]; ++q)  // insertion sort: rows are short
+      for (std::uint32_t r = q; r > row_start[a] && second[r - 1] > second[r]; --r) {
+        std::swap(second[r - 1], second[r]);
+        std::swap(spring[r - 1], spring[r]);
+      }
+  for (std::size_t a = 0; a < n; ++a)
+    std::fill(nl.first.begin() + row_start[a], nl.first.begin() + row_start[a + 1], static_cast<std::uint32_t>(a));
+  nl.row_start.swap(row_start);
+  nl.second.swap(second);
+  nl.spring.swap(spring);
+  ++nl.builds;  // what is keyed on the list (walls' candidates, blocks, crossings) follows
+  candidates_of_build_ = 0;
+  block_start_.clear();
+  build_scratch_.touching_of_build = 0;
+  update_pair_damping();
+}
+
+void DemEngine::advance_steps(std::uint64_t steps, bool record_pairs, const StepHooks& hooks) {
+  const int team = team_size();
+  if (team > 1) {
+    advance_parallel(steps, record_pairs, hooks, team);
     return;
   }
   Grains& g = state_.grains;
@@ -417,7 +517,7 @@ void DemEngine::compute_forces(double spring_dt, ListRefresh refresh, std::uint6
   // engine steps as another engine's side task, inside that engine's team.
   if (rebuild) {
 #ifdef _OPENMP
-    const int team = omp_in_parallel() ? 1 : setup_.threads;
+    const int team = omp_in_parallel() ? 1 : team_size();
 #else
     const int team = 1;
 #endif
@@ -520,30 +620,34 @@ void DemEngine::balance_blocks(int team) {
   // A side task (StepHooks::side) is a fixed load on the last thread, timed apart and taken off that thread's
   // share of the grains. Moving halfway to the new split each time damps the timing noise.
   // Without timings of its own (the grains just changed) the split uses the weights learnt before
-  // over the model's own split. Any split gives the same numbers.
+  // over the model's own split. Any split gives the same numbers. Seconds become work at the rate pooled over
+  // the team, and a thread's own rate replaces its weight only where it held grains: a thread once left with
+  // the side task alone is timed again, and gets grains back when the side task shrinks (each thread's own
+  // rate, as before 24 Dec 2026, turned a side task timed on a tiny block into more work than all the grains
+  // and locked the last thread out of them for the rest of a wall run).
   constexpr double kKickCost = 2.0, kContactCost = 6.0;
   const Grains& g = state_.grains;
   const NeighborList& nl = state_.neighbors;
   const std::size_t n = g.size(), threads = static_cast<std::size_t>(team);
   const bool had_blocks = block_start_.size() == threads + 1 && block_work_.size() == threads &&
                           thread_busy_.size() >= threads * kBusyStride;
-  bool timed = had_blocks;
-  for (std::size_t t = 0; timed && t < threads; ++t)
-    timed = thread_busy_[t * kBusyStride] > 0.0 && block_work_[t] > 0.0;
+  double busy_sum = 0.0, work_sum = 0.0;
+  for (std::size_t t = 0; had_blocks && t < threads; ++t) {
+    busy_sum += thread_busy_[t * kBusyStride];
+    work_sum += block_work_[t];
+  }
+  const bool timed = had_blocks && busy_sum > 0.0 && work_sum > 0.0;
   if (timed) {
-    double mean = 0.0;
-    seconds_per_work_.assign(threads, 0.0);
-    for (std::size_t t = 0; t < threads; ++t) {
-      seconds_per_work_[t] = thread_busy_[t * kBusyStride] / block_work_[t];
-      mean += seconds_per_work_[t] / static_cast<double>(threads);
-    }
-    // The side task's seconds in the last thread's units of work: a fixed load on that thread, not a cost
-    // of its grains.
-    side_work_ = thread_busy_[(threads - 1) * kBusyStride + 1] / seconds_per_work_[threads - 1];
-    for (double& w : seconds_per_work_) w /= mean;
+    const double pooled = busy_sum / work_sum;  // seconds per unit of work
+    if (seconds_per_work_.size() != threads) seconds_per_work_.assign(threads, 1.0);
+    for (std::size_t t = 0; t < threads; ++t)
+      if (thread_busy_[t * kBusyStride] > 0.0 && block_work_[t] > 0.0)
+        seconds_per_work_[t] = thread_busy_[t * kBusyStride] / block_work_[t] / pooled;
+    // The side task's seconds as work: a fixed load on the last thread, not a cost of its grains.
+    side_work_ = thread_busy_[(threads - 1) * kBusyStride + 1] / pooled;
   }
   const bool weighted = seconds_per_work_.size() == threads;
-  const double side_cost = weighted ? side_work_ * seconds_per_work_[threads - 1] : 0.0;
+  const double side_cost = weighted ? side_work_ : 0.0;
   // The touching pairs per row: counted by the list build, or here when the list came from a checkpoint.
   const bool counted = build_scratch_.touching_of_build == nl.builds && build_scratch_.row_touching.size() == n;
   auto touching_in_row = [&](std::size_t a) -> std::uint32_t {
@@ -688,12 +792,11 @@ void DemEngine::find_block_crossings(int tid, int team) {
 // (measured). Every phase runs on the same blocks, so a thread's data stay in its core's cache.
 // Exceptions (a deep overlap, a bad list) cannot leave an OpenMP region: they are caught, every thread stops
 // at the same step (they all read the same flags), and the call rethrows after the region.
-void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const StepHooks& hooks) {
+void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const StepHooks& hooks, int threads) {
   Grains& g = state_.grains;
   NeighborList& nl = state_.neighbors;
   const double dt = setup_.time_step, h = 0.5 * dt, length_x = setup_.length_x;
   const ContactLaw law = setup_.law;
-  const int threads = setup_.threads;
   constexpr std::size_t kPad = 64;  // one flag per cache line
   std::vector<std::uint8_t> moved(2 * static_cast<std::size_t>(threads) * kPad, 0), deep(moved.size(), 0);
   auto flag = [&](std::vector<std::uint8_t>& f, std::uint64_t s, int t) -> std::uint8_t& {

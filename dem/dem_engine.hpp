@@ -44,6 +44,14 @@ struct DemSetup {
   double max_overlap_ratio = 0.1;                         // delta / (r_a + r_b) that aborts the run
   GrainShape shape = GrainShape::sphere;
   int threads = 1;                                        // OpenMP threads; results are identical for any count
+  // Every this many steps (0: never) the mobile grains are renumbered in space (DemEngine::reorder_grains()),
+  // so that a thread's block of indices is a slab of the domain. It changes the order of every force sum, so a
+  // run differs from one renumbered at other steps (or never) in the last bits, and then as chaotic flows do;
+  // any thread count and any skin still give the same bits.
+  std::uint64_t reorder_interval = 0;
+  // A team takes at most one thread per this many grains (fewer cost more in barriers than they save; the wall
+  // scene's 526-grain control cell ran 2.2 times slower on two threads than on one). Speed only.
+  std::size_t min_grains_per_thread = 1000;
 };
 
 /// What a scene does at every step k (0, 1, ... within one advance() call): for scenes that prescribe the motion
@@ -101,7 +109,7 @@ class DemEngine {
   /// `hooks`: what a scene does at every step of the call (StepHooks).
   void advance(std::uint64_t steps, bool record_pairs = true, const StepHooks& hooks = {});
 
-  /// Each thread's measured seconds per unit of modelled work (advance_parallel()), relative to their mean;
+  /// Each thread's measured seconds per unit of modelled work (advance_parallel()), relative to the team's pooled rate;
   /// kept through grains_changed(). They only decide which thread computes what, never a number.
   const std::vector<double>& balance_weights() const { return seconds_per_work_; }
 
@@ -136,8 +144,16 @@ class DemEngine {
   bool pair_loop(double spring_dt, bool scatter);
   /// pairs_ and the pair torques sized to the list, as the kernels' record.
   PairRecord pair_record();
+  /// advance() between two renumberings: on one thread, or on a team (advance_parallel()).
+  void advance_steps(std::uint64_t steps, bool record_pairs, const StepHooks& hooks);
   /// advance() on several threads: one OpenMP region for all the steps (dem_engine.cpp explains the order).
-  void advance_parallel(std::uint64_t steps, bool record_pairs, const StepHooks& hooks);
+  void advance_parallel(std::uint64_t steps, bool record_pairs, const StepHooks& hooks, int team);
+  /// Renumbers the mobile grains (the fixed ones keep their indices, which scenes rely on) by column, then row,
+  /// of a grid of cells 2 r_max wide, carrying everything that is per grain or per pair along.
+  void reorder_grains();
+  /// The threads a step takes: setup_.threads, fewer for few grains.
+  int team_size() const;
+  std::uint64_t reordered_at_ = ~std::uint64_t{0};  // the step of the last renumbering
   void record_pair_forces();
   void update_pair_damping();
   [[noreturn]] void report_overlap() const;
@@ -184,7 +200,7 @@ class DemEngine {
   std::vector<std::size_t> block_start_;  // team + 1 grain indices
   std::uint64_t blocks_at_build_ = 0;     // the list build block_start_ was balanced for
   std::vector<double> block_work_;   // modelled work of each block at the last balance
-  std::vector<double> seconds_per_work_;  // per thread, relative to their mean (balance_weights())
+  std::vector<double> seconds_per_work_;  // per thread, relative to the pooled rate (balance_weights())
   double side_work_ = 0.0;  // the side task's measured load on the last thread, in its units of work
   std::vector<double> thread_busy_;  // seconds each thread worked since then, kBusyStride doubles apart (the
                                      // second of a thread's: its side task's seconds)

@@ -174,6 +174,7 @@ std::uint64_t WallRunner::step_wall(std::uint64_t at_most) {
 DemSetup WallRunner::inflow_setup() const {
   DemSetup s = chute_setup(config_.control);
   s.threads = 1;
+  s.reorder_interval = 0;  // the channel's ghosts are the cell's grains by index
   return s;
 }
 

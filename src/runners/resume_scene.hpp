@@ -31,7 +31,7 @@ inline std::string scene_for_resume(const std::string& toml, std::initializer_li
   std::istringstream in(toml);
   while (std::getline(in, line)) {
     bool free = false;
-    for (const char* key : {"checkpoint_interval_s", "threads", "skin_over_d", "output_dir", "workers"}) free |= line.rfind(key, 0) == 0;
+    for (const char* key : {"checkpoint_interval_s", "threads", "min_grains_per_thread", "skin_over_d", "output_dir", "workers"}) free |= line.rfind(key, 0) == 0;
     for (const char* key : also_free) free |= line.rfind(key, 0) == 0;
     for (const char* added : {"coulomb_normal = \"elastic\""}) free |= line == added;
     if (!free) out += line + "\n";

@@ -735,7 +735,8 @@ TEST(Cli, CalibrateRunsATinySweepEndToEndAndReusesFinishedRuns) {
   const auto first = run_tool(args);
   ASSERT_EQ(first.exit_code, 0) << first.err;
   const nlohmann::json a = nlohmann::json::parse(first.out);
-  EXPECT_EQ(a["runs_ran"].get<int>() + a["rejected"].get<int>(), 4);
+  EXPECT_EQ(a["runs_ran"].get<int>(), 4);  // every run of the plan, none found finished
+  EXPECT_EQ(a["points"].get<int>() + a["rejected"].get<int>(), 4);  // each run a point or a rejection
   EXPECT_GE(a["points"].get<int>(), 3);
   EXPECT_GT(a["eq2"]["b"].get<double>(), 0.0);  // friction rises with I
   for (const char* file : {"rheology.h5", "mu_of_I.png", "phi_of_I.png"})
@@ -825,9 +826,12 @@ TEST(Cli, SteadyPathAgreesWithTheFiniteVolumeSteadyState) {
 
 TEST(Cli, DemHstopBracketsTheStoppingDepth) {
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "wallforce_test_hstop";
+  // A chute 12 d long holds a handful of grains in its 1 d layer: whether they stop is chaotic (with the grains
+  // renumbered in space every 1000 steps they creep at 4 mm/s instead), so this test of the bisection keeps
+  // the run it was written for.
   const auto run = run_tool("dem hstop examples/dem_chute_small.toml --set 'hstop.slopes_deg=[20.0]' "
                             "--set hstop.depth_max_over_d=8 --set hstop.bisections=2 --set chute.length_over_d=12 "
-                            "--out '" + out.string() + "' --json");
+                            "--set dem.reorder_interval_steps=0 --out '" + out.string() + "' --json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   ASSERT_EQ(j["slopes"].size(), 1u);

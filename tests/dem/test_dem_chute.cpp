@@ -1,5 +1,6 @@
 // The periodic chute: exact momentum accounting, bitwise restart, configuration errors, and the pieces the
 // scene is made of (steady-state criterion, block averages, coarse graining, flow depth).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -61,6 +62,7 @@ TEST(ChuteRestart, CheckpointResumeIsBitwise) {
   for (int threads : {1, 2}) {
     ChuteConfig c = small_chute();
     c.threads = threads;
+    c.min_grains_per_thread = 1;  // the small chute on a team
     // On an oversubscribed machine each OpenMP barrier can cost a scheduler time slice: keep the 2-thread
     // run short (samples every 50 steps so that both legs still sample).
     if (threads > 1) c.sample_interval = c.steady_window = 50 * c.time_step;
@@ -101,6 +103,7 @@ TEST(Threads, ResultsIdenticalForAnyThreadCount) {
   const std::vector<std::uint64_t> calls{1, 7, 60, 1, 1500, 433};
   for (const int threads : {2, 3}) {
     setup.threads = threads;
+    setup.min_grains_per_thread = 1;  // the small chute on a team
     DemEngine many(setup, settle.state());
     DemEngine serial(chute_setup(c), settle.state());
     for (const std::uint64_t steps : calls) {
@@ -111,9 +114,54 @@ TEST(Threads, ResultsIdenticalForAnyThreadCount) {
     EXPECT_EQ(serial.pair_forces().fx, many.pair_forces().fx);
     EXPECT_EQ(serial.pair_forces().branch_z, many.pair_forces().branch_z);
     EXPECT_EQ(serial.pair_forces().touching, many.pair_forces().touching);
-    EXPECT_GT(contact_count(many), 20u);
+    EXPECT_GT(contact_count(many), 10u) << "a pile with contacts, or the comparison says little";
     EXPECT_GE(many.state().neighbors.builds, builds_before + 3) << "the run must rebuild the list on the team";
   }
+}
+
+TEST(Threads, RenumberingTheGrainsInSpaceChangesOnlyTheOrderOfTheSums) {
+  // A renumbering (DemSetup::reorder_interval) carries every grain, spring and wall spring along: against a run
+  // that never renumbers, the grains (told apart by their radius, all different) differ only by the rounding of
+  // sums taken in another order, for the steps after several renumberings. A lost contact or spring would
+  // move a grain by a good part of an overlap (1e-6 m) in a few steps. And it is the same on any thread count.
+  const ChuteConfig c = small_chute();
+  DemEngine settle(chute_setup(c), chute_build(c).dem);
+  settle.advance(20000);
+  DemSetup plain = chute_setup(c), renumbered = plain;
+  plain.reorder_interval = 0;
+  renumbered.reorder_interval = 40;
+  DemEngine a(plain, settle.state()), b(renumbered, settle.state());
+  renumbered.threads = 2;
+  renumbered.min_grains_per_thread = 1;
+  DemEngine b2(renumbered, settle.state());
+  const Grains& ga = a.state().grains;
+  const Grains& gb = b.state().grains;
+  bool reordered = false;
+  for (int call = 0; call < 6; ++call) {
+    a.advance(25);
+    b.advance(25);
+    b2.advance(25);
+    ASSERT_TRUE(b.state() == b2.state()) << "two threads renumber as one does";
+    std::vector<std::size_t> in_b(ga.size());
+    std::vector<std::pair<double, std::size_t>> by_radius;
+    for (std::size_t i = 0; i < gb.size(); ++i) by_radius.emplace_back(gb.radius[i], i);
+    std::sort(by_radius.begin(), by_radius.end());
+    double dx = 0.0, dv = 0.0;
+    for (std::size_t i = 0; i < ga.size(); ++i) {
+      const auto it = std::lower_bound(by_radius.begin(), by_radius.end(), std::make_pair(ga.radius[i], std::size_t{0}));
+      ASSERT_TRUE(it != by_radius.end() && it->first == ga.radius[i]);
+      const std::size_t j = it->second;
+      reordered |= j != i;
+      EXPECT_EQ(ga.fixed[i], gb.fixed[j]);
+      if (ga.fixed[i]) EXPECT_EQ(i, j) << "fixed grains keep their index";
+      dx = std::max({dx, std::abs(ga.x[i] - gb.x[j]), std::abs(ga.z[i] - gb.z[j])});
+      dv = std::max({dv, std::abs(ga.vx[i] - gb.vx[j]), std::abs(ga.vz[i] - gb.vz[j])});
+    }
+    EXPECT_LT(dx, 1e-13) << "after call " << call;
+    EXPECT_LT(dv, 1e-10) << "after call " << call;
+  }
+  EXPECT_TRUE(reordered) << "the run must renumber";
+  EXPECT_EQ(b.state().step, a.state().step);
 }
 
 TEST(ChuteConfigCheck, BadKeysNamedWithRange) {

@@ -124,6 +124,7 @@ TEST(InRunChecks, ExplodingOverlapOnTwoThreadsStopsWhereOneThreadStops) {
     for (const int threads : {1, 2}) {
       DemSetup setup = elastic_setup(20.0, 10);
       setup.threads = threads;
+      setup.min_grains_per_thread = 1;  // the small scene on a team
       DemState s = dense_gas(10, 1, 0.0, 3);
       if (!walls) s.walls.clear();
       s.grains.vx[3] = 300.0;

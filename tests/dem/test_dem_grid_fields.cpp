@@ -57,8 +57,12 @@ TEST(MomentumBudget, OneSampleIsTheEnginesForceOnTheControlVolume) {
   while (run.phase() == WallPhase::control) run.run(1000);
   run.run(20000);  // the flow against the wall
   ASSERT_NE(run.phase(), WallPhase::control);
-  // A copy of the channel's engine re-evaluates the per-pair forces of the current state.
-  const DemEngine engine(run.channel()->setup(), run.channel()->state());
+  // A copy of the channel's engine evaluates every force of the current state afresh: the grains' and the
+  // wall's forces of the last step were taken at the mid-step velocities, unless an exchange re-evaluated them,
+  // and the pairs' would be taken at the step's end (the dashpots differ), so the copy takes all of them.
+  DemState current = run.channel()->state();
+  current.forces_current = false;
+  const DemEngine engine(run.channel()->setup(), current);
   const DemState& s = engine.state();
   const Grains& g = s.grains;
   const WallGeometry& geo = run.geometry();

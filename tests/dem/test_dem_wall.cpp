@@ -388,6 +388,7 @@ TEST(WallScene, ReservoirFeedOnTwoThreadsGivesTheOneThreadState) {
   WallConfig w = tiny_reservoir();
   WallRunner one(w);
   w.control.threads = 2;
+  w.control.min_grains_per_thread = 1;  // the tiny scene on a team
   WallRunner two(w);
   one.run(20000);
   two.run(20000);
@@ -404,6 +405,7 @@ TEST(WallScene, PeriodicCellFeedOnTwoThreadsGivesTheOneThreadStateInAnyBatching)
   WallConfig w = tiny_wall();
   WallRunner one(w);
   w.control.threads = 2;
+  w.control.min_grains_per_thread = 1;  // the tiny scene on a team
   WallRunner two(w), two_by_one(w);
   for (WallRunner* r : {&one, &two, &two_by_one})
     while (r->phase() == WallPhase::control) r->run(1000);
