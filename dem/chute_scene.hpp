@@ -44,7 +44,7 @@ struct ChuteConfig {
   double skin_over_d = 0.3;               // Verlet skin / d, > 0
   double max_overlap_ratio = 0.1;         // in-run abort threshold, (0, 1)
   int threads = 1;                        // OpenMP threads, >= 1 (results identical for any count)
-  std::uint64_t reorder_interval = 1000;  // steps between renumberings of the grains in space, 0: never (DemSetup)
+  std::uint64_t reorder_interval = 0;     // steps between renumberings of the grains in space, 0: never (DemSetup)
   std::uint64_t min_grains_per_thread = DemSetup{}.min_grains_per_thread;  // DemSetup
   double sample_interval = 0.01;          // s, >= time_step
   double steady_window = 0.5;             // s, >= sample_interval

@@ -826,12 +826,9 @@ TEST(Cli, SteadyPathAgreesWithTheFiniteVolumeSteadyState) {
 
 TEST(Cli, DemHstopBracketsTheStoppingDepth) {
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "wallforce_test_hstop";
-  // A chute 12 d long holds a handful of grains in its 1 d layer: whether they stop is chaotic (with the grains
-  // renumbered in space every 1000 steps they creep at 4 mm/s instead), so this test of the bisection keeps
-  // the run it was written for.
   const auto run = run_tool("dem hstop examples/dem_chute_small.toml --set 'hstop.slopes_deg=[20.0]' "
                             "--set hstop.depth_max_over_d=8 --set hstop.bisections=2 --set chute.length_over_d=12 "
-                            "--set dem.reorder_interval_steps=0 --out '" + out.string() + "' --json");
+                            "--out '" + out.string() + "' --json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   ASSERT_EQ(j["slopes"].size(), 1u);

@@ -114,7 +114,7 @@ TEST(Threads, ResultsIdenticalForAnyThreadCount) {
     EXPECT_EQ(serial.pair_forces().fx, many.pair_forces().fx);
     EXPECT_EQ(serial.pair_forces().branch_z, many.pair_forces().branch_z);
     EXPECT_EQ(serial.pair_forces().touching, many.pair_forces().touching);
-    EXPECT_GT(contact_count(many), 10u) << "a pile with contacts, or the comparison says little";
+    EXPECT_GT(contact_count(many), 20u);
     EXPECT_GE(many.state().neighbors.builds, builds_before + 3) << "the run must rebuild the list on the team";
   }
 }
