@@ -5,6 +5,9 @@
 #include <functional>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "dem/wall/inlet_absorption.hpp"
 #include "dem/wall/wall_runner.hpp"
 
 namespace wallforce::dem {
@@ -12,6 +15,12 @@ namespace wallforce::dem {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
+
+// Why ghosts press into the channel's grains, for both ways an inlet jam is found.
+constexpr const char* kInletJamCause =
+    "the channel's flow at the inlet is slower than the feed's and jams against it, because the flow the wall holds "
+    "back has reached the inlet (a longer channel helps) or, near theta_min, because the open channel does not "
+    "carry the periodic cell's flow (docs/dem_wall.md)";
 
 }  // namespace
 
@@ -140,12 +149,33 @@ void WallRunner::step_with_inflow(std::uint64_t n, bool record_pairs) {
   } catch (const OverlapExploded& e) {
     const auto ghost = [&](std::size_t i) { return i >= cb && i < cb + g.ghost_grains; };
     if (!ghost(e.a) && !ghost(e.b)) throw;
-    throw InletJam(std::string(e.what()) + "; one of them is an inflow ghost: the channel's flow at the inlet is slower "
-                   "than the feed's and jams against it, because the flow the wall holds back has reached the inlet "
-                   "(a longer channel helps) or, near theta_min, because the open channel does not carry the periodic "
-                   "cell's flow (docs/dem_wall.md)",
-                   g.x_wall - g.x_inlet);
+    throw InletJam(std::string(e.what()) + "; one of them is an inflow ghost: " + kInletJamCause, g.x_wall - g.x_inlet);
   }
+}
+
+// The one-way coupling's failure, caught before it stops the run. A ghost follows its cell grain alone, so a
+// channel grain where the cell has none -- a slow grain of the bottom layer just past the inlet, lodged in a
+// hollow of the base that the cell's own bottom grain has left (the two layers decorrelate within a grain's
+// passage, some 8000 steps at 24 deg) -- is pressed into the base without limit: at 24 deg, seed 14, a ghost
+// moving down at 0.057 m/s took such a grain to 0.1 (r_a + r_b) and stopped the run after 0.77 s of wall
+// phase. The grain's place belongs to the cell's flow, so at half the overlap that stops the run it is
+// absorbed into the feed (removed, counted in grains_out and grains_absorbed). Rare absorptions are the
+// coupling's noise; a steady stream of them means the channel's flow at the inlet is slower than the feed's
+// (InletJam), which a fraction of the grains in tells apart: a jam absorbs the deficit of the flux.
+void WallRunner::absorb_crushed(const DemState& state, std::vector<std::uint8_t>& keep) {
+  const WallGeometry& g = geometry_;
+  const std::size_t absorbed =
+      mark_pressed_by_ghosts(state.grains, state.neighbors, g.base_grains, g.base_grains + g.ghost_grains,
+                             0.5 * config_.control.max_overlap_ratio, keep);
+  progress_.grains_absorbed += absorbed;
+  const std::uint64_t n = progress_.grains_absorbed;
+  if (absorbed > 0 && n >= 20 &&
+      static_cast<double>(n) > config_.inlet_absorbed_max_fraction * static_cast<double>(progress_.grains_in))
+    throw InletJam(fmt::format("wall: {} channel grains pressed into by the feed's ghosts at the inlet were absorbed "
+                               "into the feed, more than wall_dem.inlet_absorbed_max_fraction = {} of the {} grains "
+                               "that entered: {}",
+                               n, config_.inlet_absorbed_max_fraction, progress_.grains_in, kInletJamCause),
+                   g.x_wall - g.x_inlet);
 }
 
 void WallRunner::hand_over_ghosts(DemState& state, bool& changed) {

@@ -39,6 +39,7 @@ struct WallConfig {
   double upstream_max_over_d = 300.0;   // >= upstream_min_over_d
   double downstream_over_d = 10.0;      // bed beyond the wall, >= 2
   double exchange_interval = 2e-4;      // s, inflow hand-over and outflow removal, >= time_step
+  double inlet_absorbed_max_fraction = 0.01;  // periodic-cell feed: grains absorbed / grains in, (0, 1]
   double force_interval = 2e-4;         // s, wall force record, >= time_step
   double sample_interval = 0.005;       // s, field sample, >= force_interval
   double steady_window = 0.1;           // s, >= sample_interval

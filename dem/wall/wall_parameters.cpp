@@ -57,6 +57,12 @@ const ParameterTable<WallConfig>& wall_parameters() {
               Range::at_least(2.0), "bed beyond the wall, in d; grains past its end are removed (outflow)")
         .real("wall_dem.exchange_interval_s", "s", [](auto& w) -> auto& { return w.exchange_interval; },
               Range::positive(), "time between inflow hand-overs (ghost to free grain) and outflow removals")
+        .real("wall_dem.inlet_absorbed_max_fraction", "1", [](auto& w) -> auto& { return w.inlet_absorbed_max_fraction; },
+              Range::left_open(0.0, 1.0),
+              "periodic-cell feed: a channel grain that the feed's ghosts press into beyond half of "
+              "dem.max_overlap_ratio is absorbed into the feed; the run stops as an inlet jam once more than this "
+              "fraction of the grains that entered were absorbed (at least 20), since the channel then does not "
+              "carry the feed's flow (docs/dem_wall.md, \"The inlet: grains absorbed into the feed\")")
         .real("wall_dem.force_interval_s", "s", [](auto& w) -> auto& { return w.force_interval; }, Range::positive(),
               "time between wall-force records")
         .real("wall_dem.sample_interval_s", "s", [](auto& w) -> auto& { return w.sample_interval; }, Range::positive(),

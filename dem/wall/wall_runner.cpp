@@ -185,12 +185,16 @@ void WallRunner::exchange() {
   Grains& cg = state.grains;
   const std::size_t first_free = g.base_grains + g.ghost_grains;
   bool changed = false;
-  if (config_.feed == WallFeed::periodic_cell) hand_over_ghosts(state, changed);
-  const double d = config_.control.material.diameter;
   std::vector<std::uint8_t> keep(cg.size(), 1);
+  if (config_.feed == WallFeed::periodic_cell) {
+    absorb_crushed(state, keep);  // before the hand-over moves the ghosts the list was built with
+    hand_over_ghosts(state, changed);
+    keep.resize(cg.size(), 1);
+  }
+  const double d = config_.control.material.diameter;
   std::uint64_t removed = 0;
   for (std::size_t i = first_free; i < cg.size(); ++i) {
-    if (cg.x[i] > g.x_end || cg.x[i] < g.x0 || cg.z[i] < -5.0 * d) keep[i] = 0, ++removed;
+    if (!keep[i] || cg.x[i] > g.x_end || cg.x[i] < g.x0 || cg.z[i] < -5.0 * d) keep[i] = 0, ++removed;
   }
   if (removed > 0) {
     grains_remove(state, keep);
@@ -330,6 +334,7 @@ WallResult WallRunner::result() const {
   r.initial_grains = progress_.initial_grains;
   r.grains_in = progress_.grains_in;
   r.grains_out = progress_.grains_out;
+  r.grains_absorbed = progress_.grains_absorbed;
   r.grains_held = grains_held();
   r.inflow_grains = g.ghost_grains;
   r.base_grains = g.base_grains;

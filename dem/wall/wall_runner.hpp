@@ -64,6 +64,7 @@ struct WallProgress {
   std::vector<std::int8_t> crossed;        // per periodic flowing grain: net wraps of its ghost since the last
                                            // hand-over, +1 past the inlet, -1 back upstream of the cell
   std::uint64_t initial_grains = 0, grains_in = 0, grains_out = 0;
+  std::uint64_t grains_absorbed = 0;       // of grains_out: pressed by the feed's ghosts (absorb_crushed())
   Eigen::Vector2d impulse_at_last_record = Eigen::Vector2d::Zero();
   std::vector<double> window_force, window_held;  // steady-test window means
   double window_force_sum = 0.0, window_held_sum = 0.0;
@@ -121,6 +122,7 @@ struct WallResult {
   double mu_zm = 0.0;
   bool influence_reached_inlet = false;
   std::uint64_t initial_grains = 0, grains_in = 0, grains_out = 0, grains_held = 0;
+  std::uint64_t grains_absorbed = 0;        // of grains_out, at the inlet (WallProgress)
   std::uint64_t inflow_grains = 0, base_grains = 0;
   double collision_time_over_dt = 0.0;
   WallFields fields;
@@ -259,6 +261,9 @@ class WallRunner {
   /// The cell's engine in the wall phase: one thread, since it steps beside the channel's (a side task).
   DemSetup inflow_setup() const;
   void hand_over_ghosts(DemState& state, bool& changed);
+  /// The channel grains a ghost presses into beyond half of max_overlap_ratio, marked in `keep` (absorbed into
+  /// the feed); throws InletJam when too many were (WallConfig::inlet_absorbed_max_fraction).
+  void absorb_crushed(const DemState& state, std::vector<std::uint8_t>& keep);
   // Reservoir feed (feed_reservoir.cpp).
   void build_reservoir();
   void refill_reservoir(DemState& state, bool& changed);

@@ -80,6 +80,7 @@ void visit(Archive& a, dem::WallProgress& p) {
   a.field("/progress/initial_grains", p.initial_grains);
   a.field("/progress/grains_in", p.grains_in);
   a.field("/progress/grains_out", p.grains_out);
+  a.added_field("/progress/grains_absorbed", p.grains_absorbed);
   a.field("/progress/impulse_at_last_record", p.impulse_at_last_record);
   a.field("/progress/window_force", p.window_force);
   a.field("/progress/window_held", p.window_held);

@@ -61,6 +61,7 @@ const std::vector<WallSummaryField>& wall_summary_fields() {
       {"inlet_reached", "1", &WallSummary::inlet_reached, false},
       {"seeds", "1", &WallSummary::seeds, false},
       {"L_channel", "m", &WallSummary::L_channel, false},
+      {"grains_absorbed", "1", &WallSummary::grains_absorbed, false},
       {"Fn_seed_spread", "N/m", &WallSummary::Fn_seed_spread, false},
       {"budget_flux_in", "N/m", &WallSummary::budget_flux_in, false, "flux_in"},
       {"budget_stress_in", "N/m", &WallSummary::budget_stress_in, false, "stress_in"},
@@ -124,6 +125,7 @@ WallSummary wall_summary(const dem::WallConfig& config, const dem::WallResult& r
   s.inlet_reached = r.influence_reached_inlet || r.influence.inlet_reached ? 1.0 : 0.0;
   s.seeds = 1.0;
   s.L_channel = r.channel_upstream;
+  s.grains_absorbed = static_cast<double>(r.grains_absorbed);
   s.budget_flux_in = b.flux_in, s.budget_stress_in = b.stress_in;
   s.budget_flux_out = b.flux_out, s.budget_stress_out = b.stress_out;
   s.budget_weight = b.weight, s.budget_basal_shear = b.basal_shear, s.budget_momentum_change = b.momentum_change;
@@ -247,6 +249,7 @@ WallFiles write_wall_outputs(const dem::WallConfig& config, const dem::WallResul
   h5.set_attribute("/result", "initial_grains", static_cast<long long>(r.initial_grains));
   h5.set_attribute("/result", "grains_in", static_cast<long long>(r.grains_in));
   h5.set_attribute("/result", "grains_out", static_cast<long long>(r.grains_out));
+  h5.set_attribute("/result", "grains_absorbed", static_cast<long long>(r.grains_absorbed));
   h5.set_attribute("/result", "grains_held", static_cast<long long>(r.grains_held));
   h5.set_attribute("/result", "inflow_grains", static_cast<long long>(r.inflow_grains));
   h5.set_attribute("/result", "base_grains", static_cast<long long>(r.base_grains));

@@ -36,6 +36,7 @@ struct WallSummary {
   double h1_channel = 0.0, u1_channel = 0.0, q_channel = 0.0, q_control = 0.0;
   double inlet_reached = 0.0, seeds = 1.0;
   double L_channel = 0.0;  // m, the channel upstream of the wall
+  double grains_absorbed = 0.0;  // channel grains the feed's ghosts pressed into, absorbed at the inlet
   double Fn_seed_spread = 0.0;  // N/m, half the range of Fn over the seeds merged (0 for one run)
   // The measured budget's terms (dem/wall/momentum_budget.hpp; N/m, mass kg/m), so that a sweep file and the
   // comparator carry them: Fn_budget = flux_in + stress_in - flux_out - stress_out + weight + basal_shear

@@ -13,6 +13,7 @@
 #include "dem/grain_exchange.hpp"
 #include "dem/grain_shape.hpp"
 #include "dem/segment_wall.hpp"
+#include "dem/wall/inlet_absorption.hpp"
 #include "dem/wall/wall_runner.hpp"
 #include "tests/dem/tiny_wall_config.hpp"
 
@@ -136,6 +137,34 @@ TEST(GrainExchange, RemovalKeepsSurvivingSprings) {
         ++found;
       }
   EXPECT_EQ(found, before.size());
+}
+
+// The inlet's absorption of grains the feed's ghosts press into (dem/wall/inlet_absorption.hpp): a free grain
+// a ghost overlaps beyond the limit is marked, and nothing else -- not a free grain touching a ghost within
+// it, not one pressed as deep by a base grain (the bed's contacts are the flow's own), not one already marked,
+// not a ghost. Radii 0.5 mm, so the overlaps are exact fractions of r_a + r_b = 1 mm.
+TEST(WallInlet, OnlyAFreeGrainAGhostPressesBeyondTheLimitIsAbsorbed) {
+  Grains g;
+  const double r = 0.5e-3, m = 1e-6;
+  g.add(0.0, 0.0, r, m, 1.0, true);            // 0: base
+  g.add(0.01, 0.0, r, m, 1.0, true);           // 1: ghost
+  g.add(0.02, 0.0, r, m, 1.0, true);           // 2: ghost
+  g.add(0.03, 0.0, r, m, 1.0, true);           // 3: ghost
+  g.add(0.01 + 0.94e-3, 0.0, r, m, 1.0, false);  // 4: 0.06 into ghost 1: marked
+  g.add(0.02, 0.96e-3, r, m, 1.0, false);        // 5: 0.04 into ghost 2: within the limit
+  g.add(0.0, 0.90e-3, r, m, 1.0, false);         // 6: 0.10 into the base only
+  g.add(0.03 - 0.90e-3, 0.0, r, m, 1.0, false);  // 7: 0.10 into ghost 3, already marked
+  NeighborList list;
+  neighbor_list_build(list, g, 1.0, 0.3e-3, 0);
+  std::vector<std::uint8_t> keep(g.size(), 1);
+  keep[7] = 0;
+  EXPECT_EQ(mark_pressed_by_ghosts(g, list, 1, 4, 0.05, keep), 1u);
+  EXPECT_EQ(keep, (std::vector<std::uint8_t>{1, 1, 1, 1, 0, 1, 1, 0}));
+  // A stricter limit takes the shallower grain too; no list yet marks nothing.
+  EXPECT_EQ(mark_pressed_by_ghosts(g, list, 1, 4, 0.03, keep), 1u);
+  EXPECT_EQ(keep[5], 0);
+  std::vector<std::uint8_t> all(g.size(), 1);
+  EXPECT_EQ(mark_pressed_by_ghosts(g, NeighborList{}, 1, 4, 0.01, all), 0u);
 }
 
 // The wall scene's momentum balance, as the chute's ChuteMomentum (issue 21, item 2): over any step in
