@@ -179,6 +179,18 @@ void neighbor_list_build_team(NeighborList& list, const Grains& g, double length
 #pragma omp barrier
 }
 
+namespace {
+
+// Whether grain i is farther than sqrt(limit2) from its build position plus the drift c (a NaN position is).
+bool moved_past(const NeighborList& list, const Grains& g, std::size_t i, const ListDrift& c, double length_x,
+                       double limit2) {
+  const double dx = periodic_difference(g.x[i] - list.x_at_build[i], length_x) - c.x;
+  const double dz = g.z[i] - list.z_at_build[i] - c.z;
+  return !(dx * dx + dz * dz <= limit2);
+}
+
+}  // namespace
+
 // The list's invariant, which a build establishes and the stale test keeps: every pair closer than r_a + r_b +
 // skin at the grains' build positions (x_at_build, z_at_build) is listed, and every grain is within skin/2 of
 // its build position plus the drift c. A grain placed anew is given the build position x - c, which it meets
@@ -196,9 +208,7 @@ bool neighbor_list_patch(NeighborList& list, const Grains& g, double length_x, s
   placed.assign(n, 1);
   std::size_t count = n - known;
   for (std::size_t i = 0; i < known; ++i) {
-    const double dx = periodic_difference(g.x[i] - list.x_at_build[i], length_x) - c.x;
-    const double dz = g.z[i] - list.z_at_build[i] - c.z;
-    placed[i] = dx * dx + dz * dz <= limit2 ? 0 : 1;
+    placed[i] = moved_past(list, g, i, c, length_x, limit2) ? 1 : 0;
     count += placed[i];
   }
   // Past a few grains a build costs less than the merge and the binning below.
@@ -274,11 +284,8 @@ bool neighbor_list_stale(const NeighborList& list, const Grains& g, double lengt
   const ListDrift c = list_drift(list, step, dt);
   if (drift_too_far(list, c)) return true;
   const double limit2 = 0.25 * list.skin * list.skin;
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    const double dx = periodic_difference(g.x[i] - list.x_at_build[i], length_x) - c.x;
-    const double dz = g.z[i] - list.z_at_build[i] - c.z;
-    if (!(dx * dx + dz * dz <= limit2)) return true;
-  }
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (moved_past(list, g, i, c, length_x, limit2)) return true;
   return false;
 }
 
