@@ -167,6 +167,34 @@ TEST(WallInlet, OnlyAFreeGrainAGhostPressesBeyondTheLimitIsAbsorbed) {
   EXPECT_EQ(mark_pressed_by_ghosts(g, NeighborList{}, 1, 4, 0.01, all), 0u);
 }
 
+// A jammed inlet is told by the stream of grains the ghosts press into, before any overlap stops the run: at
+// 20 deg a wall 14 d high (the cell is 6 d deep) 5 d from the inlet holds the flow back into the feed, whose
+// ghosts keep coming at the cell's speed; without the stop, 3 % of the grains in were absorbed over 1.5 s
+// (and a wall 20 d high at 22 deg ended in an overlap of 0.73 (r_a + r_b) at 0.75 s). The run ends as an inlet
+// jam by the absorbed fraction (the message says so), the absorbed grains counted in the grains out.
+TEST(WallInlet, AFlowHeldBackToTheInletIsAnInletJamByTheGrainsAbsorbed) {
+  WallConfig w = tiny_wall();
+  w.control.slope_deg = 20.0;
+  w.wall_height_over_d = 14.0;
+  w.upstream_min_over_d = 5.0;
+  w.upstream_max_over_d = 5.0;
+  w.max_transient = 2.0;
+  w.averaging_time = 2.0;  // the pile keeps growing after any steady test
+  WallRunner run(w);
+  std::string what;
+  try {
+    run.run();
+  } catch (const InletJam& e) {
+    what = e.what();
+  }
+  ASSERT_FALSE(what.empty()) << "the held-back flow never jammed the inlet";
+  EXPECT_NE(what.find("absorbed"), std::string::npos) << what;
+  const WallProgress p = run.checkpoint().progress;
+  EXPECT_GE(p.grains_absorbed, 20u);
+  EXPECT_GT(static_cast<double>(p.grains_absorbed), w.inlet_absorbed_max_fraction * static_cast<double>(p.grains_in));
+  EXPECT_LE(p.grains_absorbed, p.grains_out);
+}
+
 // The wall scene's momentum balance, as the chute's ChuteMomentum (issue 21, item 2): over any step in
 // which no grain enters or leaves, the free grains' momentum changes by their weight minus the impulse they
 // give the fixed grains (the bed and the inflow's ghosts) and the wall. Velocity Verlet kicks each grain
