@@ -183,7 +183,7 @@ namespace {
 
 // Whether grain i is farther than sqrt(limit2) from its build position plus the drift c (a NaN position is).
 bool moved_past(const NeighborList& list, const Grains& g, std::size_t i, const ListDrift& c, double length_x,
-                       double limit2) {
+                double limit2) {
   const double dx = periodic_difference(g.x[i] - list.x_at_build[i], length_x) - c.x;
   const double dz = g.z[i] - list.z_at_build[i] - c.z;
   return !(dx * dx + dz * dz <= limit2);
