@@ -186,6 +186,22 @@ std::vector<double> column_surface_heights(const GridFields& f, const FieldGrid&
   return h;
 }
 
+double channel_uniform_depth(const std::vector<double>& surface, std::size_t first, std::size_t count,
+                             double flat_tolerance) {
+  if (count < 2 || first + count > surface.size()) return 0.0;
+  // Least-squares line over the window, columns numbered from its centre.
+  const double centre = 0.5 * static_cast<double>(count - 1);
+  double mean = 0.0, sxy = 0.0, sxx = 0.0;
+  for (std::size_t k = 0; k < count; ++k) mean += surface[first + k];
+  mean /= static_cast<double>(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const double t = static_cast<double>(k) - centre;
+    sxy += t * (surface[first + k] - mean), sxx += t * t;
+  }
+  const double change = sxy / sxx * static_cast<double>(count - 1);
+  return mean > 0.0 && std::abs(change) < flat_tolerance * mean ? mean : 0.0;
+}
+
 InfluenceZone measure_influence_zone(const std::vector<double>& surface, std::size_t nx_up, double cell, double h1,
                                      std::size_t margin, std::size_t inlet_columns,
                                      const std::vector<double>& wall_free) {

@@ -87,10 +87,19 @@ double surface_height_near_inlet(const WallFields& fields, std::size_t columns_u
 /// Each column's free-surface height above the bed from the grid's phi_2D (flow_depth's definition).
 std::vector<double> column_surface_heights(const GridFields& fields, const FieldGrid& grid, double z_base);
 
+/// The depth of a uniform flow the channel carries upstream of the obstacle's reach, over the columns
+/// [first, first + count): their mean surface, when a straight line fitted to them changes by less than
+/// `flat_tolerance` of that mean over the window; 0 when it does not (the raised surface reaches into the
+/// window, or the flow there still adjusts) or when the channel has fewer columns. Near theta_min the open
+/// channel's subcritical flow (Fr ~ 0.3) settles at its own normal depth for the flux the periodic cell feeds
+/// it, which need not be the 40 d cell's: then this depth, not the control h1, is the undisturbed one.
+double channel_uniform_depth(const std::vector<double>& surface, std::size_t first, std::size_t count,
+                             double flat_tolerance);
+
 /// The influence zone (the paper's, Sec. IV B: where the obstacle raises the free surface): from the wall
 /// upstream, the first column where the surface, in a running mean over 9 columns, is back within 2 % of the
-/// wall-free surface there (the same running mean of `wall_free`, per column; empty: a uniform flow at the
-/// control h1). S1 of the measured budget is the grid line `margin_columns` further upstream, in undisturbed
+/// wall-free surface there (the same running mean of `wall_free`, per column; empty: a uniform flow at depth
+/// `h1`, the undisturbed one). S1 of the measured budget is the grid line `margin_columns` further upstream, in undisturbed
 /// flow; if that would come within `inlet_columns` of the inlet (column 0), the influence reached the inlet
 /// and S1 stays at that distance from it.
 struct InfluenceZone {

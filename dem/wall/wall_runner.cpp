@@ -388,15 +388,15 @@ WallResult WallRunner::result() const {
   out.friction_fit = std::move(basal.fit);
   r.mu_zm = basal.mu_zm;
   measure_budget(r);
-  // Did the obstacle's influence reach the inlet? A surface raised more than 5 % above h1 near it, or the
-  // dead zone within 5 d of it. The reservoir's outflow thins from H_r to h1 over the first hundreds of d,
-  // so there only the dead zone's reach counts (within 50 d of the gate).
+  // Did the obstacle's influence reach the inlet? A surface raised more than 5 % above the undisturbed depth
+  // near it, or the dead zone within 5 d of it. The reservoir's outflow thins from H_r to h1 over the first
+  // hundreds of d, so there only the dead zone's reach counts (within 50 d of the gate).
   const double L = dead.length;
   r.influence_reached_inlet =
       c.feed == WallFeed::reservoir
           ? L >= r.channel_upstream - 50.0 * d
           : L >= r.channel_upstream - 5.0 * d ||
-                surface_height_near_inlet(out, nx_up, r.channel_upstream, d) > 1.05 * progress_.incoming.h1;
+                surface_height_near_inlet(out, nx_up, r.channel_upstream, d) > 1.05 * r.h_undisturbed;
   return r;
 }
 
@@ -425,6 +425,7 @@ void WallRunner::measure_budget(WallResult& r) const {
   const WallConfig& c = config_;
   const WallGeometry& g = geometry_;
   const std::vector<GridFieldSums>& blocks = progress_.grid_blocks;
+  r.h_undisturbed = progress_.incoming.h1;
   if (blocks.empty()) return;
   const double d = c.control.material.diameter, theta = c.control.slope_deg * M_PI / 180.0;
   r.grid = field_grid();
@@ -434,13 +435,23 @@ void WallRunner::measure_budget(WallResult& r) const {
   const GridFieldSums all = grid_sum(blocks);
   r.grid_fields = grid_means(all, grid);
   r.grid_surface = column_surface_heights(r.grid_fields, grid, g.z_base);
-  const double h1 = progress_.incoming.h1;
   // S1: 5 d upstream of the influence zone, at least 10 d from the inlet (the inflow pins the depth there).
   const auto margin = static_cast<std::size_t>(std::ceil(5.0 * d / cell));
   const auto inlet = static_cast<std::size_t>(std::ceil(10.0 * d / cell));
+  // The undisturbed depth: the control h1, unless the channel carries a uniform flow of another depth (more
+  // than the influence test's 2 % apart) over 200 d starting 100 d from the inlet, past the flow's adjustment
+  // from the cell's depth (40-80 d at 16 deg); uniform: a line fitted there changes by less than that 2 %.
+  const auto uniform_first = static_cast<std::size_t>(std::ceil(100.0 * d / cell));
+  const auto uniform_count = static_cast<std::size_t>(std::llround(200.0 * d / cell));
+  const double h1 = r.h_undisturbed;
+  const double h_uniform = c.feed == WallFeed::periodic_cell && uniform_first + uniform_count <= nx_up
+                               ? channel_uniform_depth(r.grid_surface, uniform_first, uniform_count, 0.02)
+                               : 0.0;
+  r.h_undisturbed = h_uniform > 0.0 && std::abs(h_uniform / h1 - 1.0) > 0.02 ? h_uniform : h1;
   if (progress_.wall_free_fields.samples > 0)
     r.wall_free_surface = average_fields(progress_.wall_free_fields, cell, nx_up, g.z_base).surface_height;
-  r.influence = measure_influence_zone(r.grid_surface, nx_up, cell, h1, margin, inlet, r.wall_free_surface);
+  if (!r.wall_free_surface.empty()) r.h_undisturbed = 0.0;  // the wall-free surface is the reference instead
+  r.influence = measure_influence_zone(r.grid_surface, nx_up, cell, r.h_undisturbed, margin, inlet, r.wall_free_surface);
   const auto dead_columns = static_cast<std::size_t>(std::llround(r.dead_zone_length / cell));
   const std::size_t paper_line = nx_up > dead_columns ? nx_up - dead_columns : 0;
   r.s1_x = (static_cast<double>(r.influence.line_in) - static_cast<double>(nx_up)) * cell;

@@ -136,6 +136,9 @@ struct WallResult {
   GridFields grid_fields_ci;                // 95 % half-widths over the blocks (sigma, tau, momentum fluxes)
   std::vector<double> grid_surface;         // per column, m above the bed, from grid_fields.phi_2d
   std::vector<double> wall_free_surface;    // per column of `fields`, m: the reservoir channel's without the wall
+  double h_undisturbed = 0.0;               // m: the depth L_infl is measured against (the control h1, or the
+                                            // channel's own uniform flow: channel_uniform_depth; 0 where the
+                                            // reservoir's wall-free surface is the reference)
   InfluenceZone influence;                  // L_infl and S1 (grid line)
   double s1_x = 0.0, s1_paper_x = 0.0;      // m, S1 of the two control volumes, relative to the wall
   double s1_first_x = 0.0;                  // m: the budget averages S1 over the lines from here to s1_x

@@ -58,6 +58,7 @@ const std::vector<WallSummaryField>& wall_summary_fields() {
       {"u1_channel", "m/s", &WallSummary::u1_channel, false},
       {"q_channel", "kg/(m s)", &WallSummary::q_channel, false},
       {"q_control", "kg/(m s)", &WallSummary::q_control, false},
+      {"h_undisturbed", "m", &WallSummary::h_undisturbed, false},
       {"inlet_reached", "1", &WallSummary::inlet_reached, false},
       {"seeds", "1", &WallSummary::seeds, false},
       {"L_channel", "m", &WallSummary::L_channel, false},
@@ -122,6 +123,7 @@ WallSummary wall_summary(const dem::WallConfig& config, const dem::WallResult& r
   s.u1_channel = r.channel_flow.u;
   s.q_channel = r.channel_flow.mass_flux;
   s.q_control = s.rho1 * s.u1 * s.h1;
+  s.h_undisturbed = r.h_undisturbed;
   s.inlet_reached = r.influence_reached_inlet || r.influence.inlet_reached ? 1.0 : 0.0;
   s.seeds = 1.0;
   s.L_channel = r.channel_upstream;
@@ -321,9 +323,14 @@ Figure wall_geometry_figure(const dem::WallResult& r, const std::filesystem::pat
   f.series.emplace_back("dead zone top (|<v>| < 0.05 u_1)", x, dead, "steps lw 2");
   if (wall_free.size() == x.size() && !x.empty())
     f.series.emplace_back("free surface without the wall (control phase)", x, wall_free, "lines dashtype 4");
-  else if (!x.empty())
+  else if (!x.empty()) {
     f.series.emplace_back("h_1 of the control flow", std::vector<double>{x.front(), x.back()},
                           std::vector<double>(2, r.incoming.h1 / unit), "lines dashtype 2");
+    if (r.h_undisturbed != r.incoming.h1)
+      f.series.emplace_back("the channel's own uniform depth (the influence zone's reference)",
+                            std::vector<double>{x.front(), x.back()}, std::vector<double>(2, r.h_undisturbed / unit),
+                            "lines dashtype 5");
+  }
   f.series.emplace_back("wall", std::vector<double>{0.0, 0.0}, std::vector<double>{0.0, H / unit}, "lines lw 4 lc rgb 'black'");
   f.series.emplace_back("S2 (above the wall)", std::vector<double>{0.0, 0.0},
                         std::vector<double>{H / unit, (H + r.h2) / unit}, "lines lw 2 dashtype 3");

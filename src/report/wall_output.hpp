@@ -34,6 +34,9 @@ struct WallSummary {
   double beta_in = 0.0, k_in = 0.0, beta_out = 0.0, k_out = 0.0;
   double mu_dead_zone = 0.0, mu_influence_zone = 0.0, h2_normal = 0.0;
   double h1_channel = 0.0, u1_channel = 0.0, q_channel = 0.0, q_control = 0.0;
+  // m, the depth L_influence is measured against: h1, or the channel's own uniform flow (0: the reservoir's
+  // wall-free surface is the reference, or a file written before 24 Dec 2026)
+  double h_undisturbed = 0.0;
   double inlet_reached = 0.0, seeds = 1.0;
   double L_channel = 0.0;  // m, the channel upstream of the wall
   double grains_absorbed = 0.0;  // channel grains the feed's ghosts pressed into, absorbed at the inlet

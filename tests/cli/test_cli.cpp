@@ -553,8 +553,8 @@ TEST(Cli, DemWallPrintsTheAgreedJsonFieldsAndWritesTheSameSummary) {
       // the measured budget and the geometry the models need (issue 15), then its terms
       "Fn_budget", "Fn_budget_ci", "budget_residual", "Fn_budget_paper", "Fn_budget_paper_ci", "budget_residual_paper",
       "S1_x", "L_influence", "L_dead_zone", "dead_zone_area", "beta_in", "k_in", "beta_out", "k_out", "mu_dead_zone",
-      "mu_influence_zone", "h2_normal", "h1_channel", "u1_channel", "q_channel", "q_control", "inlet_reached",
-      "seeds", "L_channel", "grains_absorbed", "Fn_seed_spread", "budget_flux_in", "budget_stress_in", "budget_flux_out",
+      "mu_influence_zone", "h2_normal", "h1_channel", "u1_channel", "q_channel", "q_control", "h_undisturbed",
+      "inlet_reached", "seeds", "L_channel", "grains_absorbed", "Fn_seed_spread", "budget_flux_in", "budget_stress_in", "budget_flux_out",
       "budget_stress_out", "budget_weight", "budget_basal_shear", "budget_momentum_change", "budget_bed_normal_load",
       "budget_weight_normal", "budget_mass", "budget", "budget_paper"};
   std::vector<std::string> got;

@@ -223,6 +223,35 @@ TEST(WallMeasures, InfluenceZoneOverAThinningWallFreeFlow) {
             measure_influence_zone(raised, nx_up, cell, h1, 5, 10).length);
 }
 
+TEST(WallMeasures, InfluenceZoneOverTheChannelsOwnUniformFlow) {
+  // Near theta_min the open channel can settle at its own normal depth h_c = 1.08 h1 for the flux the cell
+  // feeds it: h = h_c + (h1 - h_c) exp(-s / 20 cells) from the inlet (s = distance from it), and the wall's
+  // bump h_c a exp(x / lambda) on top. Against the control h1 no column is within 2 %: inlet reached. The
+  // uniform stretch gives h_c, and against it the zone ends at x* = lambda ln(0.02 h_c / (h_c a)), as above.
+  const double cell = 1e-3, h1 = 0.012, hc = 1.08 * h1, a = 0.6, lambda = 30.0 * cell;
+  const std::size_t nx_up = 600;
+  std::vector<double> surface(nx_up + 5, 0.0);
+  for (std::size_t ix = 0; ix < nx_up; ++ix) {
+    const double x = (static_cast<double>(ix) - static_cast<double>(nx_up) + 0.5) * cell;
+    const double from_inlet = (static_cast<double>(ix) + 0.5) * cell;
+    surface[ix] = hc + (h1 - hc) * std::exp(-from_inlet / (20.0 * cell)) + hc * a * std::exp(x / lambda);
+  }
+  EXPECT_TRUE(measure_influence_zone(surface, nx_up, cell, h1, 5, 10).inlet_reached);
+  const double uniform = channel_uniform_depth(surface, 100, 200, 0.02);
+  EXPECT_NEAR(uniform, hc, 1e-4 * hc);  // the inlet's adjustment has decayed by exp(-5) there
+  const InfluenceZone z = measure_influence_zone(surface, nx_up, cell, uniform, 5, 10);
+  EXPECT_FALSE(z.inlet_reached);
+  EXPECT_NEAR(z.length, -lambda * std::log(0.02 / a), 1.0 * cell);
+  // Where the raised surface reaches into the window it is not uniform: 0, and the control h1 stays the test.
+  EXPECT_EQ(channel_uniform_depth(surface, 350, 200, 0.02), 0.0);
+  // Nor where the channel is shorter than the window, or a line fitted changes by 2 % of the mean or more.
+  EXPECT_EQ(channel_uniform_depth(surface, 500, 200, 0.02), 0.0);
+  std::vector<double> ramp(300);
+  for (std::size_t k = 0; k < ramp.size(); ++k) ramp[k] = h1 * (1.0 + 0.021 * static_cast<double>(k) / 299.0);
+  EXPECT_EQ(channel_uniform_depth(ramp, 0, 300, 0.02), 0.0);
+  EXPECT_NEAR(channel_uniform_depth(ramp, 0, 300, 0.022), h1 * 1.0105, 1e-12);
+}
+
 TEST(WallMeasures, ChannelFlowAndLoadWeightedFrictionOfKnownSums) {
   FieldGrid grid{{0.0, 1e-3, 4}, {0.0, 1e-3, 2}, 1e-3};
   GridFieldSums s;
