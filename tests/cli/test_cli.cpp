@@ -381,6 +381,34 @@ TEST(Cli, LastAttemptOfAGrowthChainSkipsAnAttemptThatWroteNoResult) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Cli, TheCommittedDemWallReferenceClosesItsBudgetAtEverySlope) {
+  // Issue 15's acceptance, on the reference every continuum model is judged against and the closure is fitted
+  // to (data/dem_wall_reference/wall_sweep.h5, 16-32 deg): at every slope the wall phase is steady, the
+  // influence zone stays clear of the inlet (S1 in undisturbed flow), and the measured budget closes: |Fn - budget|
+  // within the combined 95 % interval and within 5 % of Fn. Regenerating a slope badly (a channel too short, a
+  // budget that misses a term) fails here before it reaches a fit.
+  const Hdf5Reader data(std::filesystem::path(WALLFORCE_SOURCE_DIR) / "data/dem_wall_reference/wall_sweep.h5");
+  const auto column = [&](const char* name) { return data.read_dataset(std::string("/sweep/") + name); };
+  const std::vector<double> theta = column("theta_deg"), Fn = column("Fn"), Fn_ci = column("Fn_ci"),
+                            budget = column("Fn_budget"), budget_ci = column("Fn_budget_ci"),
+                            residual = column("budget_residual"), steady = column("steady_reached"),
+                            inlet = column("inlet_reached"), seeds = column("seeds");
+  std::vector<double> slopes;
+  for (double t = 16.0; t <= 32.0; t += 2.0) slopes.push_back(t);
+  ASSERT_EQ(theta, slopes);
+  double seeded = 0;
+  for (std::size_t k = 0; k < theta.size(); ++k) {
+    SCOPED_TRACE(fmt::format("theta = {} deg", theta[k]));
+    EXPECT_EQ(steady[k], 1.0);
+    EXPECT_EQ(inlet[k], 0.0);
+    EXPECT_LE(std::abs(Fn[k] - budget[k]), std::hypot(Fn_ci[k], budget_ci[k]));
+    EXPECT_LE(std::abs(residual[k]), 0.05);
+    EXPECT_NEAR(residual[k], (Fn[k] - budget[k]) / Fn[k], 1e-12);
+    if (seeds[k] >= 2.0) ++seeded;
+  }
+  EXPECT_GE(seeded, 3) << "two seeds at three slopes at least, for the seed-to-seed spread";
+}
+
 TEST(Cli, CompareReadsTheCommittedDemSweepAndChoosesByTolerance) {
   // The default scene against the committed DEM wall reference (data/dem_wall_reference): the DEM answer is the record,
   // bit for bit, it is the reference, and the continuum models see its control flow.
