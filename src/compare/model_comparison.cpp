@@ -87,9 +87,9 @@ DemLookup look_up_dem(const CompareSettings& settings, double theta_deg) {
   const DemWallData data = read_dem_wall_data(*settings.dem_data);
   out.source = data.file.string();
   out.record = data.at(theta_deg, settings.dem_theta_tolerance_deg);
-  // the slope's first seed's run (the others are in seed_<s>/), its last channel where it grew: its fields
+  // the slope's first seed's run (the others are in seed_<s>/), the channel its growth stopped at: its fields
   // stand for the slope
-  if (out.record) out.run_file = last_attempt_file(wall_sweep_run_folder(data.file.parent_path(), out.record->theta_deg));
+  if (out.record) out.run_file = growth_result_file(wall_sweep_run_folder(data.file.parent_path(), out.record->theta_deg));
   if (!out.record) {
     std::string slopes;
     for (const DemWallRecord& r : data.records) slopes += fmt::format("{}{:g}", slopes.empty() ? "" : ", ", r.theta_deg);

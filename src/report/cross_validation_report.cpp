@@ -286,7 +286,7 @@ std::string cross_validation_markdown(const ComparisonSweep& sweep, const Compar
   }
   if (!profile_rows.empty()) {
     md += "\n## Profiles along the bed\n\nPer slope, the DEM's time-averaged free surface, dead zone and basal friction "
-          "(its /fields and /basal; of the first seed's run, its last channel where the channel grew) against each model's: the steady and "
+          "(its /fields and /basal; of the first seed's run, in the channel its growth stopped at) against each model's: the steady and "
           "shallow paths' depth over their dead-zone bed, with their rheology's mu(I) of the local flow upstream of the dead "
           "zone and the closure's mu_zm on it (what their balance, Eq. 16, uses); the analytic model's control volume "
           "(Eq. 10). The dashed vertical line is the DEM budget's S1 (undisturbed flow).\n\n"

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "core/error.hpp"
+#include "core/hdf5_file.hpp"
 #include "src/runners/job_pool.hpp"
 #include "src/runners/wall_runner.hpp"
 #include "src/scene/dem_scene.hpp"
@@ -19,7 +20,7 @@ namespace wallforce {
 namespace {
 
 std::optional<WallSummary> last_finished_attempt(const std::filesystem::path& folder) {
-  const std::filesystem::path file = last_attempt_file(folder);
+  const std::filesystem::path file = growth_result_file(folder);
   if (file.empty()) return std::nullopt;
   return read_wall_summary(file);
 }
@@ -36,15 +37,25 @@ void add_other_seeds(const std::filesystem::path& slope_folder, const std::map<s
 
 }  // namespace
 
-std::filesystem::path last_attempt_file(const std::filesystem::path& folder) {
+std::filesystem::path growth_result_file(const std::filesystem::path& folder,
+                                         const std::function<bool(const std::filesystem::path&)>& reached_inlet) {
   // Every channel_<k>/ in turn: an attempt that jammed at the inlet wrote no wall.h5, its grown channel did.
   std::filesystem::path last;
   for (int k = 0;; ++k) {
     const std::filesystem::path attempt = k == 0 ? folder : folder / fmt::format("channel_{}", k);
     if (k > 0 && !std::filesystem::is_directory(attempt)) break;
-    if (std::filesystem::exists(attempt / "wall.h5")) last = attempt / "wall.h5";
+    if (!std::filesystem::exists(attempt / "wall.h5")) continue;
+    last = attempt / "wall.h5";
+    if (!reached_inlet(last)) break;
   }
   return last;
+}
+
+std::filesystem::path growth_result_file(const std::filesystem::path& folder) {
+  // A file without the flag (fields only) counts as reached: the chain goes on to its next attempt.
+  return growth_result_file(folder, [](const std::filesystem::path& file) {
+    return Hdf5Reader(file).read_double_attribute("/result", "inlet_reached").value_or(1.0) != 0.0;
+  });
 }
 
 std::filesystem::path wall_sweep_run_folder(const std::filesystem::path& folder, double theta_deg) {

@@ -28,10 +28,15 @@ struct WallSweep {
 };
 
 std::filesystem::path wall_sweep_run_folder(const std::filesystem::path& folder, double theta_deg);
-/// The run file of the last attempt of a growth chain in a slope's (or seed's) folder: folder/wall.h5, then
-/// channel_1/, channel_2/, ... while those folders exist (each is made only when the attempt before reached
-/// the inlet; one that jammed there wrote no wall.h5); empty where none holds a result.
-std::filesystem::path last_attempt_file(const std::filesystem::path& folder);
+/// The run file of the attempt a growth chain stopped at, in a slope's (or seed's) folder: of folder/wall.h5,
+/// channel_1/, channel_2/, ... (while those folders exist), the first whose result is clear of the inlet
+/// (`reached_inlet(file)` false), else the last that holds one (an attempt is made only when the one before
+/// reached the inlet; one that jammed there wrote no wall.h5); empty where none holds a result. The sweep's
+/// growth stops at that same attempt, so a longer channel kept beside it is not taken instead.
+std::filesystem::path growth_result_file(const std::filesystem::path& folder,
+                                         const std::function<bool(const std::filesystem::path&)>& reached_inlet);
+/// growth_result_file() with each result's own inlet_reached (/result; a file without it counts as reached).
+std::filesystem::path growth_result_file(const std::filesystem::path& folder);
 
 /// The runs of one slope with different seeds as one: every field averaged; Fn_ci (and Ft's, the budgets')
 /// the root sum of squares of the runs' intervals over their number, widened to half the seed-to-seed range

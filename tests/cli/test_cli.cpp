@@ -366,19 +366,31 @@ TEST(Cli, ShallowFiniteAvalancheGivesTheWallForceHistory) {
 }
 
 // A seed whose first channel jammed at the inlet wrote no wall.h5 there, only in its grown channel_1/ (the
-// reference's 20 deg seed 12): the sweep must still find that run when it re-reads the folder.
-TEST(Cli, LastAttemptOfAGrowthChainSkipsAnAttemptThatWroteNoResult) {
+// reference's 20 deg seed 12): the sweep must still find that run when it re-reads the folder. And a chain
+// whose growth stopped at a channel clear of the inlet gives that channel, not a longer one kept beside it
+// (the reference's 16 deg seed 11: clear at 1052 d, its 1200 d channel kept as the check).
+TEST(Cli, TheResultOfAGrowthChainIsTheAttemptItStoppedAt) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("wallforce_attempts_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "channel_1");
-  EXPECT_TRUE(last_attempt_file(dir).empty());
+  const auto every_reached = [](const std::filesystem::path&) { return true; };
+  EXPECT_TRUE(growth_result_file(dir, every_reached).empty());
   std::ofstream(dir / "channel_1" / "wall.h5") << "x";
-  EXPECT_EQ(last_attempt_file(dir), dir / "channel_1" / "wall.h5");
+  EXPECT_EQ(growth_result_file(dir, every_reached), dir / "channel_1" / "wall.h5");
   std::ofstream(dir / "wall.h5") << "x";
-  EXPECT_EQ(last_attempt_file(dir), dir / "channel_1" / "wall.h5");
+  EXPECT_EQ(growth_result_file(dir, every_reached), dir / "channel_1" / "wall.h5");
   std::filesystem::create_directories(dir / "channel_2");  // running: no result yet
-  EXPECT_EQ(last_attempt_file(dir), dir / "channel_1" / "wall.h5");
+  EXPECT_EQ(growth_result_file(dir, every_reached), dir / "channel_1" / "wall.h5");
+  std::ofstream(dir / "channel_2" / "wall.h5") << "x";
+  EXPECT_EQ(growth_result_file(dir, every_reached), dir / "channel_2" / "wall.h5");
+  const auto clear_at_1 = [&](const std::filesystem::path& f) { return f != dir / "channel_1" / "wall.h5"; };
+  EXPECT_EQ(growth_result_file(dir, clear_at_1), dir / "channel_1" / "wall.h5");
+  const auto clear_at_0 = [&](const std::filesystem::path& f) { return f != dir / "wall.h5"; };
+  EXPECT_EQ(growth_result_file(dir, clear_at_0), dir / "wall.h5");
   std::filesystem::remove_all(dir);
+  // The committed 16 deg: each result's own inlet_reached decides.
+  const std::filesystem::path sixteen = std::filesystem::path(WALLFORCE_SOURCE_DIR) / "data/dem_wall_reference/theta_16";
+  EXPECT_EQ(growth_result_file(sixteen), sixteen / "channel_1" / "wall.h5");
 }
 
 TEST(Cli, TheCommittedDemWallReferenceClosesItsBudgetAtEverySlope) {

@@ -164,7 +164,8 @@ TEST(BedProfile, ComparatorReadsTheSlopesRunFileAndFiguresComeInPairs) {
   ASSERT_EQ(dem.model, "dem");
   ASSERT_TRUE(dem.profile.has_value());
   EXPECT_EQ(dem.profile->surface.size(), 4u);
-  // a slope whose channel grew is drawn from its last attempt (theta_24/channel_1/)
+  // a slope whose channel grew is drawn from the attempt its growth stopped at (theta_24/channel_1/: these
+  // files hold no inlet flag, so each counts as reached and the chain's last is taken)
   write_dem_fields(folder / "theta_24" / "channel_1" / "wall.h5", {-0.08, -0.06, -0.04, -0.02, 0.0},
                    {0.01, 0.01, 0.011, 0.013, 0.02}, {0, 0, 0, 0.002, 0.009}, {-0.04, -0.01}, {0.45, 0.3});
   const ModelComparison grown =
