@@ -62,8 +62,8 @@ const ConstantSpec kConstants[] = {
 const ConstantSpec kInfluenceConstants[] = {
     {"influence_factor", &DeadZoneClosure::influence_factor, -100.0, 100.0, false},
     {"influence_factor_se", &DeadZoneClosure::influence_factor_se, 0.0, kHugeError, false},
-    {"influence_factor_per_I", &DeadZoneClosure::influence_factor_per_I, -1e4, 1e4, false},
-    {"influence_factor_per_I_se", &DeadZoneClosure::influence_factor_per_I_se, 0.0, kHugeError, false},
+    {"influence_factor_dilute", &DeadZoneClosure::influence_factor_dilute, -100.0, 100.0, false},
+    {"influence_factor_dilute_se", &DeadZoneClosure::influence_factor_dilute_se, 0.0, kHugeError, false},
     {"beta_0", &DeadZoneClosure::beta_0, 1.0, 2.0, false},
     {"beta_0_se", &DeadZoneClosure::beta_0_se, 0.0, kHugeError, false},
     {"beta_I", &DeadZoneClosure::beta_I, 0.0, 1e3, false},
@@ -112,6 +112,11 @@ DeadZoneClosure read_closure_file(const std::filesystem::path& path) {
   file.require_schema("wallforce.closure", 1.0, "wallforce closure file");
   if (!file.exists("/closure")) throw InputError("closure file '" + path.string() + "': group /closure is missing");
   const ClosureAttributes a(file);
+  // Files calibrated before 24 Dec 2026 carry Pi = Pi_0 + Pi_1 I, which this reader would misread as Pi_0 in
+  // both regimes.
+  if (file.read_double_attribute("/closure", "influence_factor_per_I").has_value())
+    a.fail("influence_factor_per_I", "is the former law Pi = Pi_0 + Pi_1 I; regenerate the file with "
+                                     "`wallforce calibrate-closure`, whose law is one Pi per regime");
   DeadZoneClosure c;
   c.source = file.read_string_attribute("/closure", "source").value_or("");
   if (c.source.empty()) a.fail("source", "is missing");
@@ -186,7 +191,7 @@ void write_calibrated_closure_file(const std::filesystem::path& path, const Clos
   if (c.momentum_flux) write_fit_group(file, "/fits/beta", c.momentum_flux->fit, "beta_0, I_beta (beta = 1 + (beta_0 - 1)/(1 + I/I_beta))");
   if (c.influence_fit) {
     write_fit_group(file, "/fits/influence_factor", *c.influence_fit,
-                    "Pi_0, Pi_1 (Pi = Pi_0 + Pi_1 I, I of the incoming flow)");
+                    "Pi_dense, Pi_dilute (Pi at theta <= theta_max, above it)");
     file.write_dataset("/points/influence_factor", c.influence_factor_measured, "1",
                        "influence zone's weight less friction over Eq. 16's of V0, as the DEM budget measured it");
   }

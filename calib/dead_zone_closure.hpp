@@ -6,7 +6,7 @@
 //   Fig. 6(b):      theta - alpha_zm = dead_zone_angle (paper: theta_min), so L = H / tan(theta - dead_zone_angle)
 //   Eqs. (21)-(22): delta_u = 1/delta_h = 1 - kappa alpha (paper: kappa_e = (1 - e)/(pi/2), e = 0.5)
 //   Fig. 7(b):      mu_zm, the basal friction in the dead zone (paper: tan(theta_min))
-//   influence zone: Pi = influence_factor + influence_factor_per_I I, the weight less
+//   influence zone: Pi = influence_factor (theta <= theta_max), influence_factor_dilute (above), the weight less
 //                   friction of the whole influence zone in units of Eq. (16)'s over V0 (issue 16; not
 //                   in the paper: a calibrated file has it, control_volume/influence_zone_fit.hpp), and
 //                   beta(I) measured at S1 (closure_fits.hpp)
@@ -32,10 +32,10 @@ struct DeadZoneClosure {
   double alpha_sl_c_se = 0.0, theta_c_se = 0.0, dead_zone_angle_se = 0.0, kappa_se = 0.0, mu_zm_se = 0.0;
   bool influence_zone_determined = false;  // false: no influence-zone law (the paper's file, older files)
   double influence_factor = 1.0, influence_factor_se = 0.0;
-  double influence_factor_per_I = 0.0, influence_factor_per_I_se = 0.0;  // per unit of the incoming I
+  double influence_factor_dilute = 1.0, influence_factor_dilute_se = 0.0;  // above theta_max (below: influence_factor)
   // beta(I) = 1 + (beta_0 - 1)/(1 + I/beta_I) of the influence-zone closure (closure_fits.hpp); beta_I = 0: none
   double beta_0 = 1.25, beta_0_se = 0.0, beta_I = 0.0, beta_I_se = 0.0;
-  // Covariances (00, 01, 11) of (Pi_0, Pi_1) and (beta_0, beta_I) as the fits estimate them: the analytic
+  // Covariances (00, 01, 11) of (Pi_dense, Pi_dilute) and (beta_0, beta_I) as the fits estimate them: the analytic
   // model's prediction band over the influence-zone laws (src/compare/prediction_band.hpp)
   double influence_cov_00 = 0.0, influence_cov_01 = 0.0, influence_cov_11 = 0.0;
   double beta_cov_00 = 0.0, beta_cov_01 = 0.0, beta_cov_11 = 0.0;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -17,8 +18,9 @@ InfluenceZoneFit fit_influence_zone(const std::vector<InfluenceZoneSlope>& slope
   final_closure.kind = ClosureKind::final_sec4;
   closure.kind = ClosureKind::influence_zone;
   closure.influence_factor = 1.0;
-  closure.influence_factor_per_I = 0.0;
-  std::vector<double> index, y, W, inertial, weight_scale;
+  closure.influence_factor_dilute = 1.0;
+  std::vector<double> index, y, W, weight_scale;
+  std::vector<bool> dense;
   InfluenceZoneFit out;
   for (std::size_t i = 0; i < slopes.size(); ++i) {
     const InfluenceZoneSlope& s = slopes[i];
@@ -37,23 +39,34 @@ InfluenceZoneFit fit_influence_zone(const std::vector<InfluenceZoneSlope>& slope
     index.push_back(static_cast<double>(i));
     y.push_back(s.F_weight_friction + jet_friction);
     W.push_back(w);
-    inertial.push_back(p.I);
+    dense.push_back(s.flow.theta <= closure.theta_max);
     weight_scale.push_back(s.Fn);
     out.Pi_measured.push_back(y.back() / w);
   }
+  // One constant per regime (the measured Pi clusters by regime, not by I: docs/control_volume_model.md);
+  // a regime without a slope takes the other's.
+  const auto dense_count = static_cast<std::size_t>(std::count(dense.begin(), dense.end(), true));
+  const bool both = dense_count > 0 && dense_count < dense.size();
   const auto model = [&](double x, const std::vector<double>& a) {
     const std::size_t i = static_cast<std::size_t>(x);
-    return (a[0] + a[1] * inertial[i]) * W[i];
+    return (both && !dense[i] ? a[1] : a[0]) * W[i];
   };
-  out.fit = calib::fit_least_squares(model, index, y, weight_scale, {1.0, 0.0},
-                                     "influence-zone factor Pi = Pi_0 + Pi_1 I");
+  out.fit = calib::fit_least_squares(model, index, y, weight_scale, both ? std::vector<double>{1.0, 1.0} : std::vector<double>{1.0},
+                                     both ? "influence-zone factor Pi per regime (theta <= theta_max, above)"
+                                          : "influence-zone factor Pi (one regime)");
   // Relative weights: the covariance is rescaled by chi^2/dof (not only where it exceeds 1).
   const double scale = out.fit.dof > 0 ? std::sqrt(out.fit.chi2 / out.fit.dof) : 0.0;
-  out.factor = out.fit.parameters[0];
-  out.slope = out.fit.parameters[1];
-  for (int k = 0; k < 3; ++k) out.covariance[k] = scale * scale * out.fit.covariance[k == 2 ? 3 : k];
-  out.factor_se = scale * out.fit.standard_error(0);
-  out.slope_se = scale * out.fit.standard_error(1);
+  const double Pi_first = out.fit.parameters[0], se_first = scale * out.fit.standard_error(0);
+  if (both) {
+    out.factor = Pi_first, out.factor_se = se_first;
+    out.dilute = out.fit.parameters[1], out.dilute_se = scale * out.fit.standard_error(1);
+    for (int k = 0; k < 3; ++k) out.covariance[k] = scale * scale * out.fit.covariance[k == 2 ? 3 : k];
+  } else {
+    // The one regime's constant for both; its variance on both, fully correlated.
+    out.factor = out.dilute = Pi_first;
+    out.factor_se = out.dilute_se = se_first;
+    for (double& c : out.covariance) c = se_first * se_first;
+  }
   return out;
 }
 

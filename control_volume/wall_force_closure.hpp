@@ -13,8 +13,8 @@
 //   to H != h1 (docs/control_volume_model.md).
 //   influence-zone closure (issue 16, docs/control_volume_model.md): the final closure's angles, L and
 //   V0, with S1 moved upstream into undisturbed flow: the weight less friction of the whole influence
-//   zone is Pi(I) times Eq. (16)'s over V0, Pi = Pi_0 + Pi_1 I (I of the incoming flow) fitted to the
-//   DEM wall reference (calibrate-closure), the friction acts on the bed-normal load R_y of Eq. (13), and
+//   zone is Pi times Eq. (16)'s over V0, one Pi in the dense regime (theta <= theta_max) and one above,
+//   fitted to the DEM wall reference (calibrate-closure), the friction acts on the bed-normal load R_y of Eq. (13), and
 //   beta is the DEM's measured beta(I) at S1 in place of Bagnold's 5/4.
 #include <cmath>
 #include <optional>
@@ -45,9 +45,10 @@ struct ClosureParameters {
   double theta_valid_min = 0.0;             // rad
   double theta_valid_max = M_PI / 2.0;      // rad
   bool extrapolate = false;
-  // Pi = influence_factor + influence_factor_per_I I, I the incoming flow's (influence-zone closure only)
+  // Pi of the influence-zone closure: influence_factor in the dense regime (theta <= theta_max, the boundary
+  // Eqs. 17-18 use), influence_factor_dilute above it
   double influence_factor = 1.0;
-  double influence_factor_per_I = 0.0;
+  double influence_factor_dilute = 1.0;
   // beta(I) = 1 + (beta_law_0 - 1) / (1 + I / beta_law_I) in place of beta (influence-zone closure with a
   // measured law; beta_law_I = 0: none, beta stays)
   double beta_law_0 = 1.25;
@@ -66,11 +67,11 @@ inline const char* closure_kind_name(ClosureKind kind) {
   return kind == ClosureKind::final_sec4 ? "final" : kind == ClosureKind::implicit_sec3 ? "implicit" : "influence_zone";
 }
 
-/// Pi(I) of the influence-zone closure at the incoming flow's inertial number I; 1 (Eq. 16 as printed)
-/// for the paper's closures.
-inline double influence_zone_factor(double I, const ClosureParameters& p) {
+/// Pi of the influence-zone closure at slope theta [rad]: one constant per regime of the paper's closure,
+/// dense (theta <= theta_max) and dilute (above); 1 (Eq. 16 as printed) for the paper's closures.
+inline double influence_zone_factor(double theta, const ClosureParameters& p) {
   if (p.kind != ClosureKind::influence_zone) return 1.0;
-  return p.influence_factor + p.influence_factor_per_I * I;
+  return theta <= p.theta_max ? p.influence_factor : p.influence_factor_dilute;
 }
 
 /// The dead zone's surface angle to the horizontal, theta - alpha_zm, of the final closure.

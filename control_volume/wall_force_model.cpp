@@ -80,7 +80,7 @@ WallForcePrediction predict_wall_force(const ApproachFlow& f, const ClosureParam
   p.momentum_y = -momentum * c.delta_u * std::sin(c.alpha);
   MomentumBalanceCoefficients coefficients{beta, closure.k, closure.mu_zm};
   if (closure.kind == ClosureKind::influence_zone) {
-    coefficients.influence_factor = influence_zone_factor(p.I, closure);
+    coefficients.influence_factor = influence_zone_factor(f.theta, closure);
     coefficients.jet_normal_momentum = -p.momentum_y;  // the jet's share of R_y (Eq. 13)
   }
   const MomentumBalance balance = control_volume_momentum_balance(

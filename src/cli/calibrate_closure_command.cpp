@@ -75,8 +75,8 @@ void fit_influence_zone_law(const calib::WallSweep& sweep, calib::ClosureCalibra
   c.influence_zone_determined = true;
   c.influence_factor = fit.factor;
   c.influence_factor_se = fit.factor_se;
-  c.influence_factor_per_I = fit.slope;
-  c.influence_factor_per_I_se = fit.slope_se;
+  c.influence_factor_dilute = fit.dilute;
+  c.influence_factor_dilute_se = fit.dilute_se;
   c.influence_cov_00 = fit.covariance[0], c.influence_cov_01 = fit.covariance[1], c.influence_cov_11 = fit.covariance[2];
   calibration.influence_fit = fit.fit;
   calibration.influence_factor_measured = fit.Pi_measured;

@@ -59,13 +59,13 @@ PredictionBand influence_zone_law_band(const calib::DeadZoneClosure& file, const
   PredictionBand band;
   try {
     Eigen::VectorXd pi(2), beta(2);
-    pi << nominal.influence_factor, nominal.influence_factor_per_I;
+    pi << nominal.influence_factor, nominal.influence_factor_dilute;
     beta << nominal.beta_law_0, nominal.beta_law_I;
     double variance = principal_axis_variance(
         pi, symmetric_2x2(file.influence_cov_00, file.influence_cov_01, file.influence_cov_11),
         [&](const Eigen::VectorXd& x) {
           ClosureParameters p = nominal;
-          p.influence_factor = x[0], p.influence_factor_per_I = x[1];
+          p.influence_factor = x[0], p.influence_factor_dilute = x[1];
           return fn(p);
         }, band.evaluations);
     if (nominal.beta_law_I > 0.0)

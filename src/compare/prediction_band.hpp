@@ -28,7 +28,7 @@ struct PredictionBand {
 PredictionBand prediction_band(const calib::RheologyUncertainty& uncertainty, const calib::Rheology& nominal,
                                const std::function<double(const calib::Rheology&)>& fn);
 
-/// The same over the influence-zone closure's two fitted laws, Pi(I) and beta(I), from the closure file's
+/// The same over the influence-zone closure's two fitted laws, Pi (dense, dilute) and beta(I), from the closure file's
 /// covariances (two independent fits, so their variances add); `fn` maps the closure to Fn. The constants
 /// of the angle laws are held: Pi was fitted with them and absorbs their errors.
 PredictionBand influence_zone_law_band(const calib::DeadZoneClosure& file, const ClosureParameters& nominal,

@@ -201,8 +201,8 @@ std::string closure_summary_table(const calib::ClosureCalibration& c, const Clos
   row("kappa, Eq. 22", pm(c.kappa.kappa, 1.0, 4), fmt::format("{:.4f}", c.kappa.kappa_e));
   row("mu_zm, Fig. 7b", pm(c.friction.mean, 1.0, 4), fmt::format("{:.4f}", std::tan(14 * kDeg)));
   if (k.influence_zone_determined) {
-    row("influence zone Pi_0 (Pi = Pi_0 + Pi_1 I)", fmt::format("{:.4f} ± {:.4f}", k.influence_factor, k.influence_factor_se), "-");
-    row("influence zone Pi_1", fmt::format("{:.4f} ± {:.4f}", k.influence_factor_per_I, k.influence_factor_per_I_se), "-");
+    row("influence zone Pi, theta <= theta_max", fmt::format("{:.4f} ± {:.4f}", k.influence_factor, k.influence_factor_se), "-");
+    row("influence zone Pi, theta > theta_max", fmt::format("{:.4f} ± {:.4f}", k.influence_factor_dilute, k.influence_factor_dilute_se), "-");
   }
   if (c.momentum_flux) {
     row("beta_0 (beta(I) at S1)", pm(c.momentum_flux->beta_0, 1.0, 4), "1.25 (beta)");
@@ -256,7 +256,7 @@ std::string closure_summary_json(const calib::ClosureCalibration& c, const Closu
       {"mu_zm", estimate_json(c.friction.mean)}};
   if (k.influence_zone_determined) {
     j["constants"]["influence_factor"] = {{"value", k.influence_factor}, {"se", k.influence_factor_se}};
-    j["constants"]["influence_factor_per_I"] = {{"value", k.influence_factor_per_I}, {"se", k.influence_factor_per_I_se}};
+    j["constants"]["influence_factor_dilute"] = {{"value", k.influence_factor_dilute}, {"se", k.influence_factor_dilute_se}};
   }
   if (c.momentum_flux) {
     j["constants"]["beta_0"] = estimate_json(c.momentum_flux->beta_0);

@@ -12,7 +12,7 @@ const char* closure_name(const ClosureParameters& c) {
   switch (c.kind) {
     case ClosureKind::final_sec4: return "final (Sec. IV)";
     case ClosureKind::implicit_sec3: return "implicit (Sec. III, Eq. 20)";
-    case ClosureKind::influence_zone: return "influence zone (final geometry, S1 in undisturbed flow, Pi(I))";
+    case ClosureKind::influence_zone: return "influence zone (final geometry, S1 in undisturbed flow, Pi per regime)";
   }
   return "";
 }
@@ -35,7 +35,7 @@ std::string prediction_json(const ApproachFlow& flow, const WallForcePrediction&
   j["closure_dead_zone_angle_deg"] = dead_zone_angle_to_horizontal(c) * 180.0 / M_PI;
   j["closure_extrapolated"] = p.closure.extrapolated;
   if (c.kind == ClosureKind::influence_zone) {
-    j["influence_factor"] = influence_zone_factor(p.I, c);
+    j["influence_factor"] = influence_zone_factor(flow.theta, c);
     j["beta_used"] = momentum_flux_factor(p.I, c);
   }
   if (c.kind == ClosureKind::implicit_sec3) {

@@ -62,7 +62,7 @@ void declare_control_volume_scene_keys(SceneSchema& s) {
   s.text("closure.kind", "final", {"final", "implicit", "influence_zone"},
          "final closure of Sec. IV (alpha_zm = theta - theta_min, L = H/tan(theta - theta_min)), the implicit "
          "closure of Sec. III (Eqs. 11, 20), or the influence-zone closure (the final closure's geometry, S1 in "
-         "undisturbed flow: Eq. 16 times the closure file's influence factor Pi(I), friction on R_y; needs "
+         "undisturbed flow: Eq. 16 times the closure file's influence factor Pi (one per regime, theta <= theta_max and above), friction on R_y; needs "
          "closure.source = 'file' with a file calibrated from a measured budget)")
       .real("closure.beta", "1", 1.25, Range::closed(1.0, 2.0), "momentum-flux profile factor beta (Bagnold: 5/4)")
       .real("closure.k", "1", 1.0, Range::left_open(0.0, 10.0), "earth-pressure coefficient k = sigma_xx/sigma_yy")
@@ -246,7 +246,7 @@ void apply_closure_file(const calib::DeadZoneClosure& file, ClosureParameters& c
   c.kappa = file.kappa;
   c.mu_zm = file.mu_zm;
   c.influence_factor = file.influence_factor;
-  c.influence_factor_per_I = file.influence_factor_per_I;
+  c.influence_factor_dilute = file.influence_factor_dilute;
   c.beta_law_0 = file.beta_0;
   c.beta_law_I = file.beta_I;
   c.theta_valid_min = file.theta_valid_min;

@@ -1,4 +1,4 @@
-// The influence-zone closure (issue 16): Eq. (16) scaled by Pi(I) with friction on the jet's share of
+// The influence-zone closure (issue 16): Eq. (16) scaled by Pi (one per regime) with friction on the jet's share of
 // R_y (Eq. 13), and the fit of Pi to measured budgets.
 #include <gtest/gtest.h>
 
@@ -15,22 +15,22 @@ namespace {
 
 ApproachFlow flow_at(double theta_deg, double h1 = 0.012, double u1 = 0.4) { return test::flow_at(theta_deg, h1, u1, 0.52); }
 
-ClosureParameters influence_closure(double Pi0, double Pi1) {
+ClosureParameters influence_closure(double Pi_dense, double Pi_dilute) {
   ClosureParameters p;
   p.kind = ClosureKind::influence_zone;
-  p.influence_factor = Pi0;
-  p.influence_factor_per_I = Pi1;
+  p.influence_factor = Pi_dense;
+  p.influence_factor_dilute = Pi_dilute;
   return p;
 }
 
 TEST(InfluenceZoneClosure, IsTheFinalClosureWithEq16ScaledAndFrictionOnTheJet) {
   ClosureParameters final_closure;
-  const ClosureParameters p = influence_closure(1.7, -2.5);
-  for (double theta : {17.0, 21.0, 27.0, 31.0}) {
+  const ClosureParameters p = influence_closure(1.7, 0.9);
+  for (double theta : {17.0, 21.0, 24.0, 27.0, 31.0}) {
     const ApproachFlow f = flow_at(theta);
     const WallForcePrediction a = predict_wall_force(f, final_closure), b = predict_wall_force(f, p);
-    const double Pi = 1.7 - 2.5 * b.I;
-    EXPECT_DOUBLE_EQ(influence_zone_factor(b.I, p), Pi);
+    const double Pi = theta <= 24.0 ? 1.7 : 0.9;  // the dense regime up to theta_max = 24 deg, included
+    EXPECT_EQ(influence_zone_factor(f.theta, p), Pi);
     EXPECT_EQ(b.closure.L, a.closure.L);  // the final closure's geometry
     EXPECT_EQ(b.V0, a.V0);
     EXPECT_EQ(b.F_dyn, a.F_dyn);          // Eqs. (14), (15) unchanged: S1 in undisturbed flow has h1
@@ -40,10 +40,11 @@ TEST(InfluenceZoneClosure, IsTheFinalClosureWithEq16ScaledAndFrictionOnTheJet) {
     EXPECT_DOUBLE_EQ(b.Fn, b.F_dyn + b.F_pressure + b.F_weight_friction);
   }
   EXPECT_EQ(influence_zone_factor(0.3, final_closure), 1.0);  // the paper's closures: Eq. (16) as printed
+  EXPECT_EQ(influence_zone_factor(0.5, final_closure), 1.0);
 }
 
 TEST(InfluenceZoneClosure, MeasuredBetaOfIReplacesBagnoldsInEqs13And14) {
-  ClosureParameters p = influence_closure(1.0, 0.0);
+  ClosureParameters p = influence_closure(1.0, 1.0);
   p.beta_law_0 = 1.4;
   p.beta_law_I = 0.3;
   ClosureParameters same = p;
@@ -57,8 +58,8 @@ TEST(InfluenceZoneClosure, MeasuredBetaOfIReplacesBagnoldsInEqs13And14) {
   EXPECT_NEAR(b.momentum_y, a.momentum_y * beta / 1.25, 1e-12);
 }
 
-TEST(InfluenceZoneFit, RecoversTheFactorOfBudgetsMadeWithIt) {
-  const ClosureParameters truth = influence_closure(1.6, -0.3);
+TEST(InfluenceZoneFit, RecoversTheFactorsOfBudgetsMadeWithThem) {
+  const ClosureParameters truth = influence_closure(1.6, 0.9);
   std::vector<InfluenceZoneSlope> slopes;
   for (double theta : {16.0, 18.0, 20.0, 22.0, 24.0, 26.0, 28.0}) {
     InfluenceZoneSlope s;
@@ -70,8 +71,15 @@ TEST(InfluenceZoneFit, RecoversTheFactorOfBudgetsMadeWithIt) {
   }
   const InfluenceZoneFit fit = fit_influence_zone(slopes, ClosureParameters{});
   EXPECT_NEAR(fit.factor, 1.6, 1e-8);
-  EXPECT_NEAR(fit.slope, -0.3, 1e-7);
-  EXPECT_NEAR(fit.Pi_measured[2], 1.6 - 0.3 * predict_wall_force(slopes[2].flow, truth).I, 1e-10);
+  EXPECT_NEAR(fit.dilute, 0.9, 1e-8);
+  EXPECT_NEAR(fit.Pi_measured[2], 1.6, 1e-10);
+  EXPECT_NEAR(fit.Pi_measured[6], 0.9, 1e-10);
+  // The dense slopes alone: one constant for both regimes, with its variance on both.
+  const std::vector<InfluenceZoneSlope> dense(slopes.begin(), slopes.begin() + 5);
+  const InfluenceZoneFit one = fit_influence_zone(dense, ClosureParameters{});
+  EXPECT_NEAR(one.factor, 1.6, 1e-8);
+  EXPECT_EQ(one.dilute, one.factor);
+  EXPECT_EQ(one.covariance[1], one.covariance[0]);
   // A different truth gives a different answer: the fit reads the budgets.
   slopes[0].F_weight_friction *= 1.5;
   EXPECT_GT(std::abs(fit_influence_zone(slopes, ClosureParameters{}).factor - 1.6), 1e-3);

@@ -2,6 +2,8 @@
 // reproduces the built-in closure bit for bit, a calibrated file reaches the analytic model and the
 // shallow solver's dead zone, and a slope outside the file's calibrated slopes is refused or flagged.
 #include <gtest/gtest.h>
+
+#include "core/hdf5_file.hpp"
 #include <unistd.h>
 
 #include <cmath>
@@ -124,20 +126,21 @@ TEST(ClosureScene, InfluenceZoneLawReachesTheModelAndIsRefusedWithoutOne) {
   with_law.influence_zone_determined = true;
   with_law.influence_factor = 1.65003;
   with_law.influence_factor_se = 0.13;
-  with_law.influence_factor_per_I = -2.73261;
-  with_law.influence_factor_per_I_se = 1.5;
+  with_law.influence_factor_dilute = 0.73261;
+  with_law.influence_factor_dilute_se = 1.5;
   with_law.beta_0 = 1.4;
   with_law.beta_I = 0.28;
   const auto path = closure_file("influence.h5", with_law);
   const calib::DeadZoneClosure back = calib::read_closure_file(path);
   EXPECT_TRUE(back.influence_zone_determined);
   EXPECT_EQ(back.influence_factor, with_law.influence_factor);
-  EXPECT_EQ(back.influence_factor_per_I, with_law.influence_factor_per_I);
+  EXPECT_EQ(back.influence_factor_dilute, with_law.influence_factor_dilute);
   EXPECT_EQ(back.beta_I, with_law.beta_I);
   const ControlVolumeScene w = build_control_volume_scene(scene(from_file(path, {"closure.kind=\"influence_zone\""})));
   EXPECT_EQ(w.closure.kind, ClosureKind::influence_zone);
   EXPECT_EQ(momentum_flux_factor(0.5, w.closure), 1.0 + 0.4 / (1.0 + 0.5 / 0.28));
-  EXPECT_EQ(influence_zone_factor(0.4, w.closure), 1.65003 - 2.73261 * 0.4);
+  EXPECT_EQ(influence_zone_factor(w.closure.theta_max, w.closure), 1.65003);
+  EXPECT_EQ(influence_zone_factor(w.closure.theta_max + 1e-9, w.closure), 0.73261);
   const auto no_law = closure_file("no_law.h5", calibrated());
   EXPECT_FALSE(calib::read_closure_file(no_law).influence_zone_determined);
   const auto build = [&](std::vector<std::string> o) { return error_of([&] { build_control_volume_scene(scene(o)); }); };
@@ -146,6 +149,19 @@ TEST(ClosureScene, InfluenceZoneLawReachesTheModelAndIsRefusedWithoutOne) {
   EXPECT_NE(build({"closure.kind=\"influence_zone\""}).find("set closure.source = 'file'"), std::string::npos);
   std::filesystem::remove(path);
   std::filesystem::remove(no_law);
+  // A file of the former law Pi = Pi_0 + Pi_1 I is refused, naming the attribute, not read as one Pi.
+  const std::filesystem::path former = std::filesystem::temp_directory_path() / "wallforce_former_law.h5";
+  {
+    Hdf5Writer file(former);
+    file.set_attribute("/", "schema", "wallforce.closure");
+    file.set_attribute("/", "schema_version", 1.0);
+    file.set_attribute("/closure", "influence_factor_per_I", -1.49);
+    file.commit();
+  }
+  const std::string why = error_of([&] { calib::read_closure_file(former); });
+  EXPECT_NE(why.find("influence_factor_per_I"), std::string::npos) << why;
+  EXPECT_NE(why.find("regenerate"), std::string::npos) << why;
+  std::filesystem::remove(former);
 }
 
 TEST(ClosureScene, ShallowDeadZoneFollowsTheClosureFile) {
