@@ -55,10 +55,11 @@ struct ThroughputRow {
   double collision_time_over_dt = 0.0;
 };
 
-ThroughputRow throughput(double length_over_d, std::uint64_t warmup, std::uint64_t steps,
+ThroughputRow throughput(double length_over_d, double skin_over_d, std::uint64_t warmup, std::uint64_t steps,
                          const std::filesystem::path& work, bool with_lammps, bool two_threads, int repeat) {
   ChuteConfig c;
   c.length_over_d = length_over_d;
+  if (skin_over_d > 0.0) c.skin_over_d = skin_over_d;  // both codes' Verlet skin (the deck takes setup.skin)
   c.depth_over_d = 20.0;
   c.slope_deg = 22.0;
   const ChuteCheckpoint cp = chute_build(c);
@@ -183,6 +184,7 @@ int main(int argc, char** argv) {
   std::vector<double> lengths{100.0, 400.0, 1600.0};
   std::vector<std::uint64_t> steps{10000, 4000, 1500};
   std::uint64_t warmup = 10000;
+  double skin_over_d = 0.0;
   std::vector<double> resolutions{6.0, 10.0, 20.0, 50.0};
   double wp_transient = 4.0, wp_average = 4.0, wp_length = 20.0, wp_slope = 20.0;
   std::vector<double> wp_depths{12.0};
@@ -197,6 +199,8 @@ int main(int argc, char** argv) {
   app.add_option("--repeat", repeat, "interleaved repetitions; the best of each figure is kept")->check(CLI::PositiveNumber);
   app.add_option("--lengths", lengths, "chute lengths L/d (depth 20 d; 100, 400, 1600 give N ~ 2e3, 8e3, 3.2e4)");
   app.add_option("--steps", steps, "timed steps per length");
+  app.add_option("--skin", skin_over_d, "Verlet skin / d of both codes (default: the chute scene's dem.skin_over_d)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--warmup", warmup, "steps of our engine before timing (collapse of the initial lattice)");
   app.add_option("--resolutions", resolutions, "t_c/dt values for --work-precision (0: the default dt)");
   app.add_option("--wp-transient", wp_transient, "max transient [s] for --work-precision");
@@ -294,7 +298,7 @@ int main(int argc, char** argv) {
   const bool with_lammps = !no_lammps && lammps_available();
   std::vector<ThroughputRow> rows;
   for (std::size_t k = 0; k < lengths.size(); ++k)
-    rows.push_back(throughput(lengths[k], warmup, steps[std::min(k, steps.size() - 1)], work, with_lammps,
+    rows.push_back(throughput(lengths[k], skin_over_d, warmup, steps[std::min(k, steps.size() - 1)], work, with_lammps,
                               !no_two_threads, repeat));
   if (json) {
     std::printf("{\"lammps\": %s, \"throughput\": [\n", with_lammps ? "true" : "false");
