@@ -218,7 +218,7 @@ InfluenceZone measure_influence_zone(const std::vector<double>& surface, std::si
   std::size_t undisturbed = 0;  // first undisturbed column from the wall; 0: none found
   bool found = false;
   for (std::size_t ix = nx_up; ix-- > 0;)
-    if (smoothed(surface, ix) <= 1.02 * (profile ? smoothed(wall_free, ix) : h1)) {
+    if (smoothed(surface, ix) <= (1.0 + kUndisturbedTolerance) * (profile ? smoothed(wall_free, ix) : h1)) {
       undisturbed = ix, found = true;
       break;
     }

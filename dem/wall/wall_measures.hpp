@@ -87,6 +87,10 @@ double surface_height_near_inlet(const WallFields& fields, std::size_t columns_u
 /// Each column's free-surface height above the bed from the grid's phi_2D (flow_depth's definition).
 std::vector<double> column_surface_heights(const GridFields& fields, const FieldGrid& grid, double z_base);
 
+/// How close to the undisturbed surface a column must come to lie outside the influence zone (2 %), and how
+/// little a uniform stretch may change across its window: one tolerance for both tests.
+inline constexpr double kUndisturbedTolerance = 0.02;
+
 /// The depth of a uniform flow the channel carries upstream of the obstacle's reach, over the columns
 /// [first, first + count): their mean surface, when a straight line fitted to them changes by less than
 /// `flat_tolerance` of that mean over the window; 0 when it does not (the raised surface reaches into the

@@ -443,11 +443,13 @@ void WallRunner::measure_budget(WallResult& r) const {
   // from the cell's depth (40-80 d at 16 deg); uniform: a line fitted there changes by less than that 2 %.
   const auto uniform_first = static_cast<std::size_t>(std::ceil(100.0 * d / cell));
   const auto uniform_count = static_cast<std::size_t>(std::llround(200.0 * d / cell));
-  const double h1 = r.h_undisturbed;
-  const double h_uniform = c.feed == WallFeed::periodic_cell && uniform_first + uniform_count <= nx_up
-                               ? channel_uniform_depth(r.grid_surface, uniform_first, uniform_count, 0.02)
-                               : 0.0;
-  r.h_undisturbed = h_uniform > 0.0 && std::abs(h_uniform / h1 - 1.0) > 0.02 ? h_uniform : h1;
+  const double control_h1 = progress_.incoming.h1;
+  const double h_uniform =
+      c.feed == WallFeed::periodic_cell && uniform_first + uniform_count <= nx_up
+          ? channel_uniform_depth(r.grid_surface, uniform_first, uniform_count, kUndisturbedTolerance)
+          : 0.0;
+  r.h_undisturbed =
+      h_uniform > 0.0 && std::abs(h_uniform / control_h1 - 1.0) > kUndisturbedTolerance ? h_uniform : control_h1;
   if (progress_.wall_free_fields.samples > 0)
     r.wall_free_surface = average_fields(progress_.wall_free_fields, cell, nx_up, g.z_base).surface_height;
   if (!r.wall_free_surface.empty()) r.h_undisturbed = 0.0;  // the wall-free surface is the reference instead
