@@ -39,7 +39,7 @@ InfluenceZoneFit fit_influence_zone(const std::vector<InfluenceZoneSlope>& slope
     index.push_back(static_cast<double>(i));
     y.push_back(s.F_weight_friction + jet_friction);
     W.push_back(w);
-    dense.push_back(s.flow.theta <= closure.theta_max);
+    dense.push_back(in_dense_regime(s.flow.theta, closure));
     weight_scale.push_back(s.Fn);
     out.Pi_measured.push_back(y.back() / w);
   }

@@ -67,11 +67,15 @@ inline const char* closure_kind_name(ClosureKind kind) {
   return kind == ClosureKind::final_sec4 ? "final" : kind == ClosureKind::implicit_sec3 ? "implicit" : "influence_zone";
 }
 
+/// Whether slope theta [rad] lies in the paper's dense regime (theta <= theta_max), where the influence-zone
+/// closure takes its dense Pi.
+inline bool in_dense_regime(double theta, const ClosureParameters& p) { return theta <= p.theta_max; }
+
 /// Pi of the influence-zone closure at slope theta [rad]: one constant per regime of the paper's closure,
-/// dense (theta <= theta_max) and dilute (above); 1 (Eq. 16 as printed) for the paper's closures.
+/// dense and dilute (above theta_max); 1 (Eq. 16 as printed) for the paper's closures.
 inline double influence_zone_factor(double theta, const ClosureParameters& p) {
   if (p.kind != ClosureKind::influence_zone) return 1.0;
-  return theta <= p.theta_max ? p.influence_factor : p.influence_factor_dilute;
+  return in_dense_regime(theta, p) ? p.influence_factor : p.influence_factor_dilute;
 }
 
 /// The dead zone's surface angle to the horizontal, theta - alpha_zm, of the final closure.

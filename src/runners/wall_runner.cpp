@@ -174,9 +174,8 @@ void warn_about_the_result(const dem::WallConfig& config, const WallRunOutcome& 
                                  "within 15 d of the inlet: S1 of the budget is not in undisturbed flow",
                                  s.L_influence / config.control.material.diameter));
     if (s.h_undisturbed > 0.0 && s.h_undisturbed != s.h1)
-      options.notice(fmt::format("note: the channel carries its own uniform flow, {:.2f} d deep over 200 d from 100 d "
-                                 "past the inlet against the control's h1 = {:.2f} d: the influence zone is measured "
-                                 "against it",
+      options.notice(fmt::format("note: the channel carries its own uniform flow upstream, {:.2f} d deep against "
+                                 "the control's h1 = {:.2f} d: the influence zone is measured against it",
                                  s.h_undisturbed / config.control.material.diameter,
                                  s.h1 / config.control.material.diameter));
     // The flow that reaches the wall against the control flow's (issue 15, item 4).
