@@ -64,6 +64,8 @@ const ConstantSpec kInfluenceConstants[] = {
     {"influence_factor_se", &DeadZoneClosure::influence_factor_se, 0.0, kHugeError, false},
     {"influence_factor_dilute", &DeadZoneClosure::influence_factor_dilute, -100.0, 100.0, false},
     {"influence_factor_dilute_se", &DeadZoneClosure::influence_factor_dilute_se, 0.0, kHugeError, false},
+    {"influence_length_factor", &DeadZoneClosure::influence_length_factor, 0.0, 100.0, false},
+    {"influence_length_factor_se", &DeadZoneClosure::influence_length_factor_se, 0.0, kHugeError, false},
     {"beta_0", &DeadZoneClosure::beta_0, 1.0, 2.0, false},
     {"beta_0_se", &DeadZoneClosure::beta_0_se, 0.0, kHugeError, false},
     {"beta_I", &DeadZoneClosure::beta_I, 0.0, 1e3, false},
@@ -194,6 +196,8 @@ void write_calibrated_closure_file(const std::filesystem::path& path, const Clos
                     "Pi_dense, Pi_dilute (Pi at theta <= theta_max, above it)");
     file.write_dataset("/points/influence_factor", c.influence_factor_measured, "1",
                        "influence zone's weight less friction over Eq. 16's of V0, as the DEM budget measured it");
+    file.write_dataset("/points/influence_length_factor", c.influence_length_measured, "1",
+                       "the budget's S1 upstream of the wall over the closure's L (Eq. 11), as the DEM measured it");
   }
   if (c.friction.line) write_fit_group(file, "/fits/mu_zm_line", *c.friction.line, "m0, m1 (mu_zm = m0 + m1 I)");
   if (c.influence.fit) write_fit_group(file, "/fits/dead_zone_angle_from_L", *c.influence.fit, "angle (L/H = 1/tan(theta - angle))", "rad");

@@ -122,6 +122,7 @@ struct ClosureCalibration {
   std::optional<MomentumFluxFactorFit> momentum_flux;  // where the sweep has beta_in at every row
   std::optional<FitResult> influence_fit;
   std::vector<double> influence_factor_measured;
+  std::vector<double> influence_length_measured;  // |S1_x| / L per calibration row
 };
 
 FreeSurfaceFit fit_free_surface_angle(const std::vector<double>& theta, const std::vector<double>& alpha_sl,

@@ -9,7 +9,8 @@
 //   influence zone: Pi = influence_factor (theta <= theta_max), influence_factor_dilute (above), the weight less
 //                   friction of the whole influence zone in units of Eq. (16)'s over V0 (issue 16; not
 //                   in the paper: a calibrated file has it, control_volume/influence_zone_fit.hpp), and
-//                   beta(I) measured at S1 (closure_fits.hpp)
+//                   beta(I) measured at S1 (closure_fits.hpp), and above theta_max S1's distance from
+//                   the wall in units of L (influence_length_factor)
 // Angles in rad. Standard errors are 0 for constants that were not measured (the paper's, or fixed).
 #include <cmath>
 #include <string>
@@ -33,6 +34,8 @@ struct DeadZoneClosure {
   bool influence_zone_determined = false;  // false: no influence-zone law (the paper's file, older files)
   double influence_factor = 1.0, influence_factor_se = 0.0;
   double influence_factor_dilute = 1.0, influence_factor_dilute_se = 0.0;  // above theta_max (below: influence_factor)
+  // S1's distance from the wall in units of L above theta_max (the accelerating regime), the DEM's |S1_x| / L
+  double influence_length_factor = 0.0, influence_length_factor_se = 0.0;
   // beta(I) = 1 + (beta_0 - 1)/(1 + I/beta_I) of the influence-zone closure (closure_fits.hpp); beta_I = 0: none
   double beta_0 = 1.25, beta_0_se = 0.0, beta_I = 0.0, beta_I_se = 0.0;
   // Covariances (00, 01, 11) of (Pi_dense, Pi_dilute) and (beta_0, beta_I) as the fits estimate them: the analytic

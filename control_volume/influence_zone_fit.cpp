@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <gsl/gsl_statistics_double.h>
+
 #include "core/error.hpp"
 
 namespace wallforce {
@@ -42,6 +44,10 @@ InfluenceZoneFit fit_influence_zone(const std::vector<InfluenceZoneSlope>& slope
     dense.push_back(in_dense_regime(s.flow.theta, closure));
     weight_scale.push_back(s.Fn);
     out.Pi_measured.push_back(y.back() / w);
+    if (!(s.S1_distance > 0.0) || !std::isfinite(s.S1_distance))
+      throw InputError(fmt::format("influence-zone fit: no measured S1 upstream of the wall at theta = {:.4g} deg",
+                                   s.flow.theta * 180.0 / M_PI));
+    out.length_measured.push_back(s.S1_distance / p.closure.L);
   }
   // One constant per regime (the measured Pi clusters by regime, not by I: docs/control_volume_model.md);
   // a regime without a slope takes the other's.
@@ -67,6 +73,12 @@ InfluenceZoneFit fit_influence_zone(const std::vector<InfluenceZoneSlope>& slope
     out.factor_se = out.dilute_se = se_first;
     for (double& c : out.covariance) c = se_first * se_first;
   }
+  std::vector<double> lengths;
+  for (std::size_t i = 0; i < dense.size(); ++i)
+    if (!dense[i] || dense_count == dense.size()) lengths.push_back(out.length_measured[i]);
+  out.length_factor = gsl_stats_mean(lengths.data(), 1, lengths.size());
+  out.length_factor_se =
+      lengths.size() > 1 ? gsl_stats_sd(lengths.data(), 1, lengths.size()) / std::sqrt(static_cast<double>(lengths.size())) : 0.0;
   return out;
 }
 

@@ -8,7 +8,9 @@
 // (Pi_dense, Pi_dilute), fitted by weighted least squares with GSL (calib/least_squares_fit.hpp), each residual
 // weighted by 1/Fn^2 so that the fit minimises the relative error of the wall force it feeds, not the
 // absolute error of the slopes with the largest forces; the covariance is scaled by the scatter (the
-// relative weights are not measurement errors).
+// relative weights are not measurement errors). Above theta_max the closure also needs S1's distance from the
+// wall, where its accelerating incoming flow is taken (wall_free_inflow.hpp): the measured |S1_x| over the
+// closure's L, averaged over the slopes of that regime.
 #include <vector>
 
 #include "calib/least_squares_fit.hpp"
@@ -20,6 +22,7 @@ struct InfluenceZoneSlope {
   ApproachFlow flow;           // the DEM's control flow and wall
   double F_weight_friction = 0;  // N/m, measured: weight along the slope plus basal shear over S1..wall
   double Fn = 0;                 // N/m, the DEM's measured wall force: the scale each residual is judged by
+  double S1_distance = 0;        // m, measured: the budget's S1 upstream of the wall (|S1_x|)
 };
 
 struct InfluenceZoneFit {
@@ -28,6 +31,10 @@ struct InfluenceZoneFit {
   double dilute = 1.0, dilute_se = 0.0;    // Pi_dilute, theta > theta_max (Pi_dense where no slope is there)
   double covariance[3] = {0, 0, 0};        // (00, 01, 11) of (Pi_dense, Pi_dilute), scaled by the scatter
   std::vector<double> Pi_measured;     // per slope: (F_wf + mu_zm N_jet) / (rho1 g V0 (sin - mu_zm cos))
+  // S1's distance from the wall in units of the closure's L above theta_max: the mean of the slopes there
+  // (all slopes where none is), with its standard error; per slope as measured
+  double length_factor = 0.0, length_factor_se = 0.0;
+  std::vector<double> length_measured;
 };
 
 /// `closure` gives the angles, L, V0, mu_zm and theta_max (its kind is taken as the influence-zone closure's);

@@ -15,7 +15,8 @@
 //   V0, with S1 moved upstream into undisturbed flow: the weight less friction of the whole influence
 //   zone is Pi times Eq. (16)'s over V0, one Pi in the dense regime (theta <= theta_max) and one above,
 //   fitted to the DEM wall reference (calibrate-closure), the friction acts on the bed-normal load R_y of Eq. (13), and
-//   beta is the DEM's measured beta(I) at S1 in place of Bagnold's 5/4.
+//   beta is the DEM's measured beta(I) at S1 in place of Bagnold's 5/4; above theta_max, where the flow
+//   accelerates, the flow at S1 is the wall-free flow influence_length_factor L upstream of the wall.
 #include <cmath>
 #include <optional>
 
@@ -49,6 +50,10 @@ struct ClosureParameters {
   // Eqs. 17-18 use), influence_factor_dilute above it
   double influence_factor = 1.0;
   double influence_factor_dilute = 1.0;
+  // Above theta_max the incoming flow accelerates, so the one given at the wall's place is brought upstream to
+  // S1, influence_length_factor L upstream of the wall (L of Eq. 11), along its wall-free acceleration
+  // (wall_free_inflow.hpp); 0: S1 takes the flow given
+  double influence_length_factor = 0.0;
   // beta(I) = 1 + (beta_law_0 - 1) / (1 + I / beta_law_I) in place of beta (influence-zone closure with a
   // measured law; beta_law_I = 0: none, beta stays)
   double beta_law_0 = 1.25;

@@ -29,7 +29,7 @@ void check_inputs(const ApproachFlow& f) {
 }
 
 void check_finite(const WallForcePrediction& p) {
-  const double values[] = {p.V0, p.F_dyn, p.F_pressure, p.F_weight_friction, p.Fn, p.Ft, p.R_y,
+  const double values[] = {p.S1.h, p.S1.u, p.V0, p.F_dyn, p.F_pressure, p.F_weight_friction, p.Fn, p.Ft, p.R_y,
                            p.P_y, p.momentum_y, p.F0_hydro, p.F0_dyn, p.I, p.Fr, p.closure.L, p.closure.alpha,
                            p.closure.delta_u, p.closure.delta_h, p.Fn / p.F0_hydro, p.Fn / p.F0_dyn};
   for (double v : values)
@@ -50,6 +50,21 @@ void check_physical(const ApproachFlow& f, const WallForcePrediction& p) {
         "alpha = {:.4g} deg); the model holds only where V0 > 0 (Eq. 10)", theta_deg, p.V0, p.closure.L,
         p.closure.alpha * 180.0 / M_PI));
   require_pushing_wall_force({p.F_dyn, p.F_pressure, p.F_weight_friction, p.Fn}, f.theta, "control-volume model");
+}
+
+// The flow through S1: the one given, or above theta_max in the influence-zone closure, where the incoming
+// flow accelerates towards the wall, the same flow influence_length_factor L upstream (Eq. 14's momentum flux
+// and Eq. 15's depth are S1's; the jet leaves at delta_u times the flow at the wall's place).
+FlowSection flow_at_S1(const ApproachFlow& f, double beta, double L, const ClosureParameters& closure) {
+  const FlowSection given{f.h1, f.u1};
+  if (closure.kind != ClosureKind::influence_zone || in_dense_regime(f.theta, closure) ||
+      !(closure.influence_length_factor > 0.0))
+    return given;
+  if (!std::isfinite(f.mu1))
+    throw InputError(fmt::format(
+        "at theta = {:.4g} deg (above theta_max) the influence-zone closure needs the rheology's mu*(I) of the "
+        "incoming flow to bring it upstream to S1", f.theta * 180.0 / M_PI));
+  return wall_free_flow_upstream(given, f.theta, f.g, beta, f.mu1, closure.influence_length_factor * L);
 }
 
 }  // namespace
@@ -83,8 +98,9 @@ WallForcePrediction predict_wall_force(const ApproachFlow& f, const ClosureParam
     coefficients.influence_factor = influence_zone_factor(f.theta, closure);
     coefficients.jet_normal_momentum = -p.momentum_y;  // the jet's share of R_y (Eq. 13)
   }
+  p.S1 = flow_at_S1(f, beta, c.L, closure);
   const MomentumBalance balance = control_volume_momentum_balance(
-      {f.rho1, f.g, f.theta, f.h1, q1, f.u1, q1, c.delta_u * f.u1, c.alpha, p.V0}, coefficients);
+      {f.rho1, f.g, f.theta, p.S1.h, q1, p.S1.u, q1, c.delta_u * f.u1, c.alpha, p.V0}, coefficients);
   p.F_dyn = balance.F_dyn;
   p.F_pressure = balance.F_pressure;
   p.F_weight_friction = balance.F_weight_friction;

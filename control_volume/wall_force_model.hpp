@@ -10,8 +10,11 @@
 // The model does not determine Ft and R_y separately; the paper closes Eq. (13) with its DEM finding
 // Ft ~ 0, so R_y = beta rho1 u1^2 h1 delta_u sin(alpha) + rho1 g V0 cos(theta) is reported.
 // The reference forces are F0_hydro = rho1 g h1^2 cos(theta) / 2 and F0_dyn = rho1 u1^2 h1 / 2.
+#include <cmath>
+
 #include "core/inertial_number.hpp"
 #include "control_volume/wall_force_closure.hpp"
+#include "control_volume/wall_free_inflow.hpp"
 
 namespace wallforce {
 
@@ -25,6 +28,9 @@ struct ApproachFlow {
   double d = 1e-3;         // m, grain diameter (for I only)
   double g = 9.81;         // m/s^2
   InertialNumberDefinition inertial_number;  // which definition of I is reported
+  // mu*(I) of the rheology at this flow: the influence-zone closure's wall-free acceleration above theta_max
+  // (wall_free_inflow.hpp) needs it; NaN: not given (refused where it is needed)
+  double mu1 = NAN;
 };
 
 /// The largest inertial number (Eq. 1) of an incoming flow the wall-force models describe. They are models
@@ -59,6 +65,7 @@ struct WallForcePrediction {
   double F0_dyn = 0;             // N/m
   double I = 0;                  // inertial number of the incoming flow
   double Fr = 0;                 // u1 / sqrt(g h1 cos(theta))
+  FlowSection S1;                // the flow through S1, where Eqs. (14)-(15) are evaluated (wall_free_inflow.hpp)
 };
 
 /// Throws InputError for impossible inputs (h1 <= 0, H <= 0, u1 <= 0, theta >= 90 deg, rho1 <= 0) and

@@ -14,7 +14,7 @@ wallforce_unit_test(test_core core/test_scene_schema.cpp core/test_hdf5_file.cpp
 wallforce_unit_test(test_calib calib/test_rheology.cpp calib/test_rheology_fits.cpp calib/test_rheology_calibration.cpp
                     calib/test_nonuniform_friction.cpp calib/test_closure_fits.cpp calib/test_closure_file.cpp)
 wallforce_unit_test(test_control_volume control_volume/test_geometry.cpp control_volume/test_closure.cpp
-  control_volume/test_influence_zone.cpp
+  control_volume/test_influence_zone.cpp control_volume/test_wall_free_inflow.cpp
                     control_volume/test_wall_force_model.cpp)
 wallforce_unit_test(test_scene scene/test_control_volume_scene.cpp scene/test_closure_scene.cpp scene/test_dem_parameters.cpp)
 wallforce_unit_test(test_checkpoint checkpoint/test_chute_checkpoint_file.cpp checkpoint/test_wall_checkpoint_file.cpp)

@@ -55,6 +55,7 @@ void fit_influence_zone_law(const calib::WallSweep& sweep, calib::ClosureCalibra
   const std::vector<double>& weight = sweep.more.at("budget_weight");
   const std::vector<double>& shear = sweep.more.at("budget_basal_shear");
   const std::vector<double>& mass = sweep.more.at("budget_mass");
+  const std::vector<double>& S1_x = sweep.more.at("S1_x");
   std::vector<InfluenceZoneSlope> slopes;
   for (std::size_t i : calibration.rows) {
     if (!(mass[i] > 0.0) || !std::isfinite(weight[i]) || !std::isfinite(shear[i])) return;  // no budget
@@ -66,6 +67,7 @@ void fit_influence_zone_law(const calib::WallSweep& sweep, calib::ClosureCalibra
     s.flow.wall_height = sweep.H[i];
     s.F_weight_friction = weight[i] + shear[i];
     s.Fn = sweep.Fn[i];
+    s.S1_distance = -S1_x[i];
     slopes.push_back(s);
   }
   ClosureParameters closure;  // beta = 5/4, k = 1: the analytic model's defaults
@@ -77,9 +79,12 @@ void fit_influence_zone_law(const calib::WallSweep& sweep, calib::ClosureCalibra
   c.influence_factor_se = fit.factor_se;
   c.influence_factor_dilute = fit.dilute;
   c.influence_factor_dilute_se = fit.dilute_se;
+  c.influence_length_factor = fit.length_factor;
+  c.influence_length_factor_se = fit.length_factor_se;
   c.influence_cov_00 = fit.covariance[0], c.influence_cov_01 = fit.covariance[1], c.influence_cov_11 = fit.covariance[2];
   calibration.influence_fit = fit.fit;
   calibration.influence_factor_measured = fit.Pi_measured;
+  calibration.influence_length_measured = fit.length_measured;
 }
 
 }  // namespace
@@ -97,7 +102,7 @@ int run_calibrate_closure(const ClosureCalibrationInput& in, bool json) {
   if (!in.wall_sweep) throw InputError("give a DEM wall sweep file (wallforce.dem_wall_sweep), or --paper");
   const calib::ClosureFitSettings settings = fit_settings(in);
   const calib::WallSweep sweep =
-      calib::read_wall_sweep_file(*in.wall_sweep, {"budget_weight", "budget_basal_shear", "budget_mass", "beta_in"});
+      calib::read_wall_sweep_file(*in.wall_sweep, {"budget_weight", "budget_basal_shear", "budget_mass", "beta_in", "S1_x"});
   calib::ClosureCalibration calibration = calib::calibrate_closure(sweep, settings);
   fit_influence_zone_law(sweep, calibration);
   const ClosureForceComparison forces =

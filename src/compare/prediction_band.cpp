@@ -75,6 +75,17 @@ PredictionBand influence_zone_law_band(const calib::DeadZoneClosure& file, const
                                             p.beta_law_0 = x[0], p.beta_law_I = x[1];
                                             return fn(p);
                                           }, band.evaluations);
+    if (nominal.influence_length_factor > 0.0) {
+      Eigen::VectorXd length(1);
+      length << nominal.influence_length_factor;
+      Eigen::MatrixXd C(1, 1);
+      C << file.influence_length_factor_se * file.influence_length_factor_se;
+      variance += principal_axis_variance(length, C, [&](const Eigen::VectorXd& x) {
+        ClosureParameters p = nominal;
+        p.influence_length_factor = x[0];
+        return fn(p);
+      }, band.evaluations);
+    }
     band.half_width = 1.96 * std::sqrt(variance);
   } catch (const ModelDomainError& e) {
     band.note = fmt::format("no band: for one-sigma influence-zone laws the model has no answer ({})", e.what());

@@ -203,6 +203,7 @@ std::string closure_summary_table(const calib::ClosureCalibration& c, const Clos
   if (k.influence_zone_determined) {
     row("influence zone Pi, theta <= theta_max", fmt::format("{:.4f} ± {:.4f}", k.influence_factor, k.influence_factor_se), "-");
     row("influence zone Pi, theta > theta_max", fmt::format("{:.4f} ± {:.4f}", k.influence_factor_dilute, k.influence_factor_dilute_se), "-");
+    row("S1 upstream of the wall / L, > theta_max", fmt::format("{:.4f} ± {:.4f}", k.influence_length_factor, k.influence_length_factor_se), "-");
   }
   if (c.momentum_flux) {
     row("beta_0 (beta(I) at S1)", pm(c.momentum_flux->beta_0, 1.0, 4), "1.25 (beta)");
@@ -257,6 +258,7 @@ std::string closure_summary_json(const calib::ClosureCalibration& c, const Closu
   if (k.influence_zone_determined) {
     j["constants"]["influence_factor"] = {{"value", k.influence_factor}, {"se", k.influence_factor_se}};
     j["constants"]["influence_factor_dilute"] = {{"value", k.influence_factor_dilute}, {"se", k.influence_factor_dilute_se}};
+    j["constants"]["influence_length_factor"] = {{"value", k.influence_length_factor}, {"se", k.influence_length_factor_se}};
   }
   if (c.momentum_flux) {
     j["constants"]["beta_0"] = estimate_json(c.momentum_flux->beta_0);

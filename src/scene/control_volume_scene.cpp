@@ -247,6 +247,7 @@ void apply_closure_file(const calib::DeadZoneClosure& file, ClosureParameters& c
   c.mu_zm = file.mu_zm;
   c.influence_factor = file.influence_factor;
   c.influence_factor_dilute = file.influence_factor_dilute;
+  c.influence_length_factor = file.influence_length_factor;
   c.beta_law_0 = file.beta_0;
   c.beta_law_I = file.beta_I;
   c.theta_valid_min = file.theta_valid_min;
@@ -315,6 +316,7 @@ ApproachFlow approach_flow_at(const ControlVolumeScene& w, double theta) {
     phi = next;
   }
   f.wall_height = w.wall_height_given ? w.wall_height : f.h1;
+  f.mu1 = w.rheology.mu(inertial_number(f.u1, f.h1, w.d, g_cos, f.inertial_number));
   require_dense_approach_flow(f);
   return f;
 }

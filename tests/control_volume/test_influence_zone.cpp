@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "control_volume/influence_zone_fit.hpp"
 #include "control_volume/wall_force_model.hpp"
+#include "control_volume/wall_free_inflow.hpp"
 #include "tests/support/approach_flow.hpp"
 
 namespace wallforce {
@@ -58,6 +59,32 @@ TEST(InfluenceZoneClosure, MeasuredBetaOfIReplacesBagnoldsInEqs13And14) {
   EXPECT_NEAR(b.momentum_y, a.momentum_y * beta / 1.25, 1e-12);
 }
 
+TEST(InfluenceZoneClosure, AboveThetaMaxS1TakesTheWallFreeFlowUpstreamOfTheWall) {
+  ClosureParameters without = influence_closure(1.7, 0.9);
+  ClosureParameters with = without;
+  with.influence_length_factor = 2.0;
+  ApproachFlow f = flow_at(30.0, 0.014, 1.3);
+  f.mu1 = 0.45;  // below tan(30 deg): the flow accelerates towards the wall
+  const WallForcePrediction a = predict_wall_force(f, without), b = predict_wall_force(f, with);
+  const double beta = momentum_flux_factor(a.I, with), cos_theta = std::cos(f.theta);
+  const FlowSection S1 = wall_free_flow_upstream({f.h1, f.u1}, f.theta, f.g, beta, f.mu1, 2.0 * a.closure.L);
+  ASSERT_LT(S1.u, f.u1);
+  const double q = f.u1 * f.h1, u2 = a.closure.delta_u * f.u1;
+  EXPECT_NEAR(b.F_dyn, beta * f.rho1 * q * (S1.u - u2 * std::cos(a.closure.alpha)), 1e-12);  // Eq. (14) at S1
+  EXPECT_NEAR(b.F_pressure, 0.5 * with.k * f.rho1 * f.g * S1.h * S1.h * cos_theta, 1e-12);  // Eq. (15) at S1
+  EXPECT_EQ(b.F_weight_friction, a.F_weight_friction);  // the zone and the jet are the wall's
+  EXPECT_LT(b.Fn, a.Fn);
+  EXPECT_EQ(b.S1.u, S1.u);  // reported
+  EXPECT_EQ(a.S1.u, f.u1);
+  // At or below theta_max the incoming flow is uniform: S1 takes it as given.
+  ApproachFlow dense = flow_at(22.0);
+  dense.mu1 = 0.1;
+  EXPECT_EQ(predict_wall_force(dense, with).Fn, predict_wall_force(dense, without).Fn);
+  // Without the rheology's mu*(I) the accelerating regime cannot be brought to S1.
+  f.mu1 = NAN;
+  EXPECT_THROW(predict_wall_force(f, with), InputError);
+}
+
 TEST(InfluenceZoneFit, RecoversTheFactorsOfBudgetsMadeWithThem) {
   const ClosureParameters truth = influence_closure(1.6, 0.9);
   std::vector<InfluenceZoneSlope> slopes;
@@ -67,6 +94,7 @@ TEST(InfluenceZoneFit, RecoversTheFactorsOfBudgetsMadeWithThem) {
     const WallForcePrediction p = predict_wall_force(s.flow, truth);
     s.F_weight_friction = p.F_weight_friction;
     s.Fn = p.Fn;
+    s.S1_distance = (theta <= 24.0 ? 3.0 : theta == 26.0 ? 2.4 : 2.6) * p.closure.L;
     slopes.push_back(s);
   }
   const InfluenceZoneFit fit = fit_influence_zone(slopes, ClosureParameters{});
@@ -74,16 +102,23 @@ TEST(InfluenceZoneFit, RecoversTheFactorsOfBudgetsMadeWithThem) {
   EXPECT_NEAR(fit.dilute, 0.9, 1e-8);
   EXPECT_NEAR(fit.Pi_measured[2], 1.6, 1e-10);
   EXPECT_NEAR(fit.Pi_measured[6], 0.9, 1e-10);
+  // S1's distance over L: the mean above theta_max, where the closure uses it.
+  EXPECT_NEAR(fit.length_measured[0], 3.0, 1e-12);
+  EXPECT_NEAR(fit.length_factor, 2.5, 1e-12);
+  EXPECT_NEAR(fit.length_factor_se, 0.1, 1e-12);  // sample sd 0.1 sqrt(2) over sqrt(2)
   // The dense slopes alone: one constant for both regimes, with its variance on both.
   const std::vector<InfluenceZoneSlope> dense(slopes.begin(), slopes.begin() + 5);
   const InfluenceZoneFit one = fit_influence_zone(dense, ClosureParameters{});
   EXPECT_NEAR(one.factor, 1.6, 1e-8);
   EXPECT_EQ(one.dilute, one.factor);
   EXPECT_EQ(one.covariance[1], one.covariance[0]);
+  EXPECT_NEAR(one.length_factor, 3.0, 1e-12);  // and the one regime's length
   // A different truth gives a different answer: the fit reads the budgets.
   slopes[0].F_weight_friction *= 1.5;
   EXPECT_GT(std::abs(fit_influence_zone(slopes, ClosureParameters{}).factor - 1.6), 1e-3);
   EXPECT_THROW(fit_influence_zone({slopes[0]}, ClosureParameters{}), InputError);
+  slopes[3].S1_distance = NAN;  // a budget without its S1
+  EXPECT_THROW(fit_influence_zone(slopes, ClosureParameters{}), InputError);
 }
 
 }  // namespace

@@ -128,6 +128,8 @@ TEST(ClosureScene, InfluenceZoneLawReachesTheModelAndIsRefusedWithoutOne) {
   with_law.influence_factor_se = 0.13;
   with_law.influence_factor_dilute = 0.73261;
   with_law.influence_factor_dilute_se = 1.5;
+  with_law.influence_length_factor = 2.0137;
+  with_law.influence_length_factor_se = 0.05;
   with_law.beta_0 = 1.4;
   with_law.beta_I = 0.28;
   const auto path = closure_file("influence.h5", with_law);
@@ -135,12 +137,18 @@ TEST(ClosureScene, InfluenceZoneLawReachesTheModelAndIsRefusedWithoutOne) {
   EXPECT_TRUE(back.influence_zone_determined);
   EXPECT_EQ(back.influence_factor, with_law.influence_factor);
   EXPECT_EQ(back.influence_factor_dilute, with_law.influence_factor_dilute);
+  EXPECT_EQ(back.influence_length_factor, with_law.influence_length_factor);
+  EXPECT_EQ(back.influence_length_factor_se, with_law.influence_length_factor_se);
   EXPECT_EQ(back.beta_I, with_law.beta_I);
   const ControlVolumeScene w = build_control_volume_scene(scene(from_file(path, {"closure.kind=\"influence_zone\""})));
   EXPECT_EQ(w.closure.kind, ClosureKind::influence_zone);
   EXPECT_EQ(momentum_flux_factor(0.5, w.closure), 1.0 + 0.4 / (1.0 + 0.5 / 0.28));
   EXPECT_EQ(influence_zone_factor(w.closure.theta_max, w.closure), 1.65003);
   EXPECT_EQ(influence_zone_factor(w.closure.theta_max + 1e-9, w.closure), 0.73261);
+  EXPECT_EQ(w.closure.influence_length_factor, 2.0137);
+  // The incoming flow carries the rheology's mu*(I), which the accelerating regime's S1 needs.
+  const ApproachFlow f = approach_flow_at(w, w.theta);
+  EXPECT_EQ(f.mu1, w.rheology.mu(inertial_number(f.u1, f.h1, w.d, w.g * std::cos(w.theta), f.inertial_number)));
   const auto no_law = closure_file("no_law.h5", calibrated());
   EXPECT_FALSE(calib::read_closure_file(no_law).influence_zone_determined);
   const auto build = [&](std::vector<std::string> o) { return error_of([&] { build_control_volume_scene(scene(o)); }); };
