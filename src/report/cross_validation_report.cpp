@@ -128,6 +128,37 @@ std::string fn_table(const ComparisonSweep& sweep, const std::vector<std::string
   return md;
 }
 
+// Where each model's band misses the DEM, and why a band can: what it holds and what it does not.
+std::string band_coverage_section(const ComparisonSweep& sweep, const ComparisonSweep& heldout,
+                                  const std::vector<std::string>& models) {
+  std::string md =
+      "\n## Band coverage\n\nA continuum model's band is the 95 % propagation of the fitted uncertainties it consumes: "
+      "the rheology's covariance, and for the analytic model the influence-zone laws' (src/compare/prediction_band.hpp). "
+      "It holds no uncertainty of the model's form (the closure's geometry, the dead-zone obstacle, the toe impact, "
+      "a depth-averaged jump), so where the form is what misses, the band does not cover the DEM; the term that "
+      "differs most says where. The slopes where a model departs beyond the combined band (the DEM's and its own):\n\n";
+  for (const std::string& m : models) {
+    const ModelErrors fitted = model_errors(sweep, m, false), held = model_errors(heldout, m, true);
+    std::string misses;
+    for (const ComparisonSweep* s : {&sweep, &heldout})
+      for (const ModelComparison& c : s->slopes) {
+        const ModelAnswer* d = dem_of(c);
+        if (!d) continue;
+        for (const ModelAnswer& a : c.answers) {
+          if (a.no_answer || a.model != m) continue;
+          const ContributionVerdict v = contribution_verdict(a, *d);
+          if (!v.departs) continue;
+          misses += fmt::format("{}{:g}°{}: {:+.2g} N/m against ±{:.2g}, {} {:+.2g}", misses.empty() ? "" : "; ",
+                                c.theta_deg, s == &heldout ? " (held out)" : "", a.Fn - d->Fn,
+                                a.Fn_band.value_or(0.0) + d->Fn_band.value_or(0.0), v.responsible, v.difference);
+        }
+      }
+    md += fmt::format("- {}: covers {} of {} slopes, {} of {} held out{}\n", m, fitted.covered, fitted.compared,
+                      held.covered, held.compared, misses.empty() ? "" : "; misses " + misses);
+  }
+  return md;
+}
+
 }  // namespace
 
 std::string cross_validation_json(const ComparisonSweep& sweep, const ComparisonSweep& heldout,
@@ -226,6 +257,7 @@ std::string cross_validation_markdown(const ComparisonSweep& sweep, const Compar
                       compared, why.empty() ? "" : "; responsible: " + why);
   }
   md += "\n";
+  md += band_coverage_section(sweep, heldout, models);
   md += "\n## DEM momentum budget residual\n\n"
         "Measured Fn minus the sum of the DEM's contributions: how well the DEM's own measured budget closes (a record "
         "without one: what the control-volume balance with the DEM's measured geometry cannot explain even with a "

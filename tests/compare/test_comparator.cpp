@@ -382,6 +382,10 @@ TEST(ComparisonSweep, ReportAndValidationSetFromASyntheticDemDataSet) {
                   ["heldout_mean_abs_error"].is_null());
   const std::string md = cross_validation_markdown(sweep, heldout, "synthetic", "wallforce cross-validate ...", {});
   EXPECT_NE(md.find("## Held-out slopes"), std::string::npos);
+  // The band coverage names the count the JSON gives, and each slope the band misses with its term.
+  const int covered = j["models"]["analytic"]["band_covers_dem"].get<int>();
+  EXPECT_NE(md.find("- analytic: covers " + std::to_string(covered) + " of 3 slopes, "), std::string::npos) << md;
+  EXPECT_EQ(md.find("; misses ") != std::string::npos, covered < 3 || j["models"]["analytic"]["heldout_band_covers_dem"] == 0);
   EXPECT_EQ(cross_validation_markdown(sweep, ComparisonSweep{}, "s", "c", {}).find("## Held-out"), std::string::npos);
   std::filesystem::remove_all(held_file);
   EXPECT_NE(md.find("| 24 |"), std::string::npos);
