@@ -107,24 +107,27 @@ TEST(WallForceModel, InvalidInputsGiveTheirDocumentedMessages) {
 TEST(WallForceModel, NeverReturnsNonFiniteValues) {
   // Random inputs across and beyond the domain: each call either throws or returns finite fields.
   std::mt19937_64 rng(42);
-  std::uniform_real_distribution<double> theta(0.5, 89.9), depth(1e-4, 1.0), speed(1e-6, 50.0), ratio(0.05, 5.0);
+  std::uniform_real_distribution<double> theta(0.5, 89.9), depth(1e-4, 1.0), speed(1e-6, 50.0), ratio(0.05, 5.0),
+      friction(0.0, 1.5);
   int answered = 0;
   for (int i = 0; i < 20000; ++i) {
     ApproachFlow f = flow_at(theta(rng), depth(rng), speed(rng));
     f.wall_height = ratio(rng) * f.h1;
-    for (ClosureKind kind : {ClosureKind::final_sec4, ClosureKind::implicit_sec3}) {
+    f.mu1 = friction(rng);
+    for (ClosureKind kind : {ClosureKind::final_sec4, ClosureKind::implicit_sec3, ClosureKind::influence_zone}) {
       ClosureParameters p;
       p.kind = kind;
+      p.influence_length_factor = 2.0;  // the influence-zone closure brings the flow above theta_max to S1
       try {
         const WallForcePrediction r = predict_wall_force(f, p);
         ++answered;
-        for (double v : {r.Fn, r.R_y, r.V0, r.closure.L, r.F0_dyn, r.I, r.Fn / r.F0_hydro, r.Fn / r.F0_dyn})
+        for (double v : {r.Fn, r.R_y, r.V0, r.closure.L, r.F0_dyn, r.I, r.Fn / r.F0_hydro, r.Fn / r.F0_dyn, r.S1.h, r.S1.u})
           ASSERT_TRUE(std::isfinite(v));
       } catch (const ModelDomainError&) {
       }
     }
   }
-  EXPECT_GT(answered, 10000);
+  EXPECT_GT(answered, 15000);
 }
 
 
