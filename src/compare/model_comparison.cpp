@@ -204,7 +204,7 @@ ModelComparison compare_models(const Scene& scene, const CompareRequest& request
   if (settings.inflow == InflowSource::dem && dem.record) {
     const DemWallRecord& r = *dem.record;
     overrides.inflow = ControlVolumeSceneOverrides::Inflow{r.h1, r.u1, r.phi1, r.H};
-    out.inflow = fmt::format("DEM control flow at S1 ({}): h1 = {:.4g} m, u1 = {:.4g} m/s, phi1 = {:.4g}, H = {:.4g} m",
+    out.inflow = fmt::format("DEM control flow, undisturbed by the wall ({}): h1 = {:.4g} m, u1 = {:.4g} m/s, phi1 = {:.4g}, H = {:.4g} m",
                              dem.source, r.h1, r.u1, r.phi1, r.H);
   } else {
     out.inflow = "the scene's inflow rule (" + scene.text("inflow.rule") + ")" +

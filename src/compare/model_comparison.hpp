@@ -1,8 +1,9 @@
 #pragma once
 // The same scene through several models, side by side (issue 7): each model's answer with its
 // uncertainty, its relative difference to a reference model's Fn (the DEM where it answers), and what
-// it cost. The continuum models see one incoming flow (compare.inflow: the DEM control flow at S1
-// where the DEM data set has the slope, or the scene's inflow rule) and one rheology.
+// it cost. The continuum models see one incoming flow (compare.inflow: the DEM control flow, undisturbed by
+// the wall: the periodic cell's uniform flow, or the reservoir channel's at the wall's place without the wall,
+// where the DEM data set has the slope; or the scene's inflow rule) and one rheology.
 #include <functional>
 #include <optional>
 #include <string>
