@@ -21,6 +21,7 @@ InfluenceZoneFit fit_influence_zone(const std::vector<InfluenceZoneSlope>& slope
   closure.kind = ClosureKind::influence_zone;
   closure.influence_factor = 1.0;
   closure.influence_factor_dilute = 1.0;
+  closure.influence_length_factor = 0.0;  // F_weight-friction does not depend on where S1's flow is taken
   std::vector<double> index, y, W, weight_scale;
   std::vector<bool> dense;
   InfluenceZoneFit out;

@@ -99,6 +99,10 @@ TEST(InfluenceZoneFit, RecoversTheFactorsOfBudgetsMadeWithThem) {
   }
   const InfluenceZoneFit fit = fit_influence_zone(slopes, ClosureParameters{});
   EXPECT_NEAR(fit.factor, 1.6, 1e-8);
+  // A closure that already carries a length (a refit) needs no mu*(I) of the DEM's flows: the fit reads F_wf only.
+  ClosureParameters refit;
+  refit.influence_length_factor = 2.0;
+  EXPECT_EQ(fit_influence_zone(slopes, refit).dilute, fit.dilute);
   EXPECT_NEAR(fit.dilute, 0.9, 1e-8);
   EXPECT_NEAR(fit.Pi_measured[2], 1.6, 1e-10);
   EXPECT_NEAR(fit.Pi_measured[6], 0.9, 1e-10);
