@@ -3,6 +3,7 @@ add_library(wallforce_dem
   neighbor_list.cpp
   dem_state_check.cpp
   dem_engine.cpp
+  slab_decomposition.cpp
   binary_collision.cpp
   rough_base.cpp
   depth_profiles.cpp

@@ -414,10 +414,17 @@ void DemEngine::reorder_grains() {
 
 void DemEngine::advance_steps(std::uint64_t steps, bool record_pairs, const StepHooks& hooks) {
   const int team = team_size();
-  if (team > 1) {
+  if (team == 1) {
+    advance_serial(steps, record_pairs, hooks);
+  } else if (state_.walls.empty() && state_.segments.empty() && !hooks.before_step && !hooks.after_step &&
+             !hooks.side) {
+    advance_slabs(steps, record_pairs, team);
+  } else {
     advance_parallel(steps, record_pairs, hooks, team);
-    return;
   }
+}
+
+void DemEngine::advance_serial(std::uint64_t steps, bool record_pairs, const StepHooks& hooks) {
   Grains& g = state_.grains;
   const double dt = setup_.time_step;
   const double h = 0.5 * dt;
@@ -496,6 +503,17 @@ std::size_t DemEngine::memory_bytes() const {
   for (const PlaneWall& w : state_.walls) b += bytes_of(w.spring) + bytes_of(w.contacts);
   for (const SegmentWall& w : state_.segments) b += bytes_of(w.spring) + bytes_of(w.contacts);
   return b;
+}
+
+Eigen::Vector2d DemEngine::fixed_force_of_step(std::uint64_t s) const {
+  const std::size_t n_fixed = fixed_grains_.size();
+  const double* f = fixed_force_steps_.data() + (s & 1) * 2 * n_fixed;
+  double fx = 0.0, fz = 0.0;
+  for (std::size_t k = 0; k < n_fixed; ++k) {
+    fx += f[2 * k];
+    fz += f[2 * k + 1];
+  }
+  return Eigen::Vector2d(fx, fz);
 }
 
 Eigen::Vector2d DemEngine::fixed_force() const {
@@ -814,16 +832,6 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const S
   std::exception_ptr error, side_error;
   // Total force on the fixed grains at the previous evaluation, for the trapezoid rule of their impulse.
   Eigen::Vector2d fixed_before = fixed_force();
-  // The serial path's fixed_force() of step s, from the copies of the fixed grains' forces.
-  auto fixed_force_of_step = [&](std::uint64_t s) {
-    const double* f = fixed_force_steps_.data() + (s & 1) * 2 * n_fixed;
-    double fx = 0.0, fz = 0.0;
-    for (std::size_t k = 0; k < n_fixed; ++k) {
-      fx += f[2 * k];
-      fz += f[2 * k + 1];
-    }
-    return Eigen::Vector2d(fx, fz);
-  };
   // The grains and the list hold the current buffers again (serial: every thread holds the same ones).
   auto normalise = [&](const Kinematics& current, const double* spring) {
     if (current.x != g.x.data()) swap_kinematics();
@@ -1002,6 +1010,210 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const S
   if (overlap_found) report_overlap();
   if (error) std::rethrow_exception(error);
   if (side_error) std::rethrow_exception(side_error);
+}
+
+template <bool Record>
+bool DemEngine::slab_forces(Slab& sl) {
+  const std::size_t m = sl.global.size();
+  double* fx = sl.fx.data();
+  double* fz = sl.fz.data();
+  double* torque = sl.torque.data();
+  std::copy_n(sl.weight_x.data(), m, fx);  // a ghost's sums are never read
+  std::copy_n(sl.weight_z.data(), m, fz);
+  std::fill_n(torque, m, 0.0);
+  const GrainArrays grains{sl.x.data(), sl.z.data(), sl.vx.data(), sl.vz.data(), sl.omega.data(), sl.radius.data()};
+  const std::uint32_t np = static_cast<std::uint32_t>(sl.first.size());
+  PairRecord record{};
+  if (Record) {
+    for (std::vector<double>* v : {&sl.rec_fx, &sl.rec_fz, &sl.rec_torque_a, &sl.rec_torque_b, &sl.rec_branch_x,
+                                   &sl.rec_branch_z})
+      v->resize(np);
+    sl.rec_touching.resize(np);
+    record = {sl.rec_fx.data(),       sl.rec_fz.data(),       sl.rec_torque_a.data(), sl.rec_torque_b.data(),
+              sl.rec_branch_x.data(), sl.rec_branch_z.data(), sl.rec_touching.data()};
+  }
+  const std::uint32_t count = list_touching_pairs<Record, true>(
+      np, [](std::uint32_t q) { return q; }, sl.first.data(), sl.second.data(), grains, setup_.length_x,
+      sl.spring.data(), sl.spring.data(), sl.touching.data(), record);
+  return touching_pair_forces<Record, true>(
+      sl.touching.data(), count, sl.first.data(), sl.second.data(), grains, setup_.length_x, sl.spring.data(),
+      sl.damping.data(), setup_.law, setup_.max_overlap_ratio, setup_.time_step, record,
+      [fx, fz, torque](std::uint32_t, std::uint32_t a, std::uint32_t b, const PairResult& r) {
+        add_pair_force(fx, fz, torque, a, b, r, true);
+      });
+}
+
+// Several threads on slabs of x (slab_decomposition.hpp), one parallel region per call. Per step, each thread:
+//   kick-drift of its owned grains in place, their copy into its export buffer of the step's parity | barrier |
+//   (when some grain moved more than skin/2: its grains and springs back into the engine's arrays, the list
+//   built by the team, the slabs cut and extracted again) or its ghosts from the owners' export buffers |
+//   the serial pair loop on its arrays.
+// One barrier per step: an export buffer of parity s is read during step s and written again at step s + 2,
+// after the barrier of step s + 1, which every reader passes only when done; everything else a thread writes
+// is its own. Step s - 1's overlap check and books (fixed-grain impulse, step count, on thread 0) come after
+// step s's barrier, as in advance_parallel(). On a deep overlap the team stops a step late, having drifted in
+// place: the call is then replayed on one thread from its start, which stops where the serial path stops
+// with the same state and report (the numbers are the same on any thread count).
+void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, int threads) {
+  Grains& g = state_.grains;
+  NeighborList& nl = state_.neighbors;
+  const double dt = setup_.time_step, h = 0.5 * dt, length_x = setup_.length_x;
+  const ContactLaw law = setup_.law;
+  const DemState start = state_;  // for the replay of a call that stops on an overlap
+  constexpr std::size_t kPad = 64;  // one flag per cache line
+  std::vector<std::uint8_t> moved(2 * static_cast<std::size_t>(threads) * kPad, 0), deep(moved.size(), 0);
+  auto flag = [&](std::vector<std::uint8_t>& f, std::uint64_t s, int t) -> std::uint8_t& {
+    return f[((s & 1) * static_cast<std::size_t>(threads) + static_cast<std::size_t>(t)) * kPad];
+  };
+  if (pair_damping_.size() != nl.pair_count()) update_pair_damping();
+  const std::size_t n_fixed = fixed_grains_.size();
+  fixed_force_steps_.resize(4 * n_fixed);  // [step parity][fixed grain][x, z]
+  Eigen::Vector2d fixed_before = fixed_force();
+  bool overlap_found = false;
+  PairRecord record_arrays{};
+  const std::uint64_t first_step = state_.step;  // state_.step itself trails inside the region
+  const double gx = setup_.gravity.x(), gz = setup_.gravity.y();
+#pragma omp parallel num_threads(threads)
+  {
+#ifdef _OPENMP
+    const int tid = omp_get_thread_num(), team = omp_get_num_threads();
+#else
+    const int tid = 0, team = 1;
+#endif
+    // The team may be smaller than asked (OMP_THREAD_LIMIT); the slabs are the team's.
+    auto cut = [&] {
+      if (slab_share_.size() != static_cast<std::size_t>(team)) {
+        slab_share_.assign(static_cast<std::size_t>(team), 1.0 / team);
+        slab_share_timed_ = false;
+      } else if (slabs_.size() == static_cast<std::size_t>(team)) {
+        std::vector<double> seconds(static_cast<std::size_t>(team));
+        for (std::size_t t = 0; t < seconds.size(); ++t) seconds[t] = slab_seconds_[t * kBusyStride];
+        slab_share_timed_ |= slab_shares(slabs_, seconds, slab_share_timed_ ? 0.5 : 1.0, slab_share_);
+      }
+      slab_partition(g, nl, length_x, slab_share_, slab_cut_, slabs_);
+      slab_seconds_.assign(static_cast<std::size_t>(team) * kBusyStride, 0.0);
+    };
+#pragma omp single
+    cut();
+    slab_extract(static_cast<std::size_t>(tid), g, nl, pair_damping_, fixed_grains_, gx, gz, slab_cut_,
+                 slabs_[static_cast<std::size_t>(tid)]);
+#pragma omp barrier
+    slab_link_ghosts(slab_cut_, slabs_[static_cast<std::size_t>(tid)]);
+    Slab* mine = &slabs_[static_cast<std::size_t>(tid)];
+    double busy = 0.0;  // seconds of this thread's own work since the cut
+    bool stop = false;  // the same for every thread: read from flags all of them see
+    for (std::uint64_t s = 0; s < steps && !stop; ++s) {
+      {
+        const double started = clock_seconds();
+        const ListDrift c = list_drift(nl, first_step + s + 1, dt);
+        Slab& sl = *mine;
+        auto run = [&](auto kicks) {
+          return kick_drift_arrays<decltype(kicks)::value, true>(
+              sl.owned, h, dt, length_x, 0.25 * nl.skin * nl.skin, c, sl.x.data(), sl.z.data(), sl.vx.data(),
+              sl.vz.data(), sl.omega.data(), nullptr, nullptr, nullptr, nullptr, nullptr, sl.fx.data(), sl.fz.data(),
+              sl.torque.data(), sl.inv_mass.data(), sl.inv_inertia.data(), sl.x_at_build.data(),
+              sl.z_at_build.data());
+        };
+        const bool my_moved = s == 0 ? run(std::integral_constant<int, 1>{}) : run(std::integral_constant<int, 2>{});
+        slab_export(sl, static_cast<int>(s & 1));
+        flag(moved, s, tid) = my_moved || drift_too_far(nl, c);
+        busy += clock_seconds() - started;
+      }
+#pragma omp barrier
+      if (s > 0) {
+        bool any_deep = false;
+        for (int t = 0; t < team; ++t) any_deep |= flag(deep, s - 1, t) != 0;
+        if (any_deep) {
+          stop = true;
+          break;
+        }
+        if (tid == 0) {  // step s - 1's books: nothing else in the region reads them
+          const Eigen::Vector2d fixed_now = fixed_force_of_step(s - 1);
+          state_.fixed_impulse += h * (fixed_before + fixed_now);
+          fixed_before = fixed_now;
+          ++state_.step;
+        }
+      }
+      bool stale = false;
+      for (int t = 0; t < team; ++t) stale |= flag(moved, s, t) != 0;
+      if (stale) {
+        slab_gather(*mine, g, nl);
+        slab_seconds_[static_cast<std::size_t>(tid) * kBusyStride] += busy;
+        busy = 0.0;
+#pragma omp barrier
+        neighbor_list_build_team(nl, g, length_x, setup_.skin, first_step + s + 1, build_scratch_);
+#pragma omp single
+        {
+          pair_damping_.resize(nl.pair_count());
+          crossings_current_ = false;  // what the block path and the walls keyed on the old list
+          block_start_.clear();
+          candidates_of_build_ = 0;
+          cut();
+        }
+#pragma omp for schedule(static)
+        for (std::size_t p = 0; p < nl.pair_count(); ++p)
+          pair_damping_[p] = normal_damping(law, 1.0 / (g.inv_mass[nl.first[p]] + g.inv_mass[nl.second[p]]));
+        slab_extract(static_cast<std::size_t>(tid), g, nl, pair_damping_, fixed_grains_, gx, gz, slab_cut_,
+                     slabs_[static_cast<std::size_t>(tid)]);
+#pragma omp barrier
+        slab_link_ghosts(slab_cut_, slabs_[static_cast<std::size_t>(tid)]);
+        mine = &slabs_[static_cast<std::size_t>(tid)];
+      } else {
+        slab_import_ghosts(*mine, slabs_, static_cast<int>(s & 1));
+      }
+      const bool record = record_pairs && s + 1 == steps;
+      if (record) {
+#pragma omp single
+        record_arrays = pair_record();
+      }
+      const double started = clock_seconds();
+      Slab& sl = *mine;
+      flag(deep, s, tid) = (record ? slab_forces<true>(sl) : slab_forces<false>(sl)) ? 1 : 0;
+      if (record)
+        for (std::size_t p = 0; p < sl.first.size(); ++p) {
+          if (!sl.writes_spring[p]) continue;  // the slab of the pair's first grain records it
+          const std::uint32_t q = sl.global_pair[p];
+          record_arrays.fx[q] = sl.rec_fx[p];
+          record_arrays.fz[q] = sl.rec_fz[p];
+          record_arrays.torque_a[q] = sl.rec_torque_a[p];
+          record_arrays.torque_b[q] = sl.rec_torque_b[p];
+          record_arrays.branch_x[q] = sl.rec_branch_x[p];
+          record_arrays.branch_z[q] = sl.rec_branch_z[p];
+          record_arrays.touching[q] = sl.rec_touching[p];
+        }
+      double* fixed_out = fixed_force_steps_.data() + (s & 1) * 2 * n_fixed;
+      for (std::size_t k = 0; k < sl.fixed_local.size(); ++k) {
+        fixed_out[2 * sl.fixed_rank[k]] = sl.fx[sl.fixed_local[k]];
+        fixed_out[2 * sl.fixed_rank[k] + 1] = sl.fz[sl.fixed_local[k]];
+      }
+      busy += clock_seconds() - started;
+    }
+    slab_seconds_[static_cast<std::size_t>(tid) * kBusyStride] += busy;
+    if (!stop && steps > 0) {  // the last step's overlap check and books
+#pragma omp barrier
+      bool any_deep = false;
+      for (int t = 0; t < team; ++t) any_deep |= flag(deep, steps - 1, t) != 0;
+      stop = any_deep;
+      if (tid == 0 && !any_deep) {
+        state_.fixed_impulse += h * (fixed_before + fixed_force_of_step(steps - 1));
+        ++state_.step;
+      }
+    }
+    if (stop) {
+      if (tid == 0) overlap_found = true;
+    } else {
+      Slab& sl = *mine;
+      if (steps > 0)  // the closing half kick of the last step
+        kick_serial(sl.owned, h, sl.vx.data(), sl.vz.data(), sl.omega.data(), sl.fx.data(), sl.fz.data(),
+                    sl.torque.data(), sl.inv_mass.data(), sl.inv_inertia.data());
+      slab_gather(sl, g, nl);
+    }
+  }
+  if (overlap_found) {
+    state_ = start;
+    advance_serial(steps, record_pairs, {});
+    throw std::logic_error("advance_slabs(): a deep overlap on the team did not recur on one thread");
+  }
 }
 
 Eigen::Vector2d DemEngine::wall_contact(std::size_t i, double overlap, double nx, double nz,

@@ -28,6 +28,7 @@
 #include "dem/neighbor_list.hpp"
 #include "dem/plane_wall.hpp"
 #include "dem/segment_wall.hpp"
+#include "dem/slab_decomposition.hpp"
 
 namespace wallforce::dem {
 
@@ -146,8 +147,24 @@ class DemEngine {
   PairRecord pair_record();
   /// advance() between two renumberings: on one thread, or on a team (advance_parallel()).
   void advance_steps(std::uint64_t steps, bool record_pairs, const StepHooks& hooks);
-  /// advance() on several threads: one OpenMP region for all the steps (dem_engine.cpp explains the order).
+  /// advance() on one thread.
+  void advance_serial(std::uint64_t steps, bool record_pairs, const StepHooks& hooks);
+  /// advance() on several threads with walls or hooks: one OpenMP region for all the steps, each thread a block
+  /// of grain indices (dem_engine.cpp explains the order).
   void advance_parallel(std::uint64_t steps, bool record_pairs, const StepHooks& hooks, int team);
+  /// advance() on several threads without walls, segments or hooks: each thread a slab of x on private arrays
+  /// (slab_decomposition.hpp; dem_engine.cpp explains the order).
+  void advance_slabs(std::uint64_t steps, bool record_pairs, int team);
+  /// One slab's forces of the step, as pair_loop() computes them for its grains; Record: into its record.
+  template <bool Record>
+  bool slab_forces(Slab& slab);
+  std::vector<Slab> slabs_;
+  SlabCut slab_cut_;
+  std::vector<double> slab_share_;    // each thread's share of the modelled work (slab_shares())
+  bool slab_share_timed_ = false;     // slab_share_ came from a timing
+  std::vector<double> slab_seconds_;  // each thread's seconds on its slab since the cut, kBusyStride apart
+  /// The fixed grains' total force of step s, summed as fixed_force() sums it, from the copies a team made.
+  Eigen::Vector2d fixed_force_of_step(std::uint64_t s) const;
   /// Renumbers the mobile grains (the fixed ones keep their indices, which scenes rely on) by column, then row,
   /// of a grid of cells 2 r_max wide, carrying everything that is per grain or per pair along.
   void reorder_grains();

@@ -153,7 +153,9 @@ TEST(Threads, RenumberingTheGrainsInSpaceChangesOnlyTheOrderOfTheSums) {
       const std::size_t j = it->second;
       reordered |= j != i;
       EXPECT_EQ(ga.fixed[i], gb.fixed[j]);
-      if (ga.fixed[i]) EXPECT_EQ(i, j) << "fixed grains keep their index";
+      if (ga.fixed[i]) {
+        EXPECT_EQ(i, j) << "fixed grains keep their index";
+      }
       dx = std::max({dx, std::abs(ga.x[i] - gb.x[j]), std::abs(ga.z[i] - gb.z[j])});
       dv = std::max({dv, std::abs(ga.vx[i] - gb.vx[j]), std::abs(ga.vz[i] - gb.vz[j])});
     }

@@ -1,0 +1,98 @@
+#pragma once
+// Spatial decomposition of one engine's grains between the threads of a team (issue 17): each thread owns the
+// grains of a slab of x (a run of columns of the periodic domain) and steps them on private arrays, beside
+// copies of the other slabs' grains its pairs reach (its ghosts). A ghost's kinematics are refreshed every
+// step from its owner's export buffer; nothing else is shared between steps, so a step needs one barrier, no
+// thread reads arrays another writes, and the pair loop is the serial one (a ghost's own sums are computed
+// and never read).
+//
+// Bitwise the serial path: a slab lists every listed pair with an owned grain, in the global list's order and
+// orientation (first < second by global index), so each owned grain receives its pair forces in the order one
+// thread adds them (increasing pair index), from the same springs and damping. A pair between two slabs is
+// computed on both, from the same values, so its two springs stay equal; the slab of its first grain writes
+// it back. The local numbering (owned grains first, then ghosts) changes no number.
+//
+// The slabs change only at a list build, between steps: the grains and springs go back to the engine's arrays
+// (slab_gather()), the list is built, and the slabs are cut again (slab_partition(), slab_extract()).
+#include <cstddef>
+#include <cstdint>
+#include <new>
+#include <vector>
+
+#include "dem/grains.hpp"
+#include "dem/neighbor_list.hpp"
+
+namespace wallforce::dem {
+
+/// Storage on 64-byte boundaries: the kick-drift's vector loads and stores then never straddle a cache line.
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{64})); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t{64}); }
+  bool operator==(const CacheLineAllocator&) const { return true; }
+};
+template <class T>
+using AlignedVector = std::vector<T, CacheLineAllocator<T>>;
+
+struct Slab {
+  std::vector<std::uint32_t> global;  // local -> global grain: owned [0, owned), then the ghosts
+  std::size_t owned = 0;
+  AlignedVector<double> x, z, vx, vz, omega, fx, fz, torque;
+  AlignedVector<double> radius, inv_mass, inv_inertia, weight_x, weight_z;  // weight: m g, zero for fixed grains
+  AlignedVector<double> x_at_build, z_at_build;                             // of the owned grains
+  // The pairs with an owned grain, in the global list's order, by local index.
+  std::vector<std::uint32_t> first, second, global_pair;
+  std::vector<std::uint8_t> writes_spring;  // the pair's first grain is owned: this slab writes its spring back
+  std::vector<double> spring, damping;
+  std::vector<std::uint32_t> touching;  // scratch of the pair loop
+  // The record of the last step of a call, by local pair (PairForces' fields and the pair torques).
+  std::vector<double> rec_fx, rec_fz, rec_torque_a, rec_torque_b, rec_branch_x, rec_branch_z;
+  std::vector<std::uint8_t> rec_touching;
+  std::vector<std::uint32_t> exported;                  // owned local indices that are ghosts of other slabs
+  std::vector<double> export_buffer[2];                 // per step parity: x, z, vx, vz, omega of each
+  std::vector<std::uint32_t> ghost_slab, ghost_slot;    // per ghost: its owner and its place in their exports
+  std::vector<std::uint32_t> fixed_local, fixed_rank;   // owned fixed grains: local index, rank among fixed
+  double work = 0.0;                                    // modelled work at the cut (slab_partition())
+};
+
+/// What the cut keeps between builds: each grain's slab and the scratch of the extraction.
+struct SlabCut {
+  std::vector<std::uint32_t> owner;          // slab of each grain
+  std::vector<std::uint32_t> export_slot;    // per grain: its place in its owner's exports (ghosts only)
+  std::vector<std::vector<std::uint32_t>> local_of;  // per slab: global -> local (kNone outside)
+  std::vector<double> column_work;
+  static constexpr std::uint32_t kNone = ~std::uint32_t{0};
+};
+
+/// Each grain's slab: the domain's columns (about 2 r_max wide) cut into len(share) runs along x, run t holding
+/// the fraction share[t] of the modelled work (a kick-drift and a share of each listed pair per grain). The
+/// shares come from the threads' measured rates (slab_shares()); any cut gives the same numbers.
+void slab_partition(const Grains& grains, const NeighborList& list, double length_x, const std::vector<double>& share,
+                    SlabCut& cut, std::vector<Slab>& slabs);
+
+/// Thread t's part of the extraction: its grains, pairs, exports and fixed grains, from the engine's arrays.
+/// Every slab's slab_extract() must be done before any slab_link_ghosts() (a barrier between).
+void slab_extract(std::size_t t, const Grains& grains, const NeighborList& list, const std::vector<double>& damping,
+                  const std::vector<std::uint32_t>& fixed_grains, double gravity_x, double gravity_z, SlabCut& cut,
+                  Slab& slab);
+void slab_link_ghosts(const SlabCut& cut, Slab& slab);
+
+/// The owned grains' kinematics into the export buffer of step parity `parity`.
+void slab_export(Slab& slab, int parity);
+/// The ghosts' kinematics from their owners' export buffers of step parity `parity`.
+void slab_import_ghosts(Slab& slab, const std::vector<Slab>& slabs, int parity);
+
+/// The owned grains' kinematics and forces, and the springs the slab writes, back into the engine's arrays.
+void slab_gather(const Slab& slab, Grains& grains, NeighborList& list);
+
+/// New shares from the seconds each thread worked on its slab's modelled work: the fraction `move` of the way to
+/// the shares of equal time (all of it at the first timing; halfway after, so that timing noise is damped).
+/// Returns false, keeping the shares, when some thread has no timing or no work.
+bool slab_shares(const std::vector<Slab>& slabs, const std::vector<double>& seconds, double move,
+                 std::vector<double>& share);
+
+}  // namespace wallforce::dem
