@@ -190,7 +190,7 @@ class DemEngine {
   std::vector<std::uint32_t> fixed_grains_;
   std::vector<double> pair_damping_;  // Cn per listed pair, set at each list build
   std::vector<std::uint32_t> contact_pair_;  // serial force pass: the listed pairs that touch (scratch)
-  struct ThreadPairs {  // one thread's lists in advance_parallel() (scratch)
+  struct alignas(64) ThreadPairs {  // one thread's lists in advance_parallel() (scratch)
     std::vector<std::uint32_t> pair;        // its touching pairs of the step
     std::vector<std::uint32_t> incoming;    // the listed pairs of lower threads' rows whose b it owns
     std::vector<std::uint32_t> outgoing;    // the listed pairs of its rows whose b a higher thread owns

@@ -61,7 +61,7 @@ struct NeighborBuildScratch {
   CellGrid grid;
   std::vector<std::uint32_t> old_row_start, old_second;
   std::vector<double> old_spring;
-  struct Rows {
+  struct alignas(64) Rows {  // a cache line each: the threads grow theirs at once
     std::vector<std::uint32_t> second, row;
     std::vector<double> spring;
   };

@@ -38,7 +38,7 @@ struct CacheLineAllocator {
 template <class T>
 using AlignedVector = std::vector<T, CacheLineAllocator<T>>;
 
-struct Slab {
+struct alignas(64) Slab {  // a cache line apart: each thread writes its own
   std::vector<std::uint32_t> global;  // local -> global grain: owned [0, owned), then the ghosts
   std::size_t owned = 0;
   AlignedVector<double> x, z, vx, vz, omega, fx, fz, torque;

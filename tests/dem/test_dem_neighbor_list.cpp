@@ -225,7 +225,9 @@ TEST(NeighborList, APatchListsTheGrainsPlacedAnewAndKeepsEverySpring) {
   for (std::size_t p = 0; p < list.pair_count(); ++p) {
     const std::uint32_t a = list.first[p], b = list.second[p];
     ASSERT_LT(a, b);
-    if (p + 1 < list.pair_count() && list.first[p + 1] == a) ASSERT_LT(b, list.second[p + 1]);
+    if (p + 1 < list.pair_count() && list.first[p + 1] == a) {
+      ASSERT_LT(b, list.second[p + 1]);
+    }
     const bool old_pair = b < n0 && stayed(a) && stayed(b);
     if (old_pair) {
       EXPECT_EQ(list.spring[p], spring_of[a * n0 + b]) << a << " " << b;
