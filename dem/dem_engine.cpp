@@ -79,6 +79,37 @@ inline PairResult contact_interaction(const GrainView& a, const GrainView& b, do
           -b.radius * f.tangential, true, k.overlap > max_overlap_ratio * r_sum};
 }
 
+// One flag per thread and step parity, a cache line apart: what the threads of a step tell each other (some
+// grain moved more than skin/2, some overlap too deep). Step s's flags are read after its barrier and written
+// again at step s + 2, after a barrier every reader has passed.
+class TeamFlags {
+ public:
+  explicit TeamFlags(int threads) : threads_(static_cast<std::size_t>(threads)), flags_(2 * threads_ * kPad, 0) {}
+  std::uint8_t& at(std::uint64_t s, int t) { return flags_[((s & 1) * threads_ + static_cast<std::size_t>(t)) * kPad]; }
+  bool any(std::uint64_t s, int team) {
+    bool any = false;
+    for (int t = 0; t < team; ++t) any |= at(s, t) != 0;
+    return any;
+  }
+
+ private:
+  static constexpr std::size_t kPad = 64;
+  std::size_t threads_;
+  std::vector<std::uint8_t> flags_;
+};
+
+// This thread's number and its team's size (0 and 1 outside OpenMP).
+struct TeamMember {
+  int tid, team;
+};
+TeamMember team_member() {
+#ifdef _OPENMP
+  return {omp_get_thread_num(), omp_get_num_threads()};
+#else
+  return {0, 1};
+#endif
+}
+
 // The grain arrays the pair kernels read.
 struct GrainArrays {
   const double *x, *z, *vx, *vz, *omega, *radius;
@@ -498,11 +529,36 @@ std::size_t DemEngine::memory_bytes() const {
   for (const std::vector<std::uint32_t>* v :
        {&nl.row_start, &nl.first, &nl.second, &contact_pair_})
     b += bytes_of(*v);
+  // The slabs' private copies (advance_slabs()).
+  for (const Slab& sl : slabs_) {
+    for (const AlignedVector<double>* v : {&sl.x, &sl.z, &sl.vx, &sl.vz, &sl.omega, &sl.fx, &sl.fz, &sl.torque,
+                                           &sl.radius, &sl.inv_mass, &sl.inv_inertia, &sl.weight_x, &sl.weight_z,
+                                           &sl.x_at_build, &sl.z_at_build})
+      b += v->capacity() * sizeof(double);
+    for (const std::vector<double>* v : {&sl.spring, &sl.damping, &sl.rec_fx, &sl.rec_fz, &sl.rec_torque_a,
+                                         &sl.rec_torque_b, &sl.rec_branch_x, &sl.rec_branch_z,
+                                         &sl.export_buffer[0], &sl.export_buffer[1]})
+      b += bytes_of(*v);
+    for (const std::vector<std::uint32_t>* v : {&sl.global, &sl.first, &sl.second, &sl.global_pair, &sl.touching,
+                                                &sl.exported, &sl.ghost_slab, &sl.ghost_slot, &sl.fixed_local,
+                                                &sl.fixed_rank})
+      b += bytes_of(*v);
+    b += bytes_of(sl.writes_spring) + bytes_of(sl.rec_touching);
+  }
+  for (const std::vector<std::uint32_t>& v : slab_cut_.local_of) b += bytes_of(v);
+  b += bytes_of(slab_cut_.owner) + bytes_of(slab_cut_.export_slot);
   for (const ThreadPairs& t : thread_pairs_) b += bytes_of(t.pair) + bytes_of(t.incoming) + bytes_of(t.outgoing);
   b += bytes_of(g.fixed) + bytes_of(pairs_.touching) + bytes_of(fixed_grains_);
   for (const PlaneWall& w : state_.walls) b += bytes_of(w.spring) + bytes_of(w.contacts);
   for (const SegmentWall& w : state_.segments) b += bytes_of(w.spring) + bytes_of(w.contacts);
   return b;
+}
+
+void DemEngine::close_team_step(std::uint64_t s, Eigen::Vector2d& fixed_before) {
+  const Eigen::Vector2d fixed_now = fixed_force_of_step(s);
+  state_.fixed_impulse += 0.5 * setup_.time_step * (fixed_before + fixed_now);
+  fixed_before = fixed_now;
+  ++state_.step;
 }
 
 Eigen::Vector2d DemEngine::fixed_force_of_step(std::uint64_t s) const {
@@ -815,11 +871,7 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const S
   NeighborList& nl = state_.neighbors;
   const double dt = setup_.time_step, h = 0.5 * dt, length_x = setup_.length_x;
   const ContactLaw law = setup_.law;
-  constexpr std::size_t kPad = 64;  // one flag per cache line
-  std::vector<std::uint8_t> moved(2 * static_cast<std::size_t>(threads) * kPad, 0), deep(moved.size(), 0);
-  auto flag = [&](std::vector<std::uint8_t>& f, std::uint64_t s, int t) -> std::uint8_t& {
-    return f[((s & 1) * static_cast<std::size_t>(threads) + static_cast<std::size_t>(t)) * kPad];
-  };
+  TeamFlags moved(threads), deep(threads);
   thread_pairs_.resize(static_cast<std::size_t>(threads));
   if (pair_damping_.size() != nl.pair_count()) update_pair_damping();
   size_spare_kinematics();
@@ -844,11 +896,8 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const S
   if (hooks.before_step && steps > 0) hooks.before_step(0);
 #pragma omp parallel num_threads(threads)
   {
-#ifdef _OPENMP
-    const int tid = omp_get_thread_num(), team = omp_get_num_threads();
-#else
-    const int tid = 0, team = 1;
-#endif
+    const TeamMember me = team_member();
+    const int tid = me.tid, team = me.team;
     ThreadPairs& mine = thread_pairs_[static_cast<std::size_t>(tid)];
     // The team may be smaller than asked (OMP_THREAD_LIMIT); the blocks are the team's.
 #pragma omp single
@@ -874,30 +923,22 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const S
         const std::size_t g1 = block_start_[static_cast<std::size_t>(tid) + 1];
         const double started = clock_seconds();
         const ListDrift c = list_drift(nl, first_step + s + 1, dt);
-        flag(moved, s, tid) =
+        moved.at(s, tid) =
             kick_drift(s == 0, g0, g1, h, dt, length_x, 0.25 * nl.skin * nl.skin, c, cur, next, g, nl) ||
             drift_too_far(nl, c);
         busy += clock_seconds() - started;
       }
 #pragma omp barrier
       if (!serial_end && s > 0) {
-        bool any_deep = false;
-        for (int t = 0; t < team; ++t) any_deep |= flag(deep, s - 1, t) != 0;
-        if (any_deep) {  // the grains of step s - 1 are still the current buffer
+        if (deep.any(s - 1, team)) {  // the grains of step s - 1 are still the current buffer
           if (tid == 0) overlap_found = true;
           stop = true;
           break;
         }
-        if (tid == 0) {  // step s - 1's books: nothing else in the region reads them
-          const Eigen::Vector2d fixed_now = fixed_force_of_step(s - 1);
-          state_.fixed_impulse += h * (fixed_before + fixed_now);
-          fixed_before = fixed_now;
-          ++state_.step;
-        }
+        if (tid == 0) close_team_step(s - 1, fixed_before);  // nothing else in the region reads them
       }
       std::swap(cur, next);
-      bool stale = false;
-      for (int t = 0; t < team; ++t) stale |= flag(moved, s, t) != 0;
+      const bool stale = moved.any(s, team);
       const bool record = record_pairs && s + 1 == steps;
       if (stale) {
         *busy_slot += busy;
@@ -937,7 +978,7 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const S
       const double started = clock_seconds();
       const bool my_deep = record ? thread_forces<true>(mine, b0, b1, cur, spring, spring_next, record_arrays)
                                   : thread_forces<false>(mine, b0, b1, cur, spring, spring_next, record_arrays);
-      flag(deep, s, tid) = my_deep ? 1 : 0;
+      deep.at(s, tid) = my_deep ? 1 : 0;
       double* fixed_out = fixed_force_steps_.data() + (s & 1) * 2 * n_fixed;
       for (std::size_t k = mine.fixed_first; k < mine.fixed_last; ++k) {
         fixed_out[2 * k] = g.fx[fixed_grains_[k]];
@@ -947,8 +988,7 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const S
       std::swap(spring, spring_next);
       if (serial_end) {
 #pragma omp barrier
-        bool any_deep = false;
-        for (int t = 0; t < team; ++t) any_deep |= flag(deep, s, t) != 0;
+        const bool any_deep = deep.any(s, team);
         // Walls move and their impulses take the old force first, as in advance(); the pair forces do not
         // depend on the walls, so doing it here rather than before the pair forces changes no number.
 #pragma omp single
@@ -982,17 +1022,12 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const S
     *busy_slot += busy;
     if (!serial_end && !stop && steps > 0) {  // the last step's overlap check and books
 #pragma omp barrier
-      bool any_deep = false;
-      for (int t = 0; t < team; ++t) any_deep |= flag(deep, steps - 1, t) != 0;
-      stop = any_deep;
+      stop = deep.any(steps - 1, team);
       if (tid == 0) {
-        if (any_deep) {
+        if (stop)
           overlap_found = true;
-        } else {
-          const Eigen::Vector2d fixed_now = fixed_force_of_step(steps - 1);
-          state_.fixed_impulse += h * (fixed_before + fixed_now);
-          ++state_.step;
-        }
+        else
+          close_team_step(steps - 1, fixed_before);
       }
     }
     if (!stop && steps > 0) {  // the closing half kick of the last step
@@ -1060,11 +1095,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, int thread
   const double dt = setup_.time_step, h = 0.5 * dt, length_x = setup_.length_x;
   const ContactLaw law = setup_.law;
   const DemState start = state_;  // for the replay of a call that stops on an overlap
-  constexpr std::size_t kPad = 64;  // one flag per cache line
-  std::vector<std::uint8_t> moved(2 * static_cast<std::size_t>(threads) * kPad, 0), deep(moved.size(), 0);
-  auto flag = [&](std::vector<std::uint8_t>& f, std::uint64_t s, int t) -> std::uint8_t& {
-    return f[((s & 1) * static_cast<std::size_t>(threads) + static_cast<std::size_t>(t)) * kPad];
-  };
+  TeamFlags moved(threads), deep(threads);
   if (pair_damping_.size() != nl.pair_count()) update_pair_damping();
   const std::size_t n_fixed = fixed_grains_.size();
   fixed_force_steps_.resize(4 * n_fixed);  // [step parity][fixed grain][x, z]
@@ -1075,11 +1106,8 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, int thread
   const double gx = setup_.gravity.x(), gz = setup_.gravity.y();
 #pragma omp parallel num_threads(threads)
   {
-#ifdef _OPENMP
-    const int tid = omp_get_thread_num(), team = omp_get_num_threads();
-#else
-    const int tid = 0, team = 1;
-#endif
+    const TeamMember me = team_member();
+    const int tid = me.tid, team = me.team;
     // The team may be smaller than asked (OMP_THREAD_LIMIT); the slabs are the team's.
     auto cut = [&] {
       if (slab_share_.size() != static_cast<std::size_t>(team)) {
@@ -1116,26 +1144,18 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, int thread
         };
         const bool my_moved = s == 0 ? run(std::integral_constant<int, 1>{}) : run(std::integral_constant<int, 2>{});
         slab_export(sl, static_cast<int>(s & 1));
-        flag(moved, s, tid) = my_moved || drift_too_far(nl, c);
+        moved.at(s, tid) = my_moved || drift_too_far(nl, c);
         busy += clock_seconds() - started;
       }
 #pragma omp barrier
       if (s > 0) {
-        bool any_deep = false;
-        for (int t = 0; t < team; ++t) any_deep |= flag(deep, s - 1, t) != 0;
-        if (any_deep) {
+        if (deep.any(s - 1, team)) {
           stop = true;
           break;
         }
-        if (tid == 0) {  // step s - 1's books: nothing else in the region reads them
-          const Eigen::Vector2d fixed_now = fixed_force_of_step(s - 1);
-          state_.fixed_impulse += h * (fixed_before + fixed_now);
-          fixed_before = fixed_now;
-          ++state_.step;
-        }
+        if (tid == 0) close_team_step(s - 1, fixed_before);  // nothing else in the region reads them
       }
-      bool stale = false;
-      for (int t = 0; t < team; ++t) stale |= flag(moved, s, t) != 0;
+      const bool stale = moved.any(s, team);
       if (stale) {
         slab_gather(*mine, g, nl);
         slab_seconds_[static_cast<std::size_t>(tid) * kBusyStride] += busy;
@@ -1168,19 +1188,19 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, int thread
       }
       const double started = clock_seconds();
       Slab& sl = *mine;
-      flag(deep, s, tid) = (record ? slab_forces<true>(sl) : slab_forces<false>(sl)) ? 1 : 0;
-      if (record)
+      deep.at(s, tid) = (record ? slab_forces<true>(sl) : slab_forces<false>(sl)) ? 1 : 0;
+      if (record) {  // into the engine's record by global pair, from the slab of each pair's first grain
+        const std::pair<double*, const double*> fields[] = {
+            {record_arrays.fx, sl.rec_fx.data()},         {record_arrays.fz, sl.rec_fz.data()},
+            {record_arrays.torque_a, sl.rec_torque_a.data()}, {record_arrays.torque_b, sl.rec_torque_b.data()},
+            {record_arrays.branch_x, sl.rec_branch_x.data()}, {record_arrays.branch_z, sl.rec_branch_z.data()}};
         for (std::size_t p = 0; p < sl.first.size(); ++p) {
-          if (!sl.writes_spring[p]) continue;  // the slab of the pair's first grain records it
+          if (!sl.writes_spring[p]) continue;
           const std::uint32_t q = sl.global_pair[p];
-          record_arrays.fx[q] = sl.rec_fx[p];
-          record_arrays.fz[q] = sl.rec_fz[p];
-          record_arrays.torque_a[q] = sl.rec_torque_a[p];
-          record_arrays.torque_b[q] = sl.rec_torque_b[p];
-          record_arrays.branch_x[q] = sl.rec_branch_x[p];
-          record_arrays.branch_z[q] = sl.rec_branch_z[p];
+          for (const auto& [to, from] : fields) to[q] = from[p];
           record_arrays.touching[q] = sl.rec_touching[p];
         }
+      }
       double* fixed_out = fixed_force_steps_.data() + (s & 1) * 2 * n_fixed;
       for (std::size_t k = 0; k < sl.fixed_local.size(); ++k) {
         fixed_out[2 * sl.fixed_rank[k]] = sl.fx[sl.fixed_local[k]];
@@ -1191,13 +1211,8 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, int thread
     slab_seconds_[static_cast<std::size_t>(tid) * kBusyStride] += busy;
     if (!stop && steps > 0) {  // the last step's overlap check and books
 #pragma omp barrier
-      bool any_deep = false;
-      for (int t = 0; t < team; ++t) any_deep |= flag(deep, steps - 1, t) != 0;
-      stop = any_deep;
-      if (tid == 0 && !any_deep) {
-        state_.fixed_impulse += h * (fixed_before + fixed_force_of_step(steps - 1));
-        ++state_.step;
-      }
+      stop = deep.any(steps - 1, team);
+      if (tid == 0 && !stop) close_team_step(steps - 1, fixed_before);
     }
     if (stop) {
       if (tid == 0) overlap_found = true;

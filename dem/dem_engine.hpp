@@ -165,6 +165,9 @@ class DemEngine {
   std::vector<double> slab_seconds_;  // each thread's seconds on its slab since the cut, kBusyStride apart
   /// The fixed grains' total force of step s, summed as fixed_force() sums it, from the copies a team made.
   Eigen::Vector2d fixed_force_of_step(std::uint64_t s) const;
+  /// A team's books of step s once its forces are known: the fixed grains' impulse by the trapezoid rule (from
+  /// the previous evaluation's force `fixed_before`, which becomes step s's) and the step count.
+  void close_team_step(std::uint64_t s, Eigen::Vector2d& fixed_before);
   /// Renumbers the mobile grains (the fixed ones keep their indices, which scenes rely on) by column, then row,
   /// of a grid of cells 2 r_max wide, carrying everything that is per grain or per pair along.
   void reorder_grains();

@@ -8,6 +8,20 @@ namespace wallforce::dem {
 namespace {
 // A grain's kick-drift against one listed pair's distance test and (a share of) its contact law.
 constexpr double kKickWork = 2.0;
+
+// What a step changes of grain i of `from` into grain k of `to` (the engine's Grains or a Slab): its
+// kinematics and its forces, which the next step's first kick reads.
+template <class From, class To>
+void copy_motion(const From& from, std::size_t i, To& to, std::size_t k) {
+  to.x[k] = from.x[i];
+  to.z[k] = from.z[i];
+  to.vx[k] = from.vx[i];
+  to.vz[k] = from.vz[i];
+  to.omega[k] = from.omega[i];
+  to.fx[k] = from.fx[i];
+  to.fz[k] = from.fz[i];
+  to.torque[k] = from.torque[i];
+}
 }  // namespace
 
 void slab_partition(const Grains& grains, const NeighborList& list, double length_x, const std::vector<double>& share,
@@ -114,14 +128,7 @@ void slab_extract(std::size_t t, const Grains& g, const NeighborList& list, cons
   slab.fixed_rank.clear();
   for (std::size_t k = 0; k < m; ++k) {
     const std::uint32_t i = slab.global[k];
-    slab.x[k] = g.x[i];
-    slab.z[k] = g.z[i];
-    slab.vx[k] = g.vx[i];
-    slab.vz[k] = g.vz[i];
-    slab.omega[k] = g.omega[i];
-    slab.fx[k] = g.fx[i];
-    slab.fz[k] = g.fz[i];
-    slab.torque[k] = g.torque[i];
+    copy_motion(g, i, slab, k);
     slab.radius[k] = g.radius[i];
     slab.inv_mass[k] = g.inv_mass[i];
     slab.inv_inertia[k] = g.inv_inertia[i];
@@ -180,17 +187,7 @@ void slab_import_ghosts(Slab& slab, const std::vector<Slab>& slabs, int parity) 
 }
 
 void slab_gather(const Slab& slab, Grains& g, NeighborList& list) {
-  for (std::size_t k = 0; k < slab.owned; ++k) {
-    const std::uint32_t i = slab.global[k];
-    g.x[i] = slab.x[k];
-    g.z[i] = slab.z[k];
-    g.vx[i] = slab.vx[k];
-    g.vz[i] = slab.vz[k];
-    g.omega[i] = slab.omega[k];
-    g.fx[i] = slab.fx[k];
-    g.fz[i] = slab.fz[k];
-    g.torque[i] = slab.torque[k];
-  }
+  for (std::size_t k = 0; k < slab.owned; ++k) copy_motion(slab, k, g, slab.global[k]);
   for (std::size_t p = 0; p < slab.first.size(); ++p)
     if (slab.writes_spring[p]) list.spring[slab.global_pair[p]] = slab.spring[p];
 }
