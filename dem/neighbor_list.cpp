@@ -4,6 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+#include <immintrin.h>
+#endif
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -72,30 +76,67 @@ std::uint32_t build_row(std::size_t a, const Grains& g, const CellGrid& grid, do
   std::uint32_t touching = 0;
   const bool a_fixed = g.fixed[a] != 0;
   const double xa = g.x[a], za = g.z[a], ra = g.radius[a];
-  std::size_t m = 0;
-  // Each run of the stencil is tested whole, b > a and within reach as one branchless condition (walking each
-  // cell down from its end instead cost a loop exit per cell, nine per grain, more than the tests saved).
+  std::uint32_t m = 0;
+  // Each run of the stencil is tested whole, b > a and within reach as one condition without a branch, on the
+  // grid's copies of the candidates (consecutive in a run). With AVX-512 eight candidates at a time, the listed
+  // ones packed by a compression: the same operations on the same values, so the same rows (an
+  // unpredictable branch per candidate, or a gather of each from the grain arrays, cost more than the tests).
+  const std::uint32_t* items = grid.items.data();
+  const double *ix = grid.item_x.data(), *iz = grid.item_z.data(), *ir = grid.item_radius.data();
+  const std::uint8_t* ifixed = grid.item_fixed.data();
   auto test_run = [&](std::uint32_t lo, std::uint32_t hi) {
-    row.resize(m + (hi - lo));
-    for (std::uint32_t k = lo; k < hi; ++k) {
-      const std::uint32_t b = grid.items[k];
-      const double dx = periodic_difference(g.x[b] - xa, length_x);
-      const double dz = g.z[b] - za;
-      const double r_sum = ra + g.radius[b], reach = r_sum + skin, r2 = dx * dx + dz * dz;
-      const bool listed = b > a && r2 < reach * reach && !(a_fixed && g.fixed[b]);
+    if (row.size() < m + (hi - lo) + 8) row.resize(2 * (m + (hi - lo) + 8));
+    std::uint32_t k = lo;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+    const __m512d vxa = _mm512_set1_pd(xa), vza = _mm512_set1_pd(za), vra = _mm512_set1_pd(ra);
+    const __m512d vskin = _mm512_set1_pd(skin), vlength = _mm512_set1_pd(length_x);
+    const __m512d vhalf = _mm512_set1_pd(0.5 * length_x), vminus_half = _mm512_set1_pd(-0.5 * length_x);
+    const __m256i va = _mm256_set1_epi32(static_cast<int>(a));
+    for (; k < hi; k += 8) {
+      const __mmask8 in = hi - k >= 8 ? __mmask8{0xff} : static_cast<__mmask8>((1u << (hi - k)) - 1u);
+      const __m512d d0 = _mm512_sub_pd(_mm512_maskz_loadu_pd(in, ix + k), vxa);
+      // periodic_difference(): dx - L above L/2, dx + L below -L/2, both tested on dx itself.
+      const __mmask8 above = _mm512_cmp_pd_mask(d0, vhalf, _CMP_GT_OQ);
+      const __mmask8 below = _mm512_cmp_pd_mask(d0, vminus_half, _CMP_LT_OQ) & static_cast<__mmask8>(~above);
+      __m512d dx = _mm512_mask_sub_pd(d0, above, d0, vlength);
+      dx = _mm512_mask_add_pd(dx, below, d0, vlength);
+      const __m512d dz = _mm512_sub_pd(_mm512_maskz_loadu_pd(in, iz + k), vza);
+      const __m512d r_sum = _mm512_add_pd(vra, _mm512_maskz_loadu_pd(in, ir + k));
+      const __m512d reach = _mm512_add_pd(r_sum, vskin);
+      const __m512d r2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dz, dz));
+      const __m256i b = _mm256_maskz_loadu_epi32(in, items + k);
+      __mmask8 listed = in & _mm256_cmpgt_epu32_mask(b, va) & _mm512_cmp_pd_mask(r2, _mm512_mul_pd(reach, reach), _CMP_LT_OQ);
+      if (a_fixed) {
+        const __m128i f = _mm_maskz_loadu_epi8(in, ifixed + k);
+        listed &= _mm_cmpeq_epi8_mask(f, _mm_setzero_si128());
+      }
+      const __mmask8 touches = listed & _mm512_cmp_pd_mask(r2, _mm512_mul_pd(r_sum, r_sum), _CMP_LT_OQ);
+      // Compressed in a register and stored whole (the row has room): a compressing store to memory is
+      // microcoded on some cores (AMD Zen 4), many times slower.
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(row.data() + m), _mm256_maskz_compress_epi32(listed, b));
+      m += static_cast<std::uint32_t>(__builtin_popcount(listed));
+      touching += static_cast<std::uint32_t>(__builtin_popcount(touches));
+    }
+#endif
+    for (; k < hi; ++k) {
+      const std::uint32_t b = items[k];
+      const double dx = periodic_difference(ix[k] - xa, length_x);
+      const double dz = iz[k] - za;
+      const double r_sum = ra + ir[k], reach = r_sum + skin, r2 = dx * dx + dz * dz;
+      const bool listed = b > a && r2 < reach * reach && !(a_fixed && ifixed[k]);
       row[m] = b;
       m += listed ? 1 : 0;
       touching += listed && r2 < r_sum * r_sum ? 1 : 0;
     }
   };
   visit_stencil(grid, xa, za, test_run);
-  row.resize(m);
-  std::sort(row.begin(), row.end());
+  std::sort(row.begin(), row.begin() + m);
   // Carry springs: the old and new rows of a are both sorted by partner.
   const std::size_t old_n = s.old_row_start.empty() ? 0 : s.old_row_start.size() - 1;
   std::uint32_t o = a < old_n ? s.old_row_start[a] : 0;
   const std::uint32_t o_end = a < old_n ? s.old_row_start[a + 1] : 0;
-  for (std::uint32_t b : row) {
+  for (std::uint32_t j = 0; j < m; ++j) {
+    const std::uint32_t b = row[j];
     while (o < o_end && s.old_second[o] < b) ++o;
     out.second.push_back(b);
     out.spring.push_back(o < o_end && s.old_second[o] == b ? s.old_spring[o] : 0.0);
@@ -150,6 +191,24 @@ void neighbor_list_build_team(NeighborList& list, const Grains& g, double length
     list.built_at_step = step;
   }
   const std::size_t a0 = n * tid / team, a1 = n * (tid + 1) / team;
+  {
+    CellGrid& grid = s.grid;
+#pragma omp single
+    {
+      grid.item_x.resize(n);
+      grid.item_z.resize(n);
+      grid.item_radius.resize(n);
+      grid.item_fixed.resize(n);
+    }
+    for (std::size_t k = a0; k < a1; ++k) {
+      const std::uint32_t i = grid.items[k];
+      grid.item_x[k] = g.x[i];
+      grid.item_z[k] = g.z[i];
+      grid.item_radius[k] = g.radius[i];
+      grid.item_fixed[k] = g.fixed[i];
+    }
+#pragma omp barrier
+  }
   NeighborBuildScratch::Rows& mine = s.rows[tid];
   mine.second.clear();
   mine.spring.clear();

@@ -50,6 +50,10 @@ struct CellGrid {
   std::vector<std::uint32_t> start;  // size nx*nz + 1: cell c holds items[start[c], start[c+1])
   std::vector<std::uint32_t> items;
   std::vector<std::uint32_t> cell_of;  // cell of each grain
+  // The build's copies of each item's x, z, radius and fixed flag, in item order: a stencil run then reads
+  // its candidates from consecutive memory instead of gathering them across the grain arrays.
+  std::vector<double> item_x, item_z, item_radius;
+  std::vector<std::uint8_t> item_fixed;
 
   int index_x(double x) const;
   int index_z(double z) const;
