@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -447,10 +448,10 @@ void DemEngine::advance_steps(std::uint64_t steps, bool record_pairs, const Step
   const int team = team_size();
   if (team == 1) {
     advance_serial(steps, record_pairs, hooks);
-  } else if (state_.walls.empty() && state_.segments.empty() && !hooks.before_step && !hooks.after_step &&
-             !hooks.side) {
-    advance_slabs(steps, record_pairs, team);
-  } else {
+  } else if (std::none_of(state_.walls.begin(), state_.walls.end(),
+                          [](const PlaneWall& w) { return w.velocity.dot(w.normal) != 0.0; })) {
+    advance_slabs(steps, record_pairs, hooks, team);
+  } else {  // a plane wall that moves along its normal visits every grain (compute_wall_forces())
     advance_parallel(steps, record_pairs, hooks, team);
   }
 }
@@ -552,6 +553,29 @@ std::size_t DemEngine::memory_bytes() const {
   for (const PlaneWall& w : state_.walls) b += bytes_of(w.spring) + bytes_of(w.contacts);
   for (const SegmentWall& w : state_.segments) b += bytes_of(w.spring) + bytes_of(w.contacts);
   return b;
+}
+
+// The end of a threaded step with walls or hooks, on one thread, in the serial path's order: the walls move and
+// their impulses take the old force first, as in advance_serial(); the pair forces do not depend on the walls,
+// so doing it after them changes no number. fixed_now: the fixed grains' force of the step.
+void DemEngine::serial_step_end(std::uint64_t s, std::uint64_t steps, bool any_deep, const Eigen::Vector2d& fixed_now,
+                                Eigen::Vector2d& fixed_before, const StepHooks& hooks,
+                                const std::exception_ptr& side_error) {
+  const double dt = setup_.time_step, h = 0.5 * dt;
+  if (any_deep) report_overlap();
+  for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
+  for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
+  for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
+  compute_wall_forces(dt);
+  compute_segment_forces(dt);
+  state_.fixed_impulse += h * (fixed_before + fixed_now);
+  fixed_before = fixed_now;
+  for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
+  for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
+  ++state_.step;
+  if (side_error) std::rethrow_exception(side_error);
+  if (hooks.after_step) hooks.after_step(s);
+  if (hooks.before_step && s + 1 < steps) hooks.before_step(s + 1);
 }
 
 void DemEngine::close_team_step(std::uint64_t s, Eigen::Vector2d& fixed_before) {
@@ -995,21 +1019,7 @@ void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const S
         {
           normalise(cur, spring);
           try {
-            if (any_deep) report_overlap();
-            for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
-            for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
-            for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
-            compute_wall_forces(dt);
-            compute_segment_forces(dt);
-            const Eigen::Vector2d fixed_now = fixed_force();
-            state_.fixed_impulse += h * (fixed_before + fixed_now);
-            fixed_before = fixed_now;
-            for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
-            for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
-            ++state_.step;
-            if (side_error) std::rethrow_exception(side_error);
-            if (hooks.after_step) hooks.after_step(s);
-            if (hooks.before_step && s + 1 < steps) hooks.before_step(s + 1);
+            serial_step_end(s, steps, any_deep, fixed_force(), fixed_before, hooks, side_error);
           } catch (...) {
             error = std::current_exception();
             failed = true;
@@ -1089,12 +1099,21 @@ bool DemEngine::slab_forces(Slab& sl) {
 // step s's barrier, as in advance_parallel(). On a deep overlap the team stops a step late, having drifted in
 // place: the call is then replayed on one thread from its start, which stops where the serial path stops
 // with the same state and report (the numbers are the same on any thread count).
-void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, int threads) {
+void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const StepHooks& hooks, int threads) {
   Grains& g = state_.grains;
   NeighborList& nl = state_.neighbors;
   const double dt = setup_.time_step, h = 0.5 * dt, length_x = setup_.length_x;
   const ContactLaw law = setup_.law;
-  const DemState start = state_;  // for the replay of a call that stops on an overlap
+  // Walls and step hooks: a serial end to every step, as in advance_parallel(), on the engine's arrays, which
+  // hold the current values of the synced grains there (Slab::synced); its overlap check is exact, so the
+  // call is never replayed (hooks act on the scene).
+  const bool serial_end =
+      !state_.walls.empty() || !state_.segments.empty() || hooks.before_step || hooks.after_step || hooks.side;
+  std::optional<DemState> start;  // for the replay of a call that stops on an overlap
+  if (!serial_end) start = state_;
+  if (serial_end) refresh_wall_candidates();
+  bool failed = false;
+  std::exception_ptr error, side_error;
   TeamFlags moved(threads), deep(threads);
   if (pair_damping_.size() != nl.pair_count()) update_pair_damping();
   const std::size_t n_fixed = fixed_grains_.size();
@@ -1104,6 +1123,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, int thread
   PairRecord record_arrays{};
   const std::uint64_t first_step = state_.step;  // state_.step itself trails inside the region
   const double gx = setup_.gravity.x(), gz = setup_.gravity.y();
+  if (hooks.before_step && steps > 0) hooks.before_step(0);
 #pragma omp parallel num_threads(threads)
   {
     const TeamMember me = team_member();
@@ -1127,6 +1147,9 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, int thread
                  slabs_[static_cast<std::size_t>(tid)]);
 #pragma omp barrier
     slab_link_ghosts(slab_cut_, slabs_[static_cast<std::size_t>(tid)]);
+    if (serial_end)
+      slab_list_synced(static_cast<std::size_t>(tid), slab_cut_, plane_candidates_, segment_candidates_,
+                       slabs_[static_cast<std::size_t>(tid)]);
     Slab* mine = &slabs_[static_cast<std::size_t>(tid)];
     double busy = 0.0;  // seconds of this thread's own work since the cut
     bool stop = false;  // the same for every thread: read from flags all of them see
@@ -1135,6 +1158,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, int thread
         const double started = clock_seconds();
         const ListDrift c = list_drift(nl, first_step + s + 1, dt);
         Slab& sl = *mine;
+        if (serial_end) slab_take(sl, g);  // what the walls and the hooks set
         auto run = [&](auto kicks) {
           return kick_drift_arrays<decltype(kicks)::value, true>(
               sl.owned, h, dt, length_x, 0.25 * nl.skin * nl.skin, c, sl.x.data(), sl.z.data(), sl.vx.data(),
@@ -1148,7 +1172,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, int thread
         busy += clock_seconds() - started;
       }
 #pragma omp barrier
-      if (s > 0) {
+      if (!serial_end && s > 0) {
         if (deep.any(s - 1, team)) {
           stop = true;
           break;
@@ -1168,6 +1192,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, int thread
           crossings_current_ = false;  // what the block path and the walls keyed on the old list
           block_start_.clear();
           candidates_of_build_ = 0;
+          if (serial_end) refresh_wall_candidates();
           cut();
         }
 #pragma omp for schedule(static)
@@ -1177,6 +1202,9 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, int thread
                      slabs_[static_cast<std::size_t>(tid)]);
 #pragma omp barrier
         slab_link_ghosts(slab_cut_, slabs_[static_cast<std::size_t>(tid)]);
+        if (serial_end)
+          slab_list_synced(static_cast<std::size_t>(tid), slab_cut_, plane_candidates_, segment_candidates_,
+                           slabs_[static_cast<std::size_t>(tid)]);
         mine = &slabs_[static_cast<std::size_t>(tid)];
       } else {
         slab_import_ghosts(*mine, slabs_, static_cast<int>(s & 1));
@@ -1188,6 +1216,14 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, int thread
       }
       const double started = clock_seconds();
       Slab& sl = *mine;
+      // Independent work on the last thread, in its measured time: the shares then give it fewer grains.
+      if (hooks.side && tid == team - 1 && !side_error) {
+        try {
+          hooks.side(s);
+        } catch (...) {
+          side_error = std::current_exception();
+        }
+      }
       deep.at(s, tid) = (record ? slab_forces<true>(sl) : slab_forces<false>(sl)) ? 1 : 0;
       if (record) {  // into the engine's record by global pair, from the slab of each pair's first grain
         const std::pair<double*, const double*> fields[] = {
@@ -1207,14 +1243,39 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, int thread
         fixed_out[2 * sl.fixed_rank[k] + 1] = sl.fz[sl.fixed_local[k]];
       }
       busy += clock_seconds() - started;
+      if (serial_end) {
+        slab_put(sl, g);
+#pragma omp barrier
+        if (deep.any(s, team)) {  // the same for every thread; the overlap's report reads every grain
+          slab_gather(sl, g, nl);
+#pragma omp barrier
+        }
+#pragma omp single
+        {
+          try {
+            serial_step_end(s, steps, deep.any(s, team), fixed_force_of_step(s), fixed_before, hooks, side_error);
+          } catch (...) {
+            error = std::current_exception();
+            failed = true;
+          }
+        }
+        stop = failed;  // read after the single's barrier: the same for every thread
+      }
     }
     slab_seconds_[static_cast<std::size_t>(tid) * kBusyStride] += busy;
-    if (!stop && steps > 0) {  // the last step's overlap check and books
+    if (!serial_end && !stop && steps > 0) {  // the last step's overlap check and books
 #pragma omp barrier
       stop = deep.any(steps - 1, team);
       if (tid == 0 && !stop) close_team_step(steps - 1, fixed_before);
     }
-    if (stop) {
+    if (serial_end) {
+      Slab& sl = *mine;
+      slab_take(sl, g);
+      if (!stop && steps > 0)  // the closing half kick of the last step
+        kick_serial(sl.owned, h, sl.vx.data(), sl.vz.data(), sl.omega.data(), sl.fx.data(), sl.fz.data(),
+                    sl.torque.data(), sl.inv_mass.data(), sl.inv_inertia.data());
+      slab_gather(sl, g, nl);
+    } else if (stop) {
       if (tid == 0) overlap_found = true;
     } else {
       Slab& sl = *mine;
@@ -1224,8 +1285,10 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, int thread
       slab_gather(sl, g, nl);
     }
   }
+  if (error) std::rethrow_exception(error);
+  if (side_error) std::rethrow_exception(side_error);
   if (overlap_found) {
-    state_ = start;
+    state_ = *start;
     advance_serial(steps, record_pairs, {});
     throw std::logic_error("advance_slabs(): a deep overlap on the team did not recur on one thread");
   }

@@ -14,6 +14,7 @@
 // In-run invariant: any overlap above max_overlap_ratio (r_a + r_b) stops the run with the offending pair,
 // overlap and step (std::runtime_error), since it means dt or kn no longer resolve the contacts.
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -113,6 +114,9 @@ class DemEngine {
   /// Each thread's measured seconds per unit of modelled work (advance_parallel()), relative to the team's pooled rate;
   /// kept through grains_changed(). They only decide which thread computes what, never a number.
   const std::vector<double>& balance_weights() const { return seconds_per_work_; }
+  /// Each thread's share of the modelled work in the slabs of x (advance_slabs()), from their measured rates;
+  /// empty until a call ran on a team. Like the weights, they never decide a number.
+  const std::vector<double>& work_shares() const { return slab_share_; }
 
   const DemSetup& setup() const { return setup_; }
   const DemState& state() const { return state_; }
@@ -152,9 +156,12 @@ class DemEngine {
   /// advance() on several threads with walls or hooks: one OpenMP region for all the steps, each thread a block
   /// of grain indices (dem_engine.cpp explains the order).
   void advance_parallel(std::uint64_t steps, bool record_pairs, const StepHooks& hooks, int team);
-  /// advance() on several threads without walls, segments or hooks: each thread a slab of x on private arrays
+  /// advance() on several threads unless a plane wall moves along its normal: each thread a slab of x on private arrays
   /// (slab_decomposition.hpp; dem_engine.cpp explains the order).
-  void advance_slabs(std::uint64_t steps, bool record_pairs, int team);
+  void advance_slabs(std::uint64_t steps, bool record_pairs, const StepHooks& hooks, int team);
+  /// The end of a threaded step with walls or hooks (serial: walls, impulses, step count, hooks).
+  void serial_step_end(std::uint64_t s, std::uint64_t steps, bool any_deep, const Eigen::Vector2d& fixed_now,
+                       Eigen::Vector2d& fixed_before, const StepHooks& hooks, const std::exception_ptr& side_error);
   /// One slab's forces of the step, as pair_loop() computes them for its grains; Record: into its record.
   template <bool Record>
   bool slab_forces(Slab& slab);

@@ -161,6 +161,27 @@ void slab_link_ghosts(const SlabCut& cut, Slab& slab) {
   }
 }
 
+void slab_list_synced(std::size_t t, const SlabCut& cut, const std::vector<std::vector<std::uint32_t>>& plane_candidates,
+                      const std::vector<std::vector<std::uint32_t>>& segment_candidates, Slab& slab) {
+  std::vector<std::uint32_t>& synced = slab.synced;
+  synced.assign(slab.fixed_local.begin(), slab.fixed_local.end());
+  const std::vector<std::uint32_t>& local_of = cut.local_of[t];
+  for (const auto* sets : {&plane_candidates, &segment_candidates})
+    for (const std::vector<std::uint32_t>& candidates : *sets)
+      for (std::uint32_t i : candidates)
+        if (local_of[i] < slab.owned) synced.push_back(local_of[i]);
+  std::sort(synced.begin(), synced.end());
+  synced.erase(std::unique(synced.begin(), synced.end()), synced.end());
+}
+
+void slab_put(const Slab& slab, Grains& grains) {
+  for (std::uint32_t k : slab.synced) copy_motion(slab, k, grains, slab.global[k]);
+}
+
+void slab_take(Slab& slab, const Grains& grains) {
+  for (std::uint32_t k : slab.synced) copy_motion(grains, slab.global[k], slab, k);
+}
+
 void slab_export(Slab& slab, int parity) {
   double* out = slab.export_buffer[parity].data();
   for (std::size_t e = 0; e < slab.exported.size(); ++e) {

@@ -56,6 +56,9 @@ struct alignas(64) Slab {  // a cache line apart: each thread writes its own
   std::vector<double> export_buffer[2];                 // per step parity: x, z, vx, vz, omega of each
   std::vector<std::uint32_t> ghost_slab, ghost_slot;    // per ghost: its owner and its place in their exports
   std::vector<std::uint32_t> fixed_local, fixed_rank;   // owned fixed grains: local index, rank among fixed
+  // Owned grains that a step's serial work (walls, step hooks) reads and writes in the engine's arrays: the
+  // fixed grains, whose motion hooks may prescribe, and the walls' candidates (slab_list_synced()).
+  std::vector<std::uint32_t> synced;
   double work = 0.0;                                    // modelled work at the cut (slab_partition())
 };
 
@@ -80,6 +83,14 @@ void slab_extract(std::size_t t, const Grains& grains, const NeighborList& list,
                   const std::vector<std::uint32_t>& fixed_grains, double gravity_x, double gravity_z, SlabCut& cut,
                   Slab& slab);
 void slab_link_ghosts(const SlabCut& cut, Slab& slab);
+
+/// Slab t's synced grains (Slab::synced): its fixed grains and its grains among the walls' candidate lists
+/// (global indices), each once, in increasing local index. After slab_extract().
+void slab_list_synced(std::size_t t, const SlabCut& cut, const std::vector<std::vector<std::uint32_t>>& plane_candidates,
+                      const std::vector<std::vector<std::uint32_t>>& segment_candidates, Slab& slab);
+/// The synced grains' kinematics and forces into the engine's arrays (slab_put()), and back (slab_take()).
+void slab_put(const Slab& slab, Grains& grains);
+void slab_take(Slab& slab, const Grains& grains);
 
 /// The owned grains' kinematics into the export buffer of step parity `parity`.
 void slab_export(Slab& slab, int parity);

@@ -478,7 +478,7 @@ TEST(WallScene, PeriodicCellFeedOnTwoThreadsGivesTheOneThreadStateInAnyBatching)
   }
   EXPECT_GT(one.checkpoint().progress.grains_in, 0u);
   EXPECT_EQ(two.channel()->setup().threads, 2);
-  EXPECT_EQ(two.channel()->balance_weights().size(), 2u);
+  EXPECT_EQ(two.channel()->work_shares().size(), 2u);  // the channel stepped on slabs
 }
 
 TEST(WallScene, ReservoirFeedRejectsAnApertureAboveItsFill) {
