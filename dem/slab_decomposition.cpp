@@ -31,18 +31,20 @@ void slab_partition(const Grains& grains, const NeighborList& list, double lengt
   const double r_max = n > 0 ? *std::max_element(grains.radius.begin(), grains.radius.end()) : length_x;
   const std::size_t columns = std::clamp<std::size_t>(static_cast<std::size_t>(length_x / (2.0 * r_max)), team,
                                                       std::size_t{1} << 16);
-  auto column_of = [&](std::size_t i) {
-    const double c = std::floor(grains.x[i] / length_x * static_cast<double>(columns));
-    return static_cast<std::size_t>(std::clamp(c, 0.0, static_cast<double>(columns - 1)));
-  };
+  std::vector<std::uint32_t>& column = cut.column;
+  column.resize(n);
+  const double per_length = static_cast<double>(columns) / length_x;
+  for (std::size_t i = 0; i < n; ++i)
+    column[i] = static_cast<std::uint32_t>(
+        std::clamp(std::floor(grains.x[i] * per_length), 0.0, static_cast<double>(columns - 1)));
   // Per grain: its kick-drift and each of its listed pairs (a pair between two slabs is computed on both).
   std::vector<double>& work = cut.column_work;
   work.assign(columns, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const double row = i + 1 < list.row_start.size() ? list.row_start[i + 1] - list.row_start[i] : 0.0;
-    work[column_of(i)] += kKickWork + row;
+    work[column[i]] += kKickWork + row;
   }
-  for (std::size_t p = 0; p < list.pair_count(); ++p) work[column_of(list.second[p])] += 1.0;
+  for (std::size_t p = 0; p < list.pair_count(); ++p) work[column[list.second[p]]] += 1.0;
   double total = 0.0;
   for (double w : work) total += w;
   // Runs of columns in order, run t ending where the cumulative work reaches its cumulative share; every run
@@ -64,7 +66,7 @@ void slab_partition(const Grains& grains, const NeighborList& list, double lengt
     }
   }
   cut.owner.resize(n);
-  for (std::size_t i = 0; i < n; ++i) cut.owner[i] = slab_of_column[column_of(i)];
+  for (std::size_t i = 0; i < n; ++i) cut.owner[i] = slab_of_column[column[i]];
   cut.export_slot.resize(n);
   cut.local_of.resize(team);
 }
@@ -164,7 +166,7 @@ void slab_link_ghosts(const SlabCut& cut, Slab& slab) {
 void slab_list_synced(std::size_t t, const SlabCut& cut, const std::vector<std::vector<std::uint32_t>>& plane_candidates,
                       const std::vector<std::vector<std::uint32_t>>& segment_candidates, Slab& slab) {
   std::vector<std::uint32_t>& synced = slab.synced;
-  synced.assign(slab.fixed_local.begin(), slab.fixed_local.end());
+  synced.clear();
   const std::vector<std::uint32_t>& local_of = cut.local_of[t];
   for (const auto* sets : {&plane_candidates, &segment_candidates})
     for (const std::vector<std::uint32_t>& candidates : *sets)
@@ -176,10 +178,27 @@ void slab_list_synced(std::size_t t, const SlabCut& cut, const std::vector<std::
 
 void slab_put(const Slab& slab, Grains& grains) {
   for (std::uint32_t k : slab.synced) copy_motion(slab, k, grains, slab.global[k]);
+  for (std::uint32_t k : slab.fixed_local) {
+    grains.x[slab.global[k]] = slab.x[k];
+    grains.z[slab.global[k]] = slab.z[k];
+  }
 }
 
 void slab_take(Slab& slab, const Grains& grains) {
-  for (std::uint32_t k : slab.synced) copy_motion(grains, slab.global[k], slab, k);
+  for (std::uint32_t k : slab.synced) {
+    const std::uint32_t i = slab.global[k];
+    slab.fx[k] = grains.fx[i];
+    slab.fz[k] = grains.fz[i];
+    slab.torque[k] = grains.torque[i];
+  }
+  for (std::uint32_t k : slab.fixed_local) {
+    const std::uint32_t i = slab.global[k];
+    slab.x[k] = grains.x[i];
+    slab.z[k] = grains.z[i];
+    slab.vx[k] = grains.vx[i];
+    slab.vz[k] = grains.vz[i];
+    slab.omega[k] = grains.omega[i];
+  }
 }
 
 void slab_export(Slab& slab, int parity) {

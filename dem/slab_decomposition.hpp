@@ -56,8 +56,9 @@ struct alignas(64) Slab {  // a cache line apart: each thread writes its own
   std::vector<double> export_buffer[2];                 // per step parity: x, z, vx, vz, omega of each
   std::vector<std::uint32_t> ghost_slab, ghost_slot;    // per ghost: its owner and its place in their exports
   std::vector<std::uint32_t> fixed_local, fixed_rank;   // owned fixed grains: local index, rank among fixed
-  // Owned grains that a step's serial work (walls, step hooks) reads and writes in the engine's arrays: the
-  // fixed grains, whose motion hooks may prescribe, and the walls' candidates (slab_list_synced()).
+  // Owned mobile grains that a step's serial work reads and writes in the engine's arrays: the walls'
+  // candidates (slab_list_synced()); the fixed grains (fixed_local) are synced too, as hooks may prescribe
+  // their motion.
   std::vector<std::uint32_t> synced;
   double work = 0.0;                                    // modelled work at the cut (slab_partition())
 };
@@ -67,6 +68,7 @@ struct SlabCut {
   std::vector<std::uint32_t> owner;          // slab of each grain
   std::vector<std::uint32_t> export_slot;    // per grain: its place in its owner's exports (ghosts only)
   std::vector<std::vector<std::uint32_t>> local_of;  // per slab: global -> local (kNone outside)
+  std::vector<std::uint32_t> column;  // column of each grain
   std::vector<double> column_work;
   static constexpr std::uint32_t kNone = ~std::uint32_t{0};
 };
@@ -84,11 +86,12 @@ void slab_extract(std::size_t t, const Grains& grains, const NeighborList& list,
                   Slab& slab);
 void slab_link_ghosts(const SlabCut& cut, Slab& slab);
 
-/// Slab t's synced grains (Slab::synced): its fixed grains and its grains among the walls' candidate lists
-/// (global indices), each once, in increasing local index. After slab_extract().
+/// Slab t's synced grains (Slab::synced): its grains among the walls' candidate lists (global indices), each
+/// once. After slab_extract().
 void slab_list_synced(std::size_t t, const SlabCut& cut, const std::vector<std::vector<std::uint32_t>>& plane_candidates,
                       const std::vector<std::vector<std::uint32_t>>& segment_candidates, Slab& slab);
-/// The synced grains' kinematics and forces into the engine's arrays (slab_put()), and back (slab_take()).
+/// Into the engine's arrays: the synced grains' kinematics and forces, the fixed grains' positions (slab_put());
+/// back: the forces the walls added, and the fixed grains' positions and velocities the hooks set (slab_take()).
 void slab_put(const Slab& slab, Grains& grains);
 void slab_take(Slab& slab, const Grains& grains);
 
