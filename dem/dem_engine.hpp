@@ -60,6 +60,9 @@ struct DemSetup {
 /// of some grains step by step, or step another engine beside this one. Each may be empty; an exception thrown
 /// by one ends the call, at the latest after that step, and is rethrown.
 struct StepHooks {
+  // On several threads the grains live in slabs during a call (advance_slabs()): at a hook the engine's arrays
+  // hold the current positions and velocities of the fixed grains, the only ones a hook may prescribe, and the
+  // current state of the walls' candidates; the other grains are as they were at the call's start.
   /// Serial, before step k's kick-drift: may set prescribed grains' positions and velocities (prescribed_state()).
   std::function<void(std::uint64_t)> before_step;
   /// Serial, after step k (forces, walls, impulses and the step count done; the velocities are the mid-step
