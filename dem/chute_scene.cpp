@@ -57,9 +57,9 @@ const ParameterTable<ChuteConfig>& chute_parameters() {
         .integer("dem.threads", [](auto& c) -> auto& { return c.threads; }, Range::closed(1, 256),
                  "OpenMP threads (results identical for any count)")
         .integer("dem.reorder_interval_steps", [](auto& c) -> auto& { return c.reorder_interval; }, Range::at_least(0),
-                 "steps between renumberings of the mobile grains in space, so that each thread's block is a slab "
-                 "of the domain (0: never; 1000 gives two threads 1.5 times one in a chute that has mixed, docs/dem.md); "
-                 "it reorders every force sum, so runs with different values differ in the last bits, then chaotically")
+                 "steps between renumberings of the mobile grains in space, so that grains near in space are near in "
+                 "memory (0: never); it reorders every force sum, so runs with different values differ in the last "
+                 "bits, then chaotically")
         .integer("dem.min_grains_per_thread", [](auto& c) -> auto& { return c.min_grains_per_thread; },
                  Range::at_least(1), "a run takes at most one thread per this many grains (speed only)")
         .integer("dem.seed", [](auto& c) -> auto& { return c.seed; }, Range::at_least(0),

@@ -24,16 +24,9 @@ struct PairRecord {  // PairForces and the pair torques as the kernels write the
   std::uint8_t* touching;
 };
 
-// One of the two buffers of the grains' kinematics. On several threads a step's kick-drift reads one and
-// writes the other, so that a thread may drift its grains while another still reads their old positions for
-// its pair forces (advance_parallel()); the serial path drifts in place (the same buffer as both).
-struct Kinematics {
-  double *x, *z, *vx, *vz, *omega;
-};
-
 namespace {
 
-// Wall clock for the load balance of advance_parallel().
+// Wall clock for the load balance of the slabs (advance_slabs()).
 double clock_seconds() {
 #ifdef _OPENMP
   return omp_get_wtime();
@@ -41,8 +34,6 @@ double clock_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 #endif
 }
-
-Kinematics kinematics(Grains& g) { return {g.x.data(), g.z.data(), g.vx.data(), g.vz.data(), g.omega.data()}; }
 
 // One grain's kinematics as the pair kernel reads it.
 struct GrainView {
@@ -221,24 +212,16 @@ void reset_forces(Grains& g, std::size_t i0, std::size_t i1, const Eigen::Vector
 // The kick-drift over contiguous arrays with the staleness flag of the neighbour list, and the closing kick.
 // Restrict-qualified parameters let GCC vectorize both (the drift's periodic wrap as selects). Kicks = 2
 // applies the closing half kick of the previous step first, in the same operations as kick_serial(), which
-// saves a pass over the grains per step. InPlace: the kinematics x, z, vx, vz, omega are updated in place (the
-// serial path; the *_out arrays are unused); otherwise they are read and the results go to the *_out arrays
-// (the other buffer, Kinematics). The staleness flag: some grain's displacement since the build, less the
-// list's drift c, exceeds sqrt(limit2) (neighbor_list.hpp).
-template <int Kicks, bool InPlace>
+// saves a pass over the grains per step. The kinematics x, z, vx, vz, omega are updated in place. The
+// staleness flag: some grain's displacement since the build, less the list's drift c, exceeds sqrt(limit2)
+// (neighbor_list.hpp).
+template <int Kicks>
 bool kick_drift_arrays(std::size_t n, double h, double dt, double length_x, double limit2, ListDrift c,
-                       double* __restrict x,
-                       double* __restrict z, double* __restrict vx, double* __restrict vz,
-                       double* __restrict omega, double* __restrict x_out, double* __restrict z_out,
-                       double* __restrict vx_out, double* __restrict vz_out, double* __restrict omega_out,
-                       const double* __restrict fx, const double* __restrict fz, const double* __restrict torque,
-                       const double* __restrict inv_mass, const double* __restrict inv_inertia,
-                       const double* __restrict x0, const double* __restrict z0) {
-  double* const xo = InPlace ? x : x_out;
-  double* const zo = InPlace ? z : z_out;
-  double* const vxo = InPlace ? vx : vx_out;
-  double* const vzo = InPlace ? vz : vz_out;
-  double* const omegao = InPlace ? omega : omega_out;
+                       double* __restrict x, double* __restrict z, double* __restrict vx, double* __restrict vz,
+                       double* __restrict omega, const double* __restrict fx, const double* __restrict fz,
+                       const double* __restrict torque, const double* __restrict inv_mass,
+                       const double* __restrict inv_inertia, const double* __restrict x0,
+                       const double* __restrict z0) {
   int moved = 0;
   for (std::size_t i = 0; i < n; ++i) {
     double vxi = vx[i], vzi = vz[i], omegai = omega[i];
@@ -247,15 +230,15 @@ bool kick_drift_arrays(std::size_t n, double h, double dt, double length_x, doub
       vzi += h * fz[i] * inv_mass[i];
       omegai += h * torque[i] * inv_inertia[i];
     }
-    vxo[i] = vxi;
-    vzo[i] = vzi;
-    omegao[i] = omegai;
+    vx[i] = vxi;
+    vz[i] = vzi;
+    omega[i] = omegai;
     double xi = x[i] + dt * vxi;
     xi -= xi >= length_x ? length_x : 0.0;
     xi += xi < 0.0 ? length_x : 0.0;
-    xo[i] = xi;
+    x[i] = xi;
     const double zi = z[i] + dt * vzi;
-    zo[i] = zi;
+    z[i] = zi;
     double ddx = xi - x0[i];
     ddx -= ddx > 0.5 * length_x ? length_x : 0.0;
     ddx += ddx < -0.5 * length_x ? length_x : 0.0;
@@ -266,21 +249,17 @@ bool kick_drift_arrays(std::size_t n, double h, double dt, double length_x, doub
   return moved != 0;
 }
 
-// Kick-drift of the grains [i0, i1) from the kinematics `from` into `to` (the same buffer: in place); first:
-// the first step of an advance() call, whose previous closing kick was already applied.
-bool kick_drift(bool first, std::size_t i0, std::size_t i1, double h, double dt, double length_x, double limit2,
-                ListDrift c, const Kinematics& from, const Kinematics& to, const Grains& g, const NeighborList& nl) {
-  auto run = [&](auto kicks, auto in_place) {
-    return kick_drift_arrays<decltype(kicks)::value, decltype(in_place)::value>(
-        i1 - i0, h, dt, length_x, limit2, c, from.x + i0, from.z + i0, from.vx + i0, from.vz + i0, from.omega + i0,
-        to.x + i0, to.z + i0, to.vx + i0, to.vz + i0, to.omega + i0, g.fx.data() + i0, g.fz.data() + i0,
-        g.torque.data() + i0, g.inv_mass.data() + i0, g.inv_inertia.data() + i0, nl.x_at_build.data() + i0,
-        nl.z_at_build.data() + i0);
+// Kick-drift of the engine's grains in place; first: the first step of an advance() call, whose previous
+// closing kick was already applied.
+bool kick_drift(bool first, double h, double dt, double length_x, double limit2, ListDrift c, Grains& g,
+                const NeighborList& nl) {
+  auto run = [&](auto kicks) {
+    return kick_drift_arrays<decltype(kicks)::value>(
+        g.size(), h, dt, length_x, limit2, c, g.x.data(), g.z.data(), g.vx.data(), g.vz.data(), g.omega.data(),
+        g.fx.data(), g.fz.data(), g.torque.data(), g.inv_mass.data(), g.inv_inertia.data(), nl.x_at_build.data(),
+        nl.z_at_build.data());
   };
-  using One = std::integral_constant<int, 1>;
-  using Two = std::integral_constant<int, 2>;
-  if (from.x == to.x) return first ? run(One{}, std::true_type{}) : run(Two{}, std::true_type{});
-  return first ? run(One{}, std::false_type{}) : run(Two{}, std::false_type{});
+  return first ? run(std::integral_constant<int, 1>{}) : run(std::integral_constant<int, 2>{});
 }
 
 void kick_serial(std::size_t n, double h, double* __restrict vx, double* __restrict vz, double* __restrict omega,
@@ -335,10 +314,8 @@ void DemEngine::prepare_state(bool patch_list) {
 
 void DemEngine::grains_changed() {
   state_.forces_current = false;
-  // The blocks, the walls' candidates, the rows' contact counts and the pairs' damping were those of the old
-  // grains' numbering, even where the list needs no patch (grains were only removed): all afresh (the blocks
-  // with the balance weights learnt so far).
-  block_start_.clear();
+  // The walls' candidates, the rows' contact counts and the pairs' damping were those of the old grains'
+  // numbering, even where the list needs no patch (grains were only removed): all afresh.
   candidates_of_build_ = 0;
   build_scratch_.touching_of_build = 0;
   pair_damping_.clear();
@@ -437,9 +414,8 @@ void DemEngine::reorder_grains() {
   nl.row_start.swap(row_start);
   nl.second.swap(second);
   nl.spring.swap(spring);
-  ++nl.builds;  // what is keyed on the list (walls' candidates, blocks, crossings) follows
+  ++nl.builds;  // what is keyed on the list (walls' candidates) follows
   candidates_of_build_ = 0;
-  block_start_.clear();
   build_scratch_.touching_of_build = 0;
   update_pair_damping();
 }
@@ -448,11 +424,8 @@ void DemEngine::advance_steps(std::uint64_t steps, bool record_pairs, const Step
   const int team = team_size();
   if (team == 1) {
     advance_serial(steps, record_pairs, hooks);
-  } else if (std::none_of(state_.walls.begin(), state_.walls.end(),
-                          [](const PlaneWall& w) { return w.velocity.dot(w.normal) != 0.0; })) {
+  } else {
     advance_slabs(steps, record_pairs, hooks, team);
-  } else {  // a plane wall that moves along its normal visits every grain (compute_wall_forces())
-    advance_parallel(steps, record_pairs, hooks, team);
   }
 }
 
@@ -468,8 +441,7 @@ void DemEngine::advance_serial(std::uint64_t steps, bool record_pairs, const Ste
     // Kick (after the first step, also the previous step's closing kick), drift, and whether some grain moved
     // more than skin/2 since the last list build, less the list's drift (fused in).
     const ListDrift c = list_drift(nl, state_.step + 1, dt);
-    const bool stale = kick_drift(s == 0, 0, n, h, dt, length_x, 0.25 * nl.skin * nl.skin, c, kinematics(g),
-                                  kinematics(g), g, nl) ||
+    const bool stale = kick_drift(s == 0, h, dt, length_x, 0.25 * nl.skin * nl.skin, c, g, nl) ||
                        drift_too_far(nl, c);
     for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
     if (hooks.side) hooks.side(s);
@@ -491,24 +463,6 @@ void DemEngine::advance_serial(std::uint64_t steps, bool record_pairs, const Ste
                 g.inv_mass.data(), g.inv_inertia.data());
 }
 
-void DemEngine::size_spare_kinematics() {
-  for (std::vector<double>* v : {&spare_x_, &spare_z_, &spare_vx_, &spare_vz_, &spare_omega_})
-    v->resize(state_.grains.size());
-}
-
-Kinematics DemEngine::spare_kinematics() {
-  return {spare_x_.data(), spare_z_.data(), spare_vx_.data(), spare_vz_.data(), spare_omega_.data()};
-}
-
-void DemEngine::swap_kinematics() {
-  Grains& g = state_.grains;
-  g.x.swap(spare_x_);
-  g.z.swap(spare_z_);
-  g.vx.swap(spare_vx_);
-  g.vz.swap(spare_vz_);
-  g.omega.swap(spare_omega_);
-}
-
 namespace {
 template <class T>
 std::size_t bytes_of(const std::vector<T>& v) {
@@ -523,8 +477,7 @@ std::size_t DemEngine::memory_bytes() const {
   for (const std::vector<double>* v : {&g.x, &g.z, &g.vx, &g.vz, &g.omega, &g.fx, &g.fz, &g.torque, &g.radius, &g.mass,
                                        &g.inv_mass, &g.inv_inertia, &nl.spring, &nl.x_at_build, &nl.z_at_build,
                                        &pairs_.fx, &pairs_.fz, &pairs_.branch_x, &pairs_.branch_z,
-                                       &pair_torque_first_, &pair_torque_second_, &pair_damping_, &spare_x_,
-                                       &spare_z_, &spare_vx_, &spare_vz_, &spare_omega_, &spare_spring_,
+                                       &pair_torque_first_, &pair_torque_second_, &pair_damping_,
                                        &fixed_force_steps_})
     b += bytes_of(*v);
   for (const std::vector<std::uint32_t>* v :
@@ -548,7 +501,6 @@ std::size_t DemEngine::memory_bytes() const {
   }
   for (const std::vector<std::uint32_t>& v : slab_cut_.local_of) b += bytes_of(v);
   b += bytes_of(slab_cut_.owner) + bytes_of(slab_cut_.export_slot);
-  for (const ThreadPairs& t : thread_pairs_) b += bytes_of(t.pair) + bytes_of(t.incoming) + bytes_of(t.outgoing);
   b += bytes_of(g.fixed) + bytes_of(pairs_.touching) + bytes_of(fixed_grains_);
   for (const PlaneWall& w : state_.walls) b += bytes_of(w.spring) + bytes_of(w.contacts);
   for (const SegmentWall& w : state_.segments) b += bytes_of(w.spring) + bytes_of(w.contacts);
@@ -624,7 +576,7 @@ void DemEngine::compute_forces(double spring_dt, ListRefresh refresh, std::uint6
                              build_scratch_);
   }
   if (rebuild || patched || pair_damping_.size() != state_.neighbors.pair_count()) update_pair_damping();
-  // Also with several threads: advance_parallel() takes every step, so this runs once, at construction.
+  // Also with several threads: advance_slabs() takes every step, so this runs once per call at most.
   const bool too_deep = record ? pair_loop<true>(spring_dt, true) : pair_loop<false>(spring_dt, true);
   if (too_deep) report_overlap();
   compute_wall_forces(spring_dt);
@@ -681,7 +633,7 @@ bool DemEngine::pair_loop(double spring_dt, bool scatter) {
   double* fz = g.fz.data();
   double* torque = g.torque.data();
   // Pairs run in increasing a, then b, so each grain receives first its pairs as b (increasing a), then its
-  // own row (increasing b): the order advance_parallel() sums in, hence identical sums on any thread count.
+  // own row (increasing b): the order a slab sums in (advance_slabs()), hence identical sums on any thread count.
   return pass_2([fx, fz, torque](std::uint32_t, std::uint32_t a, std::uint32_t b, const PairResult& r) {
     add_pair_force(fx, fz, torque, a, b, r, true);
   });
@@ -708,353 +660,6 @@ void DemEngine::report_overlap() const {
       setup_.law.kn, g.x[nl.first[bad]], g.x[nl.second[bad]], g.z[nl.first[bad]], g.z[nl.second[bad]],
       g.vx[nl.first[bad]], g.vz[nl.first[bad]], g.vx[nl.second[bad]], g.vz[nl.second[bad]], g.fixed[nl.first[bad]],
       g.fixed[nl.second[bad]]), nl.first[bad], nl.second[bad]);
-}
-
-void DemEngine::balance_blocks(int team) {
-  // A grain's work is modelled as its kick-drift (about kKickCost distance tests), a distance test per listed
-  // pair and the contact law per touching pair (about kContactCost tests). Each thread's measured seconds
-  // since the last balance then correct the model over the grains it held, so that the blocks converge to
-  // equal times whatever the model misses (cache misses differ between the dense bottom and the free surface).
-  // A side task (StepHooks::side) is a fixed load on the last thread, timed apart and taken off that thread's
-  // share of the grains. Moving halfway to the new split each time damps the timing noise.
-  // Without timings of its own (the grains just changed) the split uses the weights learnt before
-  // over the model's own split. Any split gives the same numbers. Seconds become work at the rate pooled over
-  // the team, and a thread's own rate replaces its weight only where it held grains: a thread once left with
-  // the side task alone is timed again, and gets grains back when the side task shrinks (each thread's own
-  // rate, as before 24 Dec 2026, turned a side task timed on a tiny block into more work than all the grains
-  // and locked the last thread out of them for the rest of a wall run).
-  constexpr double kKickCost = 2.0, kContactCost = 6.0;
-  const Grains& g = state_.grains;
-  const NeighborList& nl = state_.neighbors;
-  const std::size_t n = g.size(), threads = static_cast<std::size_t>(team);
-  const bool had_blocks = block_start_.size() == threads + 1 && block_work_.size() == threads &&
-                          thread_busy_.size() >= threads * kBusyStride;
-  double busy_sum = 0.0, work_sum = 0.0;
-  for (std::size_t t = 0; had_blocks && t < threads; ++t) {
-    busy_sum += thread_busy_[t * kBusyStride];
-    work_sum += block_work_[t];
-  }
-  const bool timed = had_blocks && busy_sum > 0.0 && work_sum > 0.0;
-  if (timed) {
-    const double pooled = busy_sum / work_sum;  // seconds per unit of work
-    if (seconds_per_work_.size() != threads) seconds_per_work_.assign(threads, 1.0);
-    for (std::size_t t = 0; t < threads; ++t)
-      if (thread_busy_[t * kBusyStride] > 0.0 && block_work_[t] > 0.0)
-        seconds_per_work_[t] = thread_busy_[t * kBusyStride] / block_work_[t] / pooled;
-    // The side task's seconds as work: a fixed load on the last thread, not a cost of its grains.
-    side_work_ = thread_busy_[(threads - 1) * kBusyStride + 1] / pooled;
-  }
-  const bool weighted = seconds_per_work_.size() == threads;
-  const double side_cost = weighted ? side_work_ : 0.0;
-  // The touching pairs per row: counted by the list build, or here when the list came from a checkpoint.
-  const bool counted = build_scratch_.touching_of_build == nl.builds && build_scratch_.row_touching.size() == n;
-  auto touching_in_row = [&](std::size_t a) -> std::uint32_t {
-    if (counted) return build_scratch_.row_touching[a];
-    std::uint32_t touching = 0;
-    for (std::uint32_t p = nl.row_start[a]; p < nl.row_start[a + 1]; ++p) {
-      const std::uint32_t b = nl.second[p];
-      const double dx = periodic_difference(g.x[b] - g.x[a], setup_.length_x), dz = g.z[b] - g.z[a];
-      const double r_sum = g.radius[a] + g.radius[b];
-      touching += dx * dx + dz * dz < r_sum * r_sum ? 1 : 0;
-    }
-    return touching;
-  };
-  std::vector<double> work(n);
-  for (std::size_t a = 0; a < n; ++a)
-    work[a] = kKickCost + static_cast<double>(nl.row_start[a + 1] - nl.row_start[a]) +
-              kContactCost * static_cast<double>(touching_in_row(a));
-  // Equal shares of the work, each grain's work weighted by the weight of the thread that held it in `owners`.
-  std::vector<double>& cost = block_cost_;  // prefix sums
-  auto split_by = [&](const std::vector<std::size_t>* owners) {
-    cost.assign(n + 1, 0.0);
-    std::size_t owner = 0;
-    for (std::size_t a = 0; a < n; ++a) {
-      if (owners)
-        while (a >= (*owners)[owner + 1]) ++owner;
-      cost[a + 1] = cost[a] + work[a] * (owners && weighted ? seconds_per_work_[owner] : 1.0);
-    }
-    std::vector<std::size_t> split(threads + 1, n);
-    split[0] = 0;
-    for (std::size_t t = 1; t < threads; ++t) {
-      const double target =
-          std::min(cost[n], (cost[n] + side_cost) * static_cast<double>(t) / static_cast<double>(threads));
-      split[t] = static_cast<std::size_t>(std::lower_bound(cost.begin(), cost.end(), target) - cost.begin());
-    }
-    return split;
-  };
-  std::vector<std::size_t> split;
-  if (had_blocks) {
-    split = split_by(&block_start_);
-  } else {
-    split = split_by(nullptr);
-    if (weighted) split = split_by(&split);
-  }
-  for (std::size_t t = 1; t < threads; ++t) {
-    if (timed) split[t] = (split[t] + block_start_[t]) / 2;
-    split[t] = std::clamp(split[t], split[t - 1], n);
-  }
-  block_start_ = split;
-  block_work_.assign(threads, 0.0);
-  for (std::size_t t = 0; t < threads; ++t)
-    for (std::size_t a = split[t]; a < split[t + 1]; ++a) block_work_[t] += work[a];
-  thread_busy_.assign(threads * kBusyStride, 0.0);
-  blocks_at_build_ = nl.builds;
-  crossings_current_ = false;
-}
-
-template <bool Record>
-bool DemEngine::thread_forces(ThreadPairs& mine, std::size_t g0, std::size_t g1, const Kinematics& k,
-                              double* spring, double* spring_out, const PairRecord& record) {
-  Grains& g = state_.grains;
-  const NeighborList& nl = state_.neighbors;
-  const GrainArrays grains{k.x, k.z, k.vx, k.vz, k.omega, g.radius.data()};
-  reset_forces(g, g0, g1, setup_.gravity);
-  double* fx = g.fx.data();
-  double* fz = g.fz.data();
-  double* torque = g.torque.data();
-  const std::uint32_t* first = nl.first.data();
-  const std::uint32_t* second = nl.second.data();
-  const double dt = setup_.time_step;
-  // Each grain's sum in the serial scatter's order, which is increasing pair index: first its pairs in lower
-  // threads' rows (those rows come first; their contact law runs here again, from the same springs, which the
-  // rows' owner updates), then its own rows in order.
-  const std::uint32_t p0 = nl.row_start[g0], p1 = nl.row_start[g1];
-  const std::uint32_t* incoming = mine.incoming.data();
-  const std::uint32_t n_in = static_cast<std::uint32_t>(mine.incoming.size());
-  mine.pair.resize(std::max(n_in, p1 - p0));
-  const std::uint32_t crossing = list_touching_pairs<false, false>(
-      n_in, [incoming](std::uint32_t q) { return incoming[q]; }, first, second, grains, setup_.length_x, spring,
-      nullptr, mine.pair.data(), record);
-  bool too_deep = touching_pair_forces<false, false>(
-      mine.pair.data(), crossing, first, second, grains, setup_.length_x, spring, pair_damping_.data(), setup_.law,
-      setup_.max_overlap_ratio, dt, record,
-      [fx, fz, torque](std::uint32_t, std::uint32_t, std::uint32_t b, const PairResult& r) {
-        fx[b] += r.fx;  // a is another thread's
-        fz[b] += r.fz;
-        torque[b] += r.torque_b;
-      });
-  const std::uint32_t count = list_touching_pairs<Record, true>(
-      p1 - p0, [p0](std::uint32_t q) { return p0 + q; }, first, second, grains, setup_.length_x, spring,
-      spring_out, mine.pair.data(), record);
-  const std::uint32_t block_end = static_cast<std::uint32_t>(g1);
-  too_deep |= touching_pair_forces<Record, true>(
-      mine.pair.data(), count, first, second, grains, setup_.length_x, spring_out, pair_damping_.data(),
-      setup_.law, setup_.max_overlap_ratio, dt, record,
-      [fx, fz, torque, block_end](std::uint32_t, std::uint32_t a, std::uint32_t b, const PairResult& r) {
-        add_pair_force(fx, fz, torque, a, b, r, b < block_end);
-      });
-  return too_deep;
-}
-
-void DemEngine::find_block_crossings(int tid, int team) {
-  const NeighborList& nl = state_.neighbors;
-  ThreadPairs& mine = thread_pairs_[static_cast<std::size_t>(tid)];
-  const std::size_t b0 = block_start_[static_cast<std::size_t>(tid)];
-  const std::size_t b1 = block_start_[static_cast<std::size_t>(tid) + 1];
-  mine.outgoing.clear();
-  for (std::uint32_t p = nl.row_start[b0]; p < nl.row_start[b1]; ++p)
-    if (nl.second[p] >= b1) mine.outgoing.push_back(p);
-  auto fixed_before = [&](std::size_t i) {
-    return static_cast<std::size_t>(std::lower_bound(fixed_grains_.begin(), fixed_grains_.end(), i) -
-                                    fixed_grains_.begin());
-  };
-  mine.fixed_first = fixed_before(b0);
-  mine.fixed_last = fixed_before(b1);
-#pragma omp barrier
-  // Lower threads in order, each in its pairs' order: increasing pair index.
-  mine.incoming.clear();
-  for (int u = 0; u < tid && u < team; ++u)
-    for (std::uint32_t p : thread_pairs_[static_cast<std::size_t>(u)].outgoing)
-      if (nl.second[p] >= b0 && nl.second[p] < b1) mine.incoming.push_back(p);
-  // Read by every thread only after later barriers (the next build's or the region's end).
-  if (tid == 0) crossings_current_ = true;
-}
-
-// Several threads, one parallel region per call. Each thread owns a block of grains and computes every force
-// on them, in the order in which one thread scatters them, so the sums and the state are bitwise those of the
-// serial path for any thread count and any split. A pair between two blocks is listed in the lower block's
-// row, and its contact law runs on both threads, from the same springs; only the row's owner writes its
-// spring. Per step:
-//   kick-drift of the thread's block | barrier | list rebuild by the whole team when some grain moved more
-//   than skin/2 | the forces on the block (the serial path's two passes, for the pairs of lower threads' rows
-//   that reach the block, then for its own rows).
-// One barrier per step, because nothing a thread writes during a step is read by another in the same step:
-// the kick-drift writes the other buffer of the kinematics (Kinematics) while a slower thread may still
-// read the old one for its forces, and the forces write the other buffer of the springs; each thread swaps
-// its buffers after writing them, all alike. The flags of a step (moved, too deep) are kept per step parity,
-// and step s - 1's overlap check and bookkeeping (fixed-grain impulse, step count, on thread 0 from copies
-// of the fixed grains' forces) come after step s's barrier. Walls, step hooks and a side task add a
-// serial block at the end of each step, with its barriers. Blocks hold equal shares of the modelled work,
-// corrected by measured times (balance_blocks()): rows differ in length and in contacts (the dense bottom
-// of a chute against its loose free surface), and an even split by grains left one thread a third more work
-// (measured). Every phase runs on the same blocks, so a thread's data stay in its core's cache.
-// Exceptions (a deep overlap, a bad list) cannot leave an OpenMP region: they are caught, every thread stops
-// at the same step (they all read the same flags), and the call rethrows after the region.
-void DemEngine::advance_parallel(std::uint64_t steps, bool record_pairs, const StepHooks& hooks, int threads) {
-  Grains& g = state_.grains;
-  NeighborList& nl = state_.neighbors;
-  const double dt = setup_.time_step, h = 0.5 * dt, length_x = setup_.length_x;
-  const ContactLaw law = setup_.law;
-  TeamFlags moved(threads), deep(threads);
-  thread_pairs_.resize(static_cast<std::size_t>(threads));
-  if (pair_damping_.size() != nl.pair_count()) update_pair_damping();
-  size_spare_kinematics();
-  spare_spring_.resize(nl.pair_count());
-  const std::size_t n_fixed = fixed_grains_.size();
-  fixed_force_steps_.resize(4 * n_fixed);  // [step parity][fixed grain][x, z]
-  const bool serial_end =
-      !state_.walls.empty() || !state_.segments.empty() || hooks.before_step || hooks.after_step || hooks.side;
-  bool failed = false, overlap_found = false;
-  std::exception_ptr error, side_error;
-  // Total force on the fixed grains at the previous evaluation, for the trapezoid rule of their impulse.
-  Eigen::Vector2d fixed_before = fixed_force();
-  // The grains and the list hold the current buffers again (serial: every thread holds the same ones).
-  auto normalise = [&](const Kinematics& current, const double* spring) {
-    if (current.x != g.x.data()) swap_kinematics();
-    if (spring != nl.spring.data()) nl.spring.swap(spare_spring_);
-  };
-  Kinematics final_kinematics = kinematics(g);
-  const double* final_spring = nl.spring.data();
-  PairRecord record_arrays{};
-  const std::uint64_t first_step = state_.step;  // state_.step itself trails inside the region
-  if (hooks.before_step && steps > 0) hooks.before_step(0);
-#pragma omp parallel num_threads(threads)
-  {
-    const TeamMember me = team_member();
-    const int tid = me.tid, team = me.team;
-    ThreadPairs& mine = thread_pairs_[static_cast<std::size_t>(tid)];
-    // The team may be smaller than asked (OMP_THREAD_LIMIT); the blocks are the team's.
-#pragma omp single
-    if (block_start_.size() != static_cast<std::size_t>(team) + 1 || blocks_at_build_ != nl.builds)
-      balance_blocks(team);
-    if (!crossings_current_) find_block_crossings(tid, team);
-    Kinematics cur = kinematics(g), next = spare_kinematics();
-    double* spring = nl.spring.data();
-    double* spring_next = spare_spring_.data();
-    auto reload = [&] {
-      cur = kinematics(g);
-      next = spare_kinematics();
-      spring = nl.spring.data();
-      spring_next = spare_spring_.data();
-    };
-    double busy = 0.0;  // seconds of this thread's own work since the last balance
-    double* busy_slot = &thread_busy_[static_cast<std::size_t>(tid) * kBusyStride];
-    bool stop = false;  // the same for every thread: read from flags all of them see
-    for (std::uint64_t s = 0; s < steps && !stop; ++s) {
-      {
-        // The blocks change only at a list build, between barriers: every thread reads the same ones.
-        const std::size_t g0 = block_start_[static_cast<std::size_t>(tid)];
-        const std::size_t g1 = block_start_[static_cast<std::size_t>(tid) + 1];
-        const double started = clock_seconds();
-        const ListDrift c = list_drift(nl, first_step + s + 1, dt);
-        moved.at(s, tid) =
-            kick_drift(s == 0, g0, g1, h, dt, length_x, 0.25 * nl.skin * nl.skin, c, cur, next, g, nl) ||
-            drift_too_far(nl, c);
-        busy += clock_seconds() - started;
-      }
-#pragma omp barrier
-      if (!serial_end && s > 0) {
-        if (deep.any(s - 1, team)) {  // the grains of step s - 1 are still the current buffer
-          if (tid == 0) overlap_found = true;
-          stop = true;
-          break;
-        }
-        if (tid == 0) close_team_step(s - 1, fixed_before);  // nothing else in the region reads them
-      }
-      std::swap(cur, next);
-      const bool stale = moved.any(s, team);
-      const bool record = record_pairs && s + 1 == steps;
-      if (stale) {
-        *busy_slot += busy;
-        busy = 0.0;
-#pragma omp single
-        normalise(cur, spring);
-        reload();
-        neighbor_list_build_team(nl, g, length_x, setup_.skin, first_step + s + 1, build_scratch_);
-#pragma omp single
-        {
-          pair_damping_.resize(nl.pair_count());
-          spare_spring_.resize(nl.pair_count());
-          balance_blocks(team);
-        }
-        reload();
-        busy_slot = &thread_busy_[static_cast<std::size_t>(tid) * kBusyStride];
-#pragma omp for schedule(static)
-        for (std::size_t p = 0; p < nl.pair_count(); ++p)
-          pair_damping_[p] = normal_damping(law, 1.0 / (g.inv_mass[nl.first[p]] + g.inv_mass[nl.second[p]]));
-        find_block_crossings(tid, team);
-      }
-      if (record) {
-#pragma omp single
-        record_arrays = pair_record();
-      }
-      if (hooks.side && tid == team - 1 && !side_error) {
-        const double started = clock_seconds();
-        try {
-          hooks.side(s);
-        } catch (...) {
-          side_error = std::current_exception();
-        }
-        busy_slot[1] += clock_seconds() - started;  // the side task's own account
-      }
-      const std::size_t b0 = block_start_[static_cast<std::size_t>(tid)];
-      const std::size_t b1 = block_start_[static_cast<std::size_t>(tid) + 1];
-      const double started = clock_seconds();
-      const bool my_deep = record ? thread_forces<true>(mine, b0, b1, cur, spring, spring_next, record_arrays)
-                                  : thread_forces<false>(mine, b0, b1, cur, spring, spring_next, record_arrays);
-      deep.at(s, tid) = my_deep ? 1 : 0;
-      double* fixed_out = fixed_force_steps_.data() + (s & 1) * 2 * n_fixed;
-      for (std::size_t k = mine.fixed_first; k < mine.fixed_last; ++k) {
-        fixed_out[2 * k] = g.fx[fixed_grains_[k]];
-        fixed_out[2 * k + 1] = g.fz[fixed_grains_[k]];
-      }
-      busy += clock_seconds() - started;
-      std::swap(spring, spring_next);
-      if (serial_end) {
-#pragma omp barrier
-        const bool any_deep = deep.any(s, team);
-        // Walls move and their impulses take the old force first, as in advance(); the pair forces do not
-        // depend on the walls, so doing it here rather than before the pair forces changes no number.
-#pragma omp single
-        {
-          normalise(cur, spring);
-          try {
-            serial_step_end(s, steps, any_deep, fixed_force(), fixed_before, hooks, side_error);
-          } catch (...) {
-            error = std::current_exception();
-            failed = true;
-          }
-        }
-        reload();
-        stop = failed;  // read after the single's barrier: the same for every thread
-      }
-    }
-    *busy_slot += busy;
-    if (!serial_end && !stop && steps > 0) {  // the last step's overlap check and books
-#pragma omp barrier
-      stop = deep.any(steps - 1, team);
-      if (tid == 0) {
-        if (stop)
-          overlap_found = true;
-        else
-          close_team_step(steps - 1, fixed_before);
-      }
-    }
-    if (!stop && steps > 0) {  // the closing half kick of the last step
-      const std::size_t g0 = block_start_[static_cast<std::size_t>(tid)];
-      const std::size_t g1 = block_start_[static_cast<std::size_t>(tid) + 1];
-      kick_serial(g1 - g0, h, cur.vx + g0, cur.vz + g0, cur.omega + g0, g.fx.data() + g0, g.fz.data() + g0,
-                  g.torque.data() + g0, g.inv_mass.data() + g0, g.inv_inertia.data() + g0);
-    }
-    if (tid == 0) {  // every thread holds the same buffers; read after the region's barrier
-      final_kinematics = cur;
-      final_spring = spring;
-    }
-  }
-  normalise(final_kinematics, final_spring);
-  if (overlap_found) report_overlap();
-  if (error) std::rethrow_exception(error);
-  if (side_error) std::rethrow_exception(side_error);
 }
 
 template <bool Record>
@@ -1096,22 +701,26 @@ bool DemEngine::slab_forces(Slab& sl) {
 // One barrier per step: an export buffer of parity s is read during step s and written again at step s + 2,
 // after the barrier of step s + 1, which every reader passes only when done; everything else a thread writes
 // is its own. Step s - 1's overlap check and books (fixed-grain impulse, step count, on thread 0) come after
-// step s's barrier, as in advance_parallel(). On a deep overlap the team stops a step late, having drifted in
-// place: the call is then replayed on one thread from its start, which stops where the serial path stops
-// with the same state and report (the numbers are the same on any thread count).
+// step s's barrier: nothing else in the region reads them. On a deep overlap the team stops a step late,
+// having drifted in place: the call is then replayed on one thread from its start, which stops where the
+// serial path stops with the same state and report (the numbers are the same on any thread count).
+// With walls or step hooks, two more barriers: after the forces (every slab's synced grains in the engine's
+// arrays), and after the step's serial end on one thread (serial_step_end()).
 void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const StepHooks& hooks, int threads) {
   Grains& g = state_.grains;
   NeighborList& nl = state_.neighbors;
   const double dt = setup_.time_step, h = 0.5 * dt, length_x = setup_.length_x;
   const ContactLaw law = setup_.law;
-  // Walls and step hooks: a serial end to every step, as in advance_parallel(), on the engine's arrays, which
-  // hold the current values of the synced grains there (Slab::synced); its overlap check is exact, so the
-  // call is never replayed (hooks act on the scene).
+  // Walls and step hooks: a serial end to every step, on the engine's arrays, which hold the current values
+  // of the synced grains there (Slab::synced); its overlap check is exact, so the call is never replayed
+  // (hooks act on the scene). A plane wall moving along its normal visits every mobile grain: all are synced.
   const bool serial_end =
       !state_.walls.empty() || !state_.segments.empty() || hooks.before_step || hooks.after_step || hooks.side;
   std::optional<DemState> start;  // for the replay of a call that stops on an overlap
   if (!serial_end) start = state_;
   if (serial_end) refresh_wall_candidates();
+  const bool every_mobile = std::any_of(state_.walls.begin(), state_.walls.end(),
+                                        [](const PlaneWall& w) { return w.velocity.dot(w.normal) != 0.0; });
   bool failed = false;
   std::exception_ptr error, side_error;
   TeamFlags moved(threads), deep(threads);
@@ -1148,7 +757,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
 #pragma omp barrier
     slab_link_ghosts(slab_cut_, slabs_[static_cast<std::size_t>(tid)]);
     if (serial_end)
-      slab_list_synced(static_cast<std::size_t>(tid), slab_cut_, plane_candidates_, segment_candidates_,
+      slab_list_synced(static_cast<std::size_t>(tid), slab_cut_, plane_candidates_, segment_candidates_, every_mobile,
                        slabs_[static_cast<std::size_t>(tid)]);
     Slab* mine = &slabs_[static_cast<std::size_t>(tid)];
     double busy = 0.0;  // seconds of this thread's own work since the cut
@@ -1160,9 +769,9 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
         Slab& sl = *mine;
         if (serial_end) slab_take(sl, g);  // what the walls and the hooks set
         auto run = [&](auto kicks) {
-          return kick_drift_arrays<decltype(kicks)::value, true>(
+          return kick_drift_arrays<decltype(kicks)::value>(
               sl.owned, h, dt, length_x, 0.25 * nl.skin * nl.skin, c, sl.x.data(), sl.z.data(), sl.vx.data(),
-              sl.vz.data(), sl.omega.data(), nullptr, nullptr, nullptr, nullptr, nullptr, sl.fx.data(), sl.fz.data(),
+              sl.vz.data(), sl.omega.data(), sl.fx.data(), sl.fz.data(),
               sl.torque.data(), sl.inv_mass.data(), sl.inv_inertia.data(), sl.x_at_build.data(),
               sl.z_at_build.data());
         };
@@ -1189,9 +798,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
 #pragma omp single
         {
           pair_damping_.resize(nl.pair_count());
-          crossings_current_ = false;  // what the block path and the walls keyed on the old list
-          block_start_.clear();
-          candidates_of_build_ = 0;
+          candidates_of_build_ = 0;  // what the walls keyed on the old list
           if (serial_end) refresh_wall_candidates();
           cut();
         }
@@ -1203,7 +810,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
 #pragma omp barrier
         slab_link_ghosts(slab_cut_, slabs_[static_cast<std::size_t>(tid)]);
         if (serial_end)
-          slab_list_synced(static_cast<std::size_t>(tid), slab_cut_, plane_candidates_, segment_candidates_,
+          slab_list_synced(static_cast<std::size_t>(tid), slab_cut_, plane_candidates_, segment_candidates_, every_mobile,
                            slabs_[static_cast<std::size_t>(tid)]);
         mine = &slabs_[static_cast<std::size_t>(tid)];
       } else {

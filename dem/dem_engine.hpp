@@ -7,9 +7,10 @@
 // tangential spring increment u += v_t dt see the mid-step velocity v(t + dt/2), as LAMMPS fix nve/sphere does.
 // At coarse resolution this lag lowers the effective restitution (docs/dem.md, work-precision).
 //
-// Parallelism without races and with reproducible sums: each thread owns a block of grains and computes every
-// force on them, in the order in which one thread scatters them (the neighbour list's), a pair between two
-// blocks on both sides. Results are bitwise identical for any thread count (dem_engine.cpp, advance_parallel()).
+// Parallelism without races and with reproducible sums: each thread owns the grains of a slab of x and computes
+// every force on them, in the order in which one thread scatters them (the neighbour list's), a pair between
+// two slabs on both sides. Results are bitwise identical for any thread count (slab_decomposition.hpp,
+// dem_engine.cpp, advance_slabs()).
 //
 // In-run invariant: any overlap above max_overlap_ratio (r_a + r_b) stops the run with the offending pair,
 // overlap and step (std::runtime_error), since it means dt or kn no longer resolve the contacts.
@@ -34,7 +35,6 @@
 namespace wallforce::dem {
 
 struct PairRecord;  // dem_engine.cpp
-struct Kinematics;  // dem_engine.cpp
 
 /// What is fixed for a run.
 struct DemSetup {
@@ -47,7 +47,7 @@ struct DemSetup {
   GrainShape shape = GrainShape::sphere;
   int threads = 1;                                        // OpenMP threads; results are identical for any count
   // Every this many steps (0: never) the mobile grains are renumbered in space (DemEngine::reorder_grains()),
-  // so that a thread's block of indices is a slab of the domain. It changes the order of every force sum, so a
+  // so that grains near in space are near in memory. It changes the order of every force sum, so a
   // run differs from one renumbered at other steps (or never) in the last bits, and then as chaotic flows do;
   // any thread count and any skin still give the same bits.
   std::uint64_t reorder_interval = 0;
@@ -69,8 +69,8 @@ struct StepHooks {
   /// ones, as the closing half kick is fused into the next step's).
   std::function<void(std::uint64_t)> after_step;
   /// Independent work that touches none of this engine's data (another engine's step): on several threads it
-  /// runs on the team's last thread during step k's pair forces, its time counted in that thread's share so
-  /// that the balance gives the thread fewer grains; on one thread, before step k's forces.
+  /// runs on the team's last thread just before its step k's pair forces, inside that thread's measured time,
+  /// so that the cut gives the thread fewer grains; on one thread, before step k's forces.
   std::function<void(std::uint64_t)> side;
 };
 
@@ -114,9 +114,6 @@ class DemEngine {
   /// `hooks`: what a scene does at every step of the call (StepHooks).
   void advance(std::uint64_t steps, bool record_pairs = true, const StepHooks& hooks = {});
 
-  /// Each thread's measured seconds per unit of modelled work (advance_parallel()), relative to the team's pooled rate;
-  /// kept through grains_changed(). They only decide which thread computes what, never a number.
-  const std::vector<double>& balance_weights() const { return seconds_per_work_; }
   /// Each thread's share of the modelled work in the slabs of x (advance_slabs()), from their measured rates;
   /// empty until a call ran on a team. Like the weights, they never decide a number.
   const std::vector<double>& work_shares() const { return slab_share_; }
@@ -129,7 +126,7 @@ class DemEngine {
   DemState& prescribed_state() { return state_; }
   /// After grains were added, removed or moved in prescribed_state(): checks the state as the constructor does
   /// and evaluates the forces, on the list patched for the added and moved grains (neighbor_list_patch(); a
-  /// build where that costs less), keeping the engine's buffers and balance weights (a scene that exchanges
+  /// build where that costs less), keeping the engine's buffers and work shares (a scene that exchanges
   /// grains every few steps would otherwise reallocate them all, and build the list, each time).
   void grains_changed();
   const PairForces& pair_forces() const { return pairs_; }
@@ -156,11 +153,8 @@ class DemEngine {
   void advance_steps(std::uint64_t steps, bool record_pairs, const StepHooks& hooks);
   /// advance() on one thread.
   void advance_serial(std::uint64_t steps, bool record_pairs, const StepHooks& hooks);
-  /// advance() on several threads with walls or hooks: one OpenMP region for all the steps, each thread a block
-  /// of grain indices (dem_engine.cpp explains the order).
-  void advance_parallel(std::uint64_t steps, bool record_pairs, const StepHooks& hooks, int team);
-  /// advance() on several threads unless a plane wall moves along its normal: each thread a slab of x on private arrays
-  /// (slab_decomposition.hpp; dem_engine.cpp explains the order).
+  /// advance() on several threads: each thread a slab of x on private arrays (slab_decomposition.hpp;
+  /// dem_engine.cpp explains the order).
   void advance_slabs(std::uint64_t steps, bool record_pairs, const StepHooks& hooks, int team);
   /// The end of a threaded step with walls or hooks (serial: walls, impulses, step count, hooks).
   void serial_step_end(std::uint64_t s, std::uint64_t steps, bool any_deep, const Eigen::Vector2d& fixed_now,
@@ -203,39 +197,8 @@ class DemEngine {
   std::vector<std::uint32_t> fixed_grains_;
   std::vector<double> pair_damping_;  // Cn per listed pair, set at each list build
   std::vector<std::uint32_t> contact_pair_;  // serial force pass: the listed pairs that touch (scratch)
-  struct alignas(64) ThreadPairs {  // one thread's lists in advance_parallel() (scratch)
-    std::vector<std::uint32_t> pair;        // its touching pairs of the step
-    std::vector<std::uint32_t> incoming;    // the listed pairs of lower threads' rows whose b it owns
-    std::vector<std::uint32_t> outgoing;    // the listed pairs of its rows whose b a higher thread owns
-    std::size_t fixed_first = 0, fixed_last = 0;  // its fixed grains: fixed_grains_[fixed_first, fixed_last)
-  };
-  std::vector<ThreadPairs> thread_pairs_;
-  bool crossings_current_ = false;  // the incoming and outgoing lists are those of the list and blocks
-  /// Every thread of the team: its outgoing, then (after a barrier) incoming lists and its fixed grains.
-  void find_block_crossings(int tid, int team);
-  // The second buffer of the kinematics (Kinematics): a kick-drift writes there, then the two swap roles.
-  std::vector<double> spare_x_, spare_z_, spare_vx_, spare_vz_, spare_omega_;
-  std::vector<double> spare_spring_;  // advance_parallel(): the springs a step writes while others read
-  std::vector<double> fixed_force_steps_;  // advance_parallel(): fixed grains' forces of the last two steps
-  void size_spare_kinematics();
-  void swap_kinematics();
-  Kinematics spare_kinematics();
-  /// Splits the grains into `team` blocks of equal pair work for advance_parallel(), into block_start_.
-  void balance_blocks(int team);
-  /// advance_parallel(): every force of the pairs on the block of grains [g0, g1), from the kinematics `k` and
-  /// the springs `spring` of the step's start, the block's rows' springs written to `spring_out`.
-  template <bool Record>
-  bool thread_forces(ThreadPairs& mine, std::size_t g0, std::size_t g1, const Kinematics& k, double* spring,
-                     double* spring_out, const PairRecord& record);
-  std::vector<std::size_t> block_start_;  // team + 1 grain indices
-  std::uint64_t blocks_at_build_ = 0;     // the list build block_start_ was balanced for
-  std::vector<double> block_work_;   // modelled work of each block at the last balance
-  std::vector<double> seconds_per_work_;  // per thread, relative to the pooled rate (balance_weights())
-  double side_work_ = 0.0;  // the side task's measured load on the last thread, in its units of work
-  std::vector<double> thread_busy_;  // seconds each thread worked since then, kBusyStride doubles apart (the
-                                     // second of a thread's: its side task's seconds)
+  std::vector<double> fixed_force_steps_;  // advance_slabs(): fixed grains' forces of the last two steps
   static constexpr std::size_t kBusyStride = 8;  // one cache line
-  std::vector<double> block_cost_;   // prefix sums of the grains' corrected work (scratch)
   NeighborBuildScratch build_scratch_;
   // Per plane wall and segment, the grains that can touch it before the next list build: within r + skin of
   // it where the list was built, since no grain moves more than skin/2 in between (the list's own guarantee).

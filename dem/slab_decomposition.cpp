@@ -164,9 +164,21 @@ void slab_link_ghosts(const SlabCut& cut, Slab& slab) {
 }
 
 void slab_list_synced(std::size_t t, const SlabCut& cut, const std::vector<std::vector<std::uint32_t>>& plane_candidates,
-                      const std::vector<std::vector<std::uint32_t>>& segment_candidates, Slab& slab) {
+                      const std::vector<std::vector<std::uint32_t>>& segment_candidates, bool every_mobile,
+                      Slab& slab) {
   std::vector<std::uint32_t>& synced = slab.synced;
   synced.clear();
+  if (every_mobile) {  // fixed_local is increasing
+    std::size_t f = 0;
+    for (std::uint32_t k = 0; k < slab.owned; ++k) {
+      if (f < slab.fixed_local.size() && slab.fixed_local[f] == k) {
+        ++f;
+        continue;
+      }
+      synced.push_back(k);
+    }
+    return;
+  }
   const std::vector<std::uint32_t>& local_of = cut.local_of[t];
   for (const auto* sets : {&plane_candidates, &segment_candidates})
     for (const std::vector<std::uint32_t>& candidates : *sets)

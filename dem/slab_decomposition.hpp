@@ -87,9 +87,10 @@ void slab_extract(std::size_t t, const Grains& grains, const NeighborList& list,
 void slab_link_ghosts(const SlabCut& cut, Slab& slab);
 
 /// Slab t's synced grains (Slab::synced): its grains among the walls' candidate lists (global indices), each
-/// once. After slab_extract().
+/// once, or every_mobile: all its mobile grains. After slab_extract().
 void slab_list_synced(std::size_t t, const SlabCut& cut, const std::vector<std::vector<std::uint32_t>>& plane_candidates,
-                      const std::vector<std::vector<std::uint32_t>>& segment_candidates, Slab& slab);
+                      const std::vector<std::vector<std::uint32_t>>& segment_candidates, bool every_mobile,
+                      Slab& slab);
 /// Into the engine's arrays: the synced grains' kinematics and forces, the fixed grains' positions (slab_put());
 /// back: the forces the walls added, and the fixed grains' positions and velocities the hooks set (slab_take()).
 void slab_put(const Slab& slab, Grains& grains);

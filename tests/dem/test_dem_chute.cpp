@@ -14,6 +14,7 @@
 #include "dem/wall/wall_config.hpp"
 #include "core/steady_state.hpp"
 #include "tests/support/portable_normal.hpp"
+#include "dem/plane_wall.hpp"
 #include "tests/support/small_chute.hpp"
 
 using namespace wallforce::dem;
@@ -116,6 +117,50 @@ TEST(Threads, ResultsIdenticalForAnyThreadCount) {
     EXPECT_EQ(serial.pair_forces().touching, many.pair_forces().touching);
     EXPECT_GT(contact_count(many), 20u);
     EXPECT_GE(many.state().neighbors.builds, builds_before + 3) << "the run must rebuild the list on the team";
+  }
+}
+
+TEST(Threads, APlaneWallMovingAlongItsNormalGivesTheOneThreadStateOnATeam) {
+  // A ceiling pressed down into the collapsed chute, brought to rest under gravity normal to the bed: a wall
+  // moving along its normal visits every mobile grain at every step, so every grain of every slab goes
+  // through the engine's arrays at the step's serial end (advance_slabs(), slab_list_synced()). The grains at
+  // rest keep the list from being rebuilt, so the wall meets grains that were not its candidates at the build.
+  // 2 and 3 threads must give the one-thread states bitwise.
+  const ChuteConfig c = small_chute();
+  DemEngine settle(chute_setup(c), chute_build(c).dem);
+  settle.advance(20000);
+  DemState pressed = settle.state();
+  Grains& g = pressed.grains;
+  std::fill(g.vx.begin(), g.vx.end(), 0.0);
+  std::fill(g.vz.begin(), g.vz.end(), 0.0);
+  std::fill(g.omega.begin(), g.omega.end(), 0.0);
+  std::vector<double> tops;
+  for (std::size_t i = 0; i < g.size(); ++i) tops.push_back(g.z[i] + g.radius[i]);
+  std::sort(tops.begin(), tops.end());
+  PlaneWall ceiling;
+  // Half a diameter above the highest grain, beyond the reach of the first build's wall candidates.
+  ceiling.point = Eigen::Vector2d(0.0, tops.back() + 0.5 * c.material.diameter);
+  ceiling.normal = Eigen::Vector2d(0.0, -1.0);
+  ceiling.velocity = Eigen::Vector2d(0.0, -0.3);  // m/s: 1.25 d over the 1043 steps
+  pressed.walls.push_back(ceiling);
+  pressed.forces_current = false;
+  DemSetup setup = chute_setup(c);
+  setup.gravity = Eigen::Vector2d(0.0, -9.81);
+  const std::vector<std::uint64_t> calls{1, 37, 600, 5, 400};
+  for (const int threads : {2, 3}) {
+    DemEngine serial(setup, pressed);
+    DemSetup team = setup;
+    team.threads = threads;
+    team.min_grains_per_thread = 1;
+    DemEngine many(team, pressed);
+    for (const std::uint64_t steps : calls) {
+      serial.advance(steps);
+      many.advance(steps);
+      ASSERT_TRUE(serial.state() == many.state()) << threads << " threads, after a call of " << steps;
+    }
+    EXPECT_EQ(many.work_shares().size(), static_cast<std::size_t>(threads)) << "the team stepped on slabs";
+    EXPECT_GT(many.state().walls.front().contacts.size(), 3u) << "the ceiling must press on grains";
+    EXPECT_EQ(serial.state().walls.front().contacts.size(), many.state().walls.front().contacts.size());
   }
 }
 
