@@ -439,6 +439,7 @@ void DemEngine::prepare_state(bool patch_list) {
 
 void DemEngine::grains_changed() {
   state_.forces_current = false;
+  slabs_current_ = false;
   // The walls' candidates, the rows' contact counts and the pairs' damping were those of the old grains'
   // numbering, even where the list needs no patch (grains were only removed): all afresh.
   candidates_of_build_ = 0;
@@ -462,7 +463,8 @@ void DemEngine::advance(std::uint64_t steps, bool record_pairs, const StepHooks&
         if (!f) return {};
         return [&f, done](std::uint64_t k) { f(done + k); };
       };
-      advance_steps(piece, record, StepHooks{shift(hooks.before_step), shift(hooks.after_step), shift(hooks.side)});
+      advance_steps(piece, record, StepHooks{shift(hooks.before_step), shift(hooks.after_step), shift(hooks.side),
+                                             hooks.prescribed_begin, hooks.prescribed_end});
     }
     done += piece;
   }
@@ -475,6 +477,7 @@ int DemEngine::team_size() const {
 
 void DemEngine::reorder_grains() {
   reordered_at_ = state_.step;
+  slabs_current_ = false;
   Grains& g = state_.grains;
   NeighborList& nl = state_.neighbors;
   const std::size_t n = g.size();
@@ -647,21 +650,26 @@ std::size_t DemEngine::memory_bytes() const {
 void DemEngine::serial_step_end(std::uint64_t s, std::uint64_t steps, bool any_deep, const Eigen::Vector2d& fixed_now,
                                 Eigen::Vector2d& fixed_before, const StepHooks& hooks,
                                 const std::exception_ptr& side_error) {
-  const double dt = setup_.time_step, h = 0.5 * dt;
+  ++serial_step_ends_;
   if (any_deep) report_overlap();
+  walls_step_end();
+  state_.fixed_impulse += 0.5 * setup_.time_step * (fixed_before + fixed_now);
+  fixed_before = fixed_now;
+  ++state_.step;
+  if (side_error) std::rethrow_exception(side_error);
+  if (hooks.after_step) hooks.after_step(s);
+  if (hooks.before_step && s + 1 < steps) hooks.before_step(s + 1);
+}
+
+void DemEngine::walls_step_end() {
+  const double dt = setup_.time_step, h = 0.5 * dt;
   for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
   for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
   for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
   compute_wall_forces(dt);
   compute_segment_forces(dt);
-  state_.fixed_impulse += h * (fixed_before + fixed_now);
-  fixed_before = fixed_now;
   for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
   for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
-  ++state_.step;
-  if (side_error) std::rethrow_exception(side_error);
-  if (hooks.after_step) hooks.after_step(s);
-  if (hooks.before_step && s + 1 < steps) hooks.before_step(s + 1);
 }
 
 void DemEngine::close_team_step(std::uint64_t s, Eigen::Vector2d& fixed_before) {
@@ -856,7 +864,10 @@ bool DemEngine::slab_forces(Slab& sl, std::uint64_t positions_step) {
 // having drifted in place: the call is then replayed on one thread from its start, which stops where the
 // serial path stops with the same state and report (the numbers are the same on any thread count).
 // With walls or step hooks, two more barriers: after the forces (every slab's synced grains in the engine's
-// arrays), and after the step's serial end on one thread (serial_step_end()).
+// arrays), and after the step's serial end on one thread (serial_step_end()). Where one slab owns every grain
+// the hooks prescribe (StepHooks::prescribed_begin) and one every wall's candidate, one more barrier only:
+// after the forces and the walls (on the walls' thread), which the exact overlap check needs before the hooks
+// act; the books and the hooks then run on the hooks' thread while the others go on with the next step.
 void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const StepHooks& hooks, int threads) {
   Grains& g = state_.grains;
   NeighborList& nl = state_.neighbors;
@@ -867,11 +878,43 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
   // (hooks act on the scene). A plane wall moving along its normal visits every mobile grain: all are synced.
   const bool serial_end =
       !state_.walls.empty() || !state_.segments.empty() || hooks.before_step || hooks.after_step || hooks.side;
+  slabs_current_ = false;  // until the call ends with the slabs gathered
+  bool reuse_cut = false;   // this call's slabs are the last call's (the same for every thread)
   std::optional<DemState> start;  // for the replay of a call that stops on an overlap
   if (!serial_end) start = state_;
   if (serial_end) refresh_wall_candidates();
   const bool every_mobile = std::any_of(state_.walls.begin(), state_.walls.end(),
                                         [](const PlaneWall& w) { return w.velocity.dot(w.normal) != 0.0; });
+  const bool any_hook = hooks.before_step || hooks.after_step || hooks.side;
+  if (hooks.prescribed_end > g.size() || hooks.prescribed_begin > hooks.prescribed_end)
+    throw std::invalid_argument(fmt::format("StepHooks: prescribed grains [{}, {}) outside the {} grains",
+                                            hooks.prescribed_begin, hooks.prescribed_end, g.size()));
+  // The step's end on the slabs' own threads (set at each cut, the same for every thread): the thread of the
+  // slab that owns every prescribed grain (the books' and the side task's too; thread 0 without hooks), and of
+  // the slab that owns every wall's candidate.
+  bool owned_end = false;
+  std::uint32_t hooks_thread = 0, walls_thread = 0;
+  auto set_step_end = [&] {
+    owned_end = false;
+    if (!serial_end || every_mobile || (any_hook && hooks.prescribed_begin == hooks.prescribed_end)) return;
+    std::uint32_t at_hooks = SlabCut::kNone, at_walls = SlabCut::kNone;
+    bool split = false;
+    auto meet = [&](std::uint32_t& at, std::uint32_t i) {
+      const std::uint32_t o = slab_cut_.owner[i];
+      split |= at != SlabCut::kNone && at != o;
+      at = o;
+    };
+    for (std::uint32_t i = hooks.prescribed_begin; i < hooks.prescribed_end; ++i) meet(at_hooks, i);
+    for (const auto* sets : {&plane_candidates_, &segment_candidates_})
+      for (const std::vector<std::uint32_t>& candidates : *sets)
+        for (std::uint32_t i : candidates) meet(at_walls, i);
+    if (split) return;
+    hooks_thread = at_hooks == SlabCut::kNone ? 0 : at_hooks;
+    walls_thread = at_walls == SlabCut::kNone ? hooks_thread : at_walls;
+    owned_end = true;
+  };
+  // An owned end's failures, each written by one thread before the step's barrier and read by all after it.
+  std::exception_ptr walls_error, hooks_error;
   bool failed = false;
   std::exception_ptr error, side_error;
   TeamFlags moved(threads), deep(threads), near_moved(threads);
@@ -902,14 +945,23 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
       slab_seconds_.assign(static_cast<std::size_t>(team) * kBusyStride, 0.0);
     };
 #pragma omp single
-    cut();
-    slab_extract(static_cast<std::size_t>(tid), g, nl, pair_damping_, fixed_grains_, gx, gz, slab_cut_,
-                 slabs_[static_cast<std::size_t>(tid)]);
+    {
+      reuse_cut = slabs_current_ && slab_build_ == nl.builds && slabs_.size() == static_cast<std::size_t>(team) &&
+                  slab_cut_.owner.size() == g.size();
+      if (!reuse_cut) cut();
+      set_step_end();
+    }
+    if (reuse_cut) {
+      slab_refresh(g, nl, slabs_[static_cast<std::size_t>(tid)]);
+    } else {
+      slab_extract(static_cast<std::size_t>(tid), g, nl, pair_damping_, fixed_grains_, gx, gz, slab_cut_,
+                   slabs_[static_cast<std::size_t>(tid)]);
 #pragma omp barrier
-    slab_link_ghosts(slab_cut_, slabs_[static_cast<std::size_t>(tid)]);
+      slab_link_ghosts(slab_cut_, slabs_[static_cast<std::size_t>(tid)]);
+    }
     if (serial_end)
       slab_list_synced(static_cast<std::size_t>(tid), slab_cut_, plane_candidates_, segment_candidates_, every_mobile,
-                       slabs_[static_cast<std::size_t>(tid)]);
+                       hooks.prescribed_begin, hooks.prescribed_end, slabs_[static_cast<std::size_t>(tid)]);
     Slab* mine = &slabs_[static_cast<std::size_t>(tid)];
     double busy = 0.0;  // seconds of this thread's own work since the cut
     bool stop = false;  // the same for every thread: read from flags all of them see
@@ -918,7 +970,10 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
         const double started = clock_seconds();
         const ListDrift c = list_drift(nl, first_step + s + 1, dt);
         Slab& sl = *mine;
-        if (serial_end) slab_take(sl, g);  // what the walls and the hooks set
+        if (serial_end && !owned_end) {  // what the serial end's walls and hooks set (the mode of the last step)
+          slab_take_synced(sl, g);
+          slab_take_motion(sl, sl.fixed_local, g);
+        }
         const ListDrift c_near = list_drift(nl, sl.near.step, dt);
         auto run = [&](auto kicks, auto near) {
           return kick_drift_arrays<decltype(kicks)::value, decltype(near)::value>(
@@ -958,6 +1013,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
           candidates_of_build_ = 0;  // what the walls keyed on the old list
           if (serial_end) refresh_wall_candidates();
           cut();
+          set_step_end();
         }
 #pragma omp for schedule(static)
         for (std::size_t p = 0; p < nl.pair_count(); ++p)
@@ -968,7 +1024,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
         slab_link_ghosts(slab_cut_, slabs_[static_cast<std::size_t>(tid)]);
         if (serial_end)
           slab_list_synced(static_cast<std::size_t>(tid), slab_cut_, plane_candidates_, segment_candidates_, every_mobile,
-                           slabs_[static_cast<std::size_t>(tid)]);
+                           hooks.prescribed_begin, hooks.prescribed_end, slabs_[static_cast<std::size_t>(tid)]);
         mine = &slabs_[static_cast<std::size_t>(tid)];
       } else {
         slab_import_ghosts(*mine, slabs_, static_cast<int>(s & 1));
@@ -981,7 +1037,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
       const double started = clock_seconds();
       Slab& sl = *mine;
       // Independent work on the last thread, in its measured time: the shares then give it fewer grains.
-      if (hooks.side && tid == team - 1 && !side_error) {
+      if (hooks.side && tid == (owned_end ? static_cast<int>(hooks_thread) : team - 1) && !side_error) {
         try {
           hooks.side(s);
         } catch (...) {
@@ -1006,24 +1062,59 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
         fixed_out[2 * sl.fixed_rank[k]] = sl.fx[sl.fixed_local[k]];
         fixed_out[2 * sl.fixed_rank[k] + 1] = sl.fz[sl.fixed_local[k]];
       }
+      if (serial_end && owned_end) {
+        // Before the barrier, beside the other threads' forces: the walls, and the hooks (which then run before
+        // this step's overlap check; a call that stops on it leaves the scene to be discarded, StepHooks). A
+        // pair's deep overlap, found after the barrier, reports first, as in the serial path.
+        if (tid == static_cast<int>(walls_thread)) {
+          slab_put_synced(sl, g);
+          try {
+            walls_step_end();
+          } catch (...) {
+            walls_error = std::current_exception();
+          }
+          slab_take_synced(sl, g);
+        }
+        if (tid == static_cast<int>(hooks_thread) && !side_error && (hooks.after_step || hooks.before_step)) {
+          slab_put_positions(sl, sl.prescribed, g);
+          try {
+            if (hooks.after_step) hooks.after_step(s);
+            if (hooks.before_step && s + 1 < steps) hooks.before_step(s + 1);
+          } catch (...) {
+            hooks_error = std::current_exception();
+          }
+        }
+      }
       busy += clock_seconds() - started;
       if (serial_end) {
-        slab_put(sl, g);
+        if (!owned_end) {
+          slab_put_synced(sl, g);
+          slab_put_positions(sl, sl.fixed_local, g);
+        }
 #pragma omp barrier
         if (deep.any(s, team)) {  // the same for every thread; the overlap's report reads every grain
           slab_gather(sl, g, nl);
 #pragma omp barrier
         }
+        if (!owned_end || deep.any(s, team)) {
 #pragma omp single
-        {
-          try {
-            serial_step_end(s, steps, deep.any(s, team), fixed_force_of_step(s), fixed_before, hooks, side_error);
-          } catch (...) {
-            error = std::current_exception();
-            failed = true;
+          {
+            try {
+              serial_step_end(s, steps, deep.any(s, team), fixed_force_of_step(s), fixed_before, hooks, side_error);
+            } catch (...) {
+              error = std::current_exception();
+              failed = true;
+            }
           }
+          stop = failed;  // read after the single's barrier: the same for every thread
+        } else if (walls_error || side_error || hooks_error) {
+          stop = true;
+        } else if (tid == static_cast<int>(hooks_thread)) {  // the books, and what the hooks set
+          const double books_started = clock_seconds();
+          close_team_step(s, fixed_before);
+          slab_take_motion(sl, sl.prescribed, g);
+          busy += clock_seconds() - books_started;
         }
-        stop = failed;  // read after the single's barrier: the same for every thread
       }
     }
     slab_seconds_[static_cast<std::size_t>(tid) * kBusyStride] += busy;
@@ -1034,7 +1125,10 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
     }
     if (serial_end) {
       Slab& sl = *mine;
-      slab_take(sl, g);
+      if (!owned_end) {
+        slab_take_synced(sl, g);
+        slab_take_motion(sl, sl.fixed_local, g);
+      }
       if (!stop && steps > 0)  // the closing half kick of the last step
         kick_serial(sl.owned, h, sl.vx.data(), sl.vz.data(), sl.omega.data(), sl.fx.data(), sl.fz.data(),
                     sl.torque.data(), sl.inv_mass.data(), sl.inv_inertia.data());
@@ -1049,8 +1143,13 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
       slab_gather(sl, g, nl);
     }
   }
-  if (error) std::rethrow_exception(error);
-  if (side_error) std::rethrow_exception(side_error);
+  // In the serial path's order: a pair's overlap, the walls, the side task, the hooks.
+  for (const std::exception_ptr& e : {error, walls_error, side_error, hooks_error})
+    if (e) std::rethrow_exception(e);
+  if (!overlap_found) {
+    slabs_current_ = true;
+    slab_build_ = nl.builds;
+  }
   if (overlap_found) {
     state_ = *start;
     advance_serial(steps, record_pairs, {});

@@ -70,9 +70,19 @@ struct StepHooks {
   /// ones, as the closing half kick is fused into the next step's).
   std::function<void(std::uint64_t)> after_step;
   /// Independent work that touches none of this engine's data (another engine's step): on several threads it
-  /// runs on the team's last thread just before its step k's pair forces, inside that thread's measured time,
-  /// so that the cut gives the thread fewer grains; on one thread, before step k's forces.
+  /// runs on the team's last thread (with an owned end, below: the hooks' thread) just before its step k's pair
+  /// forces, inside that thread's measured time, so that the cut gives the thread fewer grains; on one thread,
+  /// before step k's forces.
   std::function<void(std::uint64_t)> side;
+  /// The grains the hooks prescribe, and the only ones they read of this engine: [prescribed_begin,
+  /// prescribed_end), all fixed. On several threads, when one slab owns them all and one slab owns all the walls'
+  /// candidates, each step ends on those slabs' threads with no serial end and one barrier less: the walls
+  /// after that thread's forces, the hooks (and the side task, before its forces) on the other's, which then
+  /// sees current only these grains (advance_slabs()). There the hooks of step k run before step k's overlap
+  /// check and step count: a call that stops on it (OverlapExploded) may have run them, and the scene is to be
+  /// discarded.
+  /// Empty (the default): any fixed grain, a serial end.
+  std::uint32_t prescribed_begin = 0, prescribed_end = 0;
 };
 
 /// What changes each step: everything a bitwise restart needs.
@@ -118,6 +128,8 @@ class DemEngine {
   /// Each thread's share of the modelled work in the slabs of x (advance_slabs()), from their measured rates;
   /// empty until a call ran on a team. Like the weights, they never decide a number.
   const std::vector<double>& work_shares() const { return slab_share_; }
+  /// Steps a team ended on one thread (serial_step_end()), not on the slabs' own threads (a diagnostic).
+  std::uint64_t serial_step_ends() const { return serial_step_ends_; }
 
   const DemSetup& setup() const { return setup_; }
   const DemState& state() const { return state_; }
@@ -160,6 +172,9 @@ class DemEngine {
   /// The end of a threaded step with walls or hooks (serial: walls, impulses, step count, hooks).
   void serial_step_end(std::uint64_t s, std::uint64_t steps, bool any_deep, const Eigen::Vector2d& fixed_now,
                        Eigen::Vector2d& fixed_before, const StepHooks& hooks, const std::exception_ptr& side_error);
+  /// The walls' part of a step's end, once the pair forces are known: the plane walls move, and the impulses
+  /// take the old and the new wall forces (trapezoid rule), which act on the candidates in the engine's arrays.
+  void walls_step_end();
   /// One slab's forces of the step, as pair_loop() computes them for its grains; Record: into its record.
   template <bool Record>
   bool slab_forces(Slab& slab, std::uint64_t positions_step);
@@ -168,6 +183,11 @@ class DemEngine {
   std::vector<double> slab_share_;    // each thread's share of the modelled work (slab_shares())
   bool slab_share_timed_ = false;     // slab_share_ came from a timing
   std::vector<double> slab_seconds_;  // each thread's seconds on its slab since the cut, kBusyStride apart
+  // The slabs hold the cut of list build slab_build_ of the current grains (a call that builds nothing and
+  // follows no change of grains refreshes them, slab_refresh(), instead of a new cut).
+  bool slabs_current_ = false;
+  std::uint64_t slab_build_ = 0;
+  std::uint64_t serial_step_ends_ = 0;
   /// The fixed grains' total force of step s, summed as fixed_force() sums it, from the copies a team made.
   Eigen::Vector2d fixed_force_of_step(std::uint64_t s) const;
   /// A team's books of step s once its forces are known: the fixed grains' impulse by the trapezoid rule (from

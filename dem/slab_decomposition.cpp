@@ -164,9 +164,18 @@ void slab_link_ghosts(const SlabCut& cut, Slab& slab) {
   }
 }
 
+void slab_refresh(const Grains& g, const NeighborList& list, Slab& slab) {
+  for (std::size_t k = 0; k < slab.owned; ++k) copy_motion(g, slab.global[k], slab, k);
+  for (std::size_t p = 0; p < slab.first.size(); ++p) slab.spring[p] = list.spring[slab.global_pair[p]];
+}
+
 void slab_list_synced(std::size_t t, const SlabCut& cut, const std::vector<std::vector<std::uint32_t>>& plane_candidates,
                       const std::vector<std::vector<std::uint32_t>>& segment_candidates, bool every_mobile,
-                      Slab& slab) {
+                      std::uint32_t prescribed_begin, std::uint32_t prescribed_end, Slab& slab) {
+  const std::vector<std::uint32_t>& local_of = cut.local_of[t];
+  slab.prescribed.clear();
+  for (std::uint32_t i = prescribed_begin; i < prescribed_end && i < local_of.size(); ++i)
+    if (local_of[i] < slab.owned) slab.prescribed.push_back(local_of[i]);
   std::vector<std::uint32_t>& synced = slab.synced;
   synced.clear();
   if (every_mobile) {  // fixed_local is increasing
@@ -180,7 +189,6 @@ void slab_list_synced(std::size_t t, const SlabCut& cut, const std::vector<std::
     }
     return;
   }
-  const std::vector<std::uint32_t>& local_of = cut.local_of[t];
   for (const auto* sets : {&plane_candidates, &segment_candidates})
     for (const std::vector<std::uint32_t>& candidates : *sets)
       for (std::uint32_t i : candidates)
@@ -189,22 +197,28 @@ void slab_list_synced(std::size_t t, const SlabCut& cut, const std::vector<std::
   synced.erase(std::unique(synced.begin(), synced.end()), synced.end());
 }
 
-void slab_put(const Slab& slab, Grains& grains) {
+void slab_put_synced(const Slab& slab, Grains& grains) {
   for (std::uint32_t k : slab.synced) copy_motion(slab, k, grains, slab.global[k]);
-  for (std::uint32_t k : slab.fixed_local) {
-    grains.x[slab.global[k]] = slab.x[k];
-    grains.z[slab.global[k]] = slab.z[k];
-  }
 }
 
-void slab_take(Slab& slab, const Grains& grains) {
+void slab_take_synced(Slab& slab, const Grains& grains) {
   for (std::uint32_t k : slab.synced) {
     const std::uint32_t i = slab.global[k];
     slab.fx[k] = grains.fx[i];
     slab.fz[k] = grains.fz[i];
     slab.torque[k] = grains.torque[i];
   }
-  for (std::uint32_t k : slab.fixed_local) {
+}
+
+void slab_put_positions(const Slab& slab, const std::vector<std::uint32_t>& local, Grains& grains) {
+  for (std::uint32_t k : local) {
+    grains.x[slab.global[k]] = slab.x[k];
+    grains.z[slab.global[k]] = slab.z[k];
+  }
+}
+
+void slab_take_motion(Slab& slab, const std::vector<std::uint32_t>& local, const Grains& grains) {
+  for (std::uint32_t k : local) {
     const std::uint32_t i = slab.global[k];
     slab.x[k] = grains.x[i];
     slab.z[k] = grains.z[i];

@@ -61,6 +61,7 @@ struct alignas(64) Slab {  // a cache line apart: each thread writes its own
   // candidates (slab_list_synced()); the fixed grains (fixed_local) are synced too, as hooks may prescribe
   // their motion.
   std::vector<std::uint32_t> synced;
+  std::vector<std::uint32_t> prescribed;  // owned grains the step hooks prescribe (StepHooks::prescribed_begin)
   double work = 0.0;                                    // modelled work at the cut (slab_partition())
   NearPairs near;  // by local pair, from the owned grains' positions; not valid after each extraction
 };
@@ -87,16 +88,25 @@ void slab_extract(std::size_t t, const Grains& grains, const NeighborList& list,
                   const std::vector<std::uint32_t>& fixed_grains, double gravity_x, double gravity_z, SlabCut& cut,
                   Slab& slab);
 void slab_link_ghosts(const SlabCut& cut, Slab& slab);
+/// The owned grains' kinematics and forces, and the slab's springs, again from the engine's arrays, for a slab
+/// extracted from the same list and grains (a new call with no list build or change of grains since): what a
+/// scene may have set between calls, without a new cut.
+void slab_refresh(const Grains& grains, const NeighborList& list, Slab& slab);
 
 /// Slab t's synced grains (Slab::synced): its grains among the walls' candidate lists (global indices), each
-/// once, or every_mobile: all its mobile grains. After slab_extract().
+/// once, or every_mobile: all its mobile grains; and its prescribed grains among [prescribed_begin,
+/// prescribed_end) (Slab::prescribed). After slab_extract().
 void slab_list_synced(std::size_t t, const SlabCut& cut, const std::vector<std::vector<std::uint32_t>>& plane_candidates,
                       const std::vector<std::vector<std::uint32_t>>& segment_candidates, bool every_mobile,
-                      Slab& slab);
-/// Into the engine's arrays: the synced grains' kinematics and forces, the fixed grains' positions (slab_put());
-/// back: the forces the walls added, and the fixed grains' positions and velocities the hooks set (slab_take()).
-void slab_put(const Slab& slab, Grains& grains);
-void slab_take(Slab& slab, const Grains& grains);
+                      std::uint32_t prescribed_begin, std::uint32_t prescribed_end, Slab& slab);
+/// Into the engine's arrays, the synced grains' kinematics and forces (what the walls read); back, the forces
+/// the walls added.
+void slab_put_synced(const Slab& slab, Grains& grains);
+void slab_take_synced(Slab& slab, const Grains& grains);
+/// Into the engine's arrays, the positions of the owned grains `local` (fixed grains, which the hooks read);
+/// back, their positions and velocities (which the hooks may have set).
+void slab_put_positions(const Slab& slab, const std::vector<std::uint32_t>& local, Grains& grains);
+void slab_take_motion(Slab& slab, const std::vector<std::uint32_t>& local, const Grains& grains);
 
 /// The owned grains' kinematics into the export buffer of step parity `parity`.
 void slab_export(Slab& slab, int parity);

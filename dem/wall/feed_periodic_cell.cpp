@@ -117,6 +117,8 @@ void WallRunner::step_with_inflow(std::uint64_t n, bool record_pairs) {
   inflow_->advance(1, false);
   take_copy();
   StepHooks hooks;
+  hooks.prescribed_begin = static_cast<std::uint32_t>(cb);  // the ghosts: the hooks read and set nothing else
+  hooks.prescribed_end = static_cast<std::uint32_t>(cb + g.ghost_grains);
   // Ghost velocities: the periodic grains' displacement over this step, so that the channel's drift brings
   // each ghost onto its grain's new position; the channel's forces then see the same half-step velocity.
   hooks.before_step = [&](std::uint64_t) {

@@ -11,6 +11,7 @@
 
 #include "core/block_average.hpp"
 #include "dem/chute_scene.hpp"
+#include "dem/grain_exchange.hpp"
 #include "dem/wall/wall_config.hpp"
 #include "core/steady_state.hpp"
 #include "tests/support/portable_normal.hpp"
@@ -162,6 +163,77 @@ TEST(Threads, APlaneWallMovingAlongItsNormalGivesTheOneThreadStateOnATeam) {
     EXPECT_GT(many.state().walls.front().contacts.size(), 3u) << "the ceiling must press on grains";
     EXPECT_EQ(serial.state().walls.front().contacts.size(), many.state().walls.front().contacts.size());
   }
+}
+
+TEST(Threads, HooksAndAWallOnTheirOwnSlabsGiveTheOneThreadStateWithoutASerialEnd) {
+  // A segment wall across the collapsed chute and hooks that lift and lower a run of base grains, with a side
+  // task. Where the hooks declare the grains they prescribe (StepHooks::prescribed_begin) and one slab owns
+  // them and another the wall's candidates, each step ends on those slabs' threads, with no serial end; where
+  // they declare none, on one thread. Both must give the one-thread state bitwise, with the side task of each
+  // step before that step's after_step on any thread count.
+  const ChuteConfig c = small_chute();
+  DemEngine settle(chute_setup(c), chute_build(c).dem);
+  settle.advance(2000);
+  DemState walled = settle.state();
+  const Grains& g0 = walled.grains;
+  const double d = c.material.diameter, length = c.length_over_d * d;
+  SegmentWall wall;  // above the base, through the flow: the grains it cuts are taken out
+  wall.bottom = Eigen::Vector2d(0.75 * length, 1.5 * d);
+  wall.top = Eigen::Vector2d(0.75 * length, 4.0 * d);
+  std::vector<std::uint8_t> keep(g0.size(), 1);
+  for (std::size_t i = 0; i < g0.size(); ++i)
+    if (segment_contact(g0.x[i], g0.z[i], g0.radius[i], wall).overlap > 0.02 * d) {
+      ASSERT_FALSE(g0.fixed[i]);
+      keep[i] = 0;
+    }
+  grains_remove(walled, keep);
+  walled.segments.push_back(wall);
+  for (std::size_t i = 0; i < g0.size(); ++i)  // onto the wall within the test's steps
+    if (!g0.fixed[i]) walled.grains.vx[i] += 0.3;
+  walled.forces_current = false;
+  // The lifted grains: the base grains (the first, fixed ones) in the first fifth of the chute.
+  std::uint32_t lifted_end = 0;
+  while (lifted_end < g0.size() && g0.fixed[lifted_end] && g0.x[lifted_end] < 0.2 * length) ++lifted_end;
+  ASSERT_GT(lifted_end, 2u);
+  const std::vector<double> z_rest(g0.z.begin(), g0.z.begin() + lifted_end);
+  const double dt = c.time_step;
+  auto run = [&](int threads, bool declared, std::uint64_t& serial_ends) {
+    DemSetup setup = chute_setup(c);
+    setup.threads = threads;
+    setup.min_grains_per_thread = 1;
+    DemEngine engine(setup, walled);
+    std::uint64_t done = 0, side_done = 0, out_of_order = 0;
+    auto lift = [&](std::uint64_t step) { return 0.05 * d * (1.0 - std::cos(2e-3 * static_cast<double>(step))); };
+    StepHooks hooks;
+    hooks.before_step = [&](std::uint64_t k) {
+      Grains& g = engine.prescribed_state().grains;
+      for (std::uint32_t i = 0; i < lifted_end; ++i) g.vz[i] = (z_rest[i] + lift(done + k + 1) - g.z[i]) / dt;
+    };
+    hooks.after_step = [&](std::uint64_t k) {
+      Grains& g = engine.prescribed_state().grains;
+      for (std::uint32_t i = 0; i < lifted_end; ++i) g.z[i] = z_rest[i] + lift(done + k + 1);
+      out_of_order += side_done != done + k + 1;
+    };
+    hooks.side = [&](std::uint64_t k) { side_done = done + k + 1; };
+    if (declared) hooks.prescribed_end = lifted_end;
+    for (const std::uint64_t steps : {1u, 37u, 600u, 5u, 900u}) {
+      engine.advance(steps, true, hooks);
+      done += steps;
+    }
+    EXPECT_EQ(out_of_order, 0u) << threads << " threads";
+    serial_ends = engine.serial_step_ends();
+    return engine.state();
+  };
+  std::uint64_t serial_ends = 0;
+  const DemState one = run(1, true, serial_ends);
+  EXPECT_GT(one.segments.front().impulse.x(), 0.0) << "the flow must press on the wall";
+  EXPECT_GT(std::abs(one.grains.z[0] - z_rest[0]), 1e-3 * d) << "the hooks must move the lifted grains";
+  EXPECT_TRUE(one == run(2, true, serial_ends));
+  // The cut follows the threads' measured speed, so a slow thread may have a slab boundary split the lifted
+  // grains or the wall's candidates at some cut: then a step ends on one thread.
+  EXPECT_LT(serial_ends, 1543u) << "steps end on the slabs' own threads";
+  EXPECT_TRUE(one == run(2, false, serial_ends));
+  EXPECT_EQ(serial_ends, 1543u) << "undeclared hooks: every step ends on one thread";
 }
 
 TEST(Threads, RenumberingTheGrainsInSpaceChangesOnlyTheOrderOfTheSums) {
