@@ -878,8 +878,9 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
   // (hooks act on the scene). A plane wall moving along its normal visits every mobile grain: all are synced.
   const bool serial_end =
       !state_.walls.empty() || !state_.segments.empty() || hooks.before_step || hooks.after_step || hooks.side;
+  // This call's slabs are the last call's when nothing was built or changed since (the same for every thread).
+  bool reuse_cut = slabs_current_ && slab_build_ == nl.builds && slab_cut_.owner.size() == g.size();
   slabs_current_ = false;  // until the call ends with the slabs gathered
-  bool reuse_cut = false;   // this call's slabs are the last call's (the same for every thread)
   std::optional<DemState> start;  // for the replay of a call that stops on an overlap
   if (!serial_end) start = state_;
   if (serial_end) refresh_wall_candidates();
@@ -946,8 +947,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
     };
 #pragma omp single
     {
-      reuse_cut = slabs_current_ && slab_build_ == nl.builds && slabs_.size() == static_cast<std::size_t>(team) &&
-                  slab_cut_.owner.size() == g.size();
+      reuse_cut = reuse_cut && slabs_.size() == static_cast<std::size_t>(team);
       if (!reuse_cut) cut();
       set_step_end();
     }
