@@ -449,6 +449,14 @@ void DemEngine::grains_changed() {
 }
 
 void DemEngine::advance(std::uint64_t steps, bool record_pairs, const StepHooks& hooks) {
+  // Two threads would write a prescribed grain that is some wall's candidate (a mobile grain) at once.
+  const Grains& g = state_.grains;
+  if (hooks.prescribed_end > g.size() || hooks.prescribed_begin > hooks.prescribed_end)
+    throw std::invalid_argument(fmt::format("StepHooks: prescribed grains [{}, {}) outside the {} grains",
+                                            hooks.prescribed_begin, hooks.prescribed_end, g.size()));
+  for (std::uint32_t i = hooks.prescribed_begin; i < hooks.prescribed_end; ++i)
+    if (!g.fixed[i])
+      throw std::invalid_argument(fmt::format("StepHooks: prescribed grain {} is not fixed (inv_mass = 0)", i));
   const std::uint64_t every = setup_.reorder_interval;
   // The steps go in pieces that end where a renumbering is due, at multiples of `every` (so the same steps
   // renumber however the scene batches its calls); the hooks see their step within this call throughout.
@@ -887,9 +895,6 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
   const bool every_mobile = std::any_of(state_.walls.begin(), state_.walls.end(),
                                         [](const PlaneWall& w) { return w.velocity.dot(w.normal) != 0.0; });
   const bool any_hook = hooks.before_step || hooks.after_step || hooks.side;
-  if (hooks.prescribed_end > g.size() || hooks.prescribed_begin > hooks.prescribed_end)
-    throw std::invalid_argument(fmt::format("StepHooks: prescribed grains [{}, {}) outside the {} grains",
-                                            hooks.prescribed_begin, hooks.prescribed_end, g.size()));
   // The step's end on the slabs' own threads (set at each cut, the same for every thread): the thread of the
   // slab that owns every prescribed grain (the books' and the side task's too; thread 0 without hooks), and of
   // the slab that owns every wall's candidate.

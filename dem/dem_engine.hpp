@@ -75,13 +75,12 @@ struct StepHooks {
   /// before step k's forces.
   std::function<void(std::uint64_t)> side;
   /// The grains the hooks prescribe, and the only ones they read of this engine: [prescribed_begin,
-  /// prescribed_end), all fixed. On several threads, when one slab owns them all and one slab owns all the walls'
-  /// candidates, each step ends on those slabs' threads with no serial end and one barrier less: the walls
-  /// after that thread's forces, the hooks (and the side task, before its forces) on the other's, which then
-  /// sees current only these grains (advance_slabs()). There the hooks of step k run before step k's overlap
-  /// check and step count: a call that stops on it (OverlapExploded) may have run them, and the scene is to be
-  /// discarded.
-  /// Empty (the default): any fixed grain, a serial end.
+  /// prescribed_end), all fixed (advance() checks). On several threads, when one slab owns them all and one slab
+  /// owns all the walls' candidates, each step ends on those slabs' threads with no serial end and one barrier
+  /// less: the walls after that thread's forces, the hooks (and the side task, before its forces) on the
+  /// other's, which then sees current only these grains (advance_slabs()). There the hooks of step k run before
+  /// step k's overlap check and step count: a call that stops on it (OverlapExploded) may have run them, and
+  /// the scene is to be discarded. Empty (the default): any fixed grain, a serial end.
   std::uint32_t prescribed_begin = 0, prescribed_end = 0;
 };
 

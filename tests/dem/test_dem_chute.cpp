@@ -234,6 +234,11 @@ TEST(Threads, HooksAndAWallOnTheirOwnSlabsGiveTheOneThreadStateWithoutASerialEnd
   EXPECT_LT(serial_ends, 1543u) << "steps end on the slabs' own threads";
   EXPECT_TRUE(one == run(2, false, serial_ends));
   EXPECT_EQ(serial_ends, 1543u) << "undeclared hooks: every step ends on one thread";
+  DemEngine engine(chute_setup(c), walled);
+  StepHooks mobile;
+  mobile.prescribed_begin = lifted_end;  // a range reaching past the base grains
+  mobile.prescribed_end = static_cast<std::uint32_t>(g0.size());
+  EXPECT_THROW(engine.advance(1, true, mobile), std::invalid_argument);
 }
 
 TEST(Threads, RenumberingTheGrainsInSpaceChangesOnlyTheOrderOfTheSums) {
