@@ -919,6 +919,11 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
     walls_thread = at_walls == SlabCut::kNone ? hooks_thread : at_walls;
     owned_end = true;
   };
+  // What a serial end's walls and hooks set, into a slab.
+  auto take_serial_end = [&g](Slab& sl) {
+    slab_take_synced(sl, g);
+    slab_take_motion(sl, sl.fixed_local, g);
+  };
   // An owned end's failures, each written by one thread before the step's barrier and read by all after it.
   std::exception_ptr walls_error, hooks_error;
   bool failed = false;
@@ -975,10 +980,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
         const double started = clock_seconds();
         const ListDrift c = list_drift(nl, first_step + s + 1, dt);
         Slab& sl = *mine;
-        if (serial_end && !owned_end) {  // what the serial end's walls and hooks set (the mode of the last step)
-          slab_take_synced(sl, g);
-          slab_take_motion(sl, sl.fixed_local, g);
-        }
+        if (serial_end && !owned_end) take_serial_end(sl);  // the mode of the last step's end
         const ListDrift c_near = list_drift(nl, sl.near.step, dt);
         auto run = [&](auto kicks, auto near) {
           return kick_drift_arrays<decltype(kicks)::value, decltype(near)::value>(
@@ -1041,7 +1043,8 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
       }
       const double started = clock_seconds();
       Slab& sl = *mine;
-      // Independent work on the last thread, in its measured time: the shares then give it fewer grains.
+      // Independent work on the last thread (with an owned end, the hooks' thread, which the hooks' reads of it
+      // follow), in its measured time: the shares then give it fewer grains.
       if (hooks.side && tid == (owned_end ? static_cast<int>(hooks_thread) : team - 1) && !side_error) {
         try {
           hooks.side(s);
@@ -1130,10 +1133,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
     }
     if (serial_end) {
       Slab& sl = *mine;
-      if (!owned_end) {
-        slab_take_synced(sl, g);
-        slab_take_motion(sl, sl.fixed_local, g);
-      }
+      if (!owned_end) take_serial_end(sl);
       if (!stop && steps > 0)  // the closing half kick of the last step
         kick_serial(sl.owned, h, sl.vx.data(), sl.vz.data(), sl.omega.data(), sl.fx.data(), sl.fz.data(),
                     sl.torque.data(), sl.inv_mass.data(), sl.inv_inertia.data());
