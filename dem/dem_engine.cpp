@@ -660,7 +660,7 @@ void DemEngine::serial_step_end(std::uint64_t s, std::uint64_t steps, bool any_d
                                 const std::exception_ptr& side_error) {
   ++serial_step_ends_;
   if (any_deep) report_overlap();
-  walls_step_end();
+  walls_step_end(state_.step);
   state_.fixed_impulse += 0.5 * setup_.time_step * (fixed_before + fixed_now);
   fixed_before = fixed_now;
   ++state_.step;
@@ -669,13 +669,13 @@ void DemEngine::serial_step_end(std::uint64_t s, std::uint64_t steps, bool any_d
   if (hooks.before_step && s + 1 < steps) hooks.before_step(s + 1);
 }
 
-void DemEngine::walls_step_end() {
+void DemEngine::walls_step_end(std::uint64_t step) {
   const double dt = setup_.time_step, h = 0.5 * dt;
   for (PlaneWall& w : state_.walls) w.point += dt * w.velocity;
   for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
   for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
-  compute_wall_forces(dt);
-  compute_segment_forces(dt);
+  compute_wall_forces(dt, step);
+  compute_segment_forces(dt, step);
   for (PlaneWall& w : state_.walls) w.impulse += h * w.force;
   for (SegmentWall& w : state_.segments) w.impulse += h * w.force;
 }
@@ -733,8 +733,8 @@ void DemEngine::compute_forces(double spring_dt, ListRefresh refresh, std::uint6
   const bool too_deep = record ? pair_loop<true>(spring_dt, true, positions_step)
                                : pair_loop<false>(spring_dt, true, positions_step);
   if (too_deep) report_overlap();
-  compute_wall_forces(spring_dt);
-  compute_segment_forces(spring_dt);
+  compute_wall_forces(spring_dt, state_.step);
+  compute_segment_forces(spring_dt, state_.step);
 }
 
 void DemEngine::update_pair_damping() {
@@ -800,27 +800,60 @@ bool DemEngine::pair_loop(double spring_dt, bool scatter, std::uint64_t position
   });
 }
 
+namespace {
+
+// Listed pair p, grains a and b, at ia and ib of the arrays.
+DeepestPair pair_overlap(std::uint64_t p, std::uint32_t a, std::uint32_t b, std::size_t ia, std::size_t ib,
+                         const double* x, const double* z, const double* vx, const double* vz, const double* radius,
+                         double length_x) {
+  const double r_sum = radius[ia] + radius[ib];
+  const double dx = periodic_difference(x[ib] - x[ia], length_x), dz = z[ib] - z[ia];
+  return {(r_sum - std::hypot(dx, dz)) / r_sum, p, a, b, {x[ia], x[ib]}, {z[ia], z[ib]}, {vx[ia], vx[ib]},
+          {vz[ia], vz[ib]}};
+}
+
+// The serial scan's choice, in any order of the pairs: the first of the deepest that overlap (a NaN never).
+void keep_deeper(DeepestPair& deepest, const DeepestPair& c) {
+  if (c.ratio > deepest.ratio || (c.ratio == deepest.ratio && c.ratio > 0.0 && c.pair < deepest.pair)) deepest = c;
+}
+
+}  // namespace
+
 void DemEngine::report_overlap() const {
   const Grains& g = state_.grains;
   const NeighborList& nl = state_.neighbors;
-  std::size_t bad = 0;
-  double bad_ratio = 0.0;
-  for (std::size_t p = 0; p < nl.pair_count(); ++p) {
-    const std::uint32_t a = nl.first[p], b = nl.second[p];
-    const double r_sum = g.radius[a] + g.radius[b];
-    const double dx = periodic_difference(g.x[b] - g.x[a], setup_.length_x), dz = g.z[b] - g.z[a];
-    const double ratio = (r_sum - std::hypot(dx, dz)) / r_sum;
-    if (ratio > bad_ratio) bad_ratio = ratio, bad = p;
+  auto pair = [&](std::size_t p) {
+    return pair_overlap(p, nl.first[p], nl.second[p], nl.first[p], nl.second[p], g.x.data(), g.z.data(), g.vx.data(),
+                        g.vz.data(), g.radius.data(), setup_.length_x);
+  };
+  DeepestPair deepest;
+  for (std::size_t p = 0; p < nl.pair_count(); ++p) keep_deeper(deepest, pair(p));
+  if (deepest.pair == DeepestPair::kNone && nl.pair_count() > 0) {  // none overlaps: the first pair is named
+    deepest = pair(0);
+    deepest.ratio = 0.0;
   }
+  throw_overlap(deepest, state_.step);
+}
+
+void DemEngine::throw_overlap(const DeepestPair& d, std::uint64_t step) const {
+  const Grains& g = state_.grains;
   throw OverlapExploded(fmt::format(
       "overlap exploded at step {}: grains {} and {} overlap by {:.3g} of r_a + r_b, above "
       "max_overlap_ratio = {} (allowed range (0, 1)); reduce time_step (now {:.4g} s) or raise "
       "normal_stiffness (now {:.4g} N/m); the pair: x = ({:.6g}, {:.6g}) m, z = ({:.6g}, {:.6g}) m, "
       "v = ({:.3g}, {:.3g}) and ({:.3g}, {:.3g}) m/s, fixed = ({}, {})",
-      state_.step, nl.first[bad], nl.second[bad], bad_ratio, setup_.max_overlap_ratio, setup_.time_step,
-      setup_.law.kn, g.x[nl.first[bad]], g.x[nl.second[bad]], g.z[nl.first[bad]], g.z[nl.second[bad]],
-      g.vx[nl.first[bad]], g.vz[nl.first[bad]], g.vx[nl.second[bad]], g.vz[nl.second[bad]], g.fixed[nl.first[bad]],
-      g.fixed[nl.second[bad]]), nl.first[bad], nl.second[bad]);
+      step, d.a, d.b, d.ratio, setup_.max_overlap_ratio, setup_.time_step, setup_.law.kn, d.x[0],
+      d.x[1], d.z[0], d.z[1], d.vx[0], d.vz[0], d.vx[1], d.vz[1], g.fixed[d.a], g.fixed[d.b]), d.a, d.b);
+}
+
+DeepestPair DemEngine::slab_deepest_pair(const Slab& sl) const {
+  DeepestPair deepest;
+  for (std::size_t p = 0; p < sl.first.size(); ++p)
+    if (sl.writes_spring[p])
+      keep_deeper(deepest, pair_overlap(sl.global_pair[p], sl.global[sl.first[p]], sl.global[sl.second[p]],
+                                        sl.first[p], sl.second[p], sl.x.data(), sl.z.data(), sl.vx.data(),
+                                        sl.vz.data(), sl.radius.data(), setup_.length_x));
+  return deepest;
 }
 
 template <bool Record>
@@ -873,9 +906,13 @@ bool DemEngine::slab_forces(Slab& sl, std::uint64_t positions_step) {
 // serial path stops with the same state and report (the numbers are the same on any thread count).
 // With walls or step hooks, two more barriers: after the forces (every slab's synced grains in the engine's
 // arrays), and after the step's serial end on one thread (serial_step_end()). Where one slab owns every grain
-// the hooks prescribe (StepHooks::prescribed_begin) and one every wall's candidate, one more barrier only:
-// after the forces and the walls (on the walls' thread), which the exact overlap check needs before the hooks
-// act; the books and the hooks then run on the hooks' thread while the others go on with the next step.
+// the hooks prescribe (StepHooks::prescribed_begin) and one every wall's candidate, the walls run on their
+// thread after its forces and the hooks on theirs, and (a late end, with hooks) no more barrier: step s's
+// overlap check, failures and books (fixed grains' impulse, step count, on the hooks' thread) come after step
+// s + 1's barrier, as without walls. Its hooks have then run and the grains drifted on, which a call that stops
+// leaves so (the scene is discarded, StepHooks), but the report is step s's: the slabs that found the overlap
+// keep their deepest pair (slab_deepest_pair()). Without hooks, one barrier after the walls instead: the
+// overlap check is exact before the next step.
 void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const StepHooks& hooks, int threads) {
   Grains& g = state_.grains;
   NeighborList& nl = state_.neighbors;
@@ -898,10 +935,10 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
   // The step's end on the slabs' own threads (set at each cut, the same for every thread): the thread of the
   // slab that owns every prescribed grain (the books' and the side task's too; thread 0 without hooks), and of
   // the slab that owns every wall's candidate.
-  bool owned_end = false;
+  bool owned_end = false, late_end = false;
   std::uint32_t hooks_thread = 0, walls_thread = 0;
   auto set_step_end = [&] {
-    owned_end = false;
+    owned_end = late_end = false;
     if (!serial_end || every_mobile || (any_hook && hooks.prescribed_begin == hooks.prescribed_end)) return;
     std::uint32_t at_hooks = SlabCut::kNone, at_walls = SlabCut::kNone;
     bool split = false;
@@ -918,6 +955,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
     hooks_thread = at_hooks == SlabCut::kNone ? 0 : at_hooks;
     walls_thread = at_walls == SlabCut::kNone ? hooks_thread : at_walls;
     owned_end = true;
+    late_end = any_hook;
   };
   // What a serial end's walls and hooks set, into a slab.
   auto take_serial_end = [&g](Slab& sl) {
@@ -926,6 +964,9 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
   };
   // An owned end's failures, each written by one thread before the step's barrier and read by all after it.
   std::exception_ptr walls_error, hooks_error;
+  std::vector<DeepestPair> deepest(static_cast<std::size_t>(threads));  // a late end's overlap, per thread
+  std::uint64_t late_deep_step = 0;
+  bool late_deep = false;
   bool failed = false;
   std::exception_ptr error, side_error;
   TeamFlags moved(threads), deep(threads), near_moved(threads);
@@ -975,6 +1016,13 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
     Slab* mine = &slabs_[static_cast<std::size_t>(tid)];
     double busy = 0.0;  // seconds of this thread's own work since the cut
     bool stop = false;  // the same for every thread: read from flags all of them see
+    bool books_due = false;  // the last step ended late: its checks and books after this step's barrier
+    // A late end's checks of step k, after the next barrier: the same for every thread.
+    auto late_end_stops = [&](std::uint64_t k) {
+      if (!deep.any(k, team)) return walls_error || side_error || hooks_error;
+      if (tid == 0) late_deep = true, late_deep_step = first_step + k;
+      return true;
+    };
     for (std::uint64_t s = 0; s < steps && !stop; ++s) {
       {
         const double started = clock_seconds();
@@ -1005,6 +1053,14 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
           break;
         }
         if (tid == 0) close_team_step(s - 1, fixed_before);  // nothing else in the region reads them
+      }
+      if (books_due) {
+        books_due = false;
+        if (late_end_stops(s - 1)) {
+          stop = true;
+          break;
+        }
+        if (tid == static_cast<int>(hooks_thread)) close_team_step(s - 1, fixed_before);
       }
       const bool stale = moved.any(s, team);
       if (near_moved.any(s, team)) mine->near.valid = false;  // some grain, maybe a ghost, moved too far
@@ -1053,6 +1109,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
         }
       }
       deep.at(s, tid) = (record ? slab_forces<true>(sl, first_step + s + 1) : slab_forces<false>(sl, first_step + s + 1)) ? 1 : 0;
+      if (late_end && deep.at(s, tid)) deepest[static_cast<std::size_t>(tid)] = slab_deepest_pair(sl);
       if (record) {  // into the engine's record by global pair, from the slab of each pair's first grain
         const std::pair<double*, const double*> fields[] = {
             {record_arrays.fx, sl.rec_fx.data()},         {record_arrays.fz, sl.rec_fz.data()},
@@ -1077,7 +1134,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
         if (tid == static_cast<int>(walls_thread)) {
           slab_put_synced(sl, g);
           try {
-            walls_step_end();
+            walls_step_end(first_step + s);
           } catch (...) {
             walls_error = std::current_exception();
           }
@@ -1093,8 +1150,12 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
           }
         }
       }
+      if (late_end) {  // what the hooks set, back into the slab; no barrier (the next step's checks the step)
+        if (tid == static_cast<int>(hooks_thread)) slab_take_motion(sl, sl.prescribed, g);
+        books_due = true;
+      }
       busy += clock_seconds() - started;
-      if (serial_end) {
+      if (serial_end && !late_end) {
         if (!owned_end) {
           slab_put_synced(sl, g);
           slab_put_positions(sl, sl.fixed_local, g);
@@ -1126,6 +1187,11 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
       }
     }
     slab_seconds_[static_cast<std::size_t>(tid) * kBusyStride] += busy;
+    if (books_due && !stop) {  // the last step's checks and books
+#pragma omp barrier
+      stop = late_end_stops(steps - 1);
+      if (tid == static_cast<int>(hooks_thread) && !stop) close_team_step(steps - 1, fixed_before);
+    }
     if (!serial_end && !stop && steps > 0) {  // the last step's overlap check and books
 #pragma omp barrier
       stop = deep.any(steps - 1, team);
@@ -1149,6 +1215,11 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
     }
   }
   // In the serial path's order: a pair's overlap, the walls, the side task, the hooks.
+  if (late_deep) {  // the report of the step that overlapped, from the slabs that saw it
+    DeepestPair d;
+    for (const DeepestPair& c : deepest) keep_deeper(d, c);
+    throw_overlap(d, late_deep_step);
+  }
   for (const std::exception_ptr& e : {error, walls_error, side_error, hooks_error})
     if (e) std::rethrow_exception(e);
   if (!overlap_found) {
@@ -1163,15 +1234,15 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
 }
 
 Eigen::Vector2d DemEngine::wall_contact(std::size_t i, double overlap, double nx, double nz,
-                                        const Eigen::Vector2d& wall_velocity, double spring_dt, double& spring,
-                                        ContactForce& f) {
+                                        const Eigen::Vector2d& wall_velocity, double spring_dt, std::uint64_t step,
+                                        double& spring, ContactForce& f) {
   // The wall is grain a, of infinite mass; the grain is b; n points from the wall to the grain, t = (-n_z, n_x).
   Grains& g = state_.grains;
   if (overlap > setup_.max_overlap_ratio * 2.0 * g.radius[i])
     throw std::runtime_error(fmt::format(
         "overlap exploded at step {}: grain {} overlaps a wall by {:.3g} of its diameter, above "
         "max_overlap_ratio = {} (allowed range (0, 1)); reduce time_step (now {:.4g} s)",
-        state_.step, i, overlap / (2.0 * g.radius[i]), setup_.max_overlap_ratio, setup_.time_step));
+        step, i, overlap / (2.0 * g.radius[i]), setup_.max_overlap_ratio, setup_.time_step));
   const double tx = -nz, tz = nx;
   // Contact point of the grain sits at -R n from its centre: its velocity is v - omega R t.
   const double vrx = g.vx[i] - g.omega[i] * g.radius[i] * tx - wall_velocity.x();
@@ -1239,7 +1310,7 @@ void DemEngine::refresh_wall_candidates() {
   }
 }
 
-void DemEngine::compute_wall_forces(double spring_dt) {
+void DemEngine::compute_wall_forces(double spring_dt, std::uint64_t step) {
   const Grains& g = state_.grains;
   refresh_wall_candidates();
   for (std::size_t k = 0; k < state_.walls.size(); ++k) {
@@ -1255,7 +1326,7 @@ void DemEngine::compute_wall_forces(double spring_dt) {
         return;
       }
       ContactForce f;
-      const Eigen::Vector2d on_grain = wall_contact(i, overlap, nx, nz, w.velocity, spring_dt, w.spring[i], f);
+      const Eigen::Vector2d on_grain = wall_contact(i, overlap, nx, nz, w.velocity, spring_dt, step, w.spring[i], f);
       w.force -= on_grain;
       w.contacts.push_back({static_cast<std::uint32_t>(i), overlap, f.normal, -f.tangential});
     };
@@ -1268,7 +1339,7 @@ void DemEngine::compute_wall_forces(double spring_dt) {
   }
 }
 
-void DemEngine::compute_segment_forces(double spring_dt) {
+void DemEngine::compute_segment_forces(double spring_dt, std::uint64_t step) {
   const Grains& g = state_.grains;
   refresh_wall_candidates();
   for (std::size_t k = 0; k < state_.segments.size(); ++k) {
@@ -1291,7 +1362,7 @@ void DemEngine::compute_segment_forces(double spring_dt) {
       }
       ContactForce f;
       const Eigen::Vector2d on_grain =
-          wall_contact(i, c.overlap, c.nx, c.nz, Eigen::Vector2d::Zero(), spring_dt, w.spring[i], f);
+          wall_contact(i, c.overlap, c.nx, c.nz, Eigen::Vector2d::Zero(), spring_dt, step, w.spring[i], f);
       w.force -= on_grain;
       w.contacts.push_back({static_cast<std::uint32_t>(i), c.overlap, -on_grain.x(), -on_grain.y(), f.normal,
                             c.contact_z, c.face});

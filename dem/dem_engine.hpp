@@ -76,11 +76,12 @@ struct StepHooks {
   std::function<void(std::uint64_t)> side;
   /// The grains the hooks prescribe, and the only ones they read of this engine: [prescribed_begin,
   /// prescribed_end), all fixed (advance() checks). On several threads, when one slab owns them all and one slab
-  /// owns all the walls' candidates, each step ends on those slabs' threads with no serial end and one barrier
-  /// less: the walls after that thread's forces, the hooks (and the side task, before its forces) on the
+  /// owns all the walls' candidates, each step ends on those slabs' threads with no serial end and no barrier
+  /// after the forces: the walls after that thread's forces, the hooks (and the side task, before its forces) on the
   /// other's, which then sees current only these grains (advance_slabs()). There the hooks of step k run before
-  /// step k's overlap check and step count: a call that stops on it (OverlapExploded) may have run them, and
-  /// the scene is to be discarded. Empty (the default): any fixed grain, a serial end.
+  /// step k's overlap check, step count and fixed grains' impulse, which come after step k + 1's barrier: a
+  /// call that stops on an overlap (OverlapExploded, which reports step k exactly) has run them and drifted
+  /// the grains on, and the scene is to be discarded. Empty (the default): any fixed grain, a serial end.
   std::uint32_t prescribed_begin = 0, prescribed_end = 0;
 };
 
@@ -112,6 +113,15 @@ class OverlapExploded : public std::runtime_error {
  public:
   OverlapExploded(const std::string& what, std::size_t a, std::size_t b) : std::runtime_error(what), a(a), b(b) {}
   std::size_t a, b;
+};
+
+/// A listed pair's overlap ratio, (r_a + r_b - distance) / (r_a + r_b), with what an overlap report names of it.
+struct DeepestPair {
+  static constexpr std::uint64_t kNone = ~std::uint64_t{0};
+  double ratio = 0.0;
+  std::uint64_t pair = kNone;  // its index in the list
+  std::uint32_t a = 0, b = 0;
+  double x[2] = {}, z[2] = {}, vx[2] = {}, vz[2] = {};
 };
 
 class DemEngine {
@@ -173,7 +183,7 @@ class DemEngine {
                        Eigen::Vector2d& fixed_before, const StepHooks& hooks, const std::exception_ptr& side_error);
   /// The walls' part of a step's end, once the pair forces are known: the plane walls move, and the impulses
   /// take the old and the new wall forces (trapezoid rule), which act on the candidates in the engine's arrays.
-  void walls_step_end();
+  void walls_step_end(std::uint64_t step);
   /// One slab's forces of the step, as pair_loop() computes them for its grains; Record: into its record.
   template <bool Record>
   bool slab_forces(Slab& slab, std::uint64_t positions_step);
@@ -200,15 +210,20 @@ class DemEngine {
   std::uint64_t reordered_at_ = ~std::uint64_t{0};  // the step of the last renumbering
   void record_pair_forces();
   void update_pair_damping();
+  /// The serial path's report of a deep overlap: the first of the deepest listed pairs, from the engine's arrays.
   [[noreturn]] void report_overlap() const;
-  void compute_wall_forces(double spring_dt);
-  void compute_segment_forces(double spring_dt);
+  [[noreturn]] void throw_overlap(const DeepestPair& deepest, std::uint64_t step) const;
+  /// A slab's part of that report: the deepest of the pairs it writes (those of its owned first grains).
+  DeepestPair slab_deepest_pair(const Slab& slab) const;
+  /// step: the step an error names (on a team the step count trails on another thread).
+  void compute_wall_forces(double spring_dt, std::uint64_t step);
+  void compute_segment_forces(double spring_dt, std::uint64_t step);
   void refresh_wall_candidates();
   /// One grain against a wall (plane or segment): the one contact law with the wall as an infinitely heavy
   /// grain a; adds the force and torque to grain i, updates its spring, returns the force on the grain.
   Eigen::Vector2d wall_contact(std::size_t i, double overlap, double nx, double nz,
-                               const Eigen::Vector2d& wall_velocity, double spring_dt, double& spring,
-                               ContactForce& force);
+                               const Eigen::Vector2d& wall_velocity, double spring_dt, std::uint64_t step,
+                               double& spring, ContactForce& force);
 
   DemSetup setup_;
   DemState state_;

@@ -165,57 +165,83 @@ TEST(Threads, APlaneWallMovingAlongItsNormalGivesTheOneThreadStateOnATeam) {
   }
 }
 
-TEST(Threads, HooksAndAWallOnTheirOwnSlabsGiveTheOneThreadStateWithoutASerialEnd) {
-  // A segment wall across the collapsed chute and hooks that lift and lower a run of base grains, with a side
-  // task. Where the hooks declare the grains they prescribe (StepHooks::prescribed_begin) and one slab owns
-  // them and another the wall's candidates, each step ends on those slabs' threads, with no serial end; where
-  // they declare none, on one thread. Both must give the one-thread state bitwise, with the side task of each
-  // step before that step's after_step on any thread count.
-  const ChuteConfig c = small_chute();
-  DemEngine settle(chute_setup(c), chute_build(c).dem);
-  settle.advance(2000);
-  DemState walled = settle.state();
-  const Grains& g0 = walled.grains;
-  const double d = c.material.diameter, length = c.length_over_d * d;
-  SegmentWall wall;  // above the base, through the flow: the grains it cuts are taken out
-  wall.bottom = Eigen::Vector2d(0.75 * length, 1.5 * d);
-  wall.top = Eigen::Vector2d(0.75 * length, 4.0 * d);
-  std::vector<std::uint8_t> keep(g0.size(), 1);
-  for (std::size_t i = 0; i < g0.size(); ++i)
-    if (segment_contact(g0.x[i], g0.z[i], g0.radius[i], wall).overlap > 0.02 * d) {
-      ASSERT_FALSE(g0.fixed[i]);
-      keep[i] = 0;
-    }
-  grains_remove(walled, keep);
-  walled.segments.push_back(wall);
-  for (std::size_t i = 0; i < g0.size(); ++i)  // onto the wall within the test's steps
-    if (!g0.fixed[i]) walled.grains.vx[i] += 0.3;
-  walled.forces_current = false;
-  // The lifted grains: the base grains (the first, fixed ones) in the first fifth of the chute.
+namespace {
+
+// The collapsed chute with a segment wall across it, and hooks that lift and lower a run of base grains (the
+// first, fixed ones, in the first fifth of the chute), with a side task.
+struct LiftedChute {
+  ChuteConfig c = small_chute();
+  DemState walled;
   std::uint32_t lifted_end = 0;
-  while (lifted_end < g0.size() && g0.fixed[lifted_end] && g0.x[lifted_end] < 0.2 * length) ++lifted_end;
-  ASSERT_GT(lifted_end, 2u);
-  const std::vector<double> z_rest(g0.z.begin(), g0.z.begin() + lifted_end);
-  const double dt = c.time_step;
-  auto run = [&](int threads, bool declared, std::uint64_t& serial_ends) {
+  std::vector<double> z_rest;
+
+  LiftedChute() {
+    DemEngine settle(chute_setup(c), chute_build(c).dem);
+    settle.advance(2000);
+    walled = settle.state();
+    const Grains& g0 = settle.state().grains;
+    const double d = c.material.diameter, length = c.length_over_d * d;
+    SegmentWall wall;  // above the base, through the flow: the grains it cuts are taken out
+    wall.bottom = Eigen::Vector2d(0.75 * length, 1.5 * d);
+    wall.top = Eigen::Vector2d(0.75 * length, 4.0 * d);
+    std::vector<std::uint8_t> keep(g0.size(), 1);
+    for (std::size_t i = 0; i < g0.size(); ++i)
+      if (segment_contact(g0.x[i], g0.z[i], g0.radius[i], wall).overlap > 0.02 * d) {
+        EXPECT_FALSE(g0.fixed[i]);
+        keep[i] = 0;
+      }
+    grains_remove(walled, keep);
+    walled.segments.push_back(wall);
+    for (std::size_t i = 0; i < walled.grains.size(); ++i)  // onto the wall within the tests' steps
+      if (!walled.grains.fixed[i]) walled.grains.vx[i] += 0.3;
+    walled.forces_current = false;
+    while (lifted_end < g0.size() && g0.fixed[lifted_end] && g0.x[lifted_end] < 0.2 * length) ++lifted_end;
+    z_rest.assign(g0.z.begin(), g0.z.begin() + lifted_end);
+  }
+
+  DemEngine engine(int threads) const {
     DemSetup setup = chute_setup(c);
     setup.threads = threads;
     setup.min_grains_per_thread = 1;
-    DemEngine engine(setup, walled);
-    std::uint64_t done = 0, side_done = 0, out_of_order = 0;
-    auto lift = [&](std::uint64_t step) { return 0.05 * d * (1.0 - std::cos(2e-3 * static_cast<double>(step))); };
-    StepHooks hooks;
-    hooks.before_step = [&](std::uint64_t k) {
+    return DemEngine(setup, walled);
+  }
+
+  // done: the steps of the calls before; side_done: the side task's last step; out_of_order: steps whose
+  // after_step ran before their side task.
+  StepHooks hooks(DemEngine& engine, const std::uint64_t& done, std::uint64_t& side_done,
+                  std::uint64_t& out_of_order, bool declared) const {
+    const double d = c.material.diameter, dt = c.time_step;
+    auto lift = [d](std::uint64_t step) { return 0.05 * d * (1.0 - std::cos(2e-3 * static_cast<double>(step))); };
+    StepHooks h;
+    h.before_step = [this, &engine, &done, lift, dt](std::uint64_t k) {
       Grains& g = engine.prescribed_state().grains;
       for (std::uint32_t i = 0; i < lifted_end; ++i) g.vz[i] = (z_rest[i] + lift(done + k + 1) - g.z[i]) / dt;
     };
-    hooks.after_step = [&](std::uint64_t k) {
+    h.after_step = [this, &engine, &done, &side_done, &out_of_order, lift](std::uint64_t k) {
       Grains& g = engine.prescribed_state().grains;
       for (std::uint32_t i = 0; i < lifted_end; ++i) g.z[i] = z_rest[i] + lift(done + k + 1);
       out_of_order += side_done != done + k + 1;
     };
-    hooks.side = [&](std::uint64_t k) { side_done = done + k + 1; };
-    if (declared) hooks.prescribed_end = lifted_end;
+    h.side = [&done, &side_done](std::uint64_t k) { side_done = done + k + 1; };
+    if (declared) h.prescribed_end = lifted_end;
+    return h;
+  }
+};
+
+}  // namespace
+
+TEST(Threads, HooksAndAWallOnTheirOwnSlabsGiveTheOneThreadStateWithoutASerialEnd) {
+  // Where the hooks declare the grains they prescribe (StepHooks::prescribed_begin) and one slab owns them and
+  // another the wall's candidates, each step ends on those slabs' threads, with no serial end and no barrier
+  // after the forces; where they declare none, on one thread. Both must give the one-thread state bitwise,
+  // with the side task of each step before that step's after_step on any thread count.
+  const LiftedChute chute;
+  ASSERT_GT(chute.lifted_end, 2u);
+  const double d = chute.c.material.diameter;
+  auto run = [&](int threads, bool declared, std::uint64_t& serial_ends) {
+    DemEngine engine = chute.engine(threads);
+    std::uint64_t done = 0, side_done = 0, out_of_order = 0;
+    const StepHooks hooks = chute.hooks(engine, done, side_done, out_of_order, declared);
     for (const std::uint64_t steps : {1u, 37u, 600u, 5u, 900u}) {
       engine.advance(steps, true, hooks);
       done += steps;
@@ -227,18 +253,72 @@ TEST(Threads, HooksAndAWallOnTheirOwnSlabsGiveTheOneThreadStateWithoutASerialEnd
   std::uint64_t serial_ends = 0;
   const DemState one = run(1, true, serial_ends);
   EXPECT_GT(one.segments.front().impulse.x(), 0.0) << "the flow must press on the wall";
-  EXPECT_GT(std::abs(one.grains.z[0] - z_rest[0]), 1e-3 * d) << "the hooks must move the lifted grains";
+  EXPECT_GT(std::abs(one.grains.z[0] - chute.z_rest[0]), 1e-3 * d) << "the hooks must move the lifted grains";
   EXPECT_TRUE(one == run(2, true, serial_ends));
   // The cut follows the threads' measured speed, so a slow thread may have a slab boundary split the lifted
   // grains or the wall's candidates at some cut: then a step ends on one thread.
   EXPECT_LT(serial_ends, 1543u) << "steps end on the slabs' own threads";
   EXPECT_TRUE(one == run(2, false, serial_ends));
   EXPECT_EQ(serial_ends, 1543u) << "undeclared hooks: every step ends on one thread";
-  DemEngine engine(chute_setup(c), walled);
+  DemEngine engine = chute.engine(1);
   StepHooks mobile;
-  mobile.prescribed_begin = lifted_end;  // a range reaching past the base grains
-  mobile.prescribed_end = static_cast<std::uint32_t>(g0.size());
+  mobile.prescribed_begin = chute.lifted_end;  // a range reaching past the base grains
+  mobile.prescribed_end = static_cast<std::uint32_t>(chute.walled.grains.size());
   EXPECT_THROW(engine.advance(1, true, mobile), std::invalid_argument);
+}
+
+TEST(Threads, AnOverlapWhereStepsEndOnTheSlabsThreadsIsReportedAsOnOneThread) {
+  // Where each step ends on the slabs' own threads, a deep overlap of step k is learnt after step k + 1's
+  // barrier, once the hooks of step k have run and the grains have drifted on: the report must still name
+  // the step, the pair and the pair's values of step k, as one thread does (the scene is then discarded,
+  // StepHooks). Two grains of the slab far from the hooks' one, and two in the hooks' own, are driven into
+  // each other; the calls of 1 and of 7 steps find it at a call's last step and inside one.
+  const LiftedChute chute;
+  const double length = chute.c.length_over_d * chute.c.material.diameter;
+  const Grains& g = chute.walled.grains;
+  const NeighborList& nl = chute.walled.neighbors;
+  for (const double near_x : {0.1 * length, 0.5 * length})
+    for (const std::uint64_t calls : {1u, 7u}) {
+      // The listed pair of two mobile grains closest to near_x.
+      std::size_t best = nl.pair_count();
+      for (std::size_t p = 0; p < nl.pair_count(); ++p)
+        if (!g.fixed[nl.first[p]] && !g.fixed[nl.second[p]] &&
+            (best == nl.pair_count() || std::abs(g.x[nl.first[p]] - near_x) < std::abs(g.x[nl.first[best]] - near_x)))
+          best = p;
+      ASSERT_LT(best, nl.pair_count());
+      const std::uint32_t a = nl.first[best], b = nl.second[best];
+      std::vector<std::string> messages;
+      std::vector<std::size_t> pairs;
+      std::uint64_t serial_ends = 0;
+      for (const int threads : {1, 2}) {
+        DemEngine engine = chute.engine(threads);
+        std::uint64_t done = 0, side_done = 0, out_of_order = 0;
+        const StepHooks hooks = chute.hooks(engine, done, side_done, out_of_order, true);
+        engine.advance(20, false, hooks);  // a few steps ended on the slabs' threads first
+        done = 20;
+        Grains& s = engine.prescribed_state().grains;
+        const double ux = s.x[b] - s.x[a], uz = s.z[b] - s.z[a], r = std::hypot(ux, uz);
+        for (const auto& [i, sign] : {std::pair{a, 1.0}, std::pair{b, -1.0}}) {
+          s.vx[i] = sign * 200.0 * ux / r;
+          s.vz[i] = sign * 200.0 * uz / r;
+        }
+        try {
+          for (int k = 0; k < 400; k += static_cast<int>(calls)) {
+            engine.advance(calls, false, hooks);
+            done += calls;
+          }
+          FAIL() << "no error on " << threads << " threads";
+        } catch (const OverlapExploded& e) {
+          messages.push_back(e.what());
+          pairs.push_back(e.a * g.size() + e.b);
+        }
+        if (threads == 2) serial_ends = engine.serial_step_ends();
+      }
+      ASSERT_EQ(messages.size(), 2u);
+      EXPECT_EQ(messages[0], messages[1]) << "near x = " << near_x << ", calls of " << calls;
+      EXPECT_EQ(pairs[0], pairs[1]);
+      EXPECT_LT(serial_ends, 20u) << "the steps before must have ended on the slabs' threads";
+    }
 }
 
 TEST(Threads, RenumberingTheGrainsInSpaceChangesOnlyTheOrderOfTheSums) {
