@@ -1005,6 +1005,8 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
     if (reuse_cut) {
       slab_refresh(g, nl, slabs_[static_cast<std::size_t>(tid)]);
     } else {
+      slab_sort_pairs(static_cast<std::size_t>(tid), static_cast<std::size_t>(team), nl, slab_cut_);
+#pragma omp barrier
       slab_extract(static_cast<std::size_t>(tid), g, nl, pair_damping_, fixed_grains_, gx, gz, slab_cut_,
                    slabs_[static_cast<std::size_t>(tid)]);
 #pragma omp barrier
@@ -1078,6 +1080,7 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
           cut();
           set_step_end();
         }
+        slab_sort_pairs(static_cast<std::size_t>(tid), static_cast<std::size_t>(team), nl, slab_cut_);
 #pragma omp for schedule(static)
         for (std::size_t p = 0; p < nl.pair_count(); ++p)
           pair_damping_[p] = normal_damping(law, 1.0 / (g.inv_mass[nl.first[p]] + g.inv_mass[nl.second[p]]));

@@ -69,6 +69,20 @@ void slab_partition(const Grains& grains, const NeighborList& list, double lengt
   for (std::size_t i = 0; i < n; ++i) cut.owner[i] = slab_of_column[column[i]];
   cut.export_slot.resize(n);
   cut.local_of.resize(team);
+  cut.pairs_of.resize(team);
+}
+
+void slab_sort_pairs(std::size_t t, std::size_t team, const NeighborList& list, SlabCut& cut) {
+  std::vector<std::vector<std::uint32_t>>& mine = cut.pairs_of[t];
+  mine.resize(team);
+  for (std::vector<std::uint32_t>& v : mine) v.clear();
+  const std::size_t np = list.pair_count(), p0 = np * t / team, p1 = np * (t + 1) / team;
+  const std::uint32_t* owner = cut.owner.data();
+  for (std::size_t p = p0; p < p1; ++p) {
+    const std::uint32_t oa = owner[list.first[p]], ob = owner[list.second[p]];
+    mine[oa].push_back(static_cast<std::uint32_t>(p));
+    if (ob != oa) mine[ob].push_back(static_cast<std::uint32_t>(p));
+  }
 }
 
 void slab_extract(std::size_t t, const Grains& g, const NeighborList& list, const std::vector<double>& damping,
@@ -108,19 +122,20 @@ void slab_extract(std::size_t t, const Grains& g, const NeighborList& list, cons
       slab.exported.push_back(local_of[i]);
     }
   };
-  for (std::size_t p = 0; p < list.pair_count(); ++p) {
-    const std::uint32_t a = list.first[p], b = list.second[p];
-    const bool own_a = owner[a] == me, own_b = owner[b] == me;
-    if (!own_a && !own_b) continue;
-    slab.first.push_back(local(a));
-    slab.second.push_back(local(b));
-    slab.global_pair.push_back(static_cast<std::uint32_t>(p));
-    slab.writes_spring.push_back(own_a ? 1 : 0);
-    slab.spring.push_back(list.spring[p]);
-    slab.damping.push_back(damping[p]);
-    if (own_a && !own_b) exports(a);
-    if (own_b && !own_a) exports(b);
-  }
+  // The runs in order, each increasing: the list's order.
+  for (const std::vector<std::vector<std::uint32_t>>& run : cut.pairs_of)
+    for (const std::uint32_t p : run[t]) {
+      const std::uint32_t a = list.first[p], b = list.second[p];
+      const bool own_a = owner[a] == me, own_b = owner[b] == me;
+      slab.first.push_back(local(a));
+      slab.second.push_back(local(b));
+      slab.global_pair.push_back(p);
+      slab.writes_spring.push_back(own_a ? 1 : 0);
+      slab.spring.push_back(list.spring[p]);
+      slab.damping.push_back(damping[p]);
+      if (own_a && !own_b) exports(a);
+      if (own_b && !own_a) exports(b);
+    }
   const std::size_t m = slab.global.size();
   for (AlignedVector<double>* v : {&slab.x, &slab.z, &slab.vx, &slab.vz, &slab.omega, &slab.fx, &slab.fz, &slab.torque,
                                  &slab.radius, &slab.inv_mass, &slab.inv_inertia, &slab.weight_x, &slab.weight_z})

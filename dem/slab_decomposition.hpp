@@ -73,6 +73,8 @@ struct SlabCut {
   std::vector<std::vector<std::uint32_t>> local_of;  // per slab: global -> local (kNone outside)
   std::vector<std::uint32_t> column;  // column of each grain
   std::vector<double> column_work;
+  // pairs_of[t][u]: the pairs of slab u among thread t's run of the list (slab_sort_pairs()), increasing.
+  std::vector<std::vector<std::vector<std::uint32_t>>> pairs_of;
   static constexpr std::uint32_t kNone = ~std::uint32_t{0};
 };
 
@@ -82,8 +84,13 @@ struct SlabCut {
 void slab_partition(const Grains& grains, const NeighborList& list, double length_x, const std::vector<double>& share,
                     SlabCut& cut, std::vector<Slab>& slabs);
 
-/// Thread t's part of the extraction: its grains, pairs, exports and fixed grains, from the engine's arrays.
-/// Every slab's slab_extract() must be done before any slab_link_ghosts() (a barrier between).
+/// Thread t's run of the list (the t-th of `team` equal runs) sorted into the pairs of each slab, those of a pair's
+/// two grains: each pair read once by the team, not once by each slab. After slab_partition(); every thread's
+/// slab_sort_pairs() must be done before any slab_extract() (a barrier between).
+void slab_sort_pairs(std::size_t t, std::size_t team, const NeighborList& list, SlabCut& cut);
+/// Thread t's part of the extraction: its grains, pairs (from every thread's slab_sort_pairs(), in the list's
+/// order), exports and fixed grains, from the engine's arrays. Every slab's slab_extract() must be done before
+/// any slab_link_ghosts() (a barrier between).
 void slab_extract(std::size_t t, const Grains& grains, const NeighborList& list, const std::vector<double>& damping,
                   const std::vector<std::uint32_t>& fixed_grains, double gravity_x, double gravity_z, SlabCut& cut,
                   Slab& slab);

@@ -35,6 +35,7 @@ Cut cut_into(const DemState& s, double length_x, const std::vector<double>& shar
   for (std::size_t i = 0; i < s.grains.size(); ++i)
     if (s.grains.fixed[i]) fixed.push_back(static_cast<std::uint32_t>(i));
   slab_partition(s.grains, s.neighbors, length_x, share, c.cut, c.slabs);
+  for (std::size_t t = 0; t < share.size(); ++t) slab_sort_pairs(t, share.size(), s.neighbors, c.cut);
   for (std::size_t t = 0; t < share.size(); ++t)
     slab_extract(t, s.grains, s.neighbors, damping, fixed, 0.0, -9.81, c.cut, c.slabs[t]);
   for (Slab& slab : c.slabs) slab_link_ghosts(c.cut, slab);
