@@ -996,26 +996,38 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
       slab_partition(g, nl, length_x, slab_share_, slab_cut_, slabs_);
       slab_seconds_.assign(static_cast<std::size_t>(team) * kBusyStride, 0.0);
     };
+    const std::size_t t = static_cast<std::size_t>(tid);
+    // This thread's slab from the cut; on a new list, the team first sets the pairs' damping.
+    auto extract = [&](bool new_list) {
+      slab_sort_pairs(t, static_cast<std::size_t>(team), nl, slab_cut_);
+      if (new_list) {
+#pragma omp for schedule(static)
+        for (std::size_t p = 0; p < nl.pair_count(); ++p)
+          pair_damping_[p] = normal_damping(law, 1.0 / (g.inv_mass[nl.first[p]] + g.inv_mass[nl.second[p]]));
+      } else {
+#pragma omp barrier
+      }
+      slab_extract(t, g, nl, pair_damping_, fixed_grains_, gx, gz, slab_cut_, slabs_[t]);
+#pragma omp barrier
+      slab_link_ghosts(slab_cut_, slabs_[t]);
+    };
+    auto list_synced = [&] {
+      if (serial_end)
+        slab_list_synced(t, slab_cut_, plane_candidates_, segment_candidates_, every_mobile, hooks.prescribed_begin,
+                         hooks.prescribed_end, slabs_[t]);
+    };
 #pragma omp single
     {
       reuse_cut = reuse_cut && slabs_.size() == static_cast<std::size_t>(team);
       if (!reuse_cut) cut();
       set_step_end();
     }
-    if (reuse_cut) {
-      slab_refresh(g, nl, slabs_[static_cast<std::size_t>(tid)]);
-    } else {
-      slab_sort_pairs(static_cast<std::size_t>(tid), static_cast<std::size_t>(team), nl, slab_cut_);
-#pragma omp barrier
-      slab_extract(static_cast<std::size_t>(tid), g, nl, pair_damping_, fixed_grains_, gx, gz, slab_cut_,
-                   slabs_[static_cast<std::size_t>(tid)]);
-#pragma omp barrier
-      slab_link_ghosts(slab_cut_, slabs_[static_cast<std::size_t>(tid)]);
-    }
-    if (serial_end)
-      slab_list_synced(static_cast<std::size_t>(tid), slab_cut_, plane_candidates_, segment_candidates_, every_mobile,
-                       hooks.prescribed_begin, hooks.prescribed_end, slabs_[static_cast<std::size_t>(tid)]);
-    Slab* mine = &slabs_[static_cast<std::size_t>(tid)];
+    if (reuse_cut)
+      slab_refresh(g, nl, slabs_[t]);
+    else
+      extract(false);
+    list_synced();
+    Slab* mine = &slabs_[t];
     double busy = 0.0;  // seconds of this thread's own work since the cut
     bool stop = false;  // the same for every thread: read from flags all of them see
     bool books_due = false;  // the last step ended late: its checks and books after this step's barrier
@@ -1080,18 +1092,9 @@ void DemEngine::advance_slabs(std::uint64_t steps, bool record_pairs, const Step
           cut();
           set_step_end();
         }
-        slab_sort_pairs(static_cast<std::size_t>(tid), static_cast<std::size_t>(team), nl, slab_cut_);
-#pragma omp for schedule(static)
-        for (std::size_t p = 0; p < nl.pair_count(); ++p)
-          pair_damping_[p] = normal_damping(law, 1.0 / (g.inv_mass[nl.first[p]] + g.inv_mass[nl.second[p]]));
-        slab_extract(static_cast<std::size_t>(tid), g, nl, pair_damping_, fixed_grains_, gx, gz, slab_cut_,
-                     slabs_[static_cast<std::size_t>(tid)]);
-#pragma omp barrier
-        slab_link_ghosts(slab_cut_, slabs_[static_cast<std::size_t>(tid)]);
-        if (serial_end)
-          slab_list_synced(static_cast<std::size_t>(tid), slab_cut_, plane_candidates_, segment_candidates_, every_mobile,
-                           hooks.prescribed_begin, hooks.prescribed_end, slabs_[static_cast<std::size_t>(tid)]);
-        mine = &slabs_[static_cast<std::size_t>(tid)];
+        extract(true);
+        list_synced();
+        mine = &slabs_[t];
       } else {
         slab_import_ghosts(*mine, slabs_, static_cast<int>(s & 1));
       }
